@@ -1,0 +1,1 @@
+"""Python helpers of aerowrench's scripts: run metrics and sweeps over the bundled master."""

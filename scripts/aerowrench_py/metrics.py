@@ -1,0 +1,145 @@
+"""Per-run metrics of a co-simulation CSV (README, "Sweep metrics").
+
+Tracking (Tognon & Franchi technical report, eq. 1):
+  e_p(t) = ||p_d - p||^2,  e_R(t) = ||e_R||^2,  e_R = 1/2 (R_d^T R - R^T R_d)^vee,
+  mean = (1/T) int e dt, std = sqrt((1/T) int (e - mean)^2 dt)  (trapezoidal rule on the CSV grid;
+  the report prints the std without the square inside the integral, a typo).
+Rotor inputs: peak thrust [N] and speed [Hz], the fraction of time the allocator reported
+saturation. Contact: mean and RMS of (f_c - f_c,d) along x_W over a window.
+Classification:
+  diverged    the run failed or stopped early, a value is not finite, or ||p_d - p|| > 1 m;
+  oscillating not diverged, and over the last quarter of the run ||p_d - p|| exceeds 0.05 m or
+              ||e_R|| exceeds 0.1 (about 5.7 degrees) at some sample;
+  stable      otherwise.
+"""
+import math
+
+import numpy as np
+
+DIVERGED_POSITION_ERROR_M = 1.0
+OSCILLATING_POSITION_ERROR_M = 0.05
+OSCILLATING_ATTITUDE_ERROR = 0.1
+
+
+def load_csv(path):
+    """Reads a master CSV into {column: array}; tolerates a truncated last line."""
+    with open(path) as f:
+        header = f.readline().strip().split(",")
+        rows = []
+        for line in f:
+            parts = line.strip().split(",")
+            if len(parts) != len(header):
+                break
+            try:
+                rows.append([float(x) for x in parts])
+            except ValueError:
+                break
+    data = np.array(rows, dtype=float).reshape(-1, len(header))
+    return {name: data[:, i] for i, name in enumerate(header)}
+
+
+def vector(cols, name, count):
+    return np.stack([cols[f"{name}[{i}]"] for i in range(1, count + 1)], axis=1)
+
+
+def rotation_matrices(q):
+    """q: (N, 4) quaternions w, x, y, z (normalised here) -> (N, 3, 3) R_WB."""
+    q = q / np.linalg.norm(q, axis=1, keepdims=True)
+    w, x, y, z = q.T
+    return np.stack([
+        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], axis=1),
+        np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], axis=1),
+        np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], axis=1),
+    ], axis=1)
+
+
+def attitude_error(R_d, R):
+    """e_R = 1/2 (R_d^T R - R^T R_d)^vee for stacks of rotations."""
+    E = 0.5 * (np.einsum("nji,njk->nik", R_d, R) - np.einsum("nji,njk->nik", R, R_d))
+    return np.stack([E[:, 2, 1], E[:, 0, 2], E[:, 1, 0]], axis=1)
+
+
+def integrate(y, t):
+    """Trapezoidal rule (numpy's name for it changed between versions)."""
+    y = np.asarray(y, dtype=float)
+    return float(np.sum(0.5 * (y[1:] + y[:-1]) * np.diff(t)))
+
+
+def time_mean_std(t, e):
+    T = t[-1] - t[0]
+    if T <= 0:
+        return float(e[0]), 0.0
+    mean = integrate(e, t) / T
+    var = integrate((e - mean) ** 2, t) / T
+    return float(mean), float(math.sqrt(max(var, 0.0)))
+
+
+def tracking_metrics(cols, plant="plant", controller="controller"):
+    t = cols["time"]
+    p = vector(cols, f"{plant}.true_p_W", 3)
+    p_d = vector(cols, f"{controller}.ref_p_W", 3)
+    R = rotation_matrices(vector(cols, f"{plant}.true_q_WB", 4))
+    R_d = rotation_matrices(vector(cols, f"{controller}.ref_q_WB", 4))
+    e_p_norm = np.linalg.norm(p_d - p, axis=1)
+    e_R_norm = np.linalg.norm(attitude_error(R_d, R), axis=1)
+    ep_mean, ep_std = time_mean_std(t, e_p_norm ** 2)
+    eR_mean, eR_std = time_mean_std(t, e_R_norm ** 2)
+    return {
+        "e_p_mean_m2": ep_mean, "e_p_std_m2": ep_std,
+        "e_R_mean": eR_mean, "e_R_std": eR_std,
+        "max_position_error_m": float(e_p_norm.max()),
+        "max_attitude_error": float(e_R_norm.max()),
+        "_e_p_norm": e_p_norm, "_e_R_norm": e_R_norm,
+    }
+
+
+def rotor_metrics(cols, design, plant="plant", controller="controller"):
+    n = len(design["rotors"])
+    thrust = vector(cols, f"{plant}.thrust", n)
+    c_f = np.array([r["thrust_coefficient"] for r in design["rotors"]])
+    speed_hz = np.sqrt(np.maximum(thrust, 0.0) / c_f) / (2 * math.pi)
+    out = {"peak_thrust_N": float(thrust.max()), "min_thrust_N": float(thrust.min()),
+           "peak_rotor_speed_Hz": float(speed_hz.max()), "min_rotor_speed_Hz": float(speed_hz.min())}
+    sat = cols.get(f"{controller}.saturated")
+    t = cols["time"]
+    if sat is not None and len(t) > 1:
+        out["saturated_time_fraction"] = float(integrate(sat > 0.5, t) / (t[-1] - t[0]))
+    return out
+
+
+def contact_metrics(cols, window, target_N=None, plant="plant", controller="controller"):
+    t = cols["time"]
+    mask = (t >= window[0]) & (t <= window[1])
+    if not mask.any():
+        return {}
+    f = cols[f"{plant}.ft_force_B[1]"][mask]
+    if target_N is None:
+        target = cols[f"{controller}.ref_contact_force_W[1]"][mask]
+    else:
+        target = np.full_like(f, target_N)
+    err = f - target
+    return {"contact_force_mean_N": float(f.mean()),
+            "contact_force_error_mean_N": float(err.mean()),
+            "contact_force_error_rms_N": float(math.sqrt(np.mean(err ** 2)))}
+
+
+def classify(run_ok, stop_time, cols, tracking):
+    """Returns (class, last_good_time)."""
+    t = cols["time"]
+    if len(t) == 0:
+        return "diverged", None
+    finite = np.all(np.isfinite(np.column_stack(list(cols.values()))), axis=1)
+    e_p = tracking["_e_p_norm"]
+    good = finite & (e_p <= DIVERGED_POSITION_ERROR_M)
+    last_good = float(t[good][-1]) if good.any() else None
+    if not run_ok or not good.all() or t[-1] < stop_time - 1e-9:
+        return "diverged", last_good
+    tail = t >= t[0] + 0.75 * (t[-1] - t[0])
+    if (e_p[tail].max() > OSCILLATING_POSITION_ERROR_M
+            or tracking["_e_R_norm"][tail].max() > OSCILLATING_ATTITUDE_ERROR):
+        return "oscillating", last_good
+    return "stable", last_good
+
+
+def public(metrics):
+    return {k: v for k, v in metrics.items() if not k.startswith("_")}

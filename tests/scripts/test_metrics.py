@@ -1,0 +1,99 @@
+"""Sweep metrics and helpers against hand-derived values."""
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
+from aerowrench_py import metrics, sweep  # noqa: E402
+
+
+def test_time_mean_and_std_of_a_ramp():
+    t = np.linspace(0.0, 2.0, 2001)
+    mean, std = metrics.time_mean_std(t, t)
+    assert mean == pytest.approx(1.0, abs=1e-12)
+    assert std == pytest.approx(math.sqrt(1.0 / 3.0), abs=1e-6)  # variance of U(0, 2)
+
+
+def test_rotation_and_attitude_error_about_z():
+    theta = np.array([0.0, 0.3, -1.2])
+    q = np.stack([np.cos(theta / 2), 0 * theta, 0 * theta, np.sin(theta / 2)], axis=1)
+    R = metrics.rotation_matrices(q)
+    assert R[1] == pytest.approx(np.array([[math.cos(0.3), -math.sin(0.3), 0],
+                                           [math.sin(0.3), math.cos(0.3), 0], [0, 0, 1]]))
+    e = metrics.attitude_error(np.repeat(np.eye(3)[None], 3, axis=0), R)
+    assert e[:, 2] == pytest.approx(np.sin(theta))
+    assert np.abs(e[:, :2]).max() == 0.0
+
+
+def synthetic(position_error):
+    t = np.linspace(0.0, 10.0, 1001)
+    cols = {"time": t}
+    for i in range(3):
+        cols[f"plant.true_p_W[{i + 1}]"] = position_error(t) if i == 0 else 0 * t
+        cols[f"controller.ref_p_W[{i + 1}]"] = 0 * t
+    for i, v in enumerate([1.0, 0.0, 0.0, 0.0]):
+        cols[f"plant.true_q_WB[{i + 1}]"] = v + 0 * t
+        cols[f"controller.ref_q_WB[{i + 1}]"] = v + 0 * t
+    return cols
+
+
+def test_tracking_metrics_of_a_constant_error():
+    m = metrics.tracking_metrics(synthetic(lambda t: 0.01 + 0 * t))
+    assert m["e_p_mean_m2"] == pytest.approx(1e-4)
+    assert m["e_p_std_m2"] == pytest.approx(0.0, abs=1e-15)
+    assert m["e_R_mean"] == 0.0
+
+
+@pytest.mark.parametrize("error, ok, expected", [
+    (lambda t: 0.001 + 0 * t, True, "stable"),
+    (lambda t: 0.1 * np.sin(5 * t), True, "oscillating"),
+    (lambda t: np.exp(t - 5.0), True, "diverged"),
+    (lambda t: 0 * t, False, "diverged"),
+])
+def test_classification(error, ok, expected):
+    cols = synthetic(error)
+    cls, last_good = metrics.classify(ok, 10.0, cols, metrics.tracking_metrics(cols))
+    assert cls == expected
+    if expected == "diverged" and ok:
+        assert last_good == pytest.approx(5.0, abs=0.011)  # exp(t - 5) <= 1 up to t = 5
+
+
+def test_rotor_and_contact_metrics():
+    t = np.linspace(0, 1, 11)
+    cols = {"time": t, "plant.thrust[1]": 4.0 + 0 * t, "plant.thrust[2]": 9.0 + 0 * t,
+            "controller.saturated": (t >= 0.5).astype(float), "plant.ft_force_B[1]": 44.0 + 2 * t}
+    design = {"rotors": [{"thrust_coefficient": 1.0 / (2 * math.pi) ** 2}] * 2}
+    r = metrics.rotor_metrics(cols, design)
+    assert r["peak_thrust_N"] == 9.0
+    assert r["peak_rotor_speed_Hz"] == pytest.approx(3.0)  # T = c_f (2 pi f)^2
+    assert r["saturated_time_fraction"] == pytest.approx(0.55, abs=1e-12)  # trapezoid on the step
+    c = metrics.contact_metrics(cols, (0.0, 1.0), 45.0)
+    assert c["contact_force_error_mean_N"] == pytest.approx(0.0, abs=1e-12)
+    assert c["contact_force_error_rms_N"] == pytest.approx(math.sqrt(np.mean((2 * t - 1) ** 2)))
+
+
+def test_truncated_csv_keeps_complete_rows(tmp_path):
+    p = tmp_path / "r.csv"
+    p.write_text("time,a\n0,1\n0.001,2\n0.002,")
+    cols = metrics.load_csv(p)
+    assert list(cols["a"]) == [1.0, 2.0]
+
+
+def test_sweep_helpers():
+    assert sweep.expand_range("plant.thrust_cmd[1..3]") == [
+        "plant.thrust_cmd[1]", "plant.thrust_cmd[2]", "plant.thrust_cmd[3]"]
+    assert sweep.parse_values("0:1:5") == [0.0, 0.25, 0.5, 0.75, 1.0]
+    assert sweep.parse_values("0.01,0.03") == [0.01, 0.03]
+    assert sweep.evaluate("0.01*x + y", 2.0, 1.0) == pytest.approx(1.02)
+    with pytest.raises(sweep.SweepError):
+        sweep.evaluate("__import__('os')", 0, 0)
+    with pytest.raises(sweep.SweepError):
+        sweep.parse_values("a:b")
+    args = sweep.master_arguments({"@step": 0.002, "@delay:plant.thrust_cmd[1..2]": 0.05, "plant.seed": 3})
+    assert args == ["--step", "0.002", "--delay", "plant.thrust_cmd[1]=0.05",
+                    "--delay", "plant.thrust_cmd[2]=0.05", "--set", "plant.seed=3"]
+    with pytest.raises(sweep.SweepError):
+        sweep.master_arguments({"@bogus": 1.0})
