@@ -1,0 +1,383 @@
+#include "cosim_master.hpp"
+
+#include "csv_writer.hpp"
+#include "drone_state_telemetry.hpp"
+#include "lcm_telemetry.hpp"
+#include "progress_bar.hpp"
+#include "ssp_system.hpp"
+#include "start_value.hpp"
+#include "stepping_scheme.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+namespace aerowrench::cosim {
+namespace {
+
+struct Column {
+  size_t component, slot;
+};
+
+const ScalarVariable& variable_of(const Component& c, const std::string& name,
+                                  const std::string& what) {
+  const ScalarVariable* v = c.instance->model().find(name);
+  if (v == nullptr) {
+    throw std::invalid_argument(what + ": component '" + c.name + "' has no variable '" + name + "'");
+  }
+  return *v;
+}
+
+}  // namespace
+
+struct CoSimulation::Impl {
+  std::function<void(const std::string&)> warn;
+  MasterOptions options;
+  double start = 0.0, stop = 0.0, step = 0.0;
+  long steps = 0;
+  Algorithm algorithm = Algorithm::GaussSeidel;
+  std::vector<StartValue> start_values;  // SSD bindings, then --set (later ones win)
+  std::map<std::string, std::shared_ptr<Fmu>> fmus;
+  CoupledSystem coupled;
+  std::unique_ptr<SteppingScheme> scheme;
+  std::vector<Column> columns;
+  std::vector<std::string> column_names;
+  std::vector<double> row;
+  long lcm_every = 1;
+  std::unique_ptr<CsvWriter> csv;
+  std::unique_ptr<LcmTelemetry> lcm;
+  std::unique_ptr<DroneStateTelemetry> drone;
+  RunSummary summary;
+
+  size_t component_index(const std::string& name, const std::string& what) const {
+    for (size_t i = 0; i < coupled.components.size(); ++i) {
+      if (coupled.components[i].name == name) return i;
+    }
+    throw std::invalid_argument(what + ": no component named '" + name + "'");
+  }
+
+  void load(const SspSystem& system) {
+    for (const auto& w : system.warnings) warn(w);
+    coupled.components.resize(system.components.size());
+    for (size_t i = 0; i < system.components.size(); ++i) {
+      const SspComponent& desc = system.components[i];
+      const std::string key = std::filesystem::weakly_canonical(desc.source).string();
+      // An FMU allowing one instance per process is unzipped and loaded again per instance.
+      std::shared_ptr<Fmu> fmu;
+      const auto shared = fmus.find(key);
+      if (shared != fmus.end() &&
+          !shared->second->model().co_simulation.can_be_instantiated_only_once_per_process) {
+        fmu = shared->second;
+      } else {
+        fmu = std::make_shared<Fmu>(desc.source);
+        fmus.emplace(key, fmu);
+      }
+      Component& c = coupled.components[i];
+      c.name = desc.name;
+      c.instance = std::make_unique<FmuInstance>(fmu, desc.name, LogOptions{options.verbose});
+      for (const auto& k : desc.connectors) {
+        const ScalarVariable& v = variable_of(c, k.name, "SSD connector");
+        const std::string causality = to_string(v.causality);
+        if (k.kind != causality && k.kind != "inout") {
+          throw std::invalid_argument("SSD connector " + c.name + "." + k.name + " has kind '" +
+                                      k.kind + "' but the FMU variable has causality '" +
+                                      causality + "'");
+        }
+      }
+    }
+  }
+
+  void resolve_order() {
+    coupled.order.clear();
+    if (options.order.empty()) {
+      for (size_t i = 0; i < coupled.components.size(); ++i) coupled.order.push_back(i);
+    } else {
+      for (const auto& name : options.order) coupled.order.push_back(component_index(name, "--order"));
+      std::vector<size_t> sorted = coupled.order;
+      std::sort(sorted.begin(), sorted.end());
+      if (sorted.size() != coupled.components.size() ||
+          std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) {
+        throw std::invalid_argument("--order must name every component exactly once");
+      }
+    }
+    for (size_t p = 0; p < coupled.order.size(); ++p) coupled.components[coupled.order[p]].position = p;
+  }
+
+  void resolve_links(const SspSystem& system) {
+    std::map<std::string, size_t> link_into;
+    for (const SspConnection& k : system.connections) {
+      const std::string label = k.start_element + "." + k.start_connector + " -> " +
+                                k.end_element + "." + k.end_connector;
+      Link link;
+      link.source = component_index(k.start_element, "connection " + label);
+      link.target = component_index(k.end_element, "connection " + label);
+      Component& src = coupled.components[link.source];
+      Component& dst = coupled.components[link.target];
+      const ScalarVariable& out = variable_of(src, k.start_connector, "connection " + label);
+      const ScalarVariable& in = variable_of(dst, k.end_connector, "connection " + label);
+      if (out.causality != Causality::Output) {
+        throw std::invalid_argument("connection " + label + ": the start is not an output");
+      }
+      if (in.causality != Causality::Input) {
+        throw std::invalid_argument("connection " + label + ": the end is not an input");
+      }
+      const auto numeric = [](VarType t) { return t == VarType::Integer || t == VarType::Enumeration; };
+      if (out.type != in.type && !(numeric(out.type) && numeric(in.type))) {
+        throw std::invalid_argument("connection " + label + ": types differ (" + to_string(out.type) +
+                                    " output, " + to_string(in.type) + " input)");
+      }
+      const std::string target_name = k.end_element + "." + k.end_connector;
+      if (link_into.count(target_name)) {
+        throw std::invalid_argument("input " + target_name + " has more than one connection");
+      }
+      link.source_slot = observe(src, out);
+      const double delay = k.delay_s.value_or(0.0);
+      link_into[target_name] = coupled.links.size();
+      coupled.links.push_back(link);
+      coupled.links.back().delay_steps = delay_steps(delay, label);
+      Inputs& inputs = dst.inputs;
+      switch (in.type) {
+        case VarType::Real:
+          inputs.real_vr.push_back(in.value_reference);
+          inputs.real_link.push_back(coupled.links.size() - 1);
+          break;
+        case VarType::Boolean:
+          inputs.bool_vr.push_back(in.value_reference);
+          inputs.bool_link.push_back(coupled.links.size() - 1);
+          break;
+        default:
+          inputs.int_vr.push_back(in.value_reference);
+          inputs.int_link.push_back(coupled.links.size() - 1);
+          break;
+      }
+    }
+    for (const Assignment& d : options.delays) {
+      const std::string target_name = d.component + "." + d.variable;
+      const auto it = link_into.find(target_name);
+      if (it == link_into.end()) {
+        throw std::invalid_argument("--delay " + target_name + ": no connection ends at this input");
+      }
+      double seconds = 0.0;
+      try {
+        size_t used = 0;
+        seconds = std::stod(d.value, &used);
+        if (used != d.value.size()) throw std::invalid_argument("");
+      } catch (const std::logic_error&) {
+        throw std::invalid_argument("--delay " + target_name + ": '" + d.value + "' is not a number");
+      }
+      coupled.links[it->second].delay_steps = delay_steps(seconds, "into " + target_name);
+    }
+    for (Link& link : coupled.links) link.ring.assign(static_cast<size_t>(link.delay_steps) + 2, 0.0);
+    coupled.link_values.assign(coupled.links.size(), 0.0);
+    for (Component& c : coupled.components) {
+      c.inputs.real_val.resize(c.inputs.real_vr.size());
+      c.inputs.int_val.resize(c.inputs.int_vr.size());
+      c.inputs.bool_val.resize(c.inputs.bool_vr.size());
+    }
+  }
+
+  long delay_steps(double seconds, const std::string& label) const {
+    if (!std::isfinite(seconds) || seconds < 0.0) {
+      throw std::invalid_argument("connection " + label + ": delay must be >= 0 s");
+    }
+    const long m = std::lround(seconds / step);
+    if (std::fabs(seconds - m * step) > 1e-9 * std::max(seconds, step)) {
+      warn("connection " + label + ": delay " + std::to_string(seconds) +
+           " s is not a multiple of the step; using " + std::to_string(m) + " steps = " +
+           std::to_string(m * step) + " s");
+    }
+    return m;
+  }
+
+  void resolve_columns() {
+    auto add = [&](size_t ci, const ScalarVariable& v) {
+      const std::string name = coupled.components[ci].name + "." + v.name;
+      if (std::find(column_names.begin(), column_names.end(), name) != column_names.end()) return;
+      columns.push_back({ci, observe(coupled.components[ci], v)});
+      column_names.push_back(name);
+    };
+    auto all_outputs = [&](size_t ci) {
+      for (const ScalarVariable& v : coupled.components[ci].instance->model().variables) {
+        if (v.causality == Causality::Output && v.type != VarType::String) add(ci, v);
+      }
+    };
+    if (options.outputs.empty()) {
+      for (size_t ci = 0; ci < coupled.components.size(); ++ci) all_outputs(ci);
+    }
+    for (const std::string& spec : options.outputs) {
+      const size_t dot = spec.find('.');
+      if (dot == std::string::npos) {
+        throw std::invalid_argument("--output '" + spec + "' is not component.variable or component.*");
+      }
+      const size_t ci = component_index(spec.substr(0, dot), "--output " + spec);
+      const std::string var = spec.substr(dot + 1);
+      if (var == "*") all_outputs(ci);
+      else add(ci, variable_of(coupled.components[ci], var, "--output"));
+    }
+    row.assign(columns.size(), 0.0);
+  }
+
+  void resolve_time(const SspSystem& system) {
+    start = options.start_time.value_or(system.start_time.value_or(0.0));
+    if (!options.stop_time && !system.stop_time) {
+      throw std::invalid_argument("no stop time: give --stop or an ssd:DefaultExperiment stopTime");
+    }
+    stop = options.stop_time.value_or(*system.stop_time);
+    if (!options.step_size && !system.step_size) {
+      throw std::invalid_argument(std::string("no communication step: give --step or an ssc:Annotation "
+                                              "type=\"") + kAnnotationType + "\" with <Master stepSize=...>");
+    }
+    step = options.step_size.value_or(*system.step_size);
+    if (!(step > 0.0) || !std::isfinite(step)) throw std::invalid_argument("the step must be > 0");
+    if (!(stop >= start)) throw std::invalid_argument("the stop time is before the start time");
+    const double n = (stop - start) / step;
+    steps = std::lround(n);
+    if (std::fabs(n - steps) > 1e-9 * std::max(1.0, n)) {
+      throw std::invalid_argument("stop - start = " + std::to_string(stop - start) +
+                                  " s is not a multiple of the step " + std::to_string(step) + " s");
+    }
+    algorithm = options.algorithm.value_or(
+        system.algorithm ? parse_algorithm(*system.algorithm) : Algorithm::GaussSeidel);
+  }
+
+  void resolve_start_values(const SspSystem& system) {
+    for (const SspParameter& p : system.parameters) {
+      const size_t ci = component_index(p.component, "parameter binding");
+      if (coupled.components[ci].instance->model().find(p.variable) == nullptr) {
+        warn("parameter binding " + p.component + "." + p.variable + ": no such variable; ignored");
+        continue;
+      }
+      start_values.push_back(parse_start_value(coupled.components[ci].instance->model(), p.component,
+                                               p.variable, p.value, "parameter binding"));
+      start_values.back().component = ci;
+    }
+    for (const Assignment& a : options.overrides) {
+      const size_t ci = component_index(a.component, "--set");
+      start_values.push_back(parse_start_value(coupled.components[ci].instance->model(), a.component,
+                                               a.variable, a.value, "--set"));
+      start_values.back().component = ci;
+    }
+  }
+
+  void make_outputs() {
+    csv = std::make_unique<CsvWriter>(options.csv_file, column_names);
+    if (!options.lcm_url) return;
+    std::vector<TelemetryGroup> groups(coupled.components.size());
+    for (size_t ci = 0; ci < coupled.components.size(); ++ci) groups[ci].component = coupled.components[ci].name;
+    for (size_t i = 0; i < columns.size(); ++i) {
+      TelemetryGroup& g = groups[columns[i].component];
+      g.names.push_back(column_names[i].substr(g.component.size() + 1));
+      g.columns.push_back(i);
+    }
+    groups.erase(std::remove_if(groups.begin(), groups.end(),
+                                [](const TelemetryGroup& g) { return g.columns.empty(); }),
+                 groups.end());
+    lcm = std::make_unique<LcmTelemetry>(*options.lcm_url, options.lcm_prefix, std::move(groups));
+    lcm_every = std::max(1L, std::lround(1.0 / (options.lcm_rate_hz * step)));
+    if (!options.lcm_drone.empty()) make_drone_state();
+  }
+
+  // Observes the drone-state variables first (the value arrays grow), then takes their
+  // addresses (observe() of a known variable does not grow them).
+  void make_drone_state() {
+    std::map<std::string, size_t> role;
+    role["plant"] = component_index(options.lcm_drone[0], "--lcm-drone");
+    if (options.lcm_drone.size() > 1) role["controller"] = component_index(options.lcm_drone[1], "--lcm-drone");
+    auto lookup = [&](bool take_address) {
+      return [&, take_address](const std::string& r, const std::string& name) -> const double* {
+        const auto it = role.find(r);
+        if (it == role.end()) return nullptr;
+        Component& c = coupled.components[it->second];
+        const ScalarVariable* v = c.instance->model().find(name);
+        if (v == nullptr || v->type == VarType::String) return nullptr;
+        const size_t slot = observe(c, *v);
+        return take_address ? &c.observed.values[slot] : nullptr;
+      };
+    };
+    drone_state_sources(lookup(false));
+    drone = std::make_unique<DroneStateTelemetry>(lcm->handle(), options.lcm_prefix + "DRONE_STATE",
+                                                  drone_state_sources(lookup(true)));
+  }
+
+  void emit_row(long k) {
+    for (size_t i = 0; i < columns.size(); ++i) {
+      row[i] = coupled.components[columns[i].component].observed.values[columns[i].slot];
+    }
+    const double t = start + static_cast<double>(k) * step;
+    csv->write_row(t, row.data());
+    if (lcm && k % lcm_every == 0) {
+      lcm->publish(t, row.data());
+      if (drone) drone->publish(t);
+    }
+    summary.last_time = t;
+  }
+
+  void initialise() {
+    for (Component& c : coupled.components) c.instance->setup_experiment(start, stop);
+    for (const StartValue& v : start_values) apply_start_value(*coupled.components[v.component].instance, v);
+    for (Component& c : coupled.components) c.instance->enter_initialization_mode();
+    // Propagate the initial outputs through the connections, one pass per component.
+    for (Component& c : coupled.components) read_observed(c);
+    for (size_t pass = 0; pass < coupled.components.size(); ++pass) {
+      for (const size_t ci : coupled.order) {
+        for (size_t l = 0; l < coupled.links.size(); ++l) {
+          const Link& link = coupled.links[l];
+          coupled.link_values[l] = coupled.components[link.source].observed.values[link.source_slot];
+        }
+        send_inputs(coupled.components[ci], coupled.link_values);
+        read_observed(coupled.components[ci]);
+      }
+    }
+    for (Component& c : coupled.components) c.instance->exit_initialization_mode();
+    for (Component& c : coupled.components) read_observed(c);
+    for (size_t ci = 0; ci < coupled.components.size(); ++ci) store_outputs(coupled, ci, 0);
+  }
+
+  void run(const volatile std::sig_atomic_t* interrupt) {
+    ProgressBar progress(start, stop, options.progress);
+    initialise();
+    emit_row(0);
+    for (long k = 0; k < steps; ++k) {
+      if (interrupt && *interrupt) {
+        summary.interrupted = true;
+        break;
+      }
+      scheme->step(coupled, k, start + static_cast<double>(k) * step, step);
+      summary.steps_done = k + 1;
+      emit_row(k + 1);
+      progress.update(start + static_cast<double>(k + 1) * step);
+    }
+    for (Component& c : coupled.components) c.instance->terminate();
+    csv->flush();
+  }
+};
+
+CoSimulation::CoSimulation(const MasterOptions& options, std::function<void(const std::string&)> warn)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  s.warn = std::move(warn);
+  s.options = options;
+  const LoadedSystem loaded = load_system(options.system_file);
+  s.resolve_time(loaded.system);
+  s.load(loaded.system);
+  s.resolve_start_values(loaded.system);
+  s.resolve_order();
+  s.resolve_links(loaded.system);
+  s.resolve_columns();
+  s.make_outputs();
+  s.scheme = make_stepping_scheme(s.algorithm);
+}
+
+CoSimulation::~CoSimulation() = default;
+
+void CoSimulation::run(const volatile std::sig_atomic_t* interrupt) { impl_->run(interrupt); }
+const std::vector<std::string>& CoSimulation::columns() const { return impl_->column_names; }
+const RunSummary& CoSimulation::summary() const { return impl_->summary; }
+double CoSimulation::start_time() const { return impl_->start; }
+double CoSimulation::stop_time() const { return impl_->stop; }
+double CoSimulation::step_size() const { return impl_->step; }
+long CoSimulation::step_count() const { return impl_->steps; }
+Algorithm CoSimulation::algorithm() const { return impl_->algorithm; }
+
+}  // namespace aerowrench::cosim

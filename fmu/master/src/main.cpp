@@ -1,0 +1,64 @@
+// aerowrench-cosim: runs an SSP system of FMI 2.0 co-simulation FMUs (see cosim_master.hpp).
+// Exit status: 0 done, 1 an FMU call failed (rows so far kept), 2 bad input,
+// 130 interrupted by SIGINT/SIGTERM (rows so far kept, FMUs terminated, temporary files removed).
+#include "cosim_master.hpp"
+
+#include <csignal>
+#include <cstdio>
+#include <exception>
+#include <optional>
+#include <string>
+
+namespace {
+volatile std::sig_atomic_t interrupted = 0;
+void on_signal(int) { interrupted = 1; }
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace aerowrench::cosim;
+  std::optional<MasterOptions> options;
+  try {
+    options = parse_command_line(argc, argv);
+    if (!options) return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "aerowrench-cosim: %s\n%s", e.what(), usage());
+    return 2;
+  }
+  const auto warn = [](const std::string& w) {
+    std::fprintf(stderr, "aerowrench-cosim: warning: %s\n", w.c_str());
+  };
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  double last_time = 0.0;
+  bool started = false;
+  try {
+    CoSimulation simulation(*options, warn);
+    started = true;
+    try {
+      simulation.run(&interrupted);
+    } catch (...) {
+      last_time = simulation.summary().last_time;
+      throw;
+    }
+    if (simulation.summary().interrupted) {
+      std::fprintf(stderr, "aerowrench-cosim: interrupted; rows up to t = %.9g s are in %s\n",
+                   simulation.summary().last_time, options->csv_file.c_str());
+      return 130;
+    }
+    std::fprintf(stderr, "aerowrench-cosim: %ld steps of %g s (%s), %zu columns -> %s\n",
+                 simulation.step_count(), simulation.step_size(),
+                 simulation.algorithm() == Algorithm::Jacobi ? "jacobi" : "gauss-seidel",
+                 simulation.columns().size(), options->csv_file.c_str());
+  } catch (const FmuCallError& e) {
+    std::fprintf(stderr, "aerowrench-cosim: error: %s\n", e.what());
+    if (started) {
+      std::fprintf(stderr, "aerowrench-cosim: stopped; rows up to t = %.9g s are in %s\n",
+                   last_time, options->csv_file.c_str());
+    }
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "aerowrench-cosim: error: %s\n", e.what());
+    return started ? 1 : 2;
+  }
+  return 0;
+}

@@ -1,0 +1,131 @@
+#include "master_options.hpp"
+
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+namespace aerowrench::cosim {
+namespace {
+
+double number(const std::string& text, const std::string& option) {
+  try {
+    size_t used = 0;
+    const double value = std::stod(text, &used);
+    if (used == text.size()) return value;
+  } catch (const std::exception&) {
+  }
+  throw std::invalid_argument(option + ": '" + text + "' is not a number");
+}
+
+// `component.variable=value`; the component is the text before the first '.'.
+Assignment assignment(const std::string& text, const std::string& option) {
+  const size_t eq = text.find('=');
+  const size_t dot = text.find('.');
+  if (eq == std::string::npos || dot == std::string::npos || dot == 0 || dot + 1 >= eq) {
+    throw std::invalid_argument(option + ": '" + text + "' is not component.variable=value");
+  }
+  return {text.substr(0, dot), text.substr(dot + 1, eq - dot - 1), text.substr(eq + 1)};
+}
+
+std::vector<std::string> split(const std::string& text, char separator) {
+  std::vector<std::string> out;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, separator)) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+}  // namespace
+
+const char* usage() {
+  return "usage: aerowrench-cosim SYSTEM.ssp|SYSTEM.ssd [options]\n"
+         "  -o, --output-file FILE   CSV results (default results.csv)\n"
+         "  --start T, --stop T      start/stop time [s] (default: the SSD's DefaultExperiment)\n"
+         "  --step H                 communication step [s] (default: the SSD's aerowrench annotation)\n"
+         "  --algorithm A            jacobi | gauss-seidel (default: the SSD's, else gauss-seidel)\n"
+         "  --order A,B,...          Gauss-Seidel order of the components (default: SSD order)\n"
+         "  --set comp.var=value     set a parameter/start value before initialisation (repeatable)\n"
+         "  --delay comp.input=D     delay [s] of the connection into comp.input (repeatable;\n"
+         "                           rounded to the nearest multiple of the step)\n"
+         "  --output comp.var|comp.* CSV column(s) (repeatable, comma lists allowed;\n"
+         "                           default: every output of every component)\n"
+         "  --lcm URL                publish telemetry to an LCM URL (udpm://..., file:///x.lcmlog?mode=w)\n"
+         "  --lcm-rate HZ            telemetry rate (default 50; period rounded to a multiple of the step)\n"
+         "  --lcm-prefix P           channel prefix (default AEROWRENCH_), channel = P<component>\n"
+         "  --lcm-drone PLANT[,CTRL] also publish aerowrench.drone_state_t on P DRONE_STATE from\n"
+         "                           these components (plant and controller variable names)\n"
+         "  --no-progress            no progress bar (it is drawn only on a terminal anyway)\n"
+         "  -v, --verbose            print every FMU log message (warnings and errors always print)\n";
+}
+
+Algorithm parse_algorithm(const std::string& text) {
+  if (text == "jacobi") return Algorithm::Jacobi;
+  if (text == "gauss-seidel" || text == "gauss_seidel" || text == "gaussseidel") {
+    return Algorithm::GaussSeidel;
+  }
+  throw std::invalid_argument("algorithm '" + text + "' is neither jacobi nor gauss-seidel");
+}
+
+std::optional<MasterOptions> parse_command_line(int argc, const char* const* argv) {
+  MasterOptions o;
+  bool have_system = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "-h" || arg == "--help") {
+      std::fputs(usage(), stdout);
+      return std::nullopt;
+    } else if (arg == "-o" || arg == "--output-file") {
+      o.csv_file = value();
+    } else if (arg == "--start") {
+      o.start_time = number(value(), arg);
+    } else if (arg == "--stop") {
+      o.stop_time = number(value(), arg);
+    } else if (arg == "--step") {
+      o.step_size = number(value(), arg);
+    } else if (arg == "--algorithm") {
+      o.algorithm = parse_algorithm(value());
+    } else if (arg == "--order") {
+      o.order = split(value(), ',');
+    } else if (arg == "--set") {
+      o.overrides.push_back(assignment(value(), arg));
+    } else if (arg == "--delay") {
+      o.delays.push_back(assignment(value(), arg));
+    } else if (arg == "--output") {
+      for (auto& column : split(value(), ',')) o.outputs.push_back(std::move(column));
+    } else if (arg == "--lcm") {
+      o.lcm_url = value();
+    } else if (arg == "--lcm-rate") {
+      o.lcm_rate_hz = number(value(), arg);
+      if (!(o.lcm_rate_hz > 0.0)) throw std::invalid_argument("--lcm-rate must be positive");
+    } else if (arg == "--lcm-prefix") {
+      o.lcm_prefix = value();
+    } else if (arg == "--lcm-drone") {
+      o.lcm_drone = split(value(), ',');
+      if (o.lcm_drone.empty() || o.lcm_drone.size() > 2) {
+        throw std::invalid_argument("--lcm-drone takes PLANT or PLANT,CONTROLLER");
+      }
+    } else if (arg == "--no-progress") {
+      o.progress = false;
+    } else if (arg == "-v" || arg == "--verbose") {
+      o.verbose = true;
+    } else if (!arg.empty() && arg[0] == '-') {
+      throw std::invalid_argument("unknown option " + arg);
+    } else if (have_system) {
+      throw std::invalid_argument("more than one system file: " + o.system_file.string() + ", " + arg);
+    } else {
+      o.system_file = arg;
+      have_system = true;
+    }
+  }
+  if (!have_system) throw std::invalid_argument("no system file (.ssp or .ssd) given");
+  if (!o.lcm_drone.empty() && !o.lcm_url) throw std::invalid_argument("--lcm-drone needs --lcm");
+  return o;
+}
+
+}  // namespace aerowrench::cosim

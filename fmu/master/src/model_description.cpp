@@ -1,0 +1,171 @@
+#include "model_description.hpp"
+
+#include <pugixml.hpp>
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace aerowrench::cosim {
+namespace {
+
+[[noreturn]] void fail(const std::string& origin, const std::string& what) {
+  throw std::runtime_error(origin + ": " + what);
+}
+
+Causality parse_causality(const std::string& text, const std::string& origin) {
+  if (text.empty() || text == "local") return Causality::Local;
+  if (text == "parameter") return Causality::Parameter;
+  if (text == "calculatedParameter") return Causality::CalculatedParameter;
+  if (text == "input") return Causality::Input;
+  if (text == "output") return Causality::Output;
+  if (text == "independent") return Causality::Independent;
+  fail(origin, "unknown causality '" + text + "'");
+}
+
+Variability parse_variability(const std::string& text, const std::string& origin) {
+  if (text.empty() || text == "continuous") return Variability::Continuous;
+  if (text == "constant") return Variability::Constant;
+  if (text == "fixed") return Variability::Fixed;
+  if (text == "tunable") return Variability::Tunable;
+  if (text == "discrete") return Variability::Discrete;
+  fail(origin, "unknown variability '" + text + "'");
+}
+
+Initial parse_initial(const std::string& text, const std::string& origin) {
+  if (text.empty()) return Initial::None;
+  if (text == "exact") return Initial::Exact;
+  if (text == "approx") return Initial::Approx;
+  if (text == "calculated") return Initial::Calculated;
+  fail(origin, "unknown initial '" + text + "'");
+}
+
+// FMI 2.0 Sec. 2.2.7: the default of `initial` depends on causality and variability.
+Initial default_initial(Causality causality, Variability variability, bool has_start) {
+  switch (causality) {
+    case Causality::Parameter:
+      return Initial::Exact;
+    case Causality::CalculatedParameter:
+      return Initial::Calculated;
+    case Causality::Input:
+      return Initial::None;
+    case Causality::Independent:
+      return Initial::None;
+    case Causality::Output:
+    case Causality::Local:
+      if (variability == Variability::Constant) return Initial::Exact;
+      return has_start ? Initial::Exact : Initial::Calculated;
+  }
+  return Initial::None;
+}
+
+}  // namespace
+
+const ScalarVariable* ModelDescription::find(const std::string& name) const {
+  for (const auto& v : variables) {
+    if (v.name == name) return &v;
+  }
+  return nullptr;
+}
+
+bool settable_before_initialization(const ScalarVariable& v) {
+  if (v.variability == Variability::Constant) return false;
+  if (v.causality == Causality::Input) return true;
+  return v.initial == Initial::Exact || v.initial == Initial::Approx;
+}
+
+const char* to_string(VarType type) {
+  switch (type) {
+    case VarType::Real: return "Real";
+    case VarType::Integer: return "Integer";
+    case VarType::Boolean: return "Boolean";
+    case VarType::String: return "String";
+    case VarType::Enumeration: return "Enumeration";
+  }
+  return "?";
+}
+
+const char* to_string(Causality causality) {
+  switch (causality) {
+    case Causality::Parameter: return "parameter";
+    case Causality::CalculatedParameter: return "calculatedParameter";
+    case Causality::Input: return "input";
+    case Causality::Output: return "output";
+    case Causality::Local: return "local";
+    case Causality::Independent: return "independent";
+  }
+  return "?";
+}
+
+ModelDescription parse_model_description(const std::string& xml_text, const std::string& origin) {
+  pugi::xml_document doc;
+  const pugi::xml_parse_result parsed = doc.load_string(xml_text.c_str());
+  if (!parsed) fail(origin, std::string("XML error: ") + parsed.description());
+  const pugi::xml_node root = doc.child("fmiModelDescription");
+  if (!root) fail(origin, "no fmiModelDescription element");
+
+  ModelDescription md;
+  md.fmi_version = root.attribute("fmiVersion").as_string();
+  if (md.fmi_version != "2.0") fail(origin, "fmiVersion is '" + md.fmi_version + "', not 2.0");
+  md.model_name = root.attribute("modelName").as_string();
+  md.guid = root.attribute("guid").as_string();
+  if (md.guid.empty()) fail(origin, "no guid");
+
+  const pugi::xml_node cs = root.child("CoSimulation");
+  if (!cs) fail(origin, "no CoSimulation element: not a co-simulation FMU");
+  auto& cap = md.co_simulation;
+  cap.model_identifier = cs.attribute("modelIdentifier").as_string();
+  if (cap.model_identifier.empty()) fail(origin, "CoSimulation has no modelIdentifier");
+  cap.needs_execution_tool = cs.attribute("needsExecutionTool").as_bool(false);
+  cap.can_handle_variable_communication_step_size =
+      cs.attribute("canHandleVariableCommunicationStepSize").as_bool(false);
+  cap.can_be_instantiated_only_once_per_process =
+      cs.attribute("canBeInstantiatedOnlyOncePerProcess").as_bool(false);
+  cap.can_get_and_set_fmu_state = cs.attribute("canGetAndSetFMUstate").as_bool(false);
+
+  static const std::pair<const char*, VarType> kTypes[] = {
+      {"Real", VarType::Real},       {"Integer", VarType::Integer},
+      {"Boolean", VarType::Boolean}, {"String", VarType::String},
+      {"Enumeration", VarType::Enumeration}};
+
+  for (const pugi::xml_node sv : root.child("ModelVariables").children("ScalarVariable")) {
+    ScalarVariable v;
+    v.name = sv.attribute("name").as_string();
+    if (v.name.empty()) fail(origin, "a ScalarVariable has no name");
+    const std::string where = "variable '" + v.name + "'";
+    const pugi::xml_attribute vr = sv.attribute("valueReference");
+    if (!vr) fail(origin, where + " has no valueReference");
+    v.value_reference = vr.as_uint();
+    v.causality = parse_causality(sv.attribute("causality").as_string(), origin + ": " + where);
+    v.variability =
+        parse_variability(sv.attribute("variability").as_string(), origin + ": " + where);
+    bool typed = false;
+    pugi::xml_node type_node;
+    for (const auto& [tag, type] : kTypes) {
+      if ((type_node = sv.child(tag))) {
+        v.type = type;
+        typed = true;
+        break;
+      }
+    }
+    if (!typed) fail(origin, where + " has no Real/Integer/Boolean/String/Enumeration element");
+    if (const pugi::xml_attribute start = type_node.attribute("start")) v.start = start.as_string();
+    const std::string initial = sv.attribute("initial").as_string();
+    v.initial = initial.empty() ? default_initial(v.causality, v.variability, v.start.has_value())
+                                : parse_initial(initial, origin + ": " + where);
+    md.variables.push_back(std::move(v));
+  }
+  return md;
+}
+
+ModelDescription read_model_description(const std::filesystem::path& xml_file) {
+  std::FILE* f = std::fopen(xml_file.c_str(), "rb");
+  if (f == nullptr) fail(xml_file.string(), "cannot open");
+  std::string text;
+  char buffer[8192];
+  size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) text.append(buffer, n);
+  std::fclose(f);
+  return parse_model_description(text, xml_file.string());
+}
+
+}  // namespace aerowrench::cosim

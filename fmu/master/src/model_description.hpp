@@ -1,0 +1,60 @@
+// The parts of an FMI 2.0 modelDescription.xml a co-simulation master needs
+// (FMI 2.0 standard, Secs. 2.2.1, 2.2.7, 4.3.1).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace aerowrench::cosim {
+
+enum class VarType { Real, Integer, Boolean, String, Enumeration };
+enum class Causality { Parameter, CalculatedParameter, Input, Output, Local, Independent };
+enum class Variability { Constant, Fixed, Tunable, Discrete, Continuous };
+enum class Initial { Exact, Approx, Calculated, None };
+
+struct ScalarVariable {
+  std::string name;
+  std::uint32_t value_reference = 0;
+  VarType type = VarType::Real;
+  Causality causality = Causality::Local;
+  Variability variability = Variability::Continuous;
+  Initial initial = Initial::None;
+  std::optional<std::string> start;  // the start attribute as written
+};
+
+struct CoSimulationCapabilities {
+  std::string model_identifier;
+  bool needs_execution_tool = false;
+  bool can_handle_variable_communication_step_size = false;
+  bool can_be_instantiated_only_once_per_process = false;
+  bool can_get_and_set_fmu_state = false;
+};
+
+struct ModelDescription {
+  std::string fmi_version;
+  std::string model_name;
+  std::string guid;
+  CoSimulationCapabilities co_simulation;
+  std::vector<ScalarVariable> variables;
+
+  // The variable called `name`, or nullptr.
+  const ScalarVariable* find(const std::string& name) const;
+};
+
+// Parses an FMI 2.0 model description; throws std::runtime_error naming the file and the
+// cause (not FMI 2.0, no CoSimulation element, a variable without a name, reference or type,
+// an unknown causality/variability/initial).
+ModelDescription read_model_description(const std::filesystem::path& xml_file);
+ModelDescription parse_model_description(const std::string& xml_text, const std::string& origin);
+
+// True when the master may set the variable before initialisation (FMI 2.0, Sec. 2.2.7:
+// not constant, and an input or a variable with initial exact/approx).
+bool settable_before_initialization(const ScalarVariable& variable);
+
+const char* to_string(VarType type);
+const char* to_string(Causality causality);
+
+}  // namespace aerowrench::cosim

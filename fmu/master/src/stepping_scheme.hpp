@@ -1,0 +1,24 @@
+// One communication step [t_k, t_k+1] of a coupled system: which past value y(t_j) each
+// connection applies, and in which order the components step (see cosim_master.hpp).
+#pragma once
+
+#include "coupled_system.hpp"
+#include "master_options.hpp"
+
+#include <memory>
+
+namespace aerowrench::cosim {
+
+class SteppingScheme {
+public:
+  virtual ~SteppingScheme() = default;
+  // Steps every component from t_k = t to t + h and stores y(t_{k+1}) in the links.
+  virtual void step(CoupledSystem& system, long k, double t, double h) = 0;
+};
+
+// Jacobi: every input from y(t_{k-m}), then all components step.
+// Gauss-Seidel: components step in system.order; an input whose source already stepped
+// uses y(t_{k+1-m}), otherwise y(t_{k-m}).
+std::unique_ptr<SteppingScheme> make_stepping_scheme(Algorithm algorithm);
+
+}  // namespace aerowrench::cosim

@@ -1,0 +1,56 @@
+# Tests of the bundled master (fmu/master) on a test-only FMU, AwTestLag (fmu/), packaged
+# here at build time into AwTestLag.fmu and the system two_lags.ssp.
+if(NOT TARGET aerowrench-cosim)
+  return()
+endif()
+
+set(aw_stage ${CMAKE_CURRENT_BINARY_DIR}/stage)
+add_library(AwTestLag MODULE fmu/aw_test_lag.c)
+target_link_libraries(AwTestLag PRIVATE aerowrench_fmi2_headers m)
+set_target_properties(AwTestLag PROPERTIES PREFIX "" OUTPUT_NAME AwTestLag C_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY ${aw_stage}/fmu/binaries/linux64)
+
+set(aw_test_fmu ${aw_stage}/ssp/resources/AwTestLag.fmu)
+set(aw_test_ssp ${CMAKE_CURRENT_BINARY_DIR}/two_lags.ssp)
+set(aw_test_ssd ${aw_stage}/ssp/SystemStructure.ssd)
+add_custom_command(
+  OUTPUT ${aw_test_fmu}
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/fmu/modelDescription.xml ${aw_stage}/fmu/
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${aw_stage}/ssp/resources
+  COMMAND ${CMAKE_COMMAND} -E tar cf ${aw_test_fmu} --format=zip modelDescription.xml binaries
+  WORKING_DIRECTORY ${aw_stage}/fmu
+  DEPENDS AwTestLag ${CMAKE_CURRENT_SOURCE_DIR}/fmu/modelDescription.xml
+  COMMENT "packaging AwTestLag.fmu"
+  VERBATIM)
+add_custom_command(
+  OUTPUT ${aw_test_ssp} ${aw_test_ssd}
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/two_lags.ssd ${aw_test_ssd}
+  COMMAND ${CMAKE_COMMAND} -E tar cf ${aw_test_ssp} --format=zip SystemStructure.ssd resources
+  WORKING_DIRECTORY ${aw_stage}/ssp
+  DEPENDS ${aw_test_fmu} ${CMAKE_CURRENT_SOURCE_DIR}/two_lags.ssd
+  COMMENT "packaging two_lags.ssp"
+  VERBATIM)
+add_custom_target(aw_master_test_packages ALL DEPENDS ${aw_test_ssp} ${aw_test_ssd})
+
+add_executable(master_unit_tests
+  model_description_test.cpp
+  ssp_system_test.cpp
+  fmu_test.cpp
+  csv_writer_test.cpp
+  lcm_telemetry_test.cpp
+  drone_state_telemetry_test.cpp
+  master_options_test.cpp
+  start_value_test.cpp)
+target_link_libraries(master_unit_tests PRIVATE aerowrench_cosim GTest::gtest_main)
+target_compile_definitions(master_unit_tests PRIVATE
+  AW_TEST_FMU="${aw_test_fmu}" AW_TEST_SSP="${aw_test_ssp}")
+add_dependencies(master_unit_tests aw_master_test_packages)
+gtest_discover_tests(master_unit_tests TEST_PREFIX "master." PROPERTIES TIMEOUT 60)
+
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME master.cosim_pytest
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_cosim.py)
+  set_tests_properties(master.cosim_pytest PROPERTIES TIMEOUT 300 ENVIRONMENT
+    "AW_COSIM=$<TARGET_FILE:aerowrench-cosim>;AW_LCM2CSV=$<TARGET_FILE:aerowrench-lcm2csv>;AW_TEST_SSP=${aw_test_ssp};AW_TEST_SSD=${aw_test_ssd}")
+endif()

@@ -1,0 +1,86 @@
+#include "model_description.hpp"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+using namespace aerowrench::cosim;
+
+namespace {
+
+const char* kXml = R"(<?xml version="1.0"?>
+<fmiModelDescription fmiVersion="2.0" modelName="M" guid="{g}">
+  <CoSimulation modelIdentifier="Mid" canHandleVariableCommunicationStepSize="true"
+      canBeInstantiatedOnlyOncePerProcess="true"/>
+  <ModelVariables>
+    <ScalarVariable name="p" valueReference="7" causality="parameter" variability="fixed"><Real start="2.5"/></ScalarVariable>
+    <ScalarVariable name="u" valueReference="1" causality="input"><Integer start="3"/></ScalarVariable>
+    <ScalarVariable name="y" valueReference="2" causality="output"><Real/></ScalarVariable>
+    <ScalarVariable name="yl" valueReference="3" causality="output"><Real start="1"/></ScalarVariable>
+    <ScalarVariable name="c" valueReference="4" variability="constant"><Boolean start="true"/></ScalarVariable>
+    <ScalarVariable name="s" valueReference="5" causality="parameter" variability="tunable" initial="approx"><String start="x"/></ScalarVariable>
+    <ScalarVariable name="cp" valueReference="6" causality="calculatedParameter" variability="fixed"><Real/></ScalarVariable>
+  </ModelVariables>
+</fmiModelDescription>)";
+
+}  // namespace
+
+TEST(ModelDescription, ParsesVariablesCapabilitiesAndDefaultInitial) {
+  const ModelDescription md = parse_model_description(kXml, "test");
+  EXPECT_EQ(md.guid, "{g}");
+  EXPECT_EQ(md.co_simulation.model_identifier, "Mid");
+  EXPECT_TRUE(md.co_simulation.can_handle_variable_communication_step_size);
+  EXPECT_TRUE(md.co_simulation.can_be_instantiated_only_once_per_process);
+  EXPECT_FALSE(md.co_simulation.needs_execution_tool);
+  ASSERT_EQ(md.variables.size(), 7u);
+  const ScalarVariable* p = md.find("p");
+  ASSERT_NE(p, nullptr);
+  EXPECT_EQ(p->value_reference, 7u);
+  EXPECT_EQ(p->type, VarType::Real);
+  EXPECT_EQ(p->causality, Causality::Parameter);
+  EXPECT_EQ(p->variability, Variability::Fixed);
+  EXPECT_EQ(p->initial, Initial::Exact);
+  EXPECT_EQ(*p->start, "2.5");
+  EXPECT_EQ(md.find("u")->type, VarType::Integer);
+  EXPECT_EQ(md.find("u")->variability, Variability::Continuous);
+  // FMI 2.0 Sec. 2.2.7: an output without start is calculated, with start exact.
+  EXPECT_EQ(md.find("y")->initial, Initial::Calculated);
+  EXPECT_EQ(md.find("yl")->initial, Initial::Exact);
+  EXPECT_EQ(md.find("s")->initial, Initial::Approx);
+  EXPECT_EQ(md.find("cp")->initial, Initial::Calculated);
+  EXPECT_EQ(md.find("nope"), nullptr);
+}
+
+TEST(ModelDescription, SettableBeforeInitialization) {
+  const ModelDescription md = parse_model_description(kXml, "test");
+  EXPECT_TRUE(settable_before_initialization(*md.find("p")));
+  EXPECT_TRUE(settable_before_initialization(*md.find("u")));
+  EXPECT_TRUE(settable_before_initialization(*md.find("s")));
+  EXPECT_TRUE(settable_before_initialization(*md.find("yl")));
+  EXPECT_FALSE(settable_before_initialization(*md.find("y")));
+  EXPECT_FALSE(settable_before_initialization(*md.find("c")));
+  EXPECT_FALSE(settable_before_initialization(*md.find("cp")));
+}
+
+TEST(ModelDescription, RejectsBadInputNamingTheCause) {
+  auto message = [](const std::string& xml) {
+    try {
+      parse_model_description(xml, "file.xml");
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("<fmiModelDescription fmiVersion=\"1.0\" guid=\"g\"/>").find("not 2.0"), std::string::npos);
+  EXPECT_NE(message("<fmiModelDescription fmiVersion=\"2.0\" guid=\"g\"><ModelExchange modelIdentifier=\"m\"/></fmiModelDescription>")
+                .find("no CoSimulation"), std::string::npos);
+  EXPECT_NE(message("<fmiModelDescription fmiVersion=\"2.0\" guid=\"g\"><CoSimulation modelIdentifier=\"m\"/>"
+                    "<ModelVariables><ScalarVariable name=\"a\" valueReference=\"1\" causality=\"sideways\"><Real/></ScalarVariable>"
+                    "</ModelVariables></fmiModelDescription>")
+                .find("unknown causality 'sideways'"), std::string::npos);
+  EXPECT_NE(message("<fmiModelDescription fmiVersion=\"2.0\" guid=\"g\"><CoSimulation modelIdentifier=\"m\"/>"
+                    "<ModelVariables><ScalarVariable name=\"a\"><Real/></ScalarVariable>"
+                    "</ModelVariables></fmiModelDescription>")
+                .find("'a' has no valueReference"), std::string::npos);
+  EXPECT_NE(message("<oops").find("file.xml: XML error"), std::string::npos);
+}

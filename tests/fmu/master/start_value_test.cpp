@@ -1,0 +1,65 @@
+#include "coupled_system.hpp"
+#include "start_value.hpp"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+using namespace aerowrench::cosim;
+
+namespace {
+
+const char* kXml = R"(<fmiModelDescription fmiVersion="2.0" guid="g"><CoSimulation modelIdentifier="m"/>
+<ModelVariables>
+  <ScalarVariable name="r" valueReference="1" causality="parameter" variability="fixed"><Real start="0"/></ScalarVariable>
+  <ScalarVariable name="i" valueReference="2" causality="parameter" variability="fixed"><Integer start="0"/></ScalarVariable>
+  <ScalarVariable name="b" valueReference="3" causality="parameter" variability="fixed"><Boolean start="false"/></ScalarVariable>
+  <ScalarVariable name="s" valueReference="4" causality="parameter" variability="fixed"><String start=""/></ScalarVariable>
+  <ScalarVariable name="y" valueReference="5" causality="output"><Real/></ScalarVariable>
+</ModelVariables></fmiModelDescription>)";
+
+std::string error_of(const ModelDescription& md, const std::string& var, const std::string& text) {
+  try {
+    parse_start_value(md, "c", var, text, "--set");
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST(StartValue, ParsesByTheVariablesType) {
+  const ModelDescription md = parse_model_description(kXml, "t");
+  const StartValue r = parse_start_value(md, "c", "r", "-2.5e-3", "--set");
+  EXPECT_EQ(r.vr, 1u);
+  EXPECT_EQ(r.type, VarType::Real);
+  EXPECT_EQ(r.number, -2.5e-3);
+  EXPECT_EQ(parse_start_value(md, "c", "i", "-42", "--set").number, -42.0);
+  EXPECT_EQ(parse_start_value(md, "c", "b", "true", "--set").number, 1.0);
+  EXPECT_EQ(parse_start_value(md, "c", "b", "0", "--set").number, 0.0);
+  EXPECT_EQ(parse_start_value(md, "c", "s", "designs/a b.json", "--set").text, "designs/a b.json");
+}
+
+TEST(StartValue, RejectsBadValuesNamingTheCause) {
+  const ModelDescription md = parse_model_description(kXml, "t");
+  EXPECT_EQ(error_of(md, "r", "1.5x"), "--set: '1.5x' is not a valid Real for c.r");
+  EXPECT_EQ(error_of(md, "r", "nan"), "--set: 'nan' is not a valid Real for c.r");
+  EXPECT_EQ(error_of(md, "i", "1.5"), "--set: '1.5' is not a valid Integer for c.i");
+  EXPECT_EQ(error_of(md, "i", "99999999999"), "--set: '99999999999' is not a valid Integer for c.i");
+  EXPECT_EQ(error_of(md, "b", "yes"), "--set: 'yes' is not a valid Boolean for c.b");
+  EXPECT_EQ(error_of(md, "q", "1"), "--set: component 'c' has no variable 'q'");
+  EXPECT_NE(error_of(md, "y", "1").find("c.y (causality output) cannot be set"), std::string::npos);
+}
+
+TEST(Link, RingHoldsTheLastDelayPlusTwoValuesAndClampsBeforeTheStart) {
+  Link link;
+  link.delay_steps = 3;
+  link.ring.assign(5, 0.0);
+  for (long j = 0; j <= 9; ++j) link.store(j, 10.0 * j);
+  for (long j = 5; j <= 9; ++j) EXPECT_EQ(link.at(j), 10.0 * j);
+  Link fresh;
+  fresh.ring.assign(2, 0.0);
+  fresh.store(0, 7.0);
+  EXPECT_EQ(fresh.at(-4), 7.0);  // before t_0: y(t_0)
+}

@@ -1,0 +1,352 @@
+"""End-to-end tests of aerowrench-cosim on the test-only FMU AwTestLag (two_lags.ssp).
+
+Per step of h with the input held, the FMU computes x <- a x + (1 - a) k u, a = exp(-h/tau),
+so a sampled first-order lag is reproduced exactly by the recursion below. Paths come from
+the environment (set by CTest): AW_COSIM, AW_LCM2CSV, AW_TEST_SSP, AW_TEST_SSD.
+"""
+import math
+import os
+import pty
+import re
+import signal
+import subprocess
+import time
+
+import numpy as np
+import pytest
+
+COSIM = os.environ["AW_COSIM"]
+LCM2CSV = os.environ["AW_LCM2CSV"]
+SSP = os.environ["AW_TEST_SSP"]
+SSD = os.environ["AW_TEST_SSD"]
+H = 0.01
+TAU_A, K_A = 0.5, 2.0  # A's component-level bindings (u = 1)
+TAU_B, K_B = 0.2, 1.5  # B.k = 1.5 from the system-level binding beats B's own k = 9
+
+
+def run(tmp_path, *args, system=SSP, expect=0, name="out.csv", env=None):
+    csv = tmp_path / name
+    proc = subprocess.run([COSIM, str(system), "-o", str(csv), *args], capture_output=True,
+                          text=True, env=env, timeout=60)
+    assert proc.returncode == expect, proc.stderr
+    return csv, proc
+
+
+def load(csv):
+    with open(csv) as f:
+        header = f.readline().strip().split(",")
+    data = np.loadtxt(csv, delimiter=",", skiprows=1, ndmin=2)
+    return {name: data[:, i] for i, name in enumerate(header)}, header
+
+
+def lag_a(t, k=K_A, tau=TAU_A, x0=0.0):
+    return k + (x0 - k) * np.exp(-t / tau)
+
+
+def lag_b(u_per_step, k=K_B, tau=TAU_B):
+    """B.y at t_0..t_N for the inputs u_n applied over [t_n, t_n+1]."""
+    a = math.exp(-H / tau)
+    y = [0.0]
+    for u in u_per_step:
+        y.append(a * y[-1] + (1.0 - a) * k * u)
+    return np.array(y)
+
+
+def test_gauss_seidel_matches_closed_form(tmp_path):
+    csv, proc = run(tmp_path, "--output", "A.*,B.u,B.y")
+    r, header = load(csv)
+    assert header == ["time", "A.y", "A.steps", "A.above_half", "B.u", "B.y"]
+    assert "100 steps of 0.01 s (gauss-seidel)" in proc.stderr
+    t = r["time"]
+    assert len(t) == 101 and t[-1] == 1.0
+    np.testing.assert_allclose(t, np.arange(101) * H, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(r["A.y"], lag_a(t), rtol=1e-13, atol=1e-15)
+    np.testing.assert_array_equal(r["A.steps"], np.arange(101))
+    np.testing.assert_array_equal(r["A.above_half"], (r["A.y"] > 0.5).astype(float))
+    # Gauss-Seidel: B steps after A and sees A.y(t_{n+1}) over [t_n, t_n+1].
+    np.testing.assert_array_equal(r["B.u"][1:], r["A.y"][1:])
+    np.testing.assert_allclose(r["B.y"], lag_b(lag_a(t[1:])), rtol=1e-12, atol=1e-15)
+
+
+def test_jacobi_lags_gauss_seidel_by_exactly_one_step(tmp_path):
+    gs, _ = load(run(tmp_path, "--output", "A.y,B.u,B.y", name="gs.csv")[0])
+    ja, _ = load(run(tmp_path, "--output", "A.y,B.u,B.y", "--algorithm", "jacobi", name="j.csv")[0])
+    np.testing.assert_array_equal(ja["A.y"], gs["A.y"])
+    np.testing.assert_array_equal(ja["B.u"][1:], gs["A.y"][:-1])  # u over [t_n, t_n+1] = A.y(t_n)
+    np.testing.assert_array_equal(gs["B.u"][1:], gs["A.y"][1:])   # u over [t_n, t_n+1] = A.y(t_n+1)
+    np.testing.assert_allclose(ja["B.y"], lag_b(lag_a(ja["time"][:-1])), rtol=1e-12, atol=1e-15)
+    # Reversing the Gauss-Seidel order (B before A) gives the Jacobi result.
+    rev, _ = load(run(tmp_path, "--output", "A.y,B.u,B.y", "--order", "B,A", name="rev.csv")[0])
+    np.testing.assert_array_equal(rev["B.y"], ja["B.y"])
+
+
+@pytest.mark.parametrize("algorithm", ["jacobi", "gauss-seidel"])
+def test_connection_delay_shifts_the_input_by_exactly_the_delay(tmp_path, algorithm):
+    m = 5
+    base, _ = load(run(tmp_path, "--algorithm", algorithm, "--output", "A.y,B.u", name="b.csv")[0])
+    late, _ = load(run(tmp_path, "--algorithm", algorithm, "--output", "A.y,B.u",
+                       "--delay", f"B.u={m * H}", name="d.csv")[0])
+    np.testing.assert_array_equal(late["B.u"][m + 1:], base["B.u"][1:-m])
+    np.testing.assert_array_equal(late["B.u"][1:m + 1], np.full(m, base["A.y"][0]))
+    # A delay that is not a multiple of the step is rounded to the nearest one, with a warning.
+    csv, proc = run(tmp_path, "--algorithm", algorithm, "--output", "A.y,B.u",
+                    "--delay", "B.u=0.0521", name="r.csv")
+    assert "not a multiple of the step; using 5 steps" in proc.stderr
+    np.testing.assert_array_equal(load(csv)[0]["B.u"], late["B.u"])
+
+
+def test_delay_annotation_in_a_bare_ssd(tmp_path):
+    """A bare .ssd, its FMU named by absolute path, with <aw:Connection delay=...>."""
+    text = open(SSD).read()
+    fmu = os.path.join(os.path.dirname(SSD), "resources", "AwTestLag.fmu")
+    text = text.replace('source="resources/AwTestLag.fmu"', f'source="{fmu}"')
+    text = text.replace(
+        '<ssd:Connection startElement="A" startConnector="y" endElement="B" endConnector="u"/>',
+        '<ssd:Connection startElement="A" startConnector="y" endElement="B" endConnector="u">'
+        '<ssd:Annotations><ssc:Annotation type="org.aerowrench.cosim">'
+        '<aw:Connection xmlns:aw="https://github.com/aerowrench/cosim" delay="0.03"/>'
+        '</ssc:Annotation></ssd:Annotations></ssd:Connection>')
+    ssd = tmp_path / "delayed.ssd"
+    ssd.write_text(text)
+    # The annotation keeps the SSD valid against the SSP 1.0 schema (FMPy's copy).
+    from lxml import etree
+    from fmpy.ssp.ssd import validate_tree
+    validate_tree(etree.fromstring(text.encode()), "SystemStructureDescription.xsd")
+    annotated, _ = load(run(tmp_path, "--output", "B.u", system=ssd, name="a.csv")[0])
+    cli, _ = load(run(tmp_path, "--output", "B.u", "--delay", "B.u=0.03", name="c.csv")[0])
+    np.testing.assert_array_equal(annotated["B.u"], cli["B.u"])
+    # The bare staged SystemStructure.ssd gives the same rows as the .ssp.
+    bare = run(tmp_path, system=SSD, name="bare.csv")[0]
+    packed = run(tmp_path, name="packed.csv")[0]
+    assert bare.read_text() == packed.read_text()
+
+
+def test_set_overrides_bindings_and_start_values(tmp_path):
+    csv, _ = run(tmp_path, "--set", "A.k=3", "--set", "A.x0=0.25", "--set", "B.mode=integrator",
+                 "--output", "A.y,B.y")
+    r, _ = load(csv)
+    t = r["time"]
+    np.testing.assert_allclose(r["A.y"], lag_a(t, k=3.0, x0=0.25), rtol=1e-13, atol=1e-15)
+    # B integrates: y <- y + k u h, with u = A.y(t_n+1) (Gauss-Seidel).
+    expected = np.concatenate([[0.0], np.cumsum(K_B * r["A.y"][1:] * H)])
+    np.testing.assert_allclose(r["B.y"], expected, rtol=1e-12, atol=1e-15)
+
+
+@pytest.mark.parametrize("arg,message", [
+    ("A.nope=1", "component 'A' has no variable 'nope'"),
+    ("A.y=1", "A.y (causality output) cannot be set before initialisation"),
+    ("A.k=abc", "'abc' is not a valid Real for A.k"),
+    ("Z.k=1", "no component named 'Z'"),
+])
+def test_bad_set_is_rejected_with_the_cause(tmp_path, arg, message):
+    _, proc = run(tmp_path, "--set", arg, expect=2)
+    assert message in proc.stderr
+
+
+def test_fmi2_error_stops_the_run_and_keeps_the_rows(tmp_path):
+    full, _ = load(run(tmp_path, name="full.csv")[0])
+    csv, proc = run(tmp_path, "--set", "B.fail_time=0.5", expect=1, name="fail.csv")
+    assert "B: fmi2DoStep(t=0.5 s, h=0.01 s) returned fmi2Error: fail_time reached" in proc.stderr
+    assert "rows up to t = 0.5 s are in" in proc.stderr
+    r, _ = load(csv)
+    assert len(r["time"]) == 51 and r["time"][-1] == 0.5
+    for name in r:
+        np.testing.assert_array_equal(r[name], full[name][:51])
+
+
+def test_start_stop_step_overrides(tmp_path):
+    r, _ = load(run(tmp_path, "--start", "0.2", "--stop", "0.7", "--step", "0.02", "--output", "A.y")[0])
+    np.testing.assert_allclose(r["time"], 0.2 + 0.02 * np.arange(26), rtol=0, atol=1e-15)
+    np.testing.assert_allclose(r["A.y"], lag_a(r["time"] - 0.2), rtol=1e-13, atol=1e-15)
+    _, proc = run(tmp_path, "--stop", "0.333", expect=2)
+    assert "is not a multiple of the step" in proc.stderr
+
+
+def test_lcm_file_log_round_trips_to_the_csv(tmp_path):
+    log = tmp_path / "run.lcmlog"
+    csv, _ = run(tmp_path, "--lcm", f"file://{log}?mode=w", "--lcm-rate", "100")
+    back = tmp_path / "back.csv"
+    subprocess.run([LCM2CSV, str(log), "-o", str(back)], check=True, capture_output=True, timeout=60)
+    assert back.read_text() == csv.read_text()
+    # At 20 Hz the log holds every 5th row.
+    log20 = tmp_path / "run20.lcmlog"
+    csv20, _ = run(tmp_path, "--lcm", f"file://{log20}?mode=w", "--lcm-rate", "20", name="o20.csv")
+    back20 = tmp_path / "back20.csv"
+    subprocess.run([LCM2CSV, str(log20), "-o", str(back20)], check=True, capture_output=True, timeout=60)
+    lines = csv20.read_text().splitlines()
+    assert back20.read_text().splitlines() == [lines[0]] + lines[1::5]
+
+
+def test_lcm_udpm_inside_a_private_network_namespace(tmp_path):
+    """udpm:// on the loopback of a network namespace made for the test (nothing leaves it);
+    lcm-logger records, aerowrench-lcm2csv converts. UDP may drop messages of a run faster
+    than real time, so every received row must equal the CSV row of the same time."""
+    logger = "/usr/bin/lcm-logger"
+    if not os.path.exists(logger) or subprocess.run(["unshare", "--net", "true"]).returncode != 0:
+        pytest.skip("needs lcm-logger and permission for unshare --net")
+    url = "udpm://239.255.76.67:7667?ttl=0"
+    log, csv = tmp_path / "udp.lcmlog", tmp_path / "udp.csv"
+    script = (f"ip link set lo up && ip link set lo multicast on && ip route add 224.0.0.0/4 dev lo && "
+              f"({logger} --lcm-url='{url}' -q {log} & L=$!; sleep 0.5; "
+              f"{COSIM} {SSP} -o {csv} --lcm '{url}' --lcm-rate 100; rc=$?; "
+              f"sleep 0.5; kill -INT $L; wait $L; exit $rc)")
+    subprocess.run(["unshare", "--net", "sh", "-c", script], check=True, capture_output=True, timeout=60)
+    back = tmp_path / "back.csv"
+    subprocess.run([LCM2CSV, str(log), "-o", str(back)], check=True, capture_output=True, timeout=60)
+    sent = {line.split(",")[0]: line for line in csv.read_text().splitlines()[1:]}
+    received = back.read_text().splitlines()
+    assert received[0] == csv.read_text().splitlines()[0]
+    complete = [line for line in received[1:] if "" not in line.split(",")]  # no message lost
+    assert len(complete) > 0
+    for line in complete:
+        assert line == sent[line.split(",")[0]]
+
+
+def test_temporary_folders_are_removed(tmp_path):
+    scratch = tmp_path / "tmp"
+    scratch.mkdir()
+    env = dict(os.environ, TMPDIR=str(scratch))
+    run(tmp_path, env=env)
+    run(tmp_path, "--set", "B.fail_time=0.1", expect=1, env=env, name="f.csv")
+    assert list(scratch.iterdir()) == []
+
+
+def test_sigint_stops_cleanly(tmp_path):
+    scratch = tmp_path / "tmp"
+    scratch.mkdir()
+    csv = tmp_path / "long.csv"
+    p = subprocess.Popen([COSIM, SSP, "-o", str(csv), "--stop", "1000", "--step", "1e-5",
+                          "--output", "A.y"], stderr=subprocess.PIPE, text=True,
+                         env=dict(os.environ, TMPDIR=str(scratch)))
+    while not csv.exists() or csv.stat().st_size < 10000:
+        assert p.poll() is None
+        time.sleep(0.01)
+    p.send_signal(signal.SIGINT)
+    _, err = p.communicate(timeout=60)
+    assert p.returncode == 130, err
+    assert "interrupted; rows up to t = " in err
+    r, _ = load(csv)
+    last = float(re.search(r"rows up to t = (\S+) s", err).group(1))
+    assert r["time"][-1] == pytest.approx(last, abs=1e-9) and len(r["time"]) > 100
+    np.testing.assert_allclose(r["A.y"], lag_a(r["time"]), rtol=1e-9)
+    assert list(scratch.iterdir()) == []
+
+
+def test_progress_bar_only_on_a_terminal(tmp_path):
+    _, proc = run(tmp_path)
+    assert "\r" not in proc.stderr and "%" not in proc.stderr
+    master, slave = pty.openpty()
+    p = subprocess.Popen([COSIM, SSP, "-o", str(tmp_path / "tty.csv")], stdout=subprocess.DEVNULL,
+                         stderr=slave)
+    os.close(slave)
+    output = b""
+    while True:
+        try:
+            chunk = os.read(master, 4096)
+        except OSError:
+            break
+        if not chunk:
+            break
+        output += chunk
+    assert p.wait(timeout=60) == 0
+    os.close(master)
+    assert re.search(rb"\r\[#+\] 100\.0 %", output)
+
+
+def fmpy_parameter_set(ssp):
+    """FMPy ignores SSD parameter bindings: collect them into a parameter_set (component
+    bindings as "<component>.<name>", then system bindings, which take precedence)."""
+    from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
+    ssd = read_ssd(ssp)
+    values = {}
+    for component in ssd.system.elements:
+        for binding in component.parameterBindings:
+            for parameter_set in binding.parameterValues:
+                for p in parameter_set.parameters:
+                    values[f"{component.name}.{binding.prefix or ''}{p.name}"] = p.value
+    for binding in ssd.system.parameterBindings:
+        for parameter_set in binding.parameterValues:
+            for p in parameter_set.parameters:
+                values[f"{binding.prefix or ''}{p.name}"] = p.value
+    return ParameterSet(parameters=[Parameter(name=n, value=v) for n, v in values.items()])
+
+
+def test_same_ssp_runs_in_fmpy_simulate_ssp(tmp_path):
+    from fmpy.ssp.simulation import simulate_ssp
+    # FMPy ignores the DefaultExperiment and the bindings; it runs Jacobi, starts inputs at
+    # 0.0 and labels the outputs after the step [t_i, t_i+1] with t_i.
+    fm = simulate_ssp(SSP, stop_time=1.0, step_size=H, parameter_set=fmpy_parameter_set(SSP))
+    ours, _ = load(run(tmp_path, "--algorithm", "jacobi", "--output", "A.y,A.steps,B.u,B.y")[0])
+    n = min(len(fm), len(ours["time"]) - 1)
+    assert n == 100
+    for name in ["A.y", "A.steps", "B.y"]:
+        np.testing.assert_array_equal(fm[name][:n].astype(float), ours[name][1:n + 1])
+    np.testing.assert_array_equal(fm["B.u"][:n - 1], ours["B.u"][2:n + 1])
+
+
+def test_feedback_loop_follows_the_scheme_recursion(tmp_path):
+    """A.y -> B.u and B.y -> A.u (A: lag with x0 = 1, k = -1; B: integrator): the coupled
+    recursion of each scheme, computed here step by step."""
+    fmu = os.path.join(os.path.dirname(SSD), "resources", "AwTestLag.fmu")
+    ns = ('xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" '
+          'xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"')
+    ssd = tmp_path / "loop.ssd"
+    ssd.write_text(f"""<?xml version="1.0"?>
+<ssd:SystemStructureDescription version="1.0" name="loop" {ns}>
+  <ssd:System name="loop">
+    <ssd:Elements>
+      <ssd:Component name="A" source="{fmu}"/>
+      <ssd:Component name="B" source="{fmu}"/>
+    </ssd:Elements>
+    <ssd:Connections>
+      <ssd:Connection startElement="A" startConnector="y" endElement="B" endConnector="u"/>
+      <ssd:Connection startElement="B" startConnector="y" endElement="A" endConnector="u"/>
+    </ssd:Connections>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime="0.5"/>
+</ssd:SystemStructureDescription>""")
+    common = ["--step", "0.01", "--set", "A.x0=1", "--set", "A.k=-1", "--set", "A.tau=0.1",
+              "--set", "B.mode=integrator", "--set", "B.k=4", "--output", "A.y,B.y"]
+    a = math.exp(-H / 0.1)
+    for algorithm in ["gauss-seidel", "jacobi"]:
+        r, _ = load(run(tmp_path, *common, "--algorithm", algorithm, system=ssd, name=f"{algorithm}.csv")[0])
+        ya, yb = [1.0], [0.0]
+        for _ in range(50):
+            ya_next = a * ya[-1] + (1 - a) * (-1.0) * yb[-1]
+            u_b = ya_next if algorithm == "gauss-seidel" else ya[-1]
+            yb.append(yb[-1] + 4.0 * u_b * H)
+            ya.append(ya_next)
+        np.testing.assert_allclose(r["A.y"], ya, rtol=1e-12, atol=1e-15)
+        np.testing.assert_allclose(r["B.y"], yb, rtol=1e-12, atol=1e-15)
+
+
+@pytest.mark.parametrize("elements,connections,message", [
+    ('<ssd:Component name="A" source="{fmu}"><ssd:Connectors><ssd:Connector name="y" kind="input"/>'
+     '</ssd:Connectors></ssd:Component>', "",
+     "SSD connector A.y has kind 'input' but the FMU variable has causality 'output'"),
+    ('<ssd:Component name="A" source="{fmu}"/><ssd:Component name="B" source="{fmu}"/>',
+     '<ssd:Connection startElement="A" startConnector="y" endElement="B" endConnector="k"/>',
+     "connection A.y -> B.k: the end is not an input"),
+    ('<ssd:Component name="A" source="{fmu}"/><ssd:Component name="B" source="{fmu}"/>',
+     '<ssd:Connection startElement="A" startConnector="y" endElement="B" endConnector="u"/>'
+     '<ssd:Connection startElement="B" startConnector="y" endElement="B" endConnector="u"/>',
+     "input B.u has more than one connection"),
+    ('<ssd:Component name="A" source="{fmu}"/>',
+     '<ssd:Connection startElement="A" startConnector="y" endElement="C" endConnector="u"/>',
+     "connection A.y -> C.u: no component named 'C'"),
+    ('<ssd:Component name="A" source="{fmu}"/>',
+     '<ssd:Connection startElement="A" startConnector="steps" endElement="A" endConnector="u"/>',
+     "connection A.steps -> A.u: types differ (Integer output, Real input)"),
+    ('<ssd:Component name="A" source="/nonexistent/X.fmu"/>', "", "FMU /nonexistent/X.fmu does not exist"),
+])
+def test_bad_system_is_rejected_with_the_cause(tmp_path, elements, connections, message):
+    fmu = os.path.join(os.path.dirname(SSD), "resources", "AwTestLag.fmu")
+    ssd = tmp_path / "bad.ssd"
+    ssd.write_text(f"""<?xml version="1.0"?>
+<ssd:SystemStructureDescription version="1.0" name="bad"
+    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription">
+  <ssd:System name="bad"><ssd:Elements>{elements.format(fmu=fmu)}</ssd:Elements>
+    {"<ssd:Connections>" + connections + "</ssd:Connections>" if connections else ""}</ssd:System>
+</ssd:SystemStructureDescription>""")
+    _, proc = run(tmp_path, "--stop", "0.1", "--step", "0.01", system=ssd, expect=2)
+    assert message in proc.stderr
