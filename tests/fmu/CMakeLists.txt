@@ -1,4 +1,4 @@
-foreach(part interface master)
+foreach(part interface master systems)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -1,0 +1,16 @@
+// Internal: parameter checks shared by the gain validators; messages name the parameter.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+namespace aerowrench::controller {
+
+// Every entry finite and within [lo, hi]; ControllerError "<name>[i] ..." otherwise.
+void require_in_range(const Eigen::Ref<const Eigen::VectorXd>& value, const std::string& name,
+                      double lo, double hi);
+void require_finite_vector(const Eigen::Ref<const Eigen::VectorXd>& value, const std::string& name);
+// Clamp each entry of v to +-limit.
+void clamp_symmetric(Eigen::Vector3d& v, const Eigen::Vector3d& limit);
+
+}  // namespace aerowrench::controller

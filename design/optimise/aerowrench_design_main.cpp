@@ -1,0 +1,179 @@
+// aerowrench-design: the design optimisers of Park & Kim and Tognon & Franchi, and design analysis.
+//   aerowrench-design park-kim CONFIG [--seed N] [--restarts N] [--out FILE]
+//   aerowrench-design park-kim-isotropic CONFIG [--out FILE]
+//   aerowrench-design tognon CONFIG [--seed N] [--restarts N] [--out FILE] [--nonoptimised-out FILE]
+//   aerowrench-design analyze DESIGN.json
+// The analysis goes to stdout as JSON, a readable table to stderr. Exit 0 on success, 1 when no
+// design is found (nothing written), 2 on bad usage, config or design.
+#include "aerowrench/optimise/analysis.hpp"
+#include "aerowrench/optimise/config.hpp"
+
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+using namespace aerowrench;
+using namespace aerowrench::optimise;
+
+namespace {
+
+constexpr const char* kSolver = "Ipopt 3.11.9 (MUMPS, limited-memory Hessian), Clp LP verification";
+
+struct Args {
+  std::string command, input;
+  std::map<std::string, std::string> options;
+};
+
+[[noreturn]] void usage(const std::string& why) {
+  std::cerr << "aerowrench-design: " << why << "\n"
+            << "usage: aerowrench-design park-kim CONFIG [--seed N] [--restarts N] [--out FILE]\n"
+            << "       aerowrench-design park-kim-isotropic CONFIG [--out FILE]\n"
+            << "       aerowrench-design tognon CONFIG [--seed N] [--restarts N] [--out FILE] [--nonoptimised-out FILE]\n"
+            << "       aerowrench-design analyze DESIGN.json\n";
+  std::exit(2);
+}
+
+Args parse_args(int argc, char** argv) {
+  if (argc < 3) usage("missing command or input file");
+  Args args{argv[1], argv[2], {}};
+  for (int i = 3; i < argc; ++i) {
+    const std::string key = argv[i];
+    if (key != "--seed" && key != "--restarts" && key != "--out" && key != "--nonoptimised-out") usage("unknown option " + key);
+    if (i + 1 >= argc) usage(key + " needs a value");
+    args.options[key] = argv[++i];
+  }
+  return args;
+}
+
+int integer_option(const Args& args, const std::string& key, int fallback) {
+  const auto it = args.options.find(key);
+  if (it == args.options.end()) return fallback;
+  try {
+    std::size_t used = 0;
+    const int value = std::stoi(it->second, &used);
+    if (used != it->second.size() || value < 0) throw std::invalid_argument("negative");
+    return value;
+  } catch (const std::exception&) {
+    usage(key + " needs a non-negative integer, got '" + it->second + "'");
+  }
+}
+
+nlohmann::json restart_log(const std::vector<RestartRecord>& records) {
+  nlohmann::json log = nlohmann::json::array();
+  for (const auto& r : records)
+    log.push_back({{"restart", r.index}, {"status", r.status}, {"verified", r.verified}, {"objective", r.objective}, {"reason", r.reason}});
+  return log;
+}
+
+void finish(Design design, nlohmann::json provenance, const std::optional<RequiredWrenchSet>& task,
+            const VerificationOptions& options, const std::string& out, const std::string& default_out) {
+  if (task) provenance["task"] = task_to_json(*task);
+  design.provenance_json = provenance.dump();
+  const nlohmann::json analysis = analyse_design(design, task, options);
+  design.analysis_json = analysis.dump();
+  const std::string path = out.empty() ? default_out : out;
+  write_design(design, path);
+  std::cout << analysis.dump(2) << "\n";
+  std::cerr << "design written to " << path << "\n" << analysis_table(analysis);
+}
+
+int run_park_kim(const Args& args, bool isotropic) {
+  ParkKimConfig config = parse_park_kim_config(read_config_file(args.input), args.input);
+  config.settings.seed = static_cast<std::uint64_t>(integer_option(args, "--seed", static_cast<int>(config.settings.seed)));
+  config.settings.restarts = integer_option(args, "--restarts", config.settings.restarts);
+  const auto out = args.options.count("--out") ? args.options.at("--out") : std::string();
+  nlohmann::json provenance{{"config", config.json}, {"config_file", args.input}, {"solver", kSolver}};
+  if (isotropic) {
+    const IsotropicResult r = optimise_isotropic(config.base, config.task, config.settings.verification);
+    for (const auto& note : r.notes) std::cerr << note << "\n";
+    if (!r.found) {
+      std::cerr << "aerowrench-design: " << r.message << "; no design written\n";
+      return 1;
+    }
+    Design design = r.design;
+    design.name = "park-kim-isotropic-baseline";
+    provenance.update({{"problem", "park-kim-isotropic-baseline"},
+                       {"method", "common tilt alpha about every arm, alternating with the spin: v_i = R_z(psi_i) R_x(s sigma_i alpha) e_3; smallest alpha with RW_total inside AW (scan + bisection)"},
+                       {"tilt_deg", r.alpha_rad * 180.0 / M_PI}, {"tilt_sign", r.tilt_sign}, {"notes", r.notes},
+                       {"objective_sum_u_1_5", r.objective}, {"time_s", r.seconds}, {"status", "verified"}});
+    finish(design, provenance, config.task, config.settings.verification, out, "park_kim_isotropic.json");
+    return 0;
+  }
+  const OptimisationResult r = optimise_park_kim(config.base, config.task, config.settings);
+  if (!r.found) {
+    std::cerr << "aerowrench-design: " << r.message << "; no design written\n";
+    return 1;
+  }
+  provenance.update({{"problem", "park-kim-nonisotropic"}, {"method", "Park & Kim eqs. 21a-e, multi-start interior point"},
+                     {"seed", config.settings.seed}, {"restarts", config.settings.restarts}, {"best_restart", r.best_restart},
+                     {"status", r.solver_status}, {"objective_sum_u_1_5", r.objective}, {"time_s", r.seconds},
+                     {"restart_log", restart_log(r.restarts)}});
+  Design design = r.design;
+  finish(design, provenance, config.task, config.settings.verification, out, "park_kim_optimised.json");
+  return 0;
+}
+
+int run_tognon(const Args& args) {
+  TognonConfig config = parse_tognon_config(read_config_file(args.input), args.input);
+  config.settings.seed = static_cast<std::uint64_t>(integer_option(args, "--seed", static_cast<int>(config.settings.seed)));
+  config.settings.restarts = integer_option(args, "--restarts", config.settings.restarts);
+  const TognonResult r = optimise_tognon(config.base, config.settings);
+  if (!r.optimised.found) {
+    std::cerr << "aerowrench-design: " << r.optimised.message << "; no design written\n";
+    return 1;
+  }
+  nlohmann::json provenance{{"config", config.json}, {"config_file", args.input}, {"solver", kSolver},
+                            {"seed", config.settings.seed}, {"restarts", config.settings.restarts},
+                            {"newton_iterations", config.settings.newton_iterations}, {"time_s", r.optimised.seconds},
+                            {"hover_allocation", "Tognon eqs. 12-13 with b = 1"}};
+  nlohmann::json optimised = provenance;
+  optimised.update({{"problem", "tognon-omniplus-min-cond"}, {"method", "Tognon & Franchi Algorithm 1 (Problem 3)"},
+                    {"best_restart", r.optimised.best_restart}, {"status", r.optimised.solver_status},
+                    {"kept_point", "the least-cond(F) near-feasible iterate of the kept Ipopt run (cond(F) is not smooth, "
+                                   "so runs may stop at max_iter), projected onto F 1 = 0, |v_i| = 1 by Gauss-Newton"},
+                    {"objective_cond_F", r.optimised.objective}, {"restart_log", restart_log(r.optimised.restarts)}});
+  const auto out = args.options.count("--out") ? args.options.at("--out") : std::string();
+  Design design = r.optimised.design;
+  finish(design, optimised, std::nullopt, {}, out, "tognon_optimised.json");
+  if (args.options.count("--nonoptimised-out")) {
+    nlohmann::json plain = provenance;
+    plain.update({{"problem", "tognon-omniplus-nonoptimised"},
+                  {"method", "Algorithm 1 lines 3-6 only (random vectoring + Newton-Raphson projection), the start of the kept optimum"},
+                  {"restart", r.optimised.best_restart}, {"status", "not optimised"}});
+    Design nonopt = r.nonoptimised;
+    const std::size_t at = config.base.name.rfind("-optimised");
+    nonopt.name = at == std::string::npos ? config.base.name + "-nonoptimised"
+                                          : config.base.name.substr(0, at) + "-nonoptimised";
+    std::cerr << "non-optimised (Newton-Raphson) design: cond(F) = " << r.nonoptimised_cond << ", |F 1| = " << r.nonoptimised_balance << "\n";
+    finish(nonopt, plain, std::nullopt, {}, args.options.at("--nonoptimised-out"), "");
+  }
+  return 0;
+}
+
+int run_analyze(const Args& args) {
+  if (!args.options.empty()) usage("analyze takes no options");
+  const Design design = read_design(args.input);
+  const nlohmann::json analysis = analyse_design(design, task_from_provenance(design));
+  std::cout << analysis.dump(2) << "\n";
+  std::cerr << design.name << " (" << args.input << ")\n" << analysis_table(analysis);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Args args = parse_args(argc, argv);
+  try {
+    if (args.command == "park-kim") return run_park_kim(args, false);
+    if (args.command == "park-kim-isotropic") return run_park_kim(args, true);
+    if (args.command == "tognon") {
+      return run_tognon(args);
+    }
+    if (args.command == "analyze") return run_analyze(args);
+    usage("unknown command " + args.command);
+  } catch (const std::exception& e) {
+    std::cerr << "aerowrench-design: " << e.what() << "\n";
+    return 2;
+  }
+}

@@ -1,0 +1,166 @@
+#include "aerowrench/optimise/config.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace aerowrench::optimise {
+
+namespace {
+
+class Reader {
+ public:
+  Reader(const nlohmann::json& j, std::string source) : j_(j), source_(std::move(source)) {
+    if (!j_.is_object()) fail("", "the config must be a JSON object");
+  }
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw ConfigError(source_ + ": key '" + key + "': " + what);
+  }
+  const nlohmann::json& at(const std::string& key) const {
+    if (!j_.contains(key)) fail(key, "missing");
+    return j_.at(key);
+  }
+  double number(const std::string& key, double min, double max) const {
+    const nlohmann::json& v = at(key);
+    if (!v.is_number()) fail(key, "must be a number");
+    const double x = v.get<double>();
+    if (!std::isfinite(x) || x < min || x > max) {
+      std::ostringstream why;
+      why << "value " << x << " outside [" << min << ", " << max << "]";
+      fail(key, why.str());
+    }
+    return x;
+  }
+  double positive(const std::string& key) const {
+    const double x = number(key, 0.0, 1e12);
+    if (!(x > 0.0)) fail(key, "must be positive");
+    return x;
+  }
+  int integer(const std::string& key, int min, int max) const {
+    const nlohmann::json& v = at(key);
+    if (!v.is_number_integer()) fail(key, "must be an integer");
+    const long long x = v.get<long long>();
+    if (x < min || x > max) fail(key, "value " + std::to_string(x) + " outside [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+    return static_cast<int>(x);
+  }
+  std::vector<double> numbers(const std::string& key, std::size_t size) const {
+    const nlohmann::json& v = at(key);
+    if (!v.is_array() || v.size() != size) fail(key, "must be an array of " + std::to_string(size) + " numbers");
+    std::vector<double> out;
+    for (const auto& x : v) {
+      if (!x.is_number() || !std::isfinite(x.get<double>())) fail(key, "must hold finite numbers");
+      out.push_back(x.get<double>());
+    }
+    return out;
+  }
+  Reader object(const std::string& key) const {
+    const nlohmann::json& v = at(key);
+    if (!v.is_object()) fail(key, "must be an object");
+    return Reader(v, source_ + ": " + key);
+  }
+
+ private:
+  const nlohmann::json& j_;
+  std::string source_;
+};
+
+Design common_base(const Reader& r, double thrust_min, double thrust_max, double drag_ratio, double c_f) {
+  Design base;
+  base.name = r.at("name").is_string() ? r.at("name").get<std::string>() : (r.fail("name", "must be a string"), "");
+  base.mass_kg = r.positive("mass_kg");
+  base.gravity_mps2 = r.positive("gravity_mps2");
+  const nlohmann::json& inertia = r.at("inertia_kgm2");
+  if (!inertia.is_array() || inertia.size() != 3) r.fail("inertia_kgm2", "must be a 3 x 3 array");
+  for (int i = 0; i < 3; ++i) {
+    if (!inertia[i].is_array() || inertia[i].size() != 3) r.fail("inertia_kgm2", "must be a 3 x 3 array");
+    for (int k = 0; k < 3; ++k) {
+      if (!inertia[i][k].is_number()) r.fail("inertia_kgm2", "must hold numbers");
+      base.inertia_B_kgm2(i, k) = inertia[i][k].get<double>();
+    }
+  }
+  const int n = r.integer("rotor_count", 1, kMaxRotors);
+  const double radius = r.positive("arm_radius_m");
+  const double phase = r.number("arm_phase_rad", -10.0, 10.0);
+  const std::vector<double> spin = r.numbers("spin", static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    if (spin[static_cast<std::size_t>(i)] != 1.0 && spin[static_cast<std::size_t>(i)] != -1.0) r.fail("spin", "entries must be +1 or -1");
+    Rotor rotor;
+    const double psi = phase + 2.0 * M_PI * i / n;
+    rotor.position_B_m = radius * Eigen::Vector3d(std::cos(psi), std::sin(psi), 0.0);
+    rotor.spin = static_cast<int>(spin[static_cast<std::size_t>(i)]);
+    rotor.drag_ratio_m = drag_ratio;
+    rotor.thrust_min_N = thrust_min;
+    rotor.thrust_max_N = thrust_max;
+    rotor.thrust_coefficient = c_f;
+    base.rotors.push_back(rotor);
+  }
+  if (!(thrust_min >= 0.0 && thrust_min < thrust_max)) r.fail("thrust limits", "need 0 <= thrust_min < thrust_max");
+  return base;
+}
+
+IpoptSettings ipopt_settings(const Reader& r, IpoptSettings s) {
+  s.tol = r.positive("tol");
+  s.max_iter = r.integer("max_iter", 1, 100000);
+  s.lbfgs_history = r.integer("lbfgs_history", 1, 100);
+  return s;
+}
+
+std::uint64_t seed_of(const Reader& r) { return static_cast<std::uint64_t>(r.integer("seed", 0, 2147483647)); }
+
+}  // namespace
+
+nlohmann::json read_config_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open the config file");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw ConfigError(path + ": not valid JSON: " + e.what());
+  }
+}
+
+ParkKimConfig parse_park_kim_config(const nlohmann::json& j, const std::string& source) {
+  const Reader r(j, source);
+  ParkKimConfig c;
+  c.json = j;
+  const double c_f = r.positive("thrust_coefficient");
+  const double c_d = r.positive("drag_coefficient");
+  c.base = common_base(r, r.number("thrust_min_N", 0.0, 1e6), r.positive("thrust_max_N"), c_d / c_f, c_f);
+  if (c.base.rotor_count() < 6) r.fail("rotor_count", "Park & Kim's hyperplane shifting needs n >= 6");
+  const std::vector<double> e = r.numbers("contact_direction", 3);
+  const Eigen::Vector3d dir(e[0], e[1], e[2]);
+  if (!(dir.norm() > 0.0)) r.fail("contact_direction", "must be non-zero");
+  c.task = park_kim_required_set(c.base.mass_kg, c.base.gravity_mps2, r.number("hover_force_radius_N", 0.0, 1e6),
+                                 r.number("contact_force_N", 0.0, 1e6), dir);
+  c.settings.epsilon = r.positive("smoothing_epsilon");
+  const Reader prune = r.object("pruning");
+  c.settings.prune_ratio = prune.number("objective_ratio", 1.0, 1e300);
+  c.settings.prune_iteration = prune.integer("from_iteration", 0, 1000000);
+  c.settings.restarts = r.integer("restarts", 1, 100000);
+  c.settings.seed = seed_of(r);
+  c.settings.ipopt = ipopt_settings(r.object("ipopt"), c.settings.ipopt);
+  const Reader v = r.object("verification");
+  c.settings.verification.ball_samples = v.integer("ball_samples", 1, 1000000);
+  c.settings.verification.thrust_tolerance_N = v.positive("thrust_tolerance_N");
+  return c;
+}
+
+TognonConfig parse_tognon_config(const nlohmann::json& j, const std::string& source) {
+  const Reader r(j, source);
+  TognonConfig c;
+  c.json = j;
+  const double lift = r.positive("lift_factor_N_per_Hz2");
+  const double f_min = r.number("rotor_speed_min_Hz", 0.0, 1e5), f_max = r.positive("rotor_speed_max_Hz");
+  if (!(f_min < f_max)) r.fail("rotor_speed_max_Hz", "must exceed rotor_speed_min_Hz");
+  c.base = common_base(r, lift * f_min * f_min, lift * f_max * f_max, r.number("drag_ratio_m", -1.0, 1.0),
+                       lift / (4.0 * M_PI * M_PI));
+  c.settings.restarts = r.integer("restarts", 1, 100000);
+  c.settings.newton_iterations = r.integer("newton_iterations", 0, 100000);
+  c.settings.seed = seed_of(r);
+  c.settings.balance_tolerance = r.positive("balance_tolerance");
+  c.settings.stall_iterations = r.integer("stall_iterations", 1, 1000000);
+  c.settings.ipopt = ipopt_settings(r.object("ipopt"), c.settings.ipopt);
+  return c;
+}
+
+}  // namespace aerowrench::optimise

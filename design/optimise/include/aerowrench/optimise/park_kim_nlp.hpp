@@ -1,0 +1,77 @@
+// Park & Kim eqs. 21a-e as an Ipopt TNLP with analytic first derivatives.
+// x = [v_1..v_n, u_h]; min sum u_h^{3/2} s.t. for every facet c_j of AW (smoothed eq. 23):
+//   d_j - (n-5) sqrt(eps)/2 - max_{w in RW_total} c_j^T w >= 0  (21b; ball via eq. 37, contacts eq. 20),
+//   v_i^T v_i = 1 (21c), F u_h = w_hover (21d), lo <= u_h <= hi (21e).
+// d_j sums eq. 23 over the n-5 columns outside the facet's subset I (for i in I, c_j^T a_i = 0
+// exactly); the (n-5) sqrt(eps)/2 term makes the smoothed constraint imply the exact one.
+// Facet normal derivative: dc = -A_I^+ dA_I c (A_I c = 0, |c| = 1), oriented by det[A_I; c^T] > 0.
+#pragma once
+
+#include "aerowrench/design/required_wrench.hpp"
+#include "aerowrench/optimise/rotor_geometry.hpp"
+
+#include <coin/IpTNLP.hpp>
+#include <vector>
+
+namespace aerowrench::optimise {
+
+class ParkKimNlp : public Ipopt::TNLP {
+ public:
+  ParkKimNlp(RotorGeometry geometry, RequiredWrenchSet rw, double epsilon, Eigen::VectorXd start);
+
+  int constraint_count() const;
+  // Constraint values g(x) in the order of the TNLP (facet rows, norms, hover).
+  Eigen::VectorXd constraints(const Eigen::VectorXd& x);
+  // Stop the run (User_Requested_Stop) when, from iteration `after` on, the objective exceeds `bound`:
+  // the multi-start sets bound to a multiple of the best verified objective so far.
+  void set_pruning(double bound, int after) {
+    prune_bound_ = bound;
+    prune_after_ = after;
+  }
+  const Eigen::VectorXd& solution() const { return solution_; }
+  double solution_objective() const { return solution_objective_; }
+
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override;
+  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m, Ipopt::Number* g_l,
+                       Ipopt::Number* g_u) override;
+  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z, Ipopt::Number* z_L,
+                          Ipopt::Number* z_U, Ipopt::Index m, bool init_lambda, Ipopt::Number* lambda) override;
+  bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number& obj_value) override;
+  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number* grad_f) override;
+  bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m, Ipopt::Number* g) override;
+  bool eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m, Ipopt::Index nele_jac,
+                  Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) override;
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter, Ipopt::Number obj_value,
+                             Ipopt::Number inf_pr, Ipopt::Number inf_du, Ipopt::Number mu, Ipopt::Number d_norm,
+                             Ipopt::Number regularization_size, Ipopt::Number alpha_du, Ipopt::Number alpha_pr,
+                             Ipopt::Index ls_trials, const Ipopt::IpoptData* ip_data,
+                             Ipopt::IpoptCalculatedQuantities* ip_cq) override;
+  void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number* z_L,
+                         const Ipopt::Number* z_U, Ipopt::Index m, const Ipopt::Number* g, const Ipopt::Number* lambda,
+                         Ipopt::Number obj_value, const Ipopt::IpoptData* ip_data,
+                         Ipopt::IpoptCalculatedQuantities* ip_cq) override;
+
+ private:
+  struct Subset {
+    std::vector<int> index;         // 5 rotor indices
+    Eigen::Matrix<double, 6, 1> c;  // oriented unit normal
+    Eigen::Matrix<double, 6, 5> pinv;
+  };
+  void evaluate(const Ipopt::Number* x);
+  int rows_per_facet() const { return 1 + static_cast<int>(rw_.contacts.size()); }
+  int n_;
+  RotorGeometry geometry_;
+  RequiredWrenchSet rw_;
+  double epsilon_;
+  Eigen::VectorXd start_, solution_, x_;
+  double solution_objective_ = 0.0;
+  double prune_bound_ = 1e300;
+  int prune_after_ = 0;
+  std::vector<Subset> subsets_;
+  Eigen::MatrixXd F_;
+  Eigen::VectorXd g_;    // facet rows
+  Eigen::MatrixXd jac_;  // facet rows x 3n
+};
+
+}  // namespace aerowrench::optimise

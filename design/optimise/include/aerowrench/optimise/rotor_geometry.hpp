@@ -1,0 +1,47 @@
+// The linear map v_i -> column i of F for fixed rotor position, spin and drag:
+// a_i = M_i v_i with M_i = [I; S(r_i) + sigma_i k_i I] (Park & Kim eq. 4, Tognon eq. 8),
+// obtained from the design model's allocation_column so the geometry lives in one place.
+#pragma once
+
+#include "aerowrench/design/design.hpp"
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace aerowrench::optimise {
+
+using ColumnMap = Eigen::Matrix<double, 6, 3>;
+
+struct RotorGeometry {
+  std::vector<ColumnMap> M;  // one per rotor
+  Eigen::VectorXd lo, hi;    // thrust limits, N
+  int rotor_count() const { return static_cast<int>(M.size()); }
+};
+
+// From a design's rotors; their directions are ignored.
+RotorGeometry rotor_geometry(const Design& design);
+// F (6 x n) for stacked directions v (3n).
+Eigen::MatrixXd allocation_from(const RotorGeometry& geometry, const Eigen::VectorXd& v);
+// The design with directions v (normalised) and everything else from `base`.
+Design with_directions(const Design& base, const Eigen::VectorXd& v);
+// n directions uniformly distributed on S^2, stacked (3n).
+template <class Rng>
+Eigen::VectorXd random_directions(int n, Rng& rng);
+
+}  // namespace aerowrench::optimise
+
+#include <random>
+
+template <class Rng>
+Eigen::VectorXd aerowrench::optimise::random_directions(int n, Rng& rng) {
+  std::normal_distribution<double> normal(0.0, 1.0);
+  Eigen::VectorXd v(3 * n);
+  for (int i = 0; i < n; ++i) {
+    Eigen::Vector3d x;
+    do {
+      x = Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
+    } while (x.norm() < 1e-6);
+    v.segment<3>(3 * i) = x.normalized();
+  }
+  return v;
+}

@@ -1,0 +1,43 @@
+// Tognon & Franchi Problem 3 / Algorithm 1: random vectoring, Newton-Raphson projection onto
+// A(c,k,d,1) v = 0 with renormalisation, then Ipopt on min cond(F) s.t. |v_i| = 1, F 1 = 0
+// (rank 6 through a finite cond(F)); N seeded restarts, best kept.
+#pragma once
+
+#include "aerowrench/design/design.hpp"
+#include "aerowrench/optimise/ipopt_runner.hpp"
+#include "aerowrench/optimise/park_kim.hpp"
+
+#include <cstdint>
+#include <string>
+
+namespace aerowrench::optimise {
+
+struct TognonSettings {
+  int restarts = 40;           // N
+  int newton_iterations = 40;  // N_N
+  std::uint64_t seed = 1;
+  double balance_tolerance = 1e-9;  // |F 1| of an accepted design
+  int stall_iterations = 1000000;   // stop a run once its best cond(F) has not improved this long
+  IpoptSettings ipopt;
+};
+
+// Empty when Problem 3 may be posed for this etero part, else the reason (n < 7: Corollary 2).
+std::string tognon_refusal(const Design& base);
+
+// Lines 3-6 of Algorithm 1: v <- v - A^+ A v, then every v_i renormalised, `iterations` times.
+Eigen::VectorXd newton_raphson_projection(const Design& base, const Eigen::VectorXd& v, int iterations);
+
+struct TognonResult {
+  OptimisationResult optimised;  // objective = cond(F)
+  Design nonoptimised;           // the Newton-Raphson output the kept optimum started from
+  double nonoptimised_cond = 0.0;
+  double nonoptimised_balance = 0.0;  // |F 1|
+};
+
+TognonResult optimise_tognon(const Design& base, const TognonSettings& settings);
+
+// Hover thrust by Tognon's allocation (eqs. 12-13) with b = 1: u = F^+ w + lambda 1, the least
+// lambda with u >= u_min. `feasible` is false when it exceeds u_max.
+Eigen::VectorXd tognon_hover_thrust(const Design& design, bool& feasible);
+
+}  // namespace aerowrench::optimise

@@ -1,0 +1,34 @@
+// Independent verification of a returned design (issue 3): rank check and RW_total inside AW
+// by a linear program at the contact points and a dense sample of the F_h ball.
+#pragma once
+
+#include "aerowrench/design/design.hpp"
+#include "aerowrench/design/required_wrench.hpp"
+
+#include <string>
+
+namespace aerowrench::optimise {
+
+struct VerificationOptions {
+  int ball_samples = 2000;          // points on the F_h sphere (plus hover and contacts)
+  double thrust_tolerance_N = 1e-6; // allowed LP thrust-margin deficit
+  double max_condition = 1e6;       // rank check: cond(F) above this counts as rank loss
+};
+
+struct VerificationReport {
+  bool passed = false;
+  int rank = 0;
+  double cond_F = 0.0;
+  int points = 0;
+  int failed_points = 0;
+  double min_thrust_margin_N = 0.0;  // min over points of max_t {F u = w, lo + t <= u <= hi - t}
+  std::string reason;                // empty when passed
+};
+
+// LP thrust margin of one wrench: max t s.t. F u = w, lo + t <= u <= hi - t (negative: outside AW).
+double thrust_margin(const Eigen::MatrixXd& F, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
+                     const Eigen::Matrix<double, 6, 1>& w);
+
+VerificationReport verify_design(const Design& design, const RequiredWrenchSet& rw, const VerificationOptions& options);
+
+}  // namespace aerowrench::optimise

@@ -1,0 +1,41 @@
+#include "aerowrench/optimise/rotor_geometry.hpp"
+
+#include "aerowrench/design/allocation_matrix.hpp"
+
+#include <stdexcept>
+
+namespace aerowrench::optimise {
+
+RotorGeometry rotor_geometry(const Design& design) {
+  RotorGeometry geometry;
+  geometry.lo = design.thrust_min_N();
+  geometry.hi = design.thrust_max_N();
+  for (const Rotor& rotor : design.rotors) {
+    ColumnMap M;
+    for (int axis = 0; axis < 3; ++axis) {
+      Rotor unit = rotor;
+      unit.direction_B = Eigen::Vector3d::Unit(axis);
+      M.col(axis) = allocation_column(unit);
+    }
+    geometry.M.push_back(M);
+  }
+  return geometry;
+}
+
+Eigen::MatrixXd allocation_from(const RotorGeometry& geometry, const Eigen::VectorXd& v) {
+  const int n = geometry.rotor_count();
+  if (v.size() != 3 * n) throw std::invalid_argument("allocation_from: need 3 n direction entries");
+  Eigen::MatrixXd F(6, n);
+  for (int i = 0; i < n; ++i) F.col(i) = geometry.M[static_cast<std::size_t>(i)] * v.segment<3>(3 * i);
+  return F;
+}
+
+Design with_directions(const Design& base, const Eigen::VectorXd& v) {
+  if (v.size() != 3 * base.rotor_count()) throw std::invalid_argument("with_directions: need 3 n direction entries");
+  Design design = base;
+  for (int i = 0; i < base.rotor_count(); ++i)
+    design.rotors[static_cast<std::size_t>(i)].direction_B = v.segment<3>(3 * i).normalized();
+  return design;
+}
+
+}  // namespace aerowrench::optimise

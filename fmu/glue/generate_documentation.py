@@ -1,0 +1,48 @@
+#!/usr/bin/env python3
+"""Writes an FMU's documentation/index.html from its modelDescription.xml.
+
+usage: generate_documentation.py MODEL_DESCRIPTION.xml OUTPUT.html DEFAULT_DESIGN_NAME
+"""
+import html
+import sys
+import xml.etree.ElementTree as ET
+
+
+def main(xml_path, out_path, default_design):
+    root = ET.parse(xml_path).getroot()
+    name = root.get("modelName")
+    e = html.escape
+    rows = []
+    for sv in root.find("ModelVariables").findall("ScalarVariable"):
+        kind = next(child for child in sv if child.tag in ("Real", "Integer", "Boolean", "String"))
+        rows.append("<tr>" + "".join(f"<td>{e(x or '')}</td>" for x in (
+            sv.get("name"), sv.get("valueReference"), sv.get("causality", "local"),
+            sv.get("variability", "continuous"), kind.tag, kind.get("unit"), kind.get("start"),
+            sv.get("description"))) + "</tr>")
+    experiment = root.find("DefaultExperiment")
+    page = f"""<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>{e(name)}</title></head>
+<body>
+<h1>{e(name)}</h1>
+<p>{e(root.get("description", ""))}</p>
+<p>FMI 2.0 co-simulation, binaries/linux64. Default design: resources/design.json
+(a copy of {e(default_design)}); the other reference designs are in resources/designs/ and can be
+selected with the <code>design</code> parameter, e.g. <code>designs/tognon_n7_paper.json</code>.
+Rotor channels beyond the design's rotor count are zero; designs with more than 12 rotors are
+refused at instantiation.</p>
+<p>Default experiment: {e(experiment.get("startTime"))} s to {e(experiment.get("stopTime"))} s,
+step {e(experiment.get("stepSize"))} s.</p>
+<table border="1">
+<tr><th>name</th><th>vr</th><th>causality</th><th>variability</th><th>type</th><th>unit</th><th>start</th><th>description</th></tr>
+{chr(10).join(rows)}
+</table>
+</body></html>
+"""
+    with open(out_path, "w") as f:
+        f.write(page)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 4:
+        sys.exit(__doc__)
+    main(*sys.argv[1:])

@@ -1,0 +1,181 @@
+#!/usr/bin/env python3
+"""Generates the C++ value-reference table of one FMU from its modelDescription.xml.
+
+usage: generate_variables.py MODEL_DESCRIPTION.xml OUTPUT.hpp
+
+The XML is the single source of truth. Besides generating, this script fails (exit 1, a
+message naming the variable) when the XML breaks a rule of the FMU contract: every variable
+has a description, every Real a unit, parameters and inputs a start value, names are unique
+structured names (identifier or identifier[k], k = 1..N without gaps), value references are
+unique, and <ModelStructure> lists exactly the outputs (Outputs) and the outputs plus
+calculated parameters (InitialUnknowns).
+"""
+import re
+import sys
+import xml.etree.ElementTree as ET
+
+TYPES = ("Real", "Integer", "Boolean", "String")
+NAME = re.compile(r"^([A-Za-z_][A-Za-z0-9_]*)(?:\[([1-9][0-9]*)\])?$")
+CAUSALITY = {"parameter": "Parameter", "calculatedParameter": "CalculatedParameter",
+             "input": "Input", "output": "Output", "local": "Local",
+             "independent": "Independent"}
+VARIABILITY = {"constant": "Constant", "fixed": "Fixed", "tunable": "Tunable",
+               "discrete": "Discrete", "continuous": "Continuous"}
+INITIAL = {None: "None", "exact": "Exact", "approx": "Approx", "calculated": "Calculated"}
+
+
+def fail(message):
+    sys.exit(f"generate_variables.py: {message}")
+
+
+def c_string(text):
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def c_number(type_name, text):
+    if text is None:
+        return "0.0"
+    if type_name == "Boolean":
+        return "1.0" if text in ("true", "1") else "0.0"
+    return repr(float(text))
+
+
+def read_variables(root, source):
+    variables = []
+    for index, sv in enumerate(root.find("ModelVariables").findall("ScalarVariable"), 1):
+        name = sv.get("name")
+        kinds = [child for child in sv if child.tag in TYPES]
+        if len(kinds) != 1:
+            fail(f"{source}: variable '{name}' needs exactly one type element")
+        kind = kinds[0]
+        causality = sv.get("causality", "local")
+        variability = sv.get("variability", "continuous")
+        v = dict(index=index, name=name, vr=int(sv.get("valueReference")), type=kind.tag,
+                 causality=causality, variability=variability, initial=sv.get("initial"),
+                 start=kind.get("start"), unit=kind.get("unit"),
+                 description=sv.get("description"))
+        if not v["description"]:
+            fail(f"{source}: variable '{name}' has no description")
+        if v["type"] == "Real" and not v["unit"]:
+            fail(f"{source}: Real variable '{name}' has no unit")
+        if causality in ("parameter", "input") and v["start"] is None:
+            fail(f"{source}: {causality} '{name}' has no start value")
+        if causality == "parameter" and v["initial"] not in (None, "exact"):
+            fail(f"{source}: parameter '{name}' must have initial='exact'")
+        if v["initial"] is None and causality in ("parameter",):
+            v["initial"] = "exact"
+        if v["initial"] is None and causality == "output":
+            v["initial"] = "calculated"
+        if v["initial"] is None and causality == "calculatedParameter":
+            v["initial"] = "calculated"
+        variables.append(v)
+    return variables
+
+
+def check_names(variables, source):
+    seen_names, seen_vrs, arrays = set(), set(), {}
+    for v in variables:
+        m = NAME.match(v["name"] or "")
+        if not m:
+            fail(f"{source}: '{v['name']}' is not a structured name (identifier or identifier[k])")
+        if v["name"] in seen_names:
+            fail(f"{source}: duplicate variable name '{v['name']}'")
+        if v["vr"] in seen_vrs:
+            fail(f"{source}: duplicate valueReference {v['vr']} ('{v['name']}')")
+        seen_names.add(v["name"])
+        seen_vrs.add(v["vr"])
+        base, k = m.group(1), m.group(2)
+        v["base"], v["k"] = base, None if k is None else int(k)
+        arrays.setdefault(base, []).append(v)
+    for base, members in arrays.items():
+        ks = [v["k"] for v in members]
+        if None in ks and len(ks) > 1:
+            fail(f"{source}: '{base}' is used both as a scalar and as an array")
+        if None not in ks and sorted(ks) != list(range(1, len(ks) + 1)):
+            fail(f"{source}: array '{base}' must have elements [1..{len(ks)}] without gaps")
+        if len({v['type'] for v in members}) != 1:
+            fail(f"{source}: array '{base}' mixes types")
+    return arrays
+
+
+def check_structure(root, variables, source):
+    structure = root.find("ModelStructure")
+    if structure is None:
+        fail(f"{source}: no <ModelStructure>")
+
+    def listed(tag):
+        element = structure.find(tag)
+        return [] if element is None else [int(u.get("index")) for u in element.findall("Unknown")]
+
+    outputs = [v["index"] for v in variables if v["causality"] == "output"]
+    if listed("Outputs") != outputs:
+        fail(f"{source}: <Outputs> must list the outputs {outputs} in order")
+    initial = [v["index"] for v in variables
+               if (v["causality"] == "output" and v["initial"] in ("approx", "calculated"))
+               or v["causality"] == "calculatedParameter"]
+    if listed("InitialUnknowns") != initial:
+        fail(f"{source}: <InitialUnknowns> must list {initial} in order")
+
+
+def generate(xml_path, out_path):
+    root = ET.parse(xml_path).getroot()
+    source = xml_path
+    if root.get("variableNamingConvention") != "structured":
+        fail(f"{source}: variableNamingConvention must be 'structured'")
+    cs = root.find("CoSimulation")
+    if cs is None:
+        fail(f"{source}: no <CoSimulation> element")
+    model_id, guid = cs.get("modelIdentifier"), root.get("guid")
+    variables = read_variables(root, source)
+    arrays = check_names(variables, source)
+    check_structure(root, variables, source)
+
+    by_vr = sorted(variables, key=lambda v: v["vr"])
+    vr_count = by_vr[-1]["vr"] + 1
+    index_of_vr = [-1] * vr_count
+    for i, v in enumerate(by_vr):
+        index_of_vr[v["vr"]] = i
+
+    lines = [
+        f"// Generated from {xml_path.split('/')[-1]} by fmu/glue/generate_variables.py. Do not edit.",
+        "#pragma once", "", '#include "aerowrench/fmu/variable_table.hpp"', "",
+        f"namespace aerowrench::fmu::{model_id} {{", "",
+        "// Value references by variable name; arrays are 0-based views of name[1..N].",
+        "namespace vr {",
+    ]
+    for base, members in arrays.items():
+        if members[0]["k"] is None:
+            lines.append(f"inline constexpr fmi2ValueReference {base} = {members[0]['vr']};")
+        else:
+            refs = ", ".join(str(v["vr"]) for v in sorted(members, key=lambda v: v["k"]))
+            lines.append(f"inline constexpr fmi2ValueReference {base}[{len(members)}] = {{{refs}}};")
+    lines += ["}  // namespace vr", "", "inline constexpr VariableInfo kVariables[] = {"]
+    for v in by_vr:
+        start_string = c_string(v["start"] or "") if v["type"] == "String" else '""'
+        number = "0.0" if v["type"] == "String" else c_number(v["type"], v["start"])
+        lines.append(
+            f"    {{{c_string(v['name'])}, {v['vr']}, VarType::{v['type']}, "
+            f"Causality::{CAUSALITY[v['causality']]}, Variability::{VARIABILITY[v['variability']]}, "
+            f"Initial::{INITIAL[v['initial']]}, {number}, {start_string}}},")
+    lines += ["};", "", "inline constexpr int kIndexOfVr[] = {"]
+    for i in range(0, vr_count, 16):
+        lines.append("    " + ", ".join(str(x) for x in index_of_vr[i:i + 16]) + ",")
+    lines += ["};", "",
+              "inline constexpr ModelInfo kModelInfo = {",
+              f"    {c_string(model_id)}, {c_string(guid)}, kVariables, {len(by_vr)}, kIndexOfVr, {vr_count}}};",
+              "", f"}}  // namespace aerowrench::fmu::{model_id}", ""]
+    text = "\n".join(lines)
+    try:
+        with open(out_path) as f:
+            if f.read() == text:
+                return
+    except OSError:
+        pass
+    with open(out_path, "w") as f:
+        f.write(text)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    generate(sys.argv[1], sys.argv[2])

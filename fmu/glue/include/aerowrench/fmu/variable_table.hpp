@@ -1,0 +1,45 @@
+// The scalar variables of one FMU as declared in its modelDescription.xml. The tables are
+// generated at build time from modelDescription/<id>.xml by generate_variables.py.
+#pragma once
+
+#include <cstddef>
+
+#include "fmi2TypesPlatform.h"
+
+namespace aerowrench::fmu {
+
+enum class VarType { Real, Integer, Boolean, String };
+enum class Causality { Parameter, CalculatedParameter, Input, Output, Local, Independent };
+enum class Variability { Constant, Fixed, Tunable, Discrete, Continuous };
+enum class Initial { None, Exact, Approx, Calculated };
+
+struct VariableInfo {
+  const char* name;
+  fmi2ValueReference vr;
+  VarType type;
+  Causality causality;
+  Variability variability;
+  Initial initial;
+  double start_number;       // Real, Integer and Boolean start values
+  const char* start_string;  // String start value
+};
+
+struct ModelInfo {
+  const char* model_identifier;
+  const char* guid;
+  const VariableInfo* variables;
+  std::size_t variable_count;
+  const int* index_of_vr;    // vr -> index into variables, -1 for an unused vr
+  std::size_t vr_count;      // max vr + 1
+};
+
+// The variable with this value reference, or nullptr.
+inline const VariableInfo* find_variable(const ModelInfo& info, fmi2ValueReference vr) {
+  if (vr >= info.vr_count || info.index_of_vr[vr] < 0) return nullptr;
+  return &info.variables[info.index_of_vr[vr]];
+}
+
+const char* type_name(VarType type);
+const char* causality_name(Causality causality);
+
+}  // namespace aerowrench::fmu

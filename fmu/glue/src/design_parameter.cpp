@@ -1,0 +1,15 @@
+#include "aerowrench/fmu/design_parameter.hpp"
+
+namespace aerowrench::fmu {
+
+std::string design_path(const std::string& parameter, const std::string& resource_dir) {
+  if (parameter.empty()) return resource_dir + "/design.json";
+  if (parameter.front() == '/') return parameter;
+  return resource_dir + "/" + parameter;
+}
+
+Design load_design(const std::string& parameter, const std::string& resource_dir) {
+  return read_design(design_path(parameter, resource_dir));
+}
+
+}  // namespace aerowrench::fmu

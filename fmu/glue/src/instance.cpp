@@ -1,0 +1,281 @@
+#include "aerowrench/fmu/instance.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+
+#include "aerowrench/fmu/resource_uri.hpp"
+
+namespace aerowrench::fmu {
+
+namespace {
+
+constexpr char kStateMagic[] = "aerowrench-fmu-state/1";
+
+std::string describe(const VariableInfo& v) {
+  return std::string("'") + v.name + "' (vr " + std::to_string(v.vr) + ")";
+}
+
+std::string number_text(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+}  // namespace
+
+Instance::Instance(const char* instance_name, const char* guid, const char* resource_location,
+                   const fmi2CallbackFunctions& callbacks, bool logging_on)
+    : logger_(callbacks.logger, callbacks.componentEnvironment,
+              instance_name == nullptr ? "" : instance_name, logging_on),
+      values_(model_info()) {
+  const ModelInfo& info = model_info();
+  if (instance_name == nullptr || *instance_name == '\0') {
+    throw UsageError("fmi2Instantiate: instanceName must be a non-empty string");
+  }
+  if (guid == nullptr || std::strcmp(guid, info.guid) != 0) {
+    throw UsageError(std::string("fmi2Instantiate: GUID '") + (guid ? guid : "(null)") +
+                     "' does not match " + info.model_identifier + "'s '" + info.guid + "'");
+  }
+  const std::string dir = resource_directory(resource_location);
+  if (!std::filesystem::is_directory(dir)) {
+    throw UsageError("fmi2Instantiate: resource directory '" + dir + "' (from '" +
+                     resource_location + "') does not exist");
+  }
+  model_ = create_model(ModelContext{dir, &logger_});
+  for (size_t i = 0; i < info.variable_count; ++i) {
+    if (info.variables[i].causality == Causality::Independent) independent_ = &info.variables[i];
+  }
+  logger_.log(fmi2OK, LogCategory::Events,
+              std::string(info.model_identifier) + " instantiated, resources in '" + dir + "'");
+}
+
+fmi2Status Instance::set_debug_logging(bool on, size_t n, const fmi2String categories[]) {
+  std::string unknown;
+  if (logger_.set_categories(on, n, categories, &unknown)) return fmi2OK;
+  logger_.log(fmi2Warning, LogCategory::Warning,
+              "fmi2SetDebugLogging: unknown log category '" + unknown + "' ignored");
+  return fmi2Warning;
+}
+
+void Instance::setup_experiment(double start_time) {
+  if (!std::isfinite(start_time)) {
+    throw UsageError("fmi2SetupExperiment: startTime " + number_text(start_time) +
+                     " is not finite");
+  }
+  start_time_ = start_time;
+  set_time(start_time);
+}
+
+void Instance::set_time(double t) {
+  time_ = t;
+  if (independent_ != nullptr) values_.set_real(independent_->vr, t);
+}
+
+void Instance::enter_initialization_mode() {
+  state_ = CallState::InitializationMode;
+  dirty_ = true;
+  update_if_dirty();
+}
+
+void Instance::exit_initialization_mode() {
+  update_if_dirty();
+  set_time(start_time_);
+  state_ = CallState::StepComplete;
+}
+
+void Instance::terminate() { state_ = CallState::Terminated; }
+
+void Instance::reset() {
+  values_.reset_to_start();
+  start_time_ = 0.0;
+  time_ = 0.0;
+  dirty_ = true;
+  model_ready_ = false;
+  last_step_status_ = fmi2OK;
+  state_ = CallState::Instantiated;
+}
+
+const VariableInfo& Instance::variable(fmi2ValueReference vr, VarType type,
+                                       const char* action) const {
+  const VariableInfo* v = find_variable(values_.info(), vr);
+  if (v == nullptr) {
+    throw UsageError(std::string(action) + ": no variable has value reference " +
+                     std::to_string(vr));
+  }
+  if (v->type != type) {
+    throw UsageError(std::string(action) + ": " + describe(*v) + " is a " + type_name(v->type) +
+                     ", not a " + type_name(type));
+  }
+  return *v;
+}
+
+// Footnotes 1, 3 and 6 of the table in FMI 2.0 Sec. 4.2.4.
+void Instance::check_settable(const VariableInfo& v) const {
+  const bool input = v.causality == Causality::Input;
+  const bool has_start = v.initial == Initial::Exact || v.initial == Initial::Approx;
+  bool ok = false;
+  switch (state_) {
+    case CallState::Instantiated:
+      ok = v.variability != Variability::Constant && (has_start || input);
+      break;
+    case CallState::InitializationMode:
+      ok = (v.variability != Variability::Constant && v.initial == Initial::Exact) || input;
+      break;
+    case CallState::StepComplete:
+      ok = input ||
+           (v.causality == Causality::Parameter && v.variability == Variability::Tunable);
+      break;
+    default: break;
+  }
+  if (!ok) {
+    throw UsageError(std::string("fmi2Set: ") + describe(v) + " (causality " +
+                     causality_name(v.causality) + ") cannot be set in state " +
+                     state_name(state_));
+  }
+}
+
+void Instance::update_if_dirty() {
+  if (!dirty_) return;
+  model_ready_ = false;
+  model_->initialize(values_, start_time_);
+  model_ready_ = true;
+  dirty_ = false;
+}
+
+template <class T>
+void Instance::get_numbers(const fmi2ValueReference vr[], size_t n, VarType type, T out[]) {
+  if (n > 0 && (vr == nullptr || out == nullptr)) throw UsageError("fmi2Get: null array");
+  for (size_t i = 0; i < n; ++i) variable(vr[i], type, "fmi2Get");
+  if (state_ == CallState::InitializationMode) update_if_dirty();
+  for (size_t i = 0; i < n; ++i) out[i] = static_cast<T>(values_.real(vr[i]));
+}
+
+void Instance::get_strings(const fmi2ValueReference vr[], size_t n, fmi2String out[]) {
+  if (n > 0 && (vr == nullptr || out == nullptr)) throw UsageError("fmi2GetString: null array");
+  for (size_t i = 0; i < n; ++i) variable(vr[i], VarType::String, "fmi2GetString");
+  for (size_t i = 0; i < n; ++i) out[i] = values_.string(vr[i]).c_str();
+}
+
+template <class T>
+void Instance::set_numbers(const fmi2ValueReference vr[], size_t n, VarType type,
+                           const T in[]) {
+  if (n > 0 && (vr == nullptr || in == nullptr)) throw UsageError("fmi2Set: null array");
+  for (size_t i = 0; i < n; ++i) {
+    const VariableInfo& v = variable(vr[i], type, "fmi2Set");
+    check_settable(v);
+    if (!std::isfinite(static_cast<double>(in[i]))) {
+      throw UsageError("fmi2SetReal: " + describe(v) + " = " + number_text(in[i]) +
+                       " is not finite");
+    }
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const double x = static_cast<double>(in[i]);
+    values_.set_real(vr[i], type == VarType::Boolean ? (x != 0.0 ? 1.0 : 0.0) : x);
+  }
+  if (n > 0 && state_ != CallState::StepComplete) dirty_ = true;
+}
+
+void Instance::set_strings(const fmi2ValueReference vr[], size_t n, const fmi2String in[]) {
+  if (n > 0 && (vr == nullptr || in == nullptr)) throw UsageError("fmi2SetString: null array");
+  for (size_t i = 0; i < n; ++i) {
+    const VariableInfo& v = variable(vr[i], VarType::String, "fmi2SetString");
+    check_settable(v);
+    if (in[i] == nullptr) throw UsageError("fmi2SetString: " + describe(v) + " = NULL");
+  }
+  for (size_t i = 0; i < n; ++i) values_.set_string(vr[i], in[i]);
+  if (n > 0 && state_ != CallState::StepComplete) dirty_ = true;
+}
+
+void Instance::do_step(double t, double h) {
+  if (!std::isfinite(h) || h <= 0.0) {
+    throw UsageError("fmi2DoStep: communicationStepSize " + number_text(h) +
+                     " must be positive and finite");
+  }
+  if (!std::isfinite(t) || std::abs(t - time_) > 1e-9 * std::max(1.0, std::abs(time_))) {
+    throw UsageError("fmi2DoStep: currentCommunicationPoint " + number_text(t) +
+                     " differs from the FMU's time " + number_text(time_));
+  }
+  last_step_status_ = fmi2Error;
+  model_->do_step(values_, time_, h);
+  set_time(t + h);
+  last_step_status_ = fmi2OK;
+}
+
+SavedState Instance::save() const {
+  const ModelInfo& info = values_.info();
+  StateWriter w;
+  w.put_string(kStateMagic);
+  w.put_string(info.model_identifier);
+  w.put_string(info.guid);
+  w.put(static_cast<int>(state_));
+  w.put(start_time_);
+  w.put(time_);
+  w.put(dirty_);
+  w.put(model_ready_);
+  w.put(last_step_status_);
+  w.put_doubles(values_.numbers());
+  w.put(values_.strings().size());
+  for (const auto& s : values_.strings()) w.put_string(s);
+  if (model_ready_) model_->save(w);
+  return SavedState{std::move(w.bytes())};
+}
+
+void Instance::check_serialised(const char* bytes, size_t size) const {
+  const ModelInfo& info = values_.info();
+  StateReader r(bytes, size);
+  if (r.get_string() != kStateMagic) throw UsageError("FMU state: not an aerowrench FMU state");
+  if (r.get_string() != info.model_identifier || r.get_string() != info.guid) {
+    throw UsageError(std::string("FMU state: saved by another FMU than ") +
+                     info.model_identifier + " " + info.guid);
+  }
+}
+
+void Instance::restore(const SavedState& saved) {
+  check_serialised(saved.bytes.data(), saved.bytes.size());
+  StateReader r(saved.bytes.data(), saved.bytes.size());
+  r.get_string();
+  r.get_string();
+  r.get_string();
+  const auto state = static_cast<CallState>(r.get<int>());
+  const double start_time = r.get<double>();
+  const double time = r.get<double>();
+  const bool dirty = r.get<bool>();
+  const bool ready = r.get<bool>();
+  const auto last_step = r.get<fmi2Status>();
+  std::vector<double> numbers = r.get_doubles();
+  const auto n_strings = r.get<size_t>();
+  if (numbers.size() != values_.numbers().size() || n_strings != values_.strings().size()) {
+    throw UsageError("FMU state: variable count does not match this FMU");
+  }
+  std::vector<std::string> strings(n_strings);
+  for (auto& s : strings) s = r.get_string();
+
+  values_.strings() = strings;
+  values_.numbers() = numbers;
+  model_ready_ = false;
+  if (ready) {
+    model_->initialize(values_, start_time);  // rebuild from the saved parameters
+    model_->restore(r);
+    values_.numbers() = numbers;              // the outputs as they were saved
+  }
+  if (!r.at_end()) throw UsageError("FMU state: trailing bytes");
+  state_ = state;
+  start_time_ = start_time;
+  time_ = time;
+  dirty_ = dirty;
+  model_ready_ = ready;
+  last_step_status_ = last_step;
+}
+
+template void Instance::get_numbers<fmi2Real>(const fmi2ValueReference[], size_t, VarType,
+                                              fmi2Real[]);
+template void Instance::get_numbers<fmi2Integer>(const fmi2ValueReference[], size_t, VarType,
+                                                 fmi2Integer[]);
+template void Instance::set_numbers<fmi2Real>(const fmi2ValueReference[], size_t, VarType,
+                                              const fmi2Real[]);
+template void Instance::set_numbers<fmi2Integer>(const fmi2ValueReference[], size_t, VarType,
+                                                 const fmi2Integer[]);
+
+}  // namespace aerowrench::fmu

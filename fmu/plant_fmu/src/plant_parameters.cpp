@@ -1,0 +1,50 @@
+#include "plant_parameters.hpp"
+
+#include "DronePlant_variables.hpp"
+
+namespace aerowrench::fmu {
+
+namespace {
+
+namespace vr = DronePlant::vr;
+
+Eigen::Vector3d vector3(const ValueStore& values, const fmi2ValueReference (&refs)[3]) {
+  return {values.real(refs[0]), values.real(refs[1]), values.real(refs[2])};
+}
+
+}  // namespace
+
+PlantParams plant_params(const ValueStore& values) {
+  PlantParams p;
+  p.physics_step_s = values.real(vr::physics_step);
+  p.motor_time_constant_s = values.real(vr::motor_time_constant);
+  p.motor_delay_s = values.real(vr::motor_delay);
+  p.wall.enabled = values.boolean(vr::wall_enabled);
+  p.wall.distance_m = values.real(vr::wall_distance);
+  p.wall.normal_W = vector3(values, vr::wall_normal_W);
+  p.wall.stiffness_Npm = values.real(vr::wall_stiffness);
+  p.wall.damping_Nspm = values.real(vr::wall_damping);
+  p.wall.friction_coefficient = values.real(vr::wall_friction);
+  p.tool.enabled = values.boolean(vr::tool_enabled);
+  p.tool.tip_offset_B_m = vector3(values, vr::tool_offset_B);
+  p.tool.tip_radius_m = values.real(vr::tool_tip_radius);
+  p.ft_sensor.force_sigma_N = values.real(vr::ft_force_sigma);
+  p.ft_sensor.torque_sigma_Nm = values.real(vr::ft_torque_sigma);
+  p.ft_sensor.filter_time_constant_s = values.real(vr::ft_filter_time_constant);
+  p.noise.position_sigma_m = values.real(vr::noise_position_sigma);
+  p.noise.velocity_sigma_mps = values.real(vr::noise_velocity_sigma);
+  p.noise.attitude_sigma_rad = values.real(vr::noise_attitude_sigma);
+  p.noise.angular_velocity_sigma_radps = values.real(vr::noise_angular_velocity_sigma);
+  const int seed = values.integer(vr::seed);
+  if (seed < 0) throw PlantError("seed " + std::to_string(seed) + " must be >= 0");
+  p.seed = static_cast<std::uint64_t>(seed);
+  p.initial.p_W = vector3(values, vr::initial_p_W);
+  const auto& q = vr::initial_q_WB;
+  p.initial.q_WB = Eigen::Quaterniond(values.real(q[0]), values.real(q[1]), values.real(q[2]),
+                                      values.real(q[3]));
+  if (p.initial.q_WB.norm() < 1e-9) throw PlantError("initial_q_WB must not be zero");
+  p.initial.q_WB.normalize();
+  return p;
+}
+
+}  // namespace aerowrench::fmu

@@ -1,0 +1,113 @@
+#include "plant_state_io.hpp"
+
+namespace aerowrench::fmu {
+
+namespace {
+
+template <class Derived>
+void put_matrix(StateWriter& out, const Eigen::MatrixBase<Derived>& m) {
+  out.put(static_cast<std::int64_t>(m.size()));
+  for (Eigen::Index i = 0; i < m.size(); ++i) out.put(m(i));
+}
+
+template <class M>
+void get_matrix(StateReader& in, M& m) {
+  const auto n = in.get<std::int64_t>();
+  if constexpr (M::SizeAtCompileTime == Eigen::Dynamic) {
+    if (n < 0 || n > M::MaxSizeAtCompileTime) throw std::runtime_error("FMU state: bad vector size");
+    m.resize(static_cast<Eigen::Index>(n));
+  } else if (n != M::SizeAtCompileTime) {
+    throw std::runtime_error("FMU state: bad vector size");
+  }
+  for (Eigen::Index i = 0; i < m.size(); ++i) m(i) = in.get<double>();
+}
+
+void put_body(StateWriter& out, const RigidBodyState& b) {
+  put_matrix(out, b.p_W);
+  put_matrix(out, b.v_W);
+  put_matrix(out, b.q_WB.coeffs());
+  put_matrix(out, b.omega_B);
+}
+
+void get_body(StateReader& in, RigidBodyState& b) {
+  get_matrix(in, b.p_W);
+  get_matrix(in, b.v_W);
+  get_matrix(in, b.q_WB.coeffs());
+  get_matrix(in, b.omega_B);
+}
+
+}  // namespace
+
+void write_plant_state(const PlantState& s, StateWriter& out) {
+  out.put(s.step_index);
+  for (double x : s.body_p_W) out.put(x);
+  for (double x : s.body_q_WB) out.put(x);
+  for (double x : s.body_v_W) out.put(x);
+  for (double x : s.body_omega_W) out.put(x);
+  out.put_doubles(s.rotors.delay_line);
+  out.put(s.rotors.delay_head);
+  put_matrix(out, s.rotors.thrust_N);
+  put_matrix(out, s.command_N);
+  put_matrix(out, s.ft_sensor.force_B_N);
+  put_matrix(out, s.ft_sensor.torque_B_Nm);
+  out.put(s.random);
+  put_matrix(out, s.disturbance.force_W_N);
+  put_matrix(out, s.disturbance.point_B_m);
+  out.put(s.disturbance.start_s);
+  out.put(s.disturbance.end_s);
+  out.put(s.status);
+  out.put_string(s.error_message);
+  const PlantOutputs& o = s.outputs;
+  put_body(out, o.measured);
+  put_body(out, o.truth);
+  put_matrix(out, o.ft_force_B_N);
+  put_matrix(out, o.ft_torque_B_Nm);
+  put_matrix(out, o.ft_true_force_B_N);
+  put_matrix(out, o.ft_true_torque_B_Nm);
+  put_matrix(out, o.thrust_N);
+  put_matrix(out, o.rotor_speed_radps);
+  put_matrix(out, o.body_force_B_N);
+  put_matrix(out, o.body_torque_B_Nm);
+  put_matrix(out, o.tip_position_W_m);
+  out.put(o.in_contact);
+  out.put(o.penetration_m);
+}
+
+PlantState read_plant_state(StateReader& in) {
+  PlantState s;
+  s.step_index = in.get<std::int64_t>();
+  for (double& x : s.body_p_W) x = in.get<double>();
+  for (double& x : s.body_q_WB) x = in.get<double>();
+  for (double& x : s.body_v_W) x = in.get<double>();
+  for (double& x : s.body_omega_W) x = in.get<double>();
+  s.rotors.delay_line = in.get_doubles();
+  s.rotors.delay_head = in.get<int>();
+  get_matrix(in, s.rotors.thrust_N);
+  get_matrix(in, s.command_N);
+  get_matrix(in, s.ft_sensor.force_B_N);
+  get_matrix(in, s.ft_sensor.torque_B_Nm);
+  s.random = in.get<RandomState>();
+  get_matrix(in, s.disturbance.force_W_N);
+  get_matrix(in, s.disturbance.point_B_m);
+  s.disturbance.start_s = in.get<double>();
+  s.disturbance.end_s = in.get<double>();
+  s.status = in.get<PlantStatus>();
+  s.error_message = in.get_string();
+  PlantOutputs& o = s.outputs;
+  get_body(in, o.measured);
+  get_body(in, o.truth);
+  get_matrix(in, o.ft_force_B_N);
+  get_matrix(in, o.ft_torque_B_Nm);
+  get_matrix(in, o.ft_true_force_B_N);
+  get_matrix(in, o.ft_true_torque_B_Nm);
+  get_matrix(in, o.thrust_N);
+  get_matrix(in, o.rotor_speed_radps);
+  get_matrix(in, o.body_force_B_N);
+  get_matrix(in, o.body_torque_B_Nm);
+  get_matrix(in, o.tip_position_W_m);
+  o.in_contact = in.get<bool>();
+  o.penetration_m = in.get<double>();
+  return s;
+}
+
+}  // namespace aerowrench::fmu

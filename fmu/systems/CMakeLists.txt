@@ -1,0 +1,27 @@
+# The papers' scenarios as SSP 1.0 systems: build/systems/<name>.ssp (SystemStructure.ssd and
+# resources/*.fmu in one zip) and build/systems/<name>.ssd beside build/systems/resources/.
+if(NOT TARGET DronePlant_fmu OR NOT TARGET DroneController_fmu)
+  message(STATUS "the FMUs are not built: no systems")
+  return()
+endif()
+set(aerowrench_systems pk_contact pk_contact_isotropic tf_tracking tf_tracking_nonoptimised)
+set(out ${CMAKE_BINARY_DIR}/systems)
+set(fmus ${CMAKE_BINARY_DIR}/fmu/DronePlant.fmu ${CMAKE_BINARY_DIR}/fmu/DroneController.fmu)
+set(outputs)
+foreach(name ${aerowrench_systems})
+  set(ssd ${CMAKE_CURRENT_SOURCE_DIR}/${name}.ssd)
+  set(stage ${out}/stage/${name})
+  add_custom_command(OUTPUT ${out}/${name}.ssp ${out}/${name}.ssd
+    COMMAND ${CMAKE_COMMAND} -E rm -rf ${stage}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${stage}/resources ${out}/resources
+    COMMAND ${CMAKE_COMMAND} -E copy ${ssd} ${stage}/SystemStructure.ssd
+    COMMAND ${CMAKE_COMMAND} -E copy ${fmus} ${stage}/resources/
+    COMMAND ${CMAKE_COMMAND} -E copy ${fmus} ${out}/resources/
+    COMMAND ${CMAKE_COMMAND} -E copy ${ssd} ${out}/${name}.ssd
+    COMMAND ${CMAKE_COMMAND} -E chdir ${stage} ${CMAKE_COMMAND} -E tar cf ${out}/${name}.ssp --format=zip
+            SystemStructure.ssd resources/DronePlant.fmu resources/DroneController.fmu
+    DEPENDS ${ssd} ${fmus} DronePlant_fmu DroneController_fmu
+    COMMENT "Packaging the ${name} system")
+  list(APPEND outputs ${out}/${name}.ssp)
+endforeach()
+add_custom_target(aerowrench_systems ALL DEPENDS ${outputs})

@@ -1,0 +1,98 @@
+// The drone plant: an ODE rigid body (design mass and inertia, gravity along -z_W) driven by
+// the rotor wrench w = F(design) T (Park & Kim eqs. 1-4; F from aerowrench::allocation_column),
+// rotor dynamics, a wall touched by a tool bar with a force/torque sensor, measurement noise
+// and an external disturbance. No global state: several plants may step in one process, each
+// on any thread (one thread at a time per plant). Same parameters, seed and call sequence give
+// bit-identical outputs.
+#pragma once
+
+#include "aerowrench/design/allocation_matrix.hpp"
+#include "aerowrench/design/design.hpp"
+#include "aerowrench/plant/ft_sensor.hpp"
+#include "aerowrench/plant/plant_params.hpp"
+#include "aerowrench/plant/random.hpp"
+#include "aerowrench/plant/rigid_body_state.hpp"
+#include "aerowrench/plant/rotor_dynamics.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+namespace aerowrench {
+
+enum class PlantStatus { ok, diverged };
+
+struct PlantOutputs {
+  RigidBodyState measured;             // with NoiseParams noise
+  RigidBodyState truth;
+  Eigen::Vector3d ft_force_B_N = Eigen::Vector3d::Zero();    // sensor: force the tool exerts on
+  Eigen::Vector3d ft_torque_B_Nm = Eigen::Vector3d::Zero();  // the wall, about the bar root, body frame
+  Eigen::Vector3d ft_true_force_B_N = Eigen::Vector3d::Zero();   // the same without noise/filter
+  Eigen::Vector3d ft_true_torque_B_Nm = Eigen::Vector3d::Zero();
+  RotorVector thrust_N;                // rotor thrust at the current time
+  RotorVector rotor_speed_radps;       // from T = c_f omega^2
+  Eigen::Vector3d body_force_B_N = Eigen::Vector3d::Zero();   // rotor wrench F T applied over
+  Eigen::Vector3d body_torque_B_Nm = Eigen::Vector3d::Zero(); // the last physics step
+  Eigen::Vector3d tip_position_W_m = Eigen::Vector3d::Zero(); // centre of the tool tip sphere
+  bool in_contact = false;             // the tip touched the wall in the last physics step
+  double penetration_m = 0.0;          // tip depth into the wall in the last physics step
+};
+
+// Everything needed to resume bit for bit (for fmi2GetFMUstate / fmi2SetFMUstate).
+struct PlantState {
+  std::int64_t step_index = 0;
+  double body_p_W[3] = {0, 0, 0};
+  double body_q_WB[4] = {1, 0, 0, 0};  // ODE order w, x, y, z
+  double body_v_W[3] = {0, 0, 0};
+  double body_omega_W[3] = {0, 0, 0};
+  RotorDynamicsState rotors;
+  RotorVector command_N;
+  FtSensorState ft_sensor;
+  RandomState random;
+  DisturbanceParams disturbance;
+  PlantStatus status = PlantStatus::ok;
+  std::string error_message;
+  PlantOutputs outputs;
+};
+
+class Plant {
+ public:
+  // Throws PlantError (or DesignError) naming the invalid parameter.
+  Plant(const Design& design, const PlantParams& params);
+  ~Plant();
+  Plant(Plant&&) noexcept;
+  Plant& operator=(Plant&&) noexcept;
+  Plant(const Plant&) = delete;
+  Plant& operator=(const Plant&) = delete;
+
+  // Thrust commands in N, one per rotor (size = rotor_count()), held until the next call.
+  // Throws PlantError for a wrong size or a non-finite entry.
+  void set_thrust_commands(const RotorVector& command_N);
+  // Replaces the disturbance (times are absolute plant times). Throws PlantError if not finite.
+  void set_disturbance(const DisturbanceParams& disturbance);
+
+  // Takes whole physics steps up to t_s (a t_s within 1e-6 step of a step boundary counts as
+  // that boundary), then updates outputs(). Returns diverged (and stays there, see
+  // error_message()) when the state becomes non-finite, leaves DivergenceLimits, or the contact
+  // explodes. Throws PlantError for a non-finite t_s.
+  PlantStatus advance_to(double t_s);
+
+  double time() const;                 // step_index * physics_step_s
+  PlantStatus status() const;
+  const std::string& error_message() const;
+  const PlantOutputs& outputs() const;
+  int rotor_count() const;
+  double motor_delay_s() const;        // the delay actually applied (whole physics steps)
+  const PlantParams& params() const;
+  const Design& design() const;
+
+  PlantState save_state() const;
+  // Throws PlantError when the snapshot does not fit this plant (rotor count, delay length).
+  void restore_state(const PlantState& state);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace aerowrench

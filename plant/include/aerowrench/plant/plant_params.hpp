@@ -1,0 +1,106 @@
+// Parameters of the ODE drone plant (issue 4). All const after construction; SI units.
+#pragma once
+
+#include "aerowrench/design/allocation_matrix.hpp"
+#include "aerowrench/design/design.hpp"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <stdexcept>
+
+namespace aerowrench {
+
+// Thrown for invalid plant parameters and misuse; the message names the parameter.
+class PlantError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A static plane n . x = n . P with outward normal n (pointing from the wall toward the drone).
+// P = p0 - distance_m * n, p0 = initial position: the default wall faces -x, distance_m ahead in +x.
+// Contact: spring-damper (stiffness, damping) mapped to ODE's ERP/CFM at the physics step,
+// Coulomb friction (ODE friction pyramid, dContactApprox1).
+struct WallParams {
+  bool enabled = true;
+  double distance_m = 1.0;
+  Eigen::Vector3d normal_W = -Eigen::Vector3d::UnitX();
+  double stiffness_Npm = 1e5;
+  double damping_Nspm = 1e3;
+  double friction_coefficient = 0.5;
+};
+
+// A massless rigid bar from the centre of mass (its root, where the F/T sensor sits) to a
+// spherical tip at tip_offset_B_m (Park & Kim Sec. IV-B). Only the tip touches the wall.
+struct ToolParams {
+  bool enabled = true;
+  Eigen::Vector3d tip_offset_B_m{0.6, 0.0, 0.0};
+  double tip_radius_m = 0.02;
+};
+
+// Force/torque sensor at the bar root: Gaussian noise per physics step, then a first-order
+// low-pass filter (time constant 0 = no filter).
+struct FtSensorParams {
+  double force_sigma_N = 0.0;
+  double torque_sigma_Nm = 0.0;
+  double filter_time_constant_s = 0.0;
+};
+
+// Gaussian measurement noise per channel (Tognon tech. report Sec. B: sigma_p = 0.01 m,
+// sigma_v = 0.02 m/s, sigma_R = 3 deg = 0.05236 rad, sigma_omega = 0.1 rad/s).
+// The attitude noise is a body-frame rotation vector with this sigma per axis, in radians.
+struct NoiseParams {
+  double position_sigma_m = 0.0;
+  double velocity_sigma_mps = 0.0;
+  double attitude_sigma_rad = 0.0;
+  double angular_velocity_sigma_radps = 0.0;
+};
+
+// The start state. thrust_N: the rotors' initial thrust (and the command held before the first
+// set_thrust_commands); empty = the design's hover thrust if it has one, else zeros.
+struct InitialState {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d omega_B = Eigen::Vector3d::Zero();
+  RotorVector thrust_N;
+};
+
+// A world-frame force applied at a body-frame point while start_s <= t < end_s
+// (Tognon tech. report Sec. F: [2, 2, 2] N at d_7 from 2 s to 10 s).
+struct DisturbanceParams {
+  Eigen::Vector3d force_W_N = Eigen::Vector3d::Zero();
+  Eigen::Vector3d point_B_m = Eigen::Vector3d::Zero();
+  double start_s = 0.0;
+  double end_s = 0.0;
+};
+
+// Divergence detection: beyond any of these the plant stops in the error state.
+struct DivergenceLimits {
+  double max_distance_m = 1e4;          // |p_W - p0|
+  double max_speed_mps = 1e3;           // |v_W|
+  double max_angular_speed_radps = 1e4; // |omega|
+  double max_contact_force_N = 1e5;     // |contact force|, "contact explosion"
+  double max_penetration_m = 0.05;      // tip depth inside the wall
+};
+
+struct PlantParams {
+  double physics_step_s = 1e-3;
+  double motor_time_constant_s = 0.0;  // first-order lag, 0 = ideal motor
+  double motor_delay_s = 0.0;          // transport delay, rounded to whole physics steps
+  WallParams wall;
+  ToolParams tool;
+  FtSensorParams ft_sensor;
+  NoiseParams noise;
+  InitialState initial;
+  DisturbanceParams disturbance;
+  DivergenceLimits limits;
+  std::uint64_t seed = 1;
+};
+
+// Throws PlantError naming the first invalid parameter (negative time constant or delay,
+// non-positive step, tool tip inside the wall at start, ...). Also checks the design
+// (validate_design: DesignError, e.g. for a non-positive thrust coefficient).
+void validate_plant_params(const Design& design, const PlantParams& params);
+
+}  // namespace aerowrench

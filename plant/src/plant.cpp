@@ -1,0 +1,347 @@
+#include "aerowrench/plant/plant.hpp"
+
+#include "aerowrench/plant/measurement_noise.hpp"
+#include "aerowrench/plant/wall_contact.hpp"
+#include "checks.hpp"
+#include "ode_library.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <optional>
+#include <ode/ode.h>
+#include <string>
+
+namespace aerowrench {
+namespace {
+
+RotorVector initial_thrust(const Design& design, const InitialState& initial) {
+  if (initial.thrust_N.size() > 0) {
+    return initial.thrust_N;
+  }
+  if (design.hover_thrust_N.size() == design.rotor_count()) {
+    return design.hover_thrust_N;
+  }
+  return RotorVector::Zero(design.rotor_count());
+}
+
+Eigen::Vector3d to_eigen(const dReal* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+
+}  // namespace
+
+struct Plant::Impl {
+  OdeLibrary ode;  // first member: ODE stays initialised until every handle below is gone
+  Design design;
+  PlantParams params;
+  AllocationMatrix allocation;
+  RotorDynamics rotors;
+  FtSensor ft_sensor;
+  MeasurementNoise noise;
+  GaussianRandom random;
+  std::optional<Wall> wall;
+  double step_s;
+
+  dThreadingImplementationID threading = nullptr;  // per plant: ODE's default one is shared
+  dWorldID world = nullptr;
+  dBodyID body = nullptr;
+  dGeomID tip_geom = nullptr;
+  dGeomID wall_geom = nullptr;
+  dJointGroupID contact_group = nullptr;
+  dJointFeedback feedback{};
+  dSurfaceParameters surface{};
+
+  RotorVector command_N;
+  DisturbanceParams disturbance;
+  std::int64_t step_index = 0;
+  PlantStatus status = PlantStatus::ok;
+  std::string error_message;
+  ToolWrench last_tool;             // the last physics step's contact, for the outputs
+  bool last_in_contact = false;
+  double last_penetration_m = 0.0;
+  PlantOutputs outputs;
+
+  Impl(const Design& d, const PlantParams& p)
+      : design(d),
+        params(p),
+        allocation(allocation_matrix(d)),
+        rotors(d, p.physics_step_s, p.motor_time_constant_s, p.motor_delay_s,
+               initial_thrust(d, p.initial)),
+        ft_sensor(p.ft_sensor, p.physics_step_s),
+        noise(p.noise),
+        random(p.seed),
+        step_s(p.physics_step_s),
+        command_N(initial_thrust(d, p.initial)),
+        disturbance(p.disturbance) {
+    if (p.wall.enabled) {
+      wall.emplace(p.wall, p.initial.p_W);
+    }
+    create_world();
+    update_outputs(rotors.applied_thrust_N(), false, 0.0, ToolWrench{});
+  }
+
+  ~Impl() {
+    if (contact_group != nullptr) dJointGroupDestroy(contact_group);
+    if (tip_geom != nullptr) dGeomDestroy(tip_geom);
+    if (wall_geom != nullptr) dGeomDestroy(wall_geom);
+    if (world != nullptr) {
+      dWorldSetStepThreadingImplementation(world, nullptr, nullptr);
+      dWorldDestroy(world);  // destroys the body
+    }
+    if (threading != nullptr) dThreadingFreeImplementation(threading);
+  }
+
+  void create_world() {
+    world = dWorldCreate();
+    threading = dThreadingAllocateSelfThreadedImplementation();
+    dWorldSetStepThreadingImplementation(world, dThreadingImplementationGetFunctions(threading),
+                                         threading);
+    dWorldSetGravity(world, 0.0, 0.0, -design.gravity_mps2);
+    // The contact's normal row has its own soft ERP/CFM; this CFM only softens the friction
+    // rows, kept tiny so that static friction holds without creep.
+    dWorldSetCFM(world, 1e-10);
+    body = dBodyCreate(world);
+    const Eigen::Matrix3d& J = design.inertia_B_kgm2;
+    dMass mass;
+    dMassSetParameters(&mass, design.mass_kg, 0.0, 0.0, 0.0, J(0, 0), J(1, 1), J(2, 2), J(0, 1),
+                       J(0, 2), J(1, 2));
+    dBodySetMass(body, &mass);
+    const InitialState& init = params.initial;
+    const Eigen::Quaterniond q = init.q_WB.normalized();
+    const dQuaternion q_ode = {q.w(), q.x(), q.y(), q.z()};
+    const Eigen::Vector3d omega_W = q * init.omega_B;
+    dBodySetPosition(body, init.p_W.x(), init.p_W.y(), init.p_W.z());
+    dBodySetQuaternion(body, q_ode);
+    dBodySetLinearVel(body, init.v_W.x(), init.v_W.y(), init.v_W.z());
+    dBodySetAngularVel(body, omega_W.x(), omega_W.y(), omega_W.z());
+    contact_group = dJointGroupCreate(0);
+    if (params.tool.enabled) {
+      tip_geom = dCreateSphere(nullptr, params.tool.tip_radius_m);
+      dGeomSetBody(tip_geom, body);
+      const Eigen::Vector3d& tip = params.tool.tip_offset_B_m;
+      dGeomSetOffsetPosition(tip_geom, tip.x(), tip.y(), tip.z());
+    }
+    if (wall) {
+      const Eigen::Vector3d& n = wall->normal_W();
+      wall_geom = dCreatePlane(nullptr, n.x(), n.y(), n.z(), wall->offset_m());
+      const ContactSoftness soft =
+          contact_softness(params.wall.stiffness_Npm, params.wall.damping_Nspm, step_s);
+      surface.mode = dContactSoftERP | dContactSoftCFM;
+      if (params.wall.friction_coefficient > 0.0) {
+        surface.mode |= dContactApprox1;
+      }
+      surface.mu = params.wall.friction_coefficient;
+      surface.soft_erp = soft.erp;
+      surface.soft_cfm = soft.cfm;
+    }
+  }
+
+  RigidBodyState true_state() const {
+    RigidBodyState s;
+    const dReal* q = dBodyGetQuaternion(body);
+    s.p_W = to_eigen(dBodyGetPosition(body));
+    s.v_W = to_eigen(dBodyGetLinearVel(body));
+    s.q_WB = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+    s.omega_B = s.q_WB.conjugate() * to_eigen(dBodyGetAngularVel(body));
+    return s;
+  }
+
+  void update_outputs(const RotorVector& applied_N, bool in_contact, double penetration_m,
+                      const ToolWrench& tool) {
+    outputs.truth = true_state();
+    outputs.measured = noise.measure(outputs.truth, random);
+    outputs.ft_force_B_N = ft_sensor.force_B_N();
+    outputs.ft_torque_B_Nm = ft_sensor.torque_B_Nm();
+    outputs.ft_true_force_B_N = tool.force_B_N;
+    outputs.ft_true_torque_B_Nm = tool.torque_B_Nm;
+    outputs.thrust_N = rotors.thrust_N();
+    outputs.rotor_speed_radps = rotors.rotor_speed_radps();
+    const Wrench w = allocation * applied_N;
+    outputs.body_force_B_N = w.head<3>();
+    outputs.body_torque_B_Nm = w.tail<3>();
+    outputs.tip_position_W_m =
+        outputs.truth.p_W + outputs.truth.q_WB * params.tool.tip_offset_B_m;
+    outputs.in_contact = in_contact;
+    outputs.penetration_m = penetration_m;
+  }
+
+  void fail(const std::string& message) {
+    status = PlantStatus::diverged;
+    error_message = "plant diverged at t = " + number_text(step_index * step_s) + " s: " + message;
+  }
+
+  void check_divergence(double contact_force_N, double penetration_m) {
+    const RigidBodyState s = true_state();
+    const DivergenceLimits& limits = params.limits;
+    if (!(s.p_W.allFinite() && s.v_W.allFinite() && s.q_WB.coeffs().allFinite() &&
+          s.omega_B.allFinite() && std::isfinite(contact_force_N))) {
+      fail("the state is not finite (NaN or Inf)");
+    } else if ((s.p_W - params.initial.p_W).norm() > limits.max_distance_m) {
+      fail("the body is far away: |p_W - p0| = " + number_text((s.p_W - params.initial.p_W).norm()) +
+           " m > limits.max_distance_m");
+    } else if (s.v_W.norm() > limits.max_speed_mps) {
+      fail("|v_W| = " + number_text(s.v_W.norm()) + " m/s > limits.max_speed_mps");
+    } else if (s.omega_B.norm() > limits.max_angular_speed_radps) {
+      fail("|omega| = " + number_text(s.omega_B.norm()) + " rad/s > limits.max_angular_speed_radps");
+    } else if (contact_force_N > limits.max_contact_force_N) {
+      fail("contact explosion: contact force " + number_text(contact_force_N) +
+           " N > limits.max_contact_force_N");
+    } else if (penetration_m > limits.max_penetration_m) {
+      fail("contact explosion: tool tip penetration " + number_text(penetration_m) +
+           " m > limits.max_penetration_m");
+    }
+  }
+
+  // One physics step: rotors, rotor wrench, disturbance, contact, dWorldStep, F/T sensor.
+  void step_once() {
+    const RotorVector& applied_N = rotors.step(command_N);
+    const Wrench w = allocation * applied_N;
+    dBodyAddRelForce(body, w[0], w[1], w[2]);
+    dBodyAddRelTorque(body, w[3], w[4], w[5]);
+    const double t_s = step_index * step_s;
+    if (t_s >= disturbance.start_s && t_s < disturbance.end_s) {
+      const Eigen::Vector3d& f = disturbance.force_W_N;
+      const Eigen::Vector3d& r = disturbance.point_B_m;
+      dBodyAddForceAtRelPos(body, f.x(), f.y(), f.z(), r.x(), r.y(), r.z());
+    }
+    dContactGeom contact_geom{};
+    const int contacts = (tip_geom != nullptr && wall_geom != nullptr)
+        ? dCollide(tip_geom, wall_geom, 1, &contact_geom, sizeof(dContactGeom))
+        : 0;
+    RigidBodyState before;
+    if (contacts > 0) {
+      before = true_state();
+      dContact contact{};
+      contact.surface = surface;
+      contact.geom = contact_geom;
+      dJointID joint = dJointCreateContact(world, contact_group, &contact);
+      dJointAttach(joint, body, nullptr);
+      dJointSetFeedback(joint, &feedback);
+    }
+    dWorldStep(world, step_s);
+    ToolWrench tool;
+    double contact_force_N = 0.0;
+    if (contacts > 0) {
+      const Eigen::Vector3d force_on_drone_W = to_eigen(feedback.f1);
+      contact_force_N = force_on_drone_W.norm();
+      tool = tool_wrench_B(before.q_WB, before.p_W, to_eigen(contact_geom.pos), force_on_drone_W);
+      dJointGroupEmpty(contact_group);
+    }
+    ft_sensor.update(tool.force_B_N, tool.torque_B_Nm, random);
+    ++step_index;
+    last_tool = tool;
+    last_in_contact = contacts > 0;
+    last_penetration_m = contacts > 0 ? contact_geom.depth : 0.0;
+    check_divergence(contact_force_N, last_penetration_m);
+  }
+};
+
+Plant::Plant(const Design& design, const PlantParams& params) {
+  validate_plant_params(design, params);
+  impl_ = std::make_unique<Impl>(design, params);
+}
+
+Plant::~Plant() = default;
+Plant::Plant(Plant&&) noexcept = default;
+Plant& Plant::operator=(Plant&&) noexcept = default;
+
+void Plant::set_thrust_commands(const RotorVector& command_N) {
+  if (command_N.size() != rotor_count()) {
+    throw PlantError("thrust commands: " + std::to_string(command_N.size()) +
+                     " entries for a design with " + std::to_string(rotor_count()) + " rotors");
+  }
+  for (int i = 0; i < command_N.size(); ++i) {
+    if (!std::isfinite(command_N[i])) {
+      throw PlantError("thrust command " + std::to_string(i + 1) + " is not finite");
+    }
+  }
+  impl_->command_N = command_N;
+}
+
+void Plant::set_disturbance(const DisturbanceParams& disturbance) {
+  require_finite(disturbance.force_W_N, "disturbance.force_W_N");
+  require_finite(disturbance.point_B_m, "disturbance.point_B_m");
+  if (!(std::isfinite(disturbance.start_s) && std::isfinite(disturbance.end_s))) {
+    throw PlantError("disturbance.start_s and disturbance.end_s must be finite");
+  }
+  impl_->disturbance = disturbance;
+}
+
+PlantStatus Plant::advance_to(double t_s) {
+  if (!std::isfinite(t_s)) {
+    throw PlantError("advance_to: time " + number_text(t_s) + " is not finite");
+  }
+  Impl& p = *impl_;
+  if (p.status != PlantStatus::ok) {
+    return p.status;
+  }
+  const auto target = static_cast<std::int64_t>(std::floor(t_s / p.step_s + 1e-6));
+  if (target <= p.step_index) {
+    return p.status;
+  }
+  OdeLibrary::prepare_thread();
+  while (p.step_index < target && p.status == PlantStatus::ok) {
+    p.step_once();
+  }
+  p.update_outputs(p.rotors.applied_thrust_N(), p.last_in_contact, p.last_penetration_m,
+                   p.last_tool);
+  return p.status;
+}
+
+double Plant::time() const { return impl_->step_index * impl_->step_s; }
+PlantStatus Plant::status() const { return impl_->status; }
+const std::string& Plant::error_message() const { return impl_->error_message; }
+const PlantOutputs& Plant::outputs() const { return impl_->outputs; }
+int Plant::rotor_count() const { return impl_->design.rotor_count(); }
+double Plant::motor_delay_s() const { return impl_->rotors.delay_s(); }
+const PlantParams& Plant::params() const { return impl_->params; }
+const Design& Plant::design() const { return impl_->design; }
+
+PlantState Plant::save_state() const {
+  const Impl& p = *impl_;
+  PlantState s;
+  s.step_index = p.step_index;
+  std::memcpy(s.body_p_W, dBodyGetPosition(p.body), sizeof(s.body_p_W));
+  std::memcpy(s.body_q_WB, dBodyGetQuaternion(p.body), sizeof(s.body_q_WB));
+  std::memcpy(s.body_v_W, dBodyGetLinearVel(p.body), sizeof(s.body_v_W));
+  std::memcpy(s.body_omega_W, dBodyGetAngularVel(p.body), sizeof(s.body_omega_W));
+  s.rotors = p.rotors.state();
+  s.command_N = p.command_N;
+  s.ft_sensor = p.ft_sensor.state();
+  s.random = p.random.state();
+  s.disturbance = p.disturbance;
+  s.status = p.status;
+  s.error_message = p.error_message;
+  s.outputs = p.outputs;
+  return s;
+}
+
+void Plant::restore_state(const PlantState& s) {
+  Impl& p = *impl_;
+  if (s.command_N.size() != rotor_count()) {
+    throw PlantError("restore_state: the snapshot has " + std::to_string(s.command_N.size()) +
+                     " rotors, this plant " + std::to_string(rotor_count()));
+  }
+  p.rotors.set_state(s.rotors);
+  p.step_index = s.step_index;
+  dBodySetPosition(p.body, s.body_p_W[0], s.body_p_W[1], s.body_p_W[2]);
+  dBodySetQuaternion(p.body, s.body_q_WB);  // normalises and marks the tip geometry moved
+  // Put back the exact quaternion and its rotation matrix: renormalising could change the last
+  // bit, and bit-for-bit resumption is the contract.
+  dReal* q = const_cast<dReal*>(dBodyGetQuaternion(p.body));
+  std::memcpy(q, s.body_q_WB, sizeof(s.body_q_WB));
+  dQtoR(q, const_cast<dReal*>(dBodyGetRotation(p.body)));
+  dBodySetLinearVel(p.body, s.body_v_W[0], s.body_v_W[1], s.body_v_W[2]);
+  dBodySetAngularVel(p.body, s.body_omega_W[0], s.body_omega_W[1], s.body_omega_W[2]);
+  p.command_N = s.command_N;
+  p.ft_sensor.set_state(s.ft_sensor);
+  p.random.set_state(s.random);
+  p.disturbance = s.disturbance;
+  p.status = s.status;
+  p.error_message = s.error_message;
+  p.outputs = s.outputs;
+  p.last_tool.force_B_N = s.outputs.ft_true_force_B_N;
+  p.last_tool.torque_B_Nm = s.outputs.ft_true_torque_B_Nm;
+  p.last_in_contact = s.outputs.in_contact;
+  p.last_penetration_m = s.outputs.penetration_m;
+}
+
+}  // namespace aerowrench

@@ -1,0 +1,11 @@
+add_executable(controller_tests
+  allocator_test.cpp
+  reference_test.cpp
+  pose_controller_test.cpp
+  hybrid_controller_test.cpp
+  flight_controller_test.cpp
+  closed_loop_test.cpp
+)
+target_link_libraries(controller_tests PRIVATE aerowrench::controller GTest::gtest_main)
+target_compile_definitions(controller_tests PRIVATE AEROWRENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(controller_tests DISCOVERY_TIMEOUT 60)

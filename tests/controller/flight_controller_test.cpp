@@ -1,0 +1,175 @@
+// The FlightController facade: hover numbers, external reference, input and parameter errors,
+// and no heap allocation in step().
+#include "aerowrench/controller/error.hpp"
+#include "aerowrench/controller/flight_controller.hpp"
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+#include <atomic>
+#include <cstdlib>
+#include <limits>
+#include <new>
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+// Counts every heap allocation of this test binary.
+void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace aerowrench::controller {
+namespace {
+
+// Park & Kim Table I at hover (R = I, on the reference): u = the printed u_h.
+TEST(FlightController, HoverGivesTheDesignHoverThrust) {
+  const Design d = test::park_kim();
+  FlightControllerParams p;
+  p.reference.hover.p_W = Eigen::Vector3d(0, 0, 2);
+  FlightController fc(d, p);
+  ControllerSensors s;
+  s.p_W = Eigen::Vector3d(0, 0, 2);
+  const ControllerCommand c = fc.step(0.0, 0.001, s);
+  EXPECT_LE((c.wrench_cmd_B - d.hover_wrench_B()).norm(), 1e-12);
+  EXPECT_LE((c.wrench_alloc_B - d.hover_wrench_B()).norm(), 1e-9);
+  EXPECT_FALSE(c.saturated);
+  EXPECT_LE((Eigen::VectorXd(c.thrust_cmd_N) - d.hover_thrust_N).cwiseAbs().maxCoeff(), 0.02);
+  EXPECT_EQ(c.reference.p_W, Eigen::Vector3d(0, 0, 2));
+  EXPECT_EQ(fc.rotor_count(), 6);
+}
+
+TEST(FlightController, ExternalReferenceReplacesTheGenerator) {
+  const Design d = test::tognon_n7();
+  FlightController fc(d, FlightControllerParams());
+  ExternalReference ext;
+  ext.use = true;
+  ext.reference.p_W = Eigen::Vector3d(0.1, 0, 0);
+  ext.reference.a_W = Eigen::Vector3d(0, 0, 1.0);
+  const ControllerCommand c = fc.step(0.0, 0.0, ControllerSensors(), ext);
+  EXPECT_EQ(c.reference.p_W, ext.reference.p_W);
+  // f = m (a + g e3) + kp e_p with the default kp = 40 N/m.
+  EXPECT_NEAR(c.wrench_cmd_B[0], 40.0 * 0.1, 1e-12);
+  EXPECT_NEAR(c.wrench_cmd_B[2], 1.3 * (1.0 + 9.81), 1e-12);
+  ext.reference.alpha_B[1] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(fc.step(0.0, 0.001, ControllerSensors(), ext), ControllerError);
+}
+
+TEST(FlightController, BadInputNamesTheCauseAndLeavesTheStateAlone) {
+  const Design d = test::tognon_n7();
+  FlightController fc(d, FlightControllerParams());
+  FlightController fresh(d, FlightControllerParams());
+  ControllerSensors s;
+  s.p_W = Eigen::Vector3d(0.2, 0, 0);
+  auto expect_error = [&](const ControllerSensors& bad, double t, double dt, const char* word) {
+    try {
+      fc.step(t, dt, bad);
+      FAIL() << word;
+    } catch (const ControllerError& e) {
+      EXPECT_NE(std::string(e.what()).find(word), std::string::npos) << e.what();
+    }
+  };
+  ControllerSensors bad = s;
+  bad.omega_B[1] = std::numeric_limits<double>::infinity();
+  expect_error(bad, 0.0, 0.001, "omega_B");
+  bad = s;
+  bad.ft_force_B[0] = std::nan("");
+  expect_error(bad, 0.0, 0.001, "ft_force_B");
+  bad = s;
+  bad.q_WB = Eigen::Quaterniond(0.1, 0, 0, 0);
+  expect_error(bad, 0.0, 0.001, "q_WB");
+  expect_error(s, 0.0, -0.001, "dt");
+  expect_error(s, std::nan(""), 0.001, "time");
+  // After the rejected calls both controllers agree (the integrators did not move).
+  const ControllerCommand a = fc.step(0.0, 0.01, s), b = fresh.step(0.0, 0.01, s);
+  EXPECT_EQ(a.wrench_cmd_B, b.wrench_cmd_B);
+  fc.step(0.01, 0.01, s);
+  fc.reset();
+  fresh.reset();
+  EXPECT_EQ(fc.step(0.0, 0.01, s).wrench_cmd_B, fresh.step(0.0, 0.01, s).wrench_cmd_B);
+}
+
+// The integrators are the whole state: copying them into a fresh controller reproduces the steps.
+TEST(FlightController, IntegratorStateRoundTrip) {
+  for (ControllerKind kind : {ControllerKind::kPose, ControllerKind::kHybrid}) {
+    FlightControllerParams p;
+    p.controller = kind;
+    p.reference.kind = ReferenceKind::kContactProfile;
+    const Design d = test::tognon_n7();
+    FlightController a(d, p), b(d, p);
+    ControllerSensors s;
+    s.p_W = Eigen::Vector3d(0.1, -0.05, 0.02);
+    s.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()));
+    s.ft_force_B = Eigen::Vector3d(3.0, 0.0, 0.0);
+    for (int k = 0; k < 700; ++k) a.step(0.01 * k, 0.01, s);
+    EXPECT_GT(a.integrators().norm(), 0.0) << to_string(kind);
+    b.set_integrators(a.integrators());
+    EXPECT_EQ(b.integrators(), a.integrators());
+    for (int k = 700; k < 710; ++k)
+      EXPECT_EQ(a.step(0.01 * k, 0.01, s).wrench_cmd_B, b.step(0.01 * k, 0.01, s).wrench_cmd_B);
+    IntegratorState bad = IntegratorState::Zero();
+    bad[4] = std::nan("");
+    EXPECT_THROW(b.set_integrators(bad), ControllerError);
+  }
+}
+
+TEST(FlightController, ParameterErrorsAtConstruction) {
+  FlightControllerParams p;
+  p.allocator = AllocatorKind::kNullSpaceShift;
+  EXPECT_THROW(FlightController(test::park_kim(), p), ControllerError);  // not omniplus
+  p = FlightControllerParams();
+  p.hybrid_gains.kp_force[1] = -2.0;
+  p.controller = ControllerKind::kHybrid;
+  try {
+    FlightController fc(test::park_kim(), p);
+    FAIL();
+  } catch (const ControllerError& e) {
+    EXPECT_NE(std::string(e.what()).find("hybrid_gains.kp_force[1]"), std::string::npos);
+  }
+  p = FlightControllerParams();
+  p.reference.kind = ReferenceKind::kTognonTrajectory;
+  p.reference.tognon.p_final_W[0] = std::nan("");
+  EXPECT_THROW(FlightController(test::tognon_n7(), p), ControllerError);
+  Design broken = test::tognon_n7();
+  broken.mass_kg = -1.0;
+  EXPECT_THROW(FlightController(broken, FlightControllerParams()), DesignError);
+}
+
+TEST(FlightController, StepDoesNotAllocate) {
+  for (ControllerKind controller : {ControllerKind::kPose, ControllerKind::kHybrid}) {
+    for (AllocatorKind allocator : {AllocatorKind::kPseudoInverse, AllocatorKind::kNullSpaceShift,
+                                    AllocatorKind::kBoundedMinNorm, AllocatorKind::kWeightedLeastSquares}) {
+      for (ReferenceKind reference : {ReferenceKind::kHover, ReferenceKind::kContactProfile,
+                                      ReferenceKind::kTognonTrajectory}) {
+        FlightControllerParams p;
+        p.controller = controller;
+        p.allocator = allocator;
+        p.reference.kind = reference;
+        FlightController fc(test::tognon_n7(), p);
+        ControllerSensors s;
+        s.p_W = Eigen::Vector3d(0.3, -0.2, 0.1);
+        s.v_W = Eigen::Vector3d(0.5, 0.0, -0.3);
+        s.ft_force_B = Eigen::Vector3d(10.0, 0.0, 0.0);
+        s.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(2.0, Eigen::Vector3d(1, 1, 0).normalized()));
+        const long before = g_allocations.load();
+        double sink = 0.0;
+        for (int k = 0; k < 200; ++k) {
+          s.omega_B = Eigen::Vector3d(0.01 * k, -0.5, 0.2);
+          // Every few steps a wrench far outside the available set (the fallback path).
+          s.p_W.x() = (k % 7 == 0) ? 50.0 : 0.3;
+          sink += fc.step(0.01 * k, 0.001, s).thrust_cmd_N.sum();
+        }
+        EXPECT_EQ(g_allocations.load() - before, 0)
+            << to_string(controller) << " / " << to_string(allocator) << " / " << to_string(reference);
+        EXPECT_TRUE(std::isfinite(sink));
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace aerowrench::controller

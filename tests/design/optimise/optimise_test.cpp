@@ -1,0 +1,193 @@
+// Park & Kim optimiser, LP verification and the tool, checked against Clp, the n = 6 inverse,
+// Ipopt's derivative checker and the paper's numbers.
+#include "aerowrench/design/allocation_matrix.hpp"
+#include "aerowrench/design/box_lp.hpp"
+#include "aerowrench/design/force_efficiency.hpp"
+#include "aerowrench/design/wrench_set.hpp"
+#include "aerowrench/optimise/clp_lp.hpp"
+#include "aerowrench/optimise/config.hpp"
+#include "aerowrench/optimise/park_kim.hpp"
+#include "aerowrench/optimise/park_kim_nlp.hpp"
+#include "test_paths.hpp"
+
+#include <Eigen/LU>
+#include <gtest/gtest.h>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+using namespace aerowrench;
+using namespace aerowrench::optimise;
+
+namespace {
+
+ParkKimConfig table1_config() {
+  const std::string path = source_path("design/configs/park_kim_table1.json");
+  return parse_park_kim_config(read_config_file(path), path);
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST(ClpVerification, ThrustMarginOfSquareSystemIsDistanceToBounds) {
+  const Design d = read_design(source_path("design/designs/park_kim_table1.json"));
+  const Eigen::MatrixXd F = allocation_matrix(d);
+  const Wrench w = d.hover_wrench_B();
+  const Eigen::VectorXd u = F.inverse() * w;
+  const double expected = std::min(u.minCoeff(), (25.3095 - u.array()).minCoeff());
+  EXPECT_NEAR(thrust_margin(F, d.thrust_min_N(), d.thrust_max_N(), w), expected, 1e-7);
+}
+
+TEST(ClpVerification, BoxLpAgreesWithClpForRedundantRotors) {
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> g;
+  for (int n : {7, 8}) {
+    const Eigen::MatrixXd F = Eigen::MatrixXd::NullaryExpr(6, n, [&]() { return g(rng); });
+    const Eigen::VectorXd lo = Eigen::VectorXd::Zero(n), hi = Eigen::VectorXd::Constant(n, 10.0);
+    const Eigen::VectorXd w = F * Eigen::VectorXd::Constant(n, 4.0);
+    const Eigen::VectorXd cost = Eigen::VectorXd::Ones(n);
+    const BoxLpResult mine = solve_box_lp(F, w, cost, lo, hi);
+    const LpResult clp = clp_minimise(F, w, w, cost, lo, hi);
+    ASSERT_TRUE(mine.feasible);
+    ASSERT_TRUE(clp.optimal);
+    EXPECT_NEAR(mine.cost, clp.objective, 1e-7) << "n = " << n;
+  }
+}
+
+TEST(ClpVerification, ZeroTorqueReachAgreesWithClp) {
+  const Design d = read_design(source_path("design/designs/park_kim_table1.json"));
+  const Eigen::MatrixXd F = allocation_matrix(d);
+  for (const Eigen::Vector3d& e : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0.6, 0, 0.8)}) {
+    for (const bool zero_torque : {true, false}) {
+      // max s s.t. M u = s [e; 0], box: variables [u; s].
+      const int rows = zero_torque ? 6 : 3;
+      Eigen::MatrixXd A = Eigen::MatrixXd::Zero(rows, 7);
+      A.leftCols(6) = F.topRows(rows);
+      A.block(0, 6, 3, 1) = -e;
+      Eigen::VectorXd cost = Eigen::VectorXd::Zero(7);
+      cost(6) = -1.0;
+      Eigen::VectorXd lo = Eigen::VectorXd::Zero(7), hi = Eigen::VectorXd::Constant(7, 25.3095);
+      lo(6) = -1e3;
+      hi(6) = 1e3;
+      const LpResult lp = clp_minimise(A, Eigen::VectorXd::Zero(rows), Eigen::VectorXd::Zero(rows), cost, lo, hi);
+      ASSERT_TRUE(lp.optimal);
+      const auto reach = max_force_along(d, e, zero_torque);
+      ASSERT_TRUE(reach.has_value());
+      EXPECT_NEAR(*reach, -lp.objective, 1e-6) << e.transpose() << " zero torque " << zero_torque;
+    }
+  }
+}
+
+TEST(ClpVerification, RankLossIsCaught) {
+  Design d = read_design(source_path("design/designs/park_kim_table1.json"));
+  for (auto& r : d.rotors) r.direction_B = Eigen::Vector3d::UnitZ();
+  const VerificationReport report = verify_design(d, park_kim_required_set(3.5, 9.81, 0.0, 0.0), {});
+  EXPECT_FALSE(report.passed);
+  EXPECT_EQ(report.rank, 4);
+  EXPECT_NE(report.reason.find("rank"), std::string::npos);
+}
+
+TEST(ParkKimNlp, IpoptDerivativeCheckerFindsNoErrors) {
+  const ParkKimConfig c = table1_config();
+  const std::string journal = testing::TempDir() + "park_kim_derivative_check.txt";
+  Ipopt::SmartPtr<ParkKimNlp> nlp =
+      new ParkKimNlp(rotor_geometry(c.base), c.task, 1e-2, park_kim_start(c.base, c.task, 3, 0));
+  IpoptSettings s;
+  s.derivative_test = "first-order";
+  s.max_iter = 1;
+  s.output_file = journal;
+  run_ipopt(nlp, s);
+  const std::string text = slurp(journal);
+  EXPECT_NE(text.find("Starting derivative checker"), std::string::npos);
+  EXPECT_NE(text.find("No errors detected by derivative checker"), std::string::npos) << text.substr(0, 4000);
+  std::remove(journal.c_str());
+}
+
+TEST(ParkKimNlp, FacetRowsMatchTheExactContainmentMargin) {
+  const ParkKimConfig c = table1_config();
+  const Eigen::VectorXd x = park_kim_start(c.base, c.task, 9, 2);
+  const double epsilon = 1e-10;
+  ParkKimNlp nlp(rotor_geometry(c.base), c.task, epsilon, x);
+  const Eigen::VectorXd g = nlp.constraints(x);
+  const int facet_rows = nlp.constraint_count() - 6 - 6;
+  const Design d = with_directions(c.base, x.head(18));
+  const double exact = containment_margin(hyperplane_shifting(allocation_matrix(d), d.thrust_min_N(), d.thrust_max_N()), c.task);
+  EXPECT_NEAR(g.head(facet_rows).minCoeff(), exact, 1e-4);
+}
+
+TEST(ParkKim, OptimisedDesignMeetsTheAcceptanceNumbers) {
+  const ParkKimConfig c = table1_config();
+  const OptimisationResult r = optimise_park_kim(c.base, c.task, c.settings);
+  ASSERT_TRUE(r.found) << r.message;
+  EXPECT_TRUE(r.verification.passed);
+  const double mg = c.base.mass_kg * c.base.gravity_mps2;
+  const double hover = force_efficiency(r.design, {0, 0, mg}).efficiency;
+  const double contact = force_efficiency(r.design, {45, 0, mg}).efficiency;
+  EXPECT_GE(hover, 0.7605);
+  EXPECT_GE(contact, 0.8240);
+  EXPECT_NEAR(force_extent(r.design, Eigen::Vector3d::UnitZ()), 107.8, 0.5);
+  EXPECT_GE(containment_margin(hyperplane_shifting(allocation_matrix(r.design), r.design.thrust_min_N(), r.design.thrust_max_N()), c.task), 0.0);
+  EXPECT_LT((allocation_matrix(r.design) * r.design.hover_thrust_N - r.design.hover_wrench_B()).norm(), 1e-6);
+}
+
+TEST(ParkKim, IsotropicBaselineNeedsTiltNear69DegreesWithTheRightSign) {
+  const ParkKimConfig c = table1_config();
+  const IsotropicResult r = optimise_isotropic(c.base, c.task, c.settings.verification);
+  ASSERT_TRUE(r.found) << r.message;
+  EXPECT_EQ(r.tilt_sign, -1);
+  EXPECT_NEAR(r.alpha_rad * 180.0 / M_PI, 69.1, 0.2);
+  EXPECT_NE(r.notes[0].find("not inside"), std::string::npos);  // the other sign never works
+  const double mg = c.base.mass_kg * c.base.gravity_mps2;
+  EXPECT_NEAR(force_efficiency(r.design, {0, 0, mg}).efficiency, std::cos(r.alpha_rad), 1e-9);  // balanced: eta = cos alpha
+  EXPECT_NEAR(force_extent(r.design, Eigen::Vector3d::UnitZ()), 54.3, 0.3);
+}
+
+TEST(ParkKim, InfeasibleTaskIsReported) {
+  ParkKimConfig c = table1_config();
+  c.task = park_kim_required_set(3.5, 9.81, 10.0, 200.0);
+  const OptimisationResult r = optimise_park_kim(c.base, c.task, c.settings);
+  EXPECT_FALSE(r.found);
+  EXPECT_NE(r.message.find("infeasible"), std::string::npos);
+}
+
+TEST(Config, BadKeyIsNamed) {
+  nlohmann::json j = table1_config().json;
+  j["thrust_max_N"] = "lots";
+  try {
+    parse_park_kim_config(j, "bad.json");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("thrust_max_N"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("bad.json"), std::string::npos);
+  }
+  j = table1_config().json;
+  j.erase("hover_force_radius_N");
+  EXPECT_THROW(parse_park_kim_config(j, "bad.json"), ConfigError);
+}
+
+TEST(Tool, InfeasibleTaskExitsNonZeroAndWritesNothing) {
+  const std::string out = testing::TempDir() + "never_written.json";
+  std::remove(out.c_str());
+  const std::string cmd = std::string(AEROWRENCH_DESIGN_TOOL) + " park-kim " +
+                          source_path("design/configs/park_kim_infeasible_200N.json") + " --out " + out + " > /dev/null 2>&1";
+  EXPECT_NE(std::system(cmd.c_str()), 0);
+  EXPECT_FALSE(std::ifstream(out).good());
+}
+
+TEST(Tool, AnalyzeReadsACheckedInDesign) {
+  const std::string out = testing::TempDir() + "analysis.json";
+  const std::string cmd = std::string(AEROWRENCH_DESIGN_TOOL) + " analyze " +
+                          source_path("design/designs/park_kim_optimised.json") + " > " + out + " 2> /dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const nlohmann::json a = nlohmann::json::parse(slurp(out));
+  EXPECT_GE(a.at("hover").at("efficiency").get<double>(), 0.7605);
+  EXPECT_GE(a.at("contact").at(0).at("efficiency").get<double>(), 0.8240);
+  EXPECT_TRUE(a.at("verification").at("passed").get<bool>());
+}

@@ -1,0 +1,92 @@
+// Tognon & Franchi optimiser: derivative check, Newton-Raphson projection, acceptance numbers.
+#include "aerowrench/design/allocation_matrix.hpp"
+#include "aerowrench/optimise/config.hpp"
+#include "aerowrench/optimise/tognon.hpp"
+#include "aerowrench/optimise/tognon_nlp.hpp"
+#include "test_paths.hpp"
+
+#include <gtest/gtest.h>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+using namespace aerowrench;
+using namespace aerowrench::optimise;
+
+namespace {
+
+TognonConfig config(const std::string& name) {
+  const std::string path = source_path("design/configs/" + name);
+  return parse_tognon_config(read_config_file(path), path);
+}
+
+}  // namespace
+
+TEST(Tognon, IpoptDerivativeCheckerFindsNoErrors) {
+  const TognonConfig c = config("tognon_n7.json");
+  std::mt19937_64 rng(4);
+  const std::string journal = testing::TempDir() + "tognon_derivative_check.txt";
+  Ipopt::SmartPtr<TognonNlp> nlp = new TognonNlp(rotor_geometry(c.base), random_directions(7, rng));
+  IpoptSettings s;
+  s.derivative_test = "first-order";
+  s.max_iter = 1;
+  s.output_file = journal;
+  run_ipopt(nlp, s);
+  std::ifstream in(journal);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_NE(text.str().find("No errors detected by derivative checker"), std::string::npos);
+  std::remove(journal.c_str());
+}
+
+TEST(Tognon, NewtonRaphsonReachesTheBalanceConstraint) {
+  const TognonConfig c = config("tognon_n7.json");
+  std::mt19937_64 rng(8);
+  const Eigen::VectorXd v0 = random_directions(7, rng);
+  const Eigen::VectorXd v = newton_raphson_projection(c.base, v0, 40);
+  const Eigen::MatrixXd F0 = allocation_from(rotor_geometry(c.base), v0), F = allocation_from(rotor_geometry(c.base), v);
+  EXPECT_LT(F.rowwise().sum().norm(), 1e-3 * F0.rowwise().sum().norm());
+  for (int i = 0; i < 7; ++i) EXPECT_NEAR(v.segment<3>(3 * i).norm(), 1.0, 1e-12);
+}
+
+TEST(Tognon, SevenRotorsBeatThePapersConditionNumber) {
+  const TognonConfig c = config("tognon_n7.json");
+  const TognonResult r = optimise_tognon(c.base, c.settings);
+  ASSERT_TRUE(r.optimised.found) << r.optimised.message;
+  const Eigen::MatrixXd F = allocation_matrix(r.optimised.design);
+  EXPECT_LE(condition_number(F), 3.59);
+  EXPECT_NEAR(condition_number(F), r.optimised.objective, 1e-12);
+  EXPECT_LE((F * Eigen::VectorXd::Ones(7)).norm(), 1e-9);
+  EXPECT_TRUE(check_omniplus(F).omniplus);
+  EXPECT_GT(r.nonoptimised_cond, condition_number(F));
+  EXPECT_TRUE(check_omniplus(allocation_matrix(r.nonoptimised)).omniplus);
+  for (const Rotor& rotor : r.optimised.design.rotors) EXPECT_NEAR(rotor.direction_B.norm(), 1.0, 1e-12);
+}
+
+TEST(Tognon, EightRotorsWork) {
+  TognonConfig c = config("tognon_n8.json");
+  c.settings.restarts = 10;
+  const TognonResult r = optimise_tognon(c.base, c.settings);
+  ASSERT_TRUE(r.optimised.found);
+  const Eigen::MatrixXd F = allocation_matrix(r.optimised.design);
+  EXPECT_LE(condition_number(F), 3.59);
+  EXPECT_TRUE(check_omniplus(F).omniplus);
+}
+
+TEST(Tognon, FewerThanSevenRotorsAreRefusedCitingCorollary2) {
+  TognonConfig c = config("tognon_n7.json");
+  c.base.rotors.pop_back();
+  const TognonResult r = optimise_tognon(c.base, c.settings);
+  EXPECT_FALSE(r.optimised.found);
+  EXPECT_NE(r.optimised.message.find("Corollary 2"), std::string::npos);
+}
+
+TEST(Tognon, HoverThrustFollowsEquation13) {
+  const Design d = read_design(source_path("design/designs/tognon_n7_optimised.json"));
+  bool ok = false;
+  const Eigen::VectorXd u = tognon_hover_thrust(d, ok);
+  ASSERT_TRUE(ok);
+  EXPECT_LT((allocation_matrix(d) * u - d.hover_wrench_B()).norm(), 1e-9);
+  EXPECT_NEAR(u.minCoeff(), d.rotors[0].thrust_min_N, 1e-12);
+}

@@ -1,0 +1,121 @@
+"""Shared helpers of the FMU interface tests: locate the built .fmu files, load instances
+through FMPy's FMU2Slave with a logger that records every message, and couple two FMUs."""
+import os
+import pathlib
+
+import pytest
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+from fmpy.fmi2 import fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE
+from fmpy import calloc, free
+
+BUILD_DIR = pathlib.Path(os.environ.get("AEROWRENCH_BUILD_DIR", "/work/main/build"))
+SOURCE_DIR = pathlib.Path(__file__).resolve().parents[3]
+DESIGNS = SOURCE_DIR / "design" / "designs"
+
+
+def default_design():
+    """The design the build packs as resources/design.json (fmu/*/CMakeLists.txt)."""
+    optimised = DESIGNS / "park_kim_optimised.json"
+    return optimised if optimised.exists() else DESIGNS / "park_kim_table1.json"
+
+
+def fmu_path(name):
+    path = BUILD_DIR / "fmu" / f"{name}.fmu"
+    if not path.exists():
+        pytest.fail(f"{path} is missing: build the {name}_fmu target "
+                    f"(AEROWRENCH_BUILD_DIR={BUILD_DIR})")
+    return path
+
+
+class Messages:
+    """The log messages of the instances created with make_callbacks()."""
+
+    def __init__(self):
+        self.records = []
+
+    def text(self):
+        return "\n".join(f"[{s}] {c}: {m}" for s, c, m in self.records)
+
+
+def make_callbacks(messages):
+    def log(env, instance, status, category, message):
+        messages.records.append((status, category.decode(), message.decode()))
+
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger = fmi2CallbackLoggerTYPE(log)
+    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    return callbacks
+
+
+class Unit:
+    """One extracted FMU with its model description and name -> value reference map."""
+
+    def __init__(self, name, tmp_path, unzip_dir=None):
+        path = fmu_path(name)
+        self.md = read_model_description(str(path))
+        self.dir = unzip_dir or extract(str(path), unzipdir=str(tmp_path / f"{name}_unzipped"))
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.variables = {v.name: v for v in self.md.modelVariables}
+
+    def slave(self, instance_name, messages=None, parameters=None, initialize=True):
+        fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
+                        modelIdentifier=self.md.coSimulation.modelIdentifier,
+                        instanceName=instance_name)
+        messages = messages if messages is not None else Messages()
+        fmu._test_callbacks = make_callbacks(messages)  # keep the ctypes objects alive
+        fmu.instantiate(callbacks=fmu._test_callbacks)
+        fmu.setupExperiment(startTime=0.0)
+        for name, value in (parameters or {}).items():
+            self.set(fmu, name, value)
+        if initialize:
+            fmu.enterInitializationMode()
+            fmu.exitInitializationMode()
+        return fmu
+
+    def set(self, fmu, name, value):
+        kind = self.variables[name].type
+        setter = {"Real": fmu.setReal, "Integer": fmu.setInteger, "Boolean": fmu.setBoolean,
+                  "String": fmu.setString}[kind]
+        setter([self.vr[name]], [value])
+
+    def refs(self, *names):
+        return [self.vr[n] for n in names]
+
+    def array(self, base, n):
+        return [self.vr[f"{base}[{k}]"] for k in range(1, n + 1)]
+
+
+class CoSimulation:
+    """A fixed-step master: plant sensors -> controller inputs (matched by name), controller
+    thrust_cmd -> plant; both step from the same communication point (Jacobi)."""
+
+    def __init__(self, plant_unit, plant, controller_unit, controller):
+        self.plant, self.controller = plant, controller
+        names = [v.name for v in controller_unit.md.modelVariables
+                 if v.causality == "input" and v.name in plant_unit.vr
+                 and plant_unit.variables[v.name].causality == "output"]
+        self.connected = names
+        self.sensor_out = plant_unit.refs(*names)
+        self.sensor_in = controller_unit.refs(*names)
+        self.cmd_out = controller_unit.array("thrust_cmd", 12)
+        self.cmd_in = plant_unit.array("thrust_cmd", 12)
+        self.t = 0.0
+
+    def step(self, h):
+        self.controller.setReal(self.sensor_in, self.plant.getReal(self.sensor_out))
+        self.plant.setReal(self.cmd_in, self.controller.getReal(self.cmd_out))
+        self.plant.doStep(self.t, h)
+        self.controller.doStep(self.t, h)
+        self.t += h
+
+
+@pytest.fixture
+def plant_unit(tmp_path):
+    return Unit("DronePlant", tmp_path)
+
+
+@pytest.fixture
+def controller_unit(tmp_path):
+    return Unit("DroneController", tmp_path)

@@ -1,0 +1,74 @@
+"""fmu/glue/generate_variables.py: the value-reference table generated from the XML, and the
+rules it enforces on the modelDescription sources."""
+import re
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+
+import pytest
+
+from conftest import SOURCE_DIR
+
+SCRIPT = SOURCE_DIR / "fmu" / "glue" / "generate_variables.py"
+
+
+def generate(xml_path, out_path):
+    return subprocess.run([sys.executable, str(SCRIPT), str(xml_path), str(out_path)],
+                          capture_output=True, text=True)
+
+
+@pytest.mark.parametrize("name", ["DronePlant", "DroneController"])
+def test_generated_table_matches_every_variable(name, tmp_path):
+    xml = SOURCE_DIR / "modelDescription" / f"{name}.xml"
+    header = tmp_path / "vars.hpp"
+    assert generate(xml, header).returncode == 0
+    text = header.read_text()
+    rows = re.findall(r'\{"([^"]+)", (\d+), VarType::(\w+), Causality::(\w+)', text)
+    expected = [(sv.get("name"), sv.get("valueReference"), next(iter(sv)).tag)
+                for sv in ET.parse(xml).getroot().find("ModelVariables")]
+    assert sorted((n, vr, t) for n, vr, t, _ in rows) == sorted(expected)
+    arrays = dict(re.findall(r"inline constexpr fmi2ValueReference (\w+)\[(\d+)\]", text))
+    assert arrays["thrust_cmd"] == "12"
+    if name == "DronePlant":
+        assert arrays["q_WB"] == "4" and arrays["true_q_WB"] == "4" and arrays["rotor_speed"] == "12"
+    else:
+        assert arrays["wrench_cmd"] == "6" and arrays["wrench_alloc"] == "6"
+
+
+BROKEN = {
+    "no unit": ('<Real unit="m" start="0"/>', '<Real start="0"/>', "has no unit"),
+    "no description": (' description="input"', "", "has no description"),
+    "no start": ('<Real unit="m" start="0"/>', '<Real unit="m"/>', "has no start value"),
+    "gap": ('name="a[2]"', 'name="a[3]"', "without gaps"),
+    "duplicate vr": ('valueReference="1"', 'valueReference="0"', "duplicate valueReference"),
+    "outputs": ('<Outputs><Unknown index="3"/></Outputs>', "<Outputs/>", "<Outputs>"),
+    "naming": ('variableNamingConvention="structured"', "", "structured"),
+}
+
+MINIMAL = """<?xml version="1.0"?>
+<fmiModelDescription fmiVersion="2.0" modelName="M" guid="{g}" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="M"/>
+  <ModelVariables>
+    <ScalarVariable name="a[1]" valueReference="0" causality="input" description="input"><Real unit="m" start="0"/></ScalarVariable>
+    <ScalarVariable name="a[2]" valueReference="1" causality="input" description="input 2"><Real unit="s" start="0"/></ScalarVariable>
+    <ScalarVariable name="y" valueReference="2" causality="output" description="output"><Real unit="1"/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure><Outputs><Unknown index="3"/></Outputs><InitialUnknowns><Unknown index="3"/></InitialUnknowns></ModelStructure>
+</fmiModelDescription>
+"""
+
+
+def test_minimal_description_generates(tmp_path):
+    (tmp_path / "m.xml").write_text(MINIMAL)
+    result = generate(tmp_path / "m.xml", tmp_path / "m.hpp")
+    assert result.returncode == 0, result.stderr
+    assert "fmi2ValueReference a[2] = {0, 1};" in (tmp_path / "m.hpp").read_text()
+
+
+@pytest.mark.parametrize("case", sorted(BROKEN))
+def test_broken_descriptions_are_refused_with_the_reason(case, tmp_path):
+    old, new, reason = BROKEN[case]
+    assert old in MINIMAL
+    (tmp_path / "m.xml").write_text(MINIMAL.replace(old, new, 1))
+    result = generate(tmp_path / "m.xml", tmp_path / "m.hpp")
+    assert result.returncode != 0 and reason in result.stderr, result.stderr

@@ -1,0 +1,13 @@
+find_package(Threads REQUIRED)
+add_executable(plant_tests
+  rigid_body_test.cpp
+  rotor_dynamics_test.cpp
+  contact_test.cpp
+  noise_test.cpp
+  determinism_test.cpp
+  plant_params_test.cpp
+  no_allocation_test.cpp
+)
+target_link_libraries(plant_tests PRIVATE aerowrench::plant GTest::gtest_main Threads::Threads)
+target_compile_definitions(plant_tests PRIVATE AEROWRENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(plant_tests DISCOVERY_TIMEOUT 60)
