@@ -612,6 +612,16 @@
       description="simulation time">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- 116 -->
+    <ScalarVariable name="disturbance_start" valueReference="115" causality="parameter" variability="fixed"
+      description="the disturbance inputs act from this time on (Tognon tech. report Sec. F: 2 s)">
+      <Real unit="s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 117 -->
+    <ScalarVariable name="disturbance_end" valueReference="116" causality="parameter" variability="fixed"
+      description="the disturbance inputs act until this time (Tognon tech. report Sec. F: 10 s)">
+      <Real unit="s" start="1e30"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

@@ -41,7 +41,7 @@ def shade_phases(ax):
 def plot_contact(cols, design, out):
     t = cols["time"]
     n = live_rotors(design)
-    fig, axes = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
+    fig, axes = plt.subplots(3, 1, figsize=(9, 9), sharex=True)
     for ax in axes:
         shade_phases(ax)
     for i, f in enumerate(channels(cols, "plant.body_force_B", 3)):
@@ -59,7 +59,7 @@ def plot_contact(cols, design, out):
     axes[2].set_ylabel("rotor input [N]")
     axes[2].set_xlabel("time [s]")
     for ax in axes:
-        ax.legend(loc="upper left", ncol=6, fontsize=8)
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
         ax.grid(alpha=0.3)
     fig.suptitle(f"Contact scenario: {design['name']}")
     fig.tight_layout()
@@ -69,7 +69,7 @@ def plot_contact(cols, design, out):
 def plot_tracking(cols, design, out):
     t = cols["time"]
     n = live_rotors(design)
-    fig, axes = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
+    fig, axes = plt.subplots(3, 1, figsize=(9, 9), sharex=True)
     for i, p in enumerate(channels(cols, "plant.true_p_W", 3)):
         axes[0].plot(t, p, label=["x", "y", "z"][i])
     for i, p in enumerate(channels(cols, "controller.ref_p_W", 3)):
@@ -92,7 +92,7 @@ def plot_tracking(cols, design, out):
     axes[2].set_ylabel("rotor speed [Hz]")
     axes[2].set_xlabel("time [s]")
     for ax in axes:
-        ax.legend(loc="upper left", ncol=7, fontsize=8)
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
         ax.grid(alpha=0.3)
     fig.suptitle(f"Tracking scenario: {design['name']}")
     fig.tight_layout()

@@ -9,16 +9,20 @@ saturation. Contact: mean and RMS of (f_c - f_c,d) along x_W over a window.
 Classification:
   diverged    the run failed or stopped early, a value is not finite, or ||p_d - p|| > 1 m;
   oscillating not diverged, and over the last quarter of the run ||p_d - p|| exceeds 0.05 m or
-              ||e_R|| exceeds 0.1 (about 5.7 degrees) at some sample;
+              ||e_R|| exceeds 0.1 (about 5.7 degrees) at some sample without decaying: the peak
+              over the last eighth is at least 0.7 of the peak over the eighth before it;
   stable      otherwise.
 """
 import math
 
 import numpy as np
 
+# Bumped whenever a definition below changes: saved sweep cases of another version are rerun.
+VERSION = 2
 DIVERGED_POSITION_ERROR_M = 1.0
 OSCILLATING_POSITION_ERROR_M = 0.05
 OSCILLATING_ATTITUDE_ERROR = 0.1
+DECAY_RATIO = 0.7
 
 
 def load_csv(path):
@@ -134,10 +138,13 @@ def classify(run_ok, stop_time, cols, tracking):
     last_good = float(t[good][-1]) if good.any() else None
     if not run_ok or not good.all() or t[-1] < stop_time - 1e-9:
         return "diverged", last_good
-    tail = t >= t[0] + 0.75 * (t[-1] - t[0])
-    if (e_p[tail].max() > OSCILLATING_POSITION_ERROR_M
-            or tracking["_e_R_norm"][tail].max() > OSCILLATING_ATTITUDE_ERROR):
-        return "oscillating", last_good
+    span = t[-1] - t[0]
+    tail = t >= t[0] + 0.75 * span
+    last = t >= t[0] + 0.875 * span
+    before = tail & ~last
+    for e, limit in ((e_p, OSCILLATING_POSITION_ERROR_M), (tracking["_e_R_norm"], OSCILLATING_ATTITUDE_ERROR)):
+        if e[tail].max() > limit and e[last].max() >= DECAY_RATIO * e[before].max():
+            return "oscillating", last_good
     return "stable", last_good
 
 

@@ -10,6 +10,38 @@ from .sweep import aggregate  # noqa: E402
 MARKERS = {"stable": ("o", "C2"), "oscillating": ("s", "C1"), "diverged": ("x", "C3")}
 
 
+def plot_time_series(study, out_dir, path):
+    """For studies that keep their CSVs: ||p_d - p|| and ||e_R|| against time, one line per case."""
+    import json
+
+    from . import metrics
+    cases = sorted((out_dir / "cases").glob("*.csv"))
+    name = study["axes"][0].get("label", "x")
+    if not cases:
+        return None
+    fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    for csv in cases:
+        cols = metrics.load_csv(csv)
+        if len(cols["time"]) < 2:
+            continue
+        m = metrics.tracking_metrics(cols)
+        record = json.loads(csv.with_suffix(".json").read_text())
+        label = f"{name} = {record['x']:g}" + (f", seed {record['seed']}" if study.get("seeds", 1) > 1 else "")
+        axes[0].plot(cols["time"], m["_e_p_norm"], label=label)
+        axes[1].plot(cols["time"], m["_e_R_norm"], label=label)
+    axes[0].set_ylabel("‖p_d − p‖ [m]")
+    axes[1].set_ylabel("‖e_R‖")
+    axes[1].set_xlabel("time [s]")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle(study.get("title", study["name"]))
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
 def plot_study(study, records, path):
     label = study["axes"][0].get("label", "x")
     panels = [("e_p_mean_m2", "ē_p [m²]"), ("e_R_mean", "ē_R")]

@@ -98,7 +98,18 @@ def cases(study):
         yield case_id, x, y, seed
 
 
-def run_case(study, root, out_dir, cosim, case_id, x, y, seed):
+def system_path(study, root, systems_dir):
+    """A system is a file path (relative to the repository) or the name of a built system."""
+    given = root / study["system"]
+    if given.exists():
+        return given
+    built = Path(systems_dir) / f"{study['system']}.ssp"
+    if built.exists():
+        return built
+    raise SweepError(f"system '{study['system']}' is neither a file nor built as {built}")
+
+
+def run_case(study, root, system, out_dir, cosim, case_id, x, y, seed):
     assignments = {k: evaluate(v, x, y) if isinstance(v, str) else v for k, v in study["set"].items()}
     assignments.update(study.get("fixed", {}))
     assignments[study.get("seed_variable", "plant.seed")] = seed
@@ -109,10 +120,11 @@ def run_case(study, root, out_dir, cosim, case_id, x, y, seed):
     columns = []
     for c in study.get("columns", METRIC_COLUMNS):
         columns += expand_range(c)
-    command = [cosim, str(root / study["system"]), "-o", str(csv_path), "--no-progress",
+    command = [cosim, str(system), "-o", str(csv_path), "--no-progress",
                "--output", ",".join(columns)] + master_arguments(assignments)
     proc = subprocess.run(command, capture_output=True, text=True)
     record = {"case": case_id, "x": x, "y": y, "seed": seed, "exit_code": proc.returncode,
+              "metrics_version": metrics.VERSION,
               "message": proc.stderr.strip().splitlines()[-1] if proc.returncode and proc.stderr.strip() else ""}
     cols = metrics.load_csv(csv_path) if csv_path.exists() else {"time": np.zeros(0)}
     if len(cols["time"]) > 1:
@@ -149,15 +161,24 @@ class Progress:
                 sys.stderr.flush()
 
 
-def run_study(study, root, out_dir, cosim, jobs):
+def finished(case_json):
+    """A saved case counts when it was measured with the current metric definitions."""
+    try:
+        return json.loads(case_json.read_text()).get("metrics_version") == metrics.VERSION
+    except (OSError, ValueError):
+        return False
+
+
+def run_study(study, root, out_dir, cosim, jobs, systems_dir):
+    system = system_path(study, root, systems_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     (out_dir / "cases").mkdir(exist_ok=True)
     (out_dir / "study.json").write_text(json.dumps(study, indent=1, sort_keys=True) + "\n")
     all_cases = list(cases(study))
-    todo = [c for c in all_cases if not (out_dir / "cases" / f"{c[0]}.json").exists()]
+    todo = [c for c in all_cases if not finished(out_dir / "cases" / f"{c[0]}.json")]
     progress = Progress(len(todo))
     with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
-        futures = {pool.submit(run_case, study, root, out_dir, cosim, *c): c[0] for c in todo}
+        futures = {pool.submit(run_case, study, root, system, out_dir, cosim, *c): c[0] for c in todo}
         for future in concurrent.futures.as_completed(futures):
             future.result()
             progress.step(futures[future])

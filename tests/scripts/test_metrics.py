@@ -50,6 +50,7 @@ def test_tracking_metrics_of_a_constant_error():
 @pytest.mark.parametrize("error, ok, expected", [
     (lambda t: 0.001 + 0 * t, True, "stable"),
     (lambda t: 0.1 * np.sin(5 * t), True, "oscillating"),
+    (lambda t: 0.9 * np.exp(-(t - 5.0) / 2) * (t > 5.0), True, "stable"),  # large but decaying
     (lambda t: np.exp(t - 5.0), True, "diverged"),
     (lambda t: 0 * t, False, "diverged"),
 ])

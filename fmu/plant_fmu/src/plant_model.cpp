@@ -48,6 +48,8 @@ class PlantModel final : public Model {
                 "design '" + design_path(values.string(vr::design), resource_dir_) + "' (" +
                     design.name + ", " + std::to_string(design.rotor_count()) + " rotors)");
     start_time_ = start_time;
+    if (!(values.real(vr::disturbance_end) >= values.real(vr::disturbance_start)))
+      throw PlantError("disturbance_end must not be before disturbance_start");
     plant_.emplace(design, plant_params(values));
     values.set_integer(vr::rotor_count, plant_->rotor_count());
     command_N_.setZero(plant_->rotor_count());
@@ -57,15 +59,16 @@ class PlantModel final : public Model {
   void do_step(ValueStore& values, double t, double h) override {
     for (int i = 0; i < command_N_.size(); ++i) command_N_[i] = values.real(vr::thrust_cmd[i]);
     plant_->set_thrust_commands(command_N_);
-    // The disturbance inputs hold over the step: active on [t, t + h) in plant time.
+    // The disturbance inputs hold over the step and act inside [disturbance_start,
+    // disturbance_end), in plant time.
     const double t_plant = t - start_time_;
     DisturbanceParams d;
     for (int i = 0; i < 3; ++i) {
       d.force_W_N[i] = values.real(vr::disturbance_force_W[i]);
       d.point_B_m[i] = values.real(vr::disturbance_point_B[i]);
     }
-    d.start_s = t_plant - 1.0;
-    d.end_s = t_plant + h + 1.0;
+    d.start_s = values.real(vr::disturbance_start) - start_time_;
+    d.end_s = values.real(vr::disturbance_end) - start_time_;
     plant_->set_disturbance(d);
     if (plant_->advance_to(t_plant + h) != PlantStatus::ok) {
       throw std::runtime_error("DronePlant: the simulation diverged at t = " +

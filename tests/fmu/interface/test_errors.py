@@ -97,6 +97,19 @@ def test_invalid_design_parameter_fails_initialisation_with_reason(name, tmp_pat
     expect_error(fmu.enterInitializationMode, messages, too_many, "13 rotors")
 
 
+@pytest.mark.parametrize("parameters, expected", [
+    ({"disturbance_start": 10.0, "disturbance_end": 2.0}, "disturbance_end must not be before"),
+    ({"motor_time_constant": -0.01}, "motor_time_constant"),
+    ({"physics_step": 0.0}, "physics_step"),
+    ({"seed": -1}, "seed"),
+])
+def test_invalid_plant_parameter_fails_initialisation_naming_it(parameters, expected, tmp_path):
+    unit = Unit("DronePlant", tmp_path)
+    messages = Messages()
+    fmu = unit.slave("bad", messages, parameters=parameters, initialize=False)
+    expect_error(fmu.enterInitializationMode, messages, expected)
+
+
 @pytest.mark.parametrize("name", ["DronePlant", "DroneController"])
 def test_illegal_call_order_returns_error(name, tmp_path):
     unit = Unit(name, tmp_path)

@@ -156,6 +156,26 @@ def test_plant_disturbance_input_and_unused_rotor_channels(plant_unit):
     np.testing.assert_allclose(positions[1] - positions[0], expected, rtol=1e-9)
 
 
+def test_plant_disturbance_acts_only_inside_its_time_window(plant_unit):
+    """disturbance_start/end = 0.05/0.15 s: the force acts on physics steps 50..149 only, so after
+    N = 200 steps of semi-implicit Euler the offset is a h^2 sum_k min(max(k - 50, 0), 100)."""
+    d = json.loads(default_design().read_text())
+    hover = d["hover_thrust"] + [0.0] * (12 - len(d["rotors"]))
+    positions = []
+    for force in ([0.0, 0.0, 0.0], [2.0, -1.0, 3.0]):
+        plant = plant_unit.slave(f"window{force[0]}", parameters={
+            "disturbance_start": 0.05, "disturbance_end": 0.15})
+        plant.setReal(plant_unit.array("thrust_cmd", 12), hover)
+        plant.setReal(plant_unit.array("disturbance_force_W", 3), force)
+        for k in range(200):
+            plant.doStep(k * 0.001, 0.001)
+        positions.append(np.array(plant.getReal(plant_unit.array("true_p_W", 3))))
+    h = 0.001
+    active = sum(min(max(k - 50, 0), 100) for k in range(1, 201))
+    expected = np.array([2.0, -1.0, 3.0]) / d["mass"] * h * h * active
+    np.testing.assert_allclose(positions[1] - positions[0], expected, rtol=1e-9)
+
+
 def test_park_kim_contact_scenario_pushes_45_N(plant_unit, controller_unit):
     """Park & Kim Sec. IV-B with only the two FMUs: hover 0-5 s, quintic ramp of the contact
     force 5-15 s, hold 45 N against the wall (default plant wall at x = 1 m) 15-25 s."""
