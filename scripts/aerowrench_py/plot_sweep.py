@@ -50,14 +50,22 @@ def plot_study(study, records, path):
     fig, axes = plt.subplots(len(panels), 1, figsize=(7, 3 * len(panels)), sharex=True)
     for ax, (key, ylabel) in zip(np.atleast_1d(axes), panels):
         x, mean, std, classes = aggregate(records, key)
+        positive = mean[np.isfinite(mean) & (mean > 0)]
+        log = positive.size > 1 and positive.max() / positive.min() > 100.0
+        lower = (mean - std) if not log else np.maximum(mean - std, positive.min() / 10)
         ax.plot(x, mean, "-", color="C0")
         if not np.all(np.isnan(std)):
-            ax.fill_between(x, np.maximum(mean - std, 0), mean + std, color="C0", alpha=0.25, lw=0)
+            ax.fill_between(x, np.maximum(lower, 0), mean + std, color="C0", alpha=0.25, lw=0)
+        if log:
+            ax.set_yscale("log")
         for cls, (marker, colour) in MARKERS.items():
-            sel = [i for i, c in enumerate(classes) if c == cls]
+            sel = [i for i, c in enumerate(classes) if c == cls and np.isfinite(mean[i])]
             if sel:
-                y = np.where(np.isnan(mean[sel]), 0.0, mean[sel])
-                ax.plot(x[sel], y, marker, color=colour, ls="none", label=cls)
+                ax.plot(x[sel], mean[sel], marker, color=colour, ls="none", label=cls)
+        diverged = [i for i, c in enumerate(classes) if c == "diverged"]
+        if diverged:  # drawn on the top edge: their errors are not meaningful
+            top = ax.get_ylim()[1]
+            ax.plot(x[diverged], [top] * len(diverged), "x", color="C3", ls="none", label="diverged", clip_on=False)
         ax.set_ylabel(ylabel)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)

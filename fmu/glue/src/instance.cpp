@@ -198,7 +198,7 @@ void Instance::do_step(double t, double h) {
                      " differs from the FMU's time " + number_text(time_));
   }
   last_step_status_ = fmi2Error;
-  model_->do_step(values_, time_, h);
+  model_->do_step(values_, t, h);  // the master's communication point, not a running sum
   set_time(t + h);
   last_step_status_ = fmi2OK;
 }

@@ -137,7 +137,7 @@ FmuInstance::FmuInstance(std::shared_ptr<Fmu> fmu, std::string name, LogOptions 
   const ModelDescription& md = fmu_->model();
   component_ = fmu_->api().instantiate(name_.c_str(), fmi2CoSimulation, md.guid.c_str(),
                                        fmu_->resource_uri().c_str(), callbacks_.get(),
-                                       fmi2False, fmi2True);
+                                       fmi2False, log.verbose ? fmi2True : fmi2False);
   if (component_ == nullptr) {
     throw FmuCallError(name_ + ": fmi2Instantiate of " + fmu_->file().string() + " failed" +
                            (last_message_.empty() ? "" : ": " + last_message_),

@@ -1,0 +1,169 @@
+"""The aerowrench .ssp systems in FMPy (0.3.32), two ways, for scripts/bench and the tests.
+
+simulate(): fmpy.ssp.simulation.simulate_ssp (always Jacobi) with the SSD's parameter bindings
+passed as its parameter_set, which it needs because it ignores the bindings. Two gaps of
+simulate_ssp are bridged by wrapping its module functions for the duration of the call:
+- it cannot set String parameters (design, controller, reference, allocator): set_value gains
+  String (fmi2SetString) and reads Boolean literals ("true"/"false"; it took any string as true);
+- it starts every input at 0.0, so the controller's first step would see the quaternion 0 and
+  fail: each connected input starts at its source's initial output instead, as in the master.
+With these, its outputs equal `aerowrench-cosim --algorithm jacobi` shifted by one row (it
+labels the outputs after the step [t_i, t_i+1] with t_i).
+
+gauss_seidel_loop(): a plain Python loop over fmpy's FMU2Slave in the master's Gauss-Seidel
+order (SSD component order), exchanging only the connected values and recording nothing.
+"""
+import contextlib
+import os
+import tempfile
+
+import fmpy.ssp.simulation as fmpy_ssp
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
+
+
+def bindings(ssp):
+    """{"<component>.<variable>": text} from the SSD's parameter bindings (system level wins)."""
+    ssd = read_ssd(ssp)
+    values = {}
+    for component in ssd.system.elements:
+        for binding in component.parameterBindings:
+            for parameter_set in binding.parameterValues:
+                for p in parameter_set.parameters:
+                    values[f"{component.name}.{binding.prefix or ''}{p.name}"] = p.value
+    for binding in ssd.system.parameterBindings:
+        for parameter_set in binding.parameterValues:
+            for p in parameter_set.parameters:
+                values[f"{binding.prefix or ''}{p.name}"] = p.value
+    return values
+
+
+def parameter_set(ssp):
+    return ParameterSet(parameters=[Parameter(name=n, value=v) for n, v in bindings(ssp).items()])
+
+
+def _boolean(value):
+    if isinstance(value, str):
+        if value not in ("true", "false", "1", "0"):
+            raise ValueError(f"'{value}' is not a Boolean")
+        return value in ("true", "1")
+    return bool(value)
+
+
+def _set(fmu, variable, value):
+    """Sets one start value or parameter of an FMU2Slave from its SSD text or a number."""
+    vr = [variable.valueReference]
+    if variable.type == "Real":
+        fmu.setReal(vr, [float(value)])
+    elif variable.type in ("Integer", "Enumeration"):
+        fmu.setInteger(vr, [int(value)])
+    elif variable.type == "Boolean":
+        fmu.setBoolean(vr, [_boolean(value)])
+    elif variable.type == "String":
+        fmu.setString(vr, [str(value)])
+    else:
+        raise ValueError(f"{variable.name}: unsupported type {variable.type}")
+
+
+@contextlib.contextmanager
+def _bridged_simulate_ssp():
+    original = fmpy_ssp.set_value, fmpy_ssp.get_connections, fmpy_ssp.instantiate_fmu
+    state = {"connections": [], "ready": []}
+
+    def set_value(component, name, value):
+        _set(component.fmu, component.variables[name], value)
+
+    def get_connections(system, connectors=None):
+        state["connections"] = original[1](system, connectors)
+        state["ready"] = []
+        return state["connections"]
+
+    def instantiate_fmu(component, *args, **kwargs):
+        original[2](component, *args, **kwargs)
+        state["ready"].append(component)
+        for source, target in state["connections"]:
+            if source.parent in state["ready"]:
+                target.value = fmpy_ssp.get_value(source.parent, source.name)
+
+    fmpy_ssp.set_value, fmpy_ssp.get_connections, fmpy_ssp.instantiate_fmu = (
+        set_value, get_connections, instantiate_fmu)
+    try:
+        yield
+    finally:
+        fmpy_ssp.set_value, fmpy_ssp.get_connections, fmpy_ssp.instantiate_fmu = original
+
+
+def simulate(ssp, stop_time, step_size):
+    """simulate_ssp on `ssp` with its bindings; a numpy record array (see the module docstring)."""
+    with _bridged_simulate_ssp():
+        return fmpy_ssp.simulate_ssp(str(ssp), stop_time=stop_time, step_size=step_size,
+                                     parameter_set=parameter_set(ssp))
+
+
+class _Component:
+    def __init__(self, name, fmu_file, folder):
+        self.name = name
+        self.model = read_model_description(fmu_file, validate=False)
+        self.variables = {v.name: v for v in self.model.modelVariables}
+        self.fmu = FMU2Slave(guid=self.model.guid, unzipDirectory=extract(fmu_file, unzipdir=folder),
+                             modelIdentifier=self.model.coSimulation.modelIdentifier, instanceName=name)
+
+    def vr(self, name):
+        return self.variables[name].valueReference
+
+
+def gauss_seidel_loop(ssp, stop_time, step_size):
+    """Runs `ssp` from 0 to stop_time in a Python loop (module docstring); returns
+    {"<component>.<output>": final value} of the connected outputs."""
+    ssd = read_ssd(str(ssp))
+    values = bindings(ssp)
+    with tempfile.TemporaryDirectory(prefix="aerowrench-fmpy-") as tmp:
+        extract(str(ssp), unzipdir=os.path.join(tmp, "ssp"))
+        components = [_Component(e.name, os.path.join(tmp, "ssp", e.source), os.path.join(tmp, e.name))
+                      for e in ssd.system.elements]
+        index = {c.name: i for i, c in enumerate(components)}
+        # Per target component: the connected (source component, source vrs, target vrs), Reals only.
+        links = {c.name: {} for c in components}
+        for k in ssd.system.connections:
+            source, target = components[index[k.startElement]], components[index[k.endElement]]
+            if source.variables[k.startConnector].type != "Real":
+                raise ValueError(f"{k.startElement}.{k.startConnector}: only Real connections")
+            group = links[target.name].setdefault(source.name, ([], []))
+            group[0].append(source.vr(k.startConnector))
+            group[1].append(target.vr(k.endConnector))
+
+        def send(target):
+            for source_name, (source_vrs, target_vrs) in links[target.name].items():
+                target.fmu.setReal(target_vrs, components[index[source_name]].fmu.getReal(source_vrs))
+
+        for c in components:
+            c.fmu.instantiate()
+            c.fmu.setupExperiment(startTime=0.0)
+            for name, value in values.items():
+                prefix, _, variable = name.partition(".")
+                if prefix == c.name:
+                    _set(c.fmu, c.variables[variable], value)
+        for c in components:
+            c.fmu.enterInitializationMode()
+        for c in components:
+            send(c)
+        for c in components:
+            c.fmu.exitInitializationMode()
+        steps = round(stop_time / step_size)
+        for k in range(steps):
+            t = k * step_size
+            for c in components:
+                send(c)
+                c.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step_size)
+        final = {}
+        for target in components:
+            for source_name, (source_vrs, _) in links[target.name].items():
+                source = components[index[source_name]]
+                names = {v.valueReference: v.name for v in source.model.modelVariables if v.type == "Real"}
+                for vr, value in zip(source_vrs, source.fmu.getReal(source_vrs)):
+                    final[f"{source.name}.{names[vr]}"] = value
+        for c in components:
+            c.fmu.terminate()
+            c.fmu.freeInstance()
+        return final
