@@ -1,5 +1,7 @@
 #include "aerowrench/optimise/config.hpp"
 
+#include "aerowrench/design/json_text.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -95,6 +97,11 @@ Design common_base(const Reader& r, double thrust_min, double thrust_max, double
     base.rotors.push_back(rotor);
   }
   if (!(thrust_min >= 0.0 && thrust_min < thrust_max)) r.fail("thrust limits", "need 0 <= thrust_min < thrust_max");
+  try {
+    validate_design(base, "the design this config describes");
+  } catch (const DesignError& e) {
+    r.fail("(derived design)", e.what());
+  }
   return base;
 }
 
@@ -110,13 +117,11 @@ std::uint64_t seed_of(const Reader& r) { return static_cast<std::uint64_t>(r.int
 }  // namespace
 
 nlohmann::json read_config_file(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path + ": cannot open the config file");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw ConfigError(path + ": not valid JSON: " + e.what());
-  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_json_text<ConfigError>(text.str(), path);
 }
 
 ParkKimConfig parse_park_kim_config(const nlohmann::json& j, const std::string& source) {
@@ -152,7 +157,7 @@ TognonConfig parse_tognon_config(const nlohmann::json& j, const std::string& sou
   const double lift = r.positive("lift_factor_N_per_Hz2");
   const double f_min = r.number("rotor_speed_min_Hz", 0.0, 1e5), f_max = r.positive("rotor_speed_max_Hz");
   if (!(f_min < f_max)) r.fail("rotor_speed_max_Hz", "must exceed rotor_speed_min_Hz");
-  c.base = common_base(r, lift * f_min * f_min, lift * f_max * f_max, r.number("drag_ratio_m", -1.0, 1.0),
+  c.base = common_base(r, lift * f_min * f_min, lift * f_max * f_max, r.number("drag_ratio_m", 0.0, 1.0),
                        lift / (4.0 * M_PI * M_PI));
   c.settings.restarts = r.integer("restarts", 1, 100000);
   c.settings.newton_iterations = r.integer("newton_iterations", 0, 100000);

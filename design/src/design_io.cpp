@@ -1,5 +1,6 @@
 // Reading and writing the design file (ARCHITECTURE.md "The design file").
 #include "aerowrench/design/design.hpp"
+#include "aerowrench/design/json_text.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -105,12 +106,7 @@ Eigen::Matrix<double, 6, 1> Design::hover_wrench_B() const {
 }
 
 Design parse_design(const std::string& json_text, const std::string& source) {
-  json root;
-  try {
-    root = json::parse(json_text);
-  } catch (const json::exception& e) {
-    throw DesignError(source + ": not valid JSON: " + e.what());
-  }
+  const json root = parse_json_text<DesignError>(json_text, source);
   if (!root.is_object()) fail(source, "(top level)", "must be a JSON object");
   const json& schema = require(root, "schema", source, "");
   if (!schema.is_string() || schema.get<std::string>() != kSchema)

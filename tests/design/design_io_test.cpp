@@ -142,6 +142,25 @@ TEST(DesignIo, OverflowingNumberIsRejected) {
   }
 }
 
+TEST(DesignIo, DeepNestingIsRefusedBeforeAnyRecursion) {
+  // Fuzzing found these: a value or an unknown key nested tens of thousands deep overflowed the
+  // stack in nlohmann's recursive dump and copy (tests/fuzz/corpus/fuzz_design_json/crash-*).
+  const std::string deep = std::string(60000, '[') + std::string(60000, ']');
+  for (const std::string& text : {"{\"mass\": " + deep + "}", "{\"schema\": \"aerowrench-design/1\", \"x\": " + deep + "}"}) {
+    try {
+      parse_design(text, "deep.json");
+      FAIL();
+    } catch (const DesignError& e) {
+      EXPECT_NE(std::string(e.what()).find("deep.json: not valid JSON: nested deeper than 64 levels"),
+                std::string::npos) << e.what();
+    }
+  }
+  // 64 levels are fine (an unknown key that deep survives a round trip).
+  nlohmann::json j = nlohmann::json::parse(table1_text());
+  j["deep"] = nlohmann::json::parse(std::string(63, '[') + std::string(63, ']'));
+  EXPECT_NO_THROW(parse_design(design_to_json(parse_design(j.dump(), "ok.json")), "ok.json"));
+}
+
 TEST(DesignIo, NotJsonIsNamed) {
   try {
     parse_design("{ not json", "broken.json");

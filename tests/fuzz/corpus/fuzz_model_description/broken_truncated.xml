@@ -1,0 +1,19 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Test-only FMU for the bundled master: a first-order lag (or integrator) with a step
+     counter, a Boolean threshold output, a String mode and an injectable fmi2Error. -->
+<fmiModelDescription fmiVersion="2.0" modelName="AwTestLag"
+    guid="{6b0f2c5e-aw01-4c1a-9d7e-test0lag0001}" generationTool="aerowrench tests"
+    variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="AwTestLag" canHandleVariableCommunicationStepSize="true"
+      canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true"/>
+  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.01"/>
+  <ModelVariables>
+    <ScalarVariable name="u" valueReference="0" causality="input" variability="continuous"
+        description="input (held over the step)"><Real start="0"/></ScalarVariable>
+    <ScalarVariable name="y" valueReference="1" causality="output" variability="continuous"
+        initial="calculated" description="state x"><Real/></ScalarVariable>
+    <ScalarVariable name="k" valueReference="2" causality="parameter" variability="fixed"
+        description="gain"><Real start="1"/></ScalarVariable>
+    <ScalarVariable name="tau" valueReference="3" causality="parameter" variability="fixed"
+        description="time constant [s]"><Real start="1"/></ScalarVariable>
+    <ScalarVaria
