@@ -42,7 +42,8 @@ add_library(aerowrench_cosim STATIC
   src/coupled_system.cpp
   src/stepping_scheme.cpp
   src/start_value.cpp
-  src/cosim_master.cpp)
+  src/cosim_master.cpp
+  src/lcm_log_reader.cpp)
 target_include_directories(aerowrench_cosim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(aerowrench_cosim
   PUBLIC aerowrench_fmi2_headers aerowrench_lcmtypes
@@ -52,7 +53,6 @@ add_executable(aerowrench-cosim src/main.cpp)
 target_link_libraries(aerowrench-cosim PRIVATE aerowrench_cosim)
 
 add_executable(aerowrench-lcm2csv src/lcm2csv_main.cpp)
-target_link_libraries(aerowrench-lcm2csv PRIVATE aerowrench_lcmtypes)
-target_include_directories(aerowrench-lcm2csv PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(aerowrench-lcm2csv PRIVATE aerowrench_cosim)
 
 install(TARGETS aerowrench-cosim aerowrench-lcm2csv RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

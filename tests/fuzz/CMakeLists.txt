@@ -14,7 +14,6 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "fuzzer-no-link")
 endif()
 
 set(aw_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-set(aw_master_src ${CMAKE_CURRENT_SOURCE_DIR}/../../fmu/master/src)
 set(AEROWRENCH_FUZZ_TARGETS "" CACHE INTERNAL "the libFuzzer targets")
 file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/known_failures.txt aw_known_failures REGEX "^fuzz_")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/known_failures.txt)
@@ -50,11 +49,7 @@ if(TARGET aerowrench_cosim)
   aw_add_fuzzer(fuzz_model_description fuzz_model_description.cpp LIBS aerowrench_cosim)
   aw_add_fuzzer(fuzz_ssd fuzz_ssd.cpp LIBS aerowrench_cosim)
   aw_add_fuzzer(fuzz_ssp_file fuzz_ssp_file.cpp LIBS aerowrench_cosim)
-  # aerowrench-lcm2csv has its reader in main(): the harness calls it under another name.
-  aw_add_fuzzer(fuzz_lcm_log fuzz_lcm_log.cpp ${aw_master_src}/lcm2csv_main.cpp LIBS aerowrench_lcmtypes)
-  target_include_directories(fuzz_lcm_log PRIVATE ${aw_master_src})
-  set_source_files_properties(${aw_master_src}/lcm2csv_main.cpp PROPERTIES
-    COMPILE_DEFINITIONS main=aw_lcm2csv_main)
+  aw_add_fuzzer(fuzz_lcm_log fuzz_lcm_log.cpp LIBS aerowrench_cosim)
 endif()
 
 add_custom_target(aerowrench_fuzzers DEPENDS ${AEROWRENCH_FUZZ_TARGETS})

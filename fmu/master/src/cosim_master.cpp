@@ -3,6 +3,7 @@
 #include "csv_writer.hpp"
 #include "drone_state_telemetry.hpp"
 #include "lcm_telemetry.hpp"
+#include "number_format.hpp"
 #include "progress_bar.hpp"
 #include "ssp_system.hpp"
 #include "start_value.hpp"
@@ -180,6 +181,13 @@ struct CoSimulation::Impl {
   long delay_steps(double seconds, const std::string& label) const {
     if (!std::isfinite(seconds) || seconds < 0.0) {
       throw std::invalid_argument("connection " + label + ": delay must be >= 0 s");
+    }
+    if (seconds / step > static_cast<double>(steps) + 0.5) {  // more steps than the run has
+      std::string message = "connection " + label + ": delay ";
+      append_number(message, seconds);
+      message += " s is longer than the run (";
+      append_number(message, stop - start);
+      throw std::invalid_argument(message + " s)");
     }
     const long m = std::lround(seconds / step);
     if (std::fabs(seconds - m * step) > 1e-9 * std::max(seconds, step)) {

@@ -7,7 +7,8 @@
 //   Gauss-Seidel, source stepped earlier:      u = y(t_{k+1-m})
 //   Gauss-Seidel, source later (or itself):    u = y(t_{k-m})
 // with m = round(delay / h) steps (nearest integer; a warning names the effective delay when
-// the delay is not a multiple of h) and y(t_j) = y(t_0) for j < 0.
+// the delay is not a multiple of h; m > N, a delay longer than the run, is an error) and
+// y(t_j) = y(t_0) for j < 0.
 #pragma once
 
 #include "fmu.hpp"

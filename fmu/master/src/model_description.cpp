@@ -2,6 +2,8 @@
 
 #include <pugixml.hpp>
 
+#include <charconv>
+#include <cstdint>
 #include <cstdio>
 #include <stdexcept>
 
@@ -37,6 +39,17 @@ Initial parse_initial(const std::string& text, const std::string& origin) {
   if (text == "approx") return Initial::Approx;
   if (text == "calculated") return Initial::Calculated;
   fail(origin, "unknown initial '" + text + "'");
+}
+
+// fmi2ValueReference: unsigned decimal, 0 .. 2^32 - 1.
+std::uint32_t parse_value_reference(const std::string& text, const std::string& origin) {
+  std::uint32_t value = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, error] = std::from_chars(text.data(), end, value);
+  if (text.empty() || error != std::errc() || ptr != end) {
+    fail(origin, "valueReference '" + text + "' is not an unsigned 32-bit integer");
+  }
+  return value;
 }
 
 // FMI 2.0 Sec. 2.2.7: the default of `initial` depends on causality and variability.
@@ -134,7 +147,7 @@ ModelDescription parse_model_description(const std::string& xml_text, const std:
     const std::string where = "variable '" + v.name + "'";
     const pugi::xml_attribute vr = sv.attribute("valueReference");
     if (!vr) fail(origin, where + " has no valueReference");
-    v.value_reference = vr.as_uint();
+    v.value_reference = parse_value_reference(vr.as_string(), origin + ": " + where);
     v.causality = parse_causality(sv.attribute("causality").as_string(), origin + ": " + where);
     v.variability =
         parse_variability(sv.attribute("variability").as_string(), origin + ": " + where);

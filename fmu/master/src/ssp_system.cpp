@@ -4,9 +4,10 @@
 
 #include <pugixml.hpp>
 
+#include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace aerowrench::cosim {
@@ -34,22 +35,39 @@ std::vector<pugi::xml_node> children(const pugi::xml_node& parent, const char* n
   return out;
 }
 
+// A text file of the system (.ssd, .ssv): a regular file of at most kMaxTextBytes.
 std::string read_text(const std::filesystem::path& file) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(file, error)) {
+    throw std::runtime_error(file.string() + " is not a regular file");
+  }
+  const std::uintmax_t size = std::filesystem::file_size(file, error);
+  if (error) throw std::runtime_error("cannot read the size of " + file.string());
+  if (size > kMaxTextBytes) {
+    throw std::runtime_error(file.string() + " has " + std::to_string(size) + " bytes, more than " +
+                             std::to_string(kMaxTextBytes) + " (64 MiB)");
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open " + file.string());
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  std::string text(static_cast<size_t>(size), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(size));
+  if (in.gcount() != static_cast<std::streamsize>(size)) {
+    throw std::runtime_error("cannot read " + file.string());
+  }
+  return text;
 }
 
 double parse_double(const std::string& text, const std::string& what) {
+  double value = 0.0;
   try {
     size_t used = 0;
-    const double value = std::stod(text, &used);
-    if (used == text.size()) return value;
+    value = std::stod(text, &used);
+    if (used != text.size()) throw std::invalid_argument(text);
   } catch (const std::exception&) {
+    throw std::runtime_error(what + ": '" + text + "' is not a number");
   }
-  throw std::runtime_error(what + ": '" + text + "' is not a number");
+  if (!std::isfinite(value)) throw std::runtime_error(what + ": '" + text + "' is not finite");
+  return value;
 }
 
 // The aerowrench annotation element <aw:NAME .../> under an element's ssc:Annotations.

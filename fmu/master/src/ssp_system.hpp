@@ -6,6 +6,7 @@
 
 #include "temp_dir.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -15,6 +16,8 @@
 namespace aerowrench::cosim {
 
 inline constexpr const char* kAnnotationType = "org.aerowrench.cosim";
+// Largest .ssd / .ssv file read; a ParameterBinding source must also be a regular file.
+inline constexpr std::uintmax_t kMaxTextBytes = std::uintmax_t{64} << 20;
 
 struct SspConnector {
   std::string name;
@@ -63,7 +66,7 @@ struct LoadedSystem {
 // Loads an .ssp (zip with SystemStructure.ssd at its root) or a bare .ssd. Throws
 // std::runtime_error naming the file and the cause; unsupported SSP features (nested
 // systems, connections to system connectors, parameter mappings, non-FMU components) are
-// reported as errors rather than ignored.
+// reported as errors rather than ignored. Numbers must be finite.
 LoadedSystem load_system(const std::filesystem::path& file);
 SspSystem parse_ssd(const std::string& xml_text, const std::filesystem::path& ssd_folder,
                     const std::string& origin);

@@ -36,7 +36,8 @@ bool is_zip_file(const std::filesystem::path& file) {
   return in.gcount() == 4 && magic[0] == 'P' && magic[1] == 'K' && magic[2] == 3 && magic[3] == 4;
 }
 
-void extract_zip(const std::filesystem::path& archive, const std::filesystem::path& destination) {
+void extract_zip(const std::filesystem::path& archive, const std::filesystem::path& destination,
+                 const ZipLimits& limits) {
   const std::string where = archive.string();
   int error_code = 0;
   std::unique_ptr<zip_t, ZipCloser> zip(zip_open(where.c_str(), ZIP_RDONLY, &error_code));
@@ -49,6 +50,11 @@ void extract_zip(const std::filesystem::path& archive, const std::filesystem::pa
   }
   std::filesystem::create_directories(destination);
   const zip_int64_t count = zip_get_num_entries(zip.get(), 0);
+  if (count > limits.max_entries) {
+    throw std::runtime_error("zip archive " + where + " has " + std::to_string(count) +
+                             " entries, more than " + std::to_string(limits.max_entries));
+  }
+  std::uint64_t total_bytes = 0;
   std::vector<char> buffer(1 << 16);
   for (zip_int64_t i = 0; i < count; ++i) {
     const char* raw_name = zip_get_name(zip.get(), static_cast<zip_uint64_t>(i), 0);
@@ -58,7 +64,8 @@ void extract_zip(const std::filesystem::path& archive, const std::filesystem::pa
     const std::string name = raw_name;
     const std::filesystem::path relative(name);
     if (escapes(relative)) {
-      throw std::runtime_error("zip archive " + where + " has an unsafe entry name '" + name + "'");
+      throw std::runtime_error("zip archive " + where + " has an unsafe entry name '" + name +
+                               "' (absolute or with a '..' component)");
     }
     const std::filesystem::path target = destination / relative;
     if (!name.empty() && name.back() == '/') {
@@ -81,6 +88,12 @@ void extract_zip(const std::filesystem::path& archive, const std::filesystem::pa
                                  zip_file_strerror(entry.get()));
       }
       if (n == 0) break;
+      total_bytes += static_cast<std::uint64_t>(n);
+      if (total_bytes > limits.max_total_bytes) {
+        throw std::runtime_error("zip archive " + where + " unpacks to more than " +
+                                 std::to_string(limits.max_total_bytes) + " bytes at entry '" +
+                                 name + "'");
+      }
       out.write(buffer.data(), n);
     }
     if (!out) throw std::runtime_error("cannot write " + target.string());

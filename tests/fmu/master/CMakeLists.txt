@@ -40,7 +40,10 @@ add_executable(master_unit_tests
   lcm_telemetry_test.cpp
   drone_state_telemetry_test.cpp
   master_options_test.cpp
-  start_value_test.cpp)
+  start_value_test.cpp
+  cosim_master_test.cpp
+  zip_archive_test.cpp
+  lcm_log_reader_test.cpp)
 target_link_libraries(master_unit_tests PRIVATE aerowrench_cosim GTest::gtest_main)
 target_compile_definitions(master_unit_tests PRIVATE
   AW_TEST_FMU="${aw_test_fmu}" AW_TEST_SSP="${aw_test_ssp}")

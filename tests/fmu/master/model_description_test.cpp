@@ -84,3 +84,25 @@ TEST(ModelDescription, RejectsBadInputNamingTheCause) {
                 .find("'a' has no valueReference"), std::string::npos);
   EXPECT_NE(message("<oops").find("file.xml: XML error"), std::string::npos);
 }
+
+// pugixml's as_uint() turns "abc" into 0; a bad valueReference must be an error instead.
+TEST(ModelDescription, ValueReferenceMustBeAnUnsigned32BitInteger) {
+  auto parse = [](const std::string& vr) {
+    return parse_model_description(
+        "<fmiModelDescription fmiVersion=\"2.0\" guid=\"g\"><CoSimulation modelIdentifier=\"m\"/>"
+        "<ModelVariables><ScalarVariable name=\"a\" valueReference=\"" + vr + "\"><Real/></ScalarVariable>"
+        "</ModelVariables></fmiModelDescription>", "file.xml");
+  };
+  EXPECT_EQ(parse("4294967295").variables.at(0).value_reference, 4294967295u);
+  EXPECT_EQ(parse("17").variables.at(0).value_reference, 17u);
+  for (const std::string bad : {"abc", "", "-1", "4294967296", "1.5", " 3", "3x", "+3"}) {
+    try {
+      parse(bad);
+      ADD_FAILURE() << "valueReference '" << bad << "' was accepted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("file.xml: variable 'a': valueReference '" + bad +
+                                           "' is not an unsigned 32-bit integer"),
+                std::string::npos) << e.what();
+    }
+  }
+}

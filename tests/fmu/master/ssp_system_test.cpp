@@ -1,7 +1,9 @@
 #include "ssp_system.hpp"
+#include "temp_dir.hpp"
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <stdexcept>
 
 using namespace aerowrench::cosim;
@@ -146,4 +148,64 @@ TEST(SspSystem, LoadsTheTestSspArchive) {
   EXPECT_TRUE(std::filesystem::is_regular_file(loaded.system.components[0].source));
   EXPECT_DOUBLE_EQ(*loaded.system.step_size, 0.01);
   EXPECT_THROW(load_system("/nonexistent.ssp"), std::runtime_error);
+}
+
+namespace {
+
+std::string bound_to(const std::string& source) {
+  return ssd(std::string("<ssd:Elements><ssd:Component name=\"a\" source=\"a.fmu\">"
+                         "<ssd:ParameterBindings><ssd:ParameterBinding source=\"") +
+             source + "\"/></ssd:ParameterBindings></ssd:Component></ssd:Elements>");
+}
+
+std::string error_in(const std::string& xml, const std::filesystem::path& folder) {
+  try {
+    parse_ssd(xml, folder, "sys.ssd");
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+// An .ssv source is read only when it is a regular file of at most 64 MiB (fuzz input
+// crash-ssd-ssv-dev-zero.ssd read /dev/zero until out of memory).
+TEST(SspSystem, ParameterSourceMustBeASmallRegularFile) {
+  EXPECT_NE(error_of(bound_to("/dev/zero")).find("/dev/zero is not a regular file"), std::string::npos);
+  TempDir dir;
+  std::filesystem::create_directory(dir.path() / "folder.ssv");
+  EXPECT_NE(error_in(bound_to("folder.ssv"), dir.path()).find("folder.ssv is not a regular file"),
+            std::string::npos);
+  const std::filesystem::path big = dir.path() / "big.ssv";
+  std::ofstream(big).put('<');
+  std::filesystem::resize_file(big, kMaxTextBytes + 1);  // sparse: no 64 MiB written
+  EXPECT_NE(error_in(bound_to("big.ssv"), dir.path())
+                .find((dir.path() / "big.ssv").string() + " has 67108865 bytes, more than 67108864 (64 MiB)"),
+            std::string::npos);
+  std::ofstream(dir.path() / "ok.ssv")
+      << "<ssv:ParameterSet xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" "
+         "version=\"1.0\" name=\"p\"><ssv:Parameters><ssv:Parameter name=\"k\"><ssv:Real value=\"2.5\"/>"
+         "</ssv:Parameter></ssv:Parameters></ssv:ParameterSet>";
+  const SspSystem s = parse_ssd(bound_to("ok.ssv"), dir.path(), "sys.ssd");
+  ASSERT_EQ(s.parameters.size(), 1u);
+  EXPECT_EQ(s.parameters[0].variable, "k");
+  EXPECT_EQ(s.parameters[0].value, "2.5");
+}
+
+TEST(SspSystem, NumbersMustBeFinite) {
+  const auto delayed = [](const std::string& delay) {
+    return ssd(std::string(kElements) + "<ssd:Connections><ssd:Connection startElement=\"plant\" "
+               "startConnector=\"x\" endElement=\"plant2\" endConnector=\"u\"><ssd:Annotations>"
+               "<ssc:Annotation type=\"org.aerowrench.cosim\"><Connection delay=\"" + delay +
+               "\"/></ssc:Annotation></ssd:Annotations></ssd:Connection></ssd:Connections>");
+  };
+  for (const std::string bad : {"nan", "NAN", "inf", "-inf", "infinity"}) {
+    EXPECT_NE(error_of(delayed(bad)).find("delay: '" + bad + "' is not finite"), std::string::npos) << bad;
+  }
+  EXPECT_NE(error_of(delayed("1e999")).find("'1e999' is not a number"), std::string::npos);
+  EXPECT_DOUBLE_EQ(*parse_ssd(delayed("0.25"), "/base", "sys.ssd").connections.at(0).delay_s, 0.25);
+  EXPECT_NE(error_of(ssd(kElements, "<ssd:DefaultExperiment stopTime=\"inf\"/>"))
+                .find("DefaultExperiment stopTime: 'inf' is not finite"),
+            std::string::npos);
 }

@@ -177,6 +177,34 @@ def test_lcm_file_log_round_trips_to_the_csv(tmp_path):
     assert back20.read_text().splitlines() == [lines[0]] + lines[1::5]
 
 
+def test_lcm2csv_keeps_the_rows_before_a_bad_event(tmp_path):
+    """A log cut inside its last event (B at t = 1 s): exit status 2, the error names the
+    event's byte offset, and every row before it is written (t = 1 s with A's cells only)."""
+    log = tmp_path / "run20.lcmlog"
+    csv, _ = run(tmp_path, "--lcm", f"file://{log}?mode=w", "--lcm-rate", "20")
+    data = log.read_bytes()
+    last_event = data.rfind(b"\xed\xa1\xda\x01")
+    log.write_bytes(data[:-10])
+    back = tmp_path / "back.csv"
+    proc = subprocess.run([LCM2CSV, str(log), "-o", str(back)], capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 2
+    assert f"event at byte offset {last_event}: data length" in proc.stderr
+    assert "beyond the end of the file (the rows before it were written)" in proc.stderr
+    expected = csv.read_text().splitlines()
+    expected = [expected[0]] + expected[1::5]
+    received = back.read_text().splitlines()
+    assert received[:-1] == expected[:-1]
+    header = expected[0].split(",")
+    last = expected[-1].split(",")
+    assert received[-1].split(",") == [v if not h.startswith("B.") else "" for h, v in zip(header, last)]
+    # No row was read at all: the error, and no output file.
+    log.write_bytes(data[:20])
+    empty = tmp_path / "empty.csv"
+    proc = subprocess.run([LCM2CSV, str(log), "-o", str(empty)], capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 2 and "event at byte offset 0: truncated event header" in proc.stderr
+    assert not empty.exists()
+
+
 def test_lcm_udpm_inside_a_private_network_namespace(tmp_path):
     """udpm:// on the loopback of a network namespace made for the test (nothing leaves it);
     lcm-logger records, aerowrench-lcm2csv converts. UDP may drop messages of a run faster
