@@ -12,6 +12,7 @@ add_library(aerowrench_controller
   src/bounded_min_norm_allocator.cpp
   src/allocator_factory.cpp
   src/so3.cpp
+  src/model_feedforward.cpp
   src/quintic.cpp
   src/references.cpp
   src/pose_controller.cpp

@@ -10,6 +10,12 @@ namespace aerowrench::controller {
 void require_in_range(const Eigen::Ref<const Eigen::VectorXd>& value, const std::string& name,
                       double lo, double hi);
 void require_finite_vector(const Eigen::Ref<const Eigen::VectorXd>& value, const std::string& name);
+// validate(gains) (ControllerError naming the gain), then gains: for constructor initialisers.
+template <class Gains>
+const Gains& validated(const Gains& gains) {
+  validate(gains);
+  return gains;
+}
 // Clamp each entry of v to +-limit.
 void clamp_symmetric(Eigen::Vector3d& v, const Eigen::Vector3d& limit);
 

@@ -1,6 +1,7 @@
 #include "aerowrench/controller/hybrid_controller.hpp"
 
 #include "gain_checks.hpp"
+#include "model_feedforward.hpp"
 #include "so3.hpp"
 
 #include <limits>
@@ -25,13 +26,6 @@ void validate(const HybridGains& g) {
   require_in_range(g.integral_limit_moment, "hybrid_gains.integral_limit_moment", 0.0, kInf);
 }
 
-namespace {
-const HybridGains& validated(const HybridGains& g) {
-  validate(g);
-  return g;
-}
-}  // namespace
-
 HybridController::HybridController(const Design& design, const HybridGains& gains)
     : gains_(validated(gains)),
       mass_kg_(design.mass_kg),
@@ -53,8 +47,6 @@ void HybridController::set_integrators(const IntegratorState& x) {
 
 Wrench HybridController::update(const Reference& ref, const VehicleState& x, double dt_s) {
   const Eigen::Matrix3d& R = x.R_WB;
-  const Eigen::Matrix3d R_d = ref.q_WB.toRotationMatrix();
-  const Eigen::Matrix3d R_rel = R.transpose() * R_d;
 
   // Wrench control, eq. 26 (+ the velocity damping of hybrid_controller.hpp).
   const Eigen::Vector3d f_d_W = ref.contact_wrench_d.head<3>();
@@ -72,17 +64,14 @@ Wrench HybridController::update(const Reference& ref, const VehicleState& x, dou
                                 gains_.ki_moment.cwiseProduct(state_.integral_moment);
 
   // Pose control, eqs. 27-28.
+  const ModelFeedforward ff = model_feedforward(mass_kg_, gravity_mps2_, inertia_B_, ref, x);
   const Eigen::Vector3d e_t = x.p_W - ref.p_W;
   const Eigen::Vector3d de_t = x.v_W - ref.v_W;
-  const Eigen::Vector3d e_r = rotation_error(R_d, R);
-  const Eigen::Vector3d omega_d = R_rel * ref.omega_B;
-  const Eigen::Vector3d e_omega = x.omega_B - omega_d;
-  const Eigen::Vector3d alpha_ff = R_rel * ref.alpha_B - x.omega_B.cross(omega_d);
-  const Eigen::Vector3d f_p = mass_kg_ * (ref.a_W + gravity_mps2_ * Eigen::Vector3d::UnitZ()) -
-                              gains_.kp_position.cwiseProduct(e_t) -
+  const Eigen::Vector3d e_r = rotation_error(ff.R_d, R);
+  const Eigen::Vector3d e_omega = x.omega_B - ff.omega_d_B;
+  const Eigen::Vector3d f_p = ff.force_W - gains_.kp_position.cwiseProduct(e_t) -
                               gains_.kd_position.cwiseProduct(de_t);
-  const Eigen::Vector3d tau_p = x.omega_B.cross(inertia_B_ * x.omega_B) + inertia_B_ * alpha_ff -
-                                gains_.kp_attitude.cwiseProduct(e_r) -
+  const Eigen::Vector3d tau_p = ff.torque_B - gains_.kp_attitude.cwiseProduct(e_r) -
                                 gains_.kd_attitude.cwiseProduct(e_omega);
 
   // Selection, eq. 25, and the tool-offset compensation, eq. 29.

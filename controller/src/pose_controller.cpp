@@ -1,6 +1,7 @@
 #include "aerowrench/controller/pose_controller.hpp"
 
 #include "gain_checks.hpp"
+#include "model_feedforward.hpp"
 #include "so3.hpp"
 
 #include <limits>
@@ -18,13 +19,6 @@ void validate(const PoseGains& g) {
   require_in_range(g.integral_limit_position, "pose_gains.integral_limit_position", 0.0, kInf);
   require_in_range(g.integral_limit_attitude, "pose_gains.integral_limit_attitude", 0.0, kInf);
 }
-
-namespace {
-const PoseGains& validated(const PoseGains& g) {
-  validate(g);
-  return g;
-}
-}  // namespace
 
 PoseController::PoseController(const Design& design, const PoseGains& gains)
     : gains_(validated(gains)),
@@ -47,29 +41,24 @@ void PoseController::set_integrators(const IntegratorState& x) {
 
 Wrench PoseController::update(const Reference& ref, const VehicleState& x, double dt_s) {
   const Eigen::Matrix3d& R = x.R_WB;
-  const Eigen::Matrix3d R_d = ref.q_WB.toRotationMatrix();
-  const Eigen::Matrix3d R_rel = R.transpose() * R_d;
+  const ModelFeedforward ff = model_feedforward(mass_kg_, gravity_mps2_, inertia_B_, ref, x);
 
   const Eigen::Vector3d e_p = ref.p_W - x.p_W;
   const Eigen::Vector3d de_p = ref.v_W - x.v_W;
-  const Eigen::Vector3d e_R = rotation_error(R, R_d);
-  const Eigen::Vector3d omega_d = R_rel * ref.omega_B;  // desired angular velocity in body axes
-  const Eigen::Vector3d de_R = omega_d - x.omega_B;
-  const Eigen::Vector3d alpha_ff = R_rel * ref.alpha_B - x.omega_B.cross(omega_d);
+  const Eigen::Vector3d e_R = rotation_error(R, ff.R_d);
+  const Eigen::Vector3d de_R = ff.omega_d_B - x.omega_B;
 
   state_.integral_position += dt_s * e_p;
   state_.integral_attitude += dt_s * e_R;
   clamp_symmetric(state_.integral_position, gains_.integral_limit_position);
   clamp_symmetric(state_.integral_attitude, gains_.integral_limit_attitude);
 
-  const Eigen::Vector3d f_W =
-      mass_kg_ * (ref.a_W + gravity_mps2_ * Eigen::Vector3d::UnitZ()) +
-      gains_.kp_position.cwiseProduct(e_p) + gains_.kd_position.cwiseProduct(de_p) +
-      gains_.ki_position.cwiseProduct(state_.integral_position);
-  const Eigen::Vector3d tau_B =
-      inertia_B_ * alpha_ff + x.omega_B.cross(inertia_B_ * x.omega_B) +
-      gains_.kp_attitude.cwiseProduct(e_R) + gains_.kd_attitude.cwiseProduct(de_R) +
-      gains_.ki_attitude.cwiseProduct(state_.integral_attitude);
+  const Eigen::Vector3d f_W = ff.force_W + gains_.kp_position.cwiseProduct(e_p) +
+                              gains_.kd_position.cwiseProduct(de_p) +
+                              gains_.ki_position.cwiseProduct(state_.integral_position);
+  const Eigen::Vector3d tau_B = ff.torque_B + gains_.kp_attitude.cwiseProduct(e_R) +
+                                gains_.kd_attitude.cwiseProduct(de_R) +
+                                gains_.ki_attitude.cwiseProduct(state_.integral_attitude);
 
   Wrench w;
   w << R.transpose() * f_W, tau_B;

@@ -9,6 +9,7 @@ add_library(aerowrench_optimise
   clp_lp.cpp
   verification.cpp
   ipopt_runner.cpp
+  started_nlp.cpp
   park_kim_nlp.cpp
   park_kim.cpp
   tognon_nlp.cpp

@@ -23,11 +23,11 @@ bool in_subset(const S& s, int i) {
 }  // namespace
 
 ParkKimNlp::ParkKimNlp(RotorGeometry geometry, RequiredWrenchSet rw, double epsilon, Eigen::VectorXd start)
-    : n_(geometry.rotor_count()), geometry_(std::move(geometry)), rw_(std::move(rw)), epsilon_(epsilon),
-      start_(std::move(start)) {
+    : StartedNlp(std::move(start)), n_(geometry.rotor_count()), geometry_(std::move(geometry)), rw_(std::move(rw)),
+      epsilon_(epsilon) {
   if (n_ < 6 || n_ > 12) throw std::invalid_argument("Park & Kim problem: needs 6..12 rotors");
   if (!(epsilon_ > 0.0)) throw std::invalid_argument("Park & Kim problem: smoothing epsilon must be > 0 (eq. 23)");
-  if (start_.size() != 4 * n_) throw std::invalid_argument("Park & Kim problem: start must hold 4 n values");
+  if (start_point().size() != 4 * n_) throw std::invalid_argument("Park & Kim problem: start must hold 4 n values");
   std::vector<int> index{0, 1, 2, 3, 4};
   while (true) {
     subsets_.push_back(Subset{index, Eigen::Matrix<double, 6, 1>::Zero(), Eigen::Matrix<double, 6, 5>::Zero()});
@@ -141,12 +141,6 @@ bool ParkKimNlp::get_bounds_info(Ipopt::Index, Ipopt::Number* x_l, Ipopt::Number
   return true;
 }
 
-bool ParkKimNlp::get_starting_point(Ipopt::Index n, bool, Ipopt::Number* x, bool, Ipopt::Number*, Ipopt::Number*,
-                                    Ipopt::Index, bool, Ipopt::Number*) {
-  for (int i = 0; i < n; ++i) x[i] = start_(i);
-  return true;
-}
-
 bool ParkKimNlp::eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& obj_value) {
   obj_value = 0.0;
   for (int i = 0; i < n_; ++i) obj_value += std::pow(std::max(0.0, x[3 * n_ + i]), 1.5);
@@ -210,13 +204,6 @@ bool ParkKimNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, 
                                        Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
                                        Ipopt::IpoptCalculatedQuantities*) {
   return iter < prune_after_ || obj_value <= prune_bound_;
-}
-
-void ParkKimNlp::finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number*,
-                                   const Ipopt::Number*, Ipopt::Index, const Ipopt::Number*, const Ipopt::Number*,
-                                   Ipopt::Number obj_value, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
-  solution_ = Eigen::Map<const Eigen::VectorXd>(x, n);
-  solution_objective_ = obj_value;
 }
 
 }  // namespace aerowrench::optimise

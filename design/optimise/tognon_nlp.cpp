@@ -8,9 +8,9 @@
 namespace aerowrench::optimise {
 
 TognonNlp::TognonNlp(RotorGeometry geometry, Eigen::VectorXd start, int stall_iterations)
-    : n_(geometry.rotor_count()), geometry_(std::move(geometry)), start_(std::move(start)),
+    : StartedNlp(std::move(start)), n_(geometry.rotor_count()), geometry_(std::move(geometry)),
       stall_iterations_(stall_iterations) {
-  if (start_.size() != 3 * n_) throw std::invalid_argument("Tognon problem: start must hold 3 n values");
+  if (start_point().size() != 3 * n_) throw std::invalid_argument("Tognon problem: start must hold 3 n values");
 }
 
 bool TognonNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
@@ -31,12 +31,6 @@ bool TognonNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Numbe
   }
   for (int i = 0; i < n_; ++i) g_l[i] = g_u[i] = 1.0;
   for (int k = 0; k < 6; ++k) g_l[n_ + k] = g_u[n_ + k] = 0.0;
-  return true;
-}
-
-bool TognonNlp::get_starting_point(Ipopt::Index n, bool, Ipopt::Number* x, bool, Ipopt::Number*, Ipopt::Number*,
-                                   Ipopt::Index, bool, Ipopt::Number*) {
-  for (int i = 0; i < n; ++i) x[i] = start_(i);
   return true;
 }
 
@@ -112,13 +106,6 @@ bool TognonNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, I
                                       Ipopt::IpoptCalculatedQuantities*) {
   iteration_ = iter;
   return best_.size() == 0 || iter - best_iteration_ <= stall_iterations_;
-}
-
-void TognonNlp::finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number*,
-                                  const Ipopt::Number*, Ipopt::Index, const Ipopt::Number*, const Ipopt::Number*,
-                                  Ipopt::Number obj_value, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
-  solution_ = Eigen::Map<const Eigen::VectorXd>(x, n);
-  solution_objective_ = obj_value;
 }
 
 }  // namespace aerowrench::optimise

@@ -21,6 +21,12 @@ set_target_properties(aerowrench_fmu_glue aerowrench_fmu_glue_core PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/add_fmu.cmake)
+# What both FMUs pack: every reference design, and as resources/design.json the optimised
+# Park & Kim design (or Table I while the optimiser has not written it).
+file(GLOB designs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/design/designs/*.json)
+set(AEROWRENCH_FMU_DESIGNS "${designs}" CACHE INTERNAL "design files packed into every FMU")
+set(AEROWRENCH_FMU_DEFAULT_DESIGNS ${PROJECT_SOURCE_DIR}/design/designs/park_kim_optimised.json
+    ${PROJECT_SOURCE_DIR}/design/designs/park_kim_table1.json CACHE INTERNAL "resources/design.json candidates")
 
 # The `design` parameter of both FMUs (path resolution against resources/, loading, checks).
 add_library(aerowrench_fmu_design STATIC src/design_parameter.cpp)

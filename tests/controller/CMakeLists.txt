@@ -4,8 +4,10 @@ add_executable(controller_tests
   pose_controller_test.cpp
   hybrid_controller_test.cpp
   flight_controller_test.cpp
+  integrator_state_test.cpp
   closed_loop_test.cpp
 )
-target_link_libraries(controller_tests PRIVATE aerowrench::controller GTest::gtest_main)
+target_link_libraries(controller_tests PRIVATE aerowrench::controller aerowrench_allocation_counter
+  GTest::gtest_main)
 target_compile_definitions(controller_tests PRIVATE AEROWRENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(controller_tests DISCOVERY_TIMEOUT 60)

@@ -1,7 +1,7 @@
 // Closed loop with the test's own rigid body: Tognon's trajectory with the printed n = 7 design
 // (Sec. VII), and Park & Kim's contact scenario against an ideal spring wall (Sec. IV-B), 1 kHz.
 #include "aerowrench/controller/flight_controller.hpp"
-#include "rigid_body.hpp"
+#include "closed_loop_support.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -12,23 +12,6 @@ namespace aerowrench::controller {
 namespace {
 
 constexpr double kTognonV = 9.9e-4;  // N/Hz^2, T = v f^2
-
-ControllerSensors sense(const test::BodyState& s) {
-  ControllerSensors c;
-  c.p_W = s.p_W;
-  c.v_W = s.v_W;
-  c.q_WB = s.q_WB;
-  c.omega_B = s.omega_B;
-  return c;
-}
-
-test::RigidBody body_of(const Design& d) {
-  test::RigidBody b;
-  b.mass = d.mass_kg;
-  b.gravity = d.gravity_mps2;
-  b.inertia = d.inertia_B_kgm2;
-  return b;
-}
 
 struct TrackingFigures {
   double max_position_error_m = 0.0;
@@ -46,14 +29,14 @@ TrackingFigures fly_tognon(AllocatorKind allocator) {
   p.reference.kind = ReferenceKind::kTognonTrajectory;
   FlightController fc(d, p);
   const Eigen::MatrixXd F = allocation_matrix(d);
-  const test::RigidBody body = body_of(d);
+  const test::RigidBody body = test::body_of(d);
   test::BodyState s;  // starts on the reference: origin, identity, at rest
   const double dt = 1e-3;
   const int steps = static_cast<int>(std::lround((p.reference.tognon.duration_s + 2.0) / dt));
   TrackingFigures fig;
   for (int k = 0; k < steps; ++k) {
     const double t = k * dt;
-    const ControllerCommand cmd = fc.step(t, dt, sense(s));
+    const ControllerCommand cmd = fc.step(t, dt, test::sense(s));
     fig.max_position_error_m = std::max(fig.max_position_error_m, (cmd.reference.p_W - s.p_W).norm());
     fig.max_attitude_error_deg =
         std::max(fig.max_attitude_error_deg, cmd.reference.q_WB.angularDistance(s.q_WB) * 180.0 / M_PI);
@@ -123,7 +106,7 @@ TEST(ClosedLoop, PoseControllerRecoversFromAnOffset) {
   const FlightControllerParams p;
   FlightController fc(d, p);
   const Eigen::MatrixXd F = allocation_matrix(d);
-  const test::RigidBody body = body_of(d);
+  const test::RigidBody body = test::body_of(d);
   test::BodyState s;
   const Eigen::Vector3d p0(0.2, -0.1, 0.1);
   s.p_W = p0;
@@ -136,7 +119,7 @@ TEST(ClosedLoop, PoseControllerRecoversFromAnOffset) {
       p_at_8 = s.p_W;
       attitude_at_8 = s.q_WB.angularDistance(Eigen::Quaterniond::Identity()) * 180.0 / M_PI;
     }
-    const ControllerCommand cmd = fc.step(k * dt, dt, sense(s));
+    const ControllerCommand cmd = fc.step(k * dt, dt, test::sense(s));
     ASSERT_FALSE(cmd.saturated);
     const Eigen::VectorXd u = cmd.thrust_cmd_N;
     s = body.step(s, Wrench(F * u), dt);
@@ -165,7 +148,7 @@ TEST(ClosedLoop, PoseControllerRejectsTheReportDisturbance) {
   p.reference.kind = ReferenceKind::kTognonTrajectory;
   FlightController fc(d, p);
   const Eigen::MatrixXd F = allocation_matrix(d);
-  test::RigidBody body = body_of(d);
+  test::RigidBody body = test::body_of(d);
   double t = 0.0;
   body.contact_point_B = d.rotors[6].position_B_m;
   body.contact_force_W = [&t](const test::BodyState&) {
@@ -176,7 +159,7 @@ TEST(ClosedLoop, PoseControllerRejectsTheReportDisturbance) {
   double peak = 0.0, at_10 = 0.0, after_25 = 0.0;
   for (int k = 0; k < 30000; ++k) {
     t = k * dt;
-    const ControllerCommand cmd = fc.step(t, dt, sense(s));
+    const ControllerCommand cmd = fc.step(t, dt, test::sense(s));
     const double e = (cmd.reference.p_W - s.p_W).norm();
     if (t < 10.0) peak = std::max(peak, e);
     if (k == 9999) at_10 = e;
@@ -217,7 +200,7 @@ ContactFigures push_wall(double contact_N) {
   const double stiffness = 5000.0;  // N/m
   const Eigen::Vector3d tool_B = p.hybrid_gains.tool_offset_B_m;
   const double x_wall = p.reference.contact.p_W.x() + tool_B.x();
-  test::RigidBody body = body_of(d);
+  test::RigidBody body = test::body_of(d);
   body.contact_point_B = tool_B;
   auto penetration = [&](const test::BodyState& s) {
     return std::max(0.0, (s.p_W + s.q_WB.toRotationMatrix() * tool_B).x() - x_wall);
@@ -231,7 +214,7 @@ ContactFigures push_wall(double contact_N) {
   ContactFigures fig;
   for (int k = 0; k <= 25000; ++k) {
     const double t = k * dt;
-    ControllerSensors c = sense(s);
+    ControllerSensors c = test::sense(s);
     // The sensor reads what the tool exerts on the wall, in body axes.
     const double contact_now_N = stiffness * penetration(s);
     c.ft_force_B = s.q_WB.toRotationMatrix().transpose() * Eigen::Vector3d(contact_now_N, 0, 0);

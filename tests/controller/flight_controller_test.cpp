@@ -2,26 +2,13 @@
 // and no heap allocation in step().
 #include "aerowrench/controller/error.hpp"
 #include "aerowrench/controller/flight_controller.hpp"
+#include "allocation_counter.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
-#include <atomic>
-#include <cstdlib>
+#include <cmath>
 #include <limits>
-#include <new>
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// Counts every heap allocation of this test binary.
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include <string>
 
 namespace aerowrench::controller {
 namespace {
@@ -93,30 +80,6 @@ TEST(FlightController, BadInputNamesTheCauseAndLeavesTheStateAlone) {
   EXPECT_EQ(fc.step(0.0, 0.01, s).wrench_cmd_B, fresh.step(0.0, 0.01, s).wrench_cmd_B);
 }
 
-// The integrators are the whole state: copying them into a fresh controller reproduces the steps.
-TEST(FlightController, IntegratorStateRoundTrip) {
-  for (ControllerKind kind : {ControllerKind::kPose, ControllerKind::kHybrid}) {
-    FlightControllerParams p;
-    p.controller = kind;
-    p.reference.kind = ReferenceKind::kContactProfile;
-    const Design d = test::tognon_n7();
-    FlightController a(d, p), b(d, p);
-    ControllerSensors s;
-    s.p_W = Eigen::Vector3d(0.1, -0.05, 0.02);
-    s.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()));
-    s.ft_force_B = Eigen::Vector3d(3.0, 0.0, 0.0);
-    for (int k = 0; k < 700; ++k) a.step(0.01 * k, 0.01, s);
-    EXPECT_GT(a.integrators().norm(), 0.0) << to_string(kind);
-    b.set_integrators(a.integrators());
-    EXPECT_EQ(b.integrators(), a.integrators());
-    for (int k = 700; k < 710; ++k)
-      EXPECT_EQ(a.step(0.01 * k, 0.01, s).wrench_cmd_B, b.step(0.01 * k, 0.01, s).wrench_cmd_B);
-    IntegratorState bad = IntegratorState::Zero();
-    bad[4] = std::nan("");
-    EXPECT_THROW(b.set_integrators(bad), ControllerError);
-  }
-}
-
 TEST(FlightController, ParameterErrorsAtConstruction) {
   FlightControllerParams p;
   p.allocator = AllocatorKind::kNullSpaceShift;
@@ -139,6 +102,13 @@ TEST(FlightController, ParameterErrorsAtConstruction) {
   EXPECT_THROW(FlightController(broken, FlightControllerParams()), DesignError);
 }
 
+// The counter behind StepDoesNotAllocate sees an allocation (a std::string beyond the small buffer).
+TEST(FlightController, AllocationCounterCountsOperatorNew) {
+  const long before = aerowrench::test::allocation_count();
+  const std::string text(100, 'x');
+  EXPECT_EQ(aerowrench::test::allocation_count() - before, 1) << text.size();
+}
+
 TEST(FlightController, StepDoesNotAllocate) {
   for (ControllerKind controller : {ControllerKind::kPose, ControllerKind::kHybrid}) {
     for (AllocatorKind allocator : {AllocatorKind::kPseudoInverse, AllocatorKind::kNullSpaceShift,
@@ -155,7 +125,7 @@ TEST(FlightController, StepDoesNotAllocate) {
         s.v_W = Eigen::Vector3d(0.5, 0.0, -0.3);
         s.ft_force_B = Eigen::Vector3d(10.0, 0.0, 0.0);
         s.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(2.0, Eigen::Vector3d(1, 1, 0).normalized()));
-        const long before = g_allocations.load();
+        const long before = aerowrench::test::allocation_count();
         double sink = 0.0;
         for (int k = 0; k < 200; ++k) {
           s.omega_B = Eigen::Vector3d(0.01 * k, -0.5, 0.2);
@@ -163,7 +133,7 @@ TEST(FlightController, StepDoesNotAllocate) {
           s.p_W.x() = (k % 7 == 0) ? 50.0 : 0.3;
           sink += fc.step(0.01 * k, 0.001, s).thrust_cmd_N.sum();
         }
-        EXPECT_EQ(g_allocations.load() - before, 0)
+        EXPECT_EQ(aerowrench::test::allocation_count() - before, 0)
             << to_string(controller) << " / " << to_string(allocator) << " / " << to_string(reference);
         EXPECT_TRUE(std::isfinite(sink));
       }

@@ -8,6 +8,7 @@ add_executable(plant_tests
   plant_params_test.cpp
   no_allocation_test.cpp
 )
-target_link_libraries(plant_tests PRIVATE aerowrench::plant GTest::gtest_main Threads::Threads)
+target_link_libraries(plant_tests PRIVATE aerowrench::plant aerowrench_allocation_counter GTest::gtest_main
+  Threads::Threads)
 target_compile_definitions(plant_tests PRIVATE AEROWRENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(plant_tests DISCOVERY_TIMEOUT 60)

@@ -1,25 +1,11 @@
 // The stepping loop allocates nothing on the heap (C++ operator new is counted here; ODE's own
 // allocator reuses its step arena once it has grown).
 #include "aerowrench/plant/plant.hpp"
+#include "allocation_counter.hpp"
 #include "plant_test_support.hpp"
 
 #include <Eigen/Dense>
-#include <atomic>
-#include <cstdlib>
 #include <gtest/gtest.h>
-#include <new>
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace aerowrench {
 namespace {
@@ -40,12 +26,12 @@ TEST(NoAllocation, SteppingInContactWithNoiseAllocatesNothing) {
   Plant plant(design, params);
   const RotorVector command = params.initial.thrust_N;
   ASSERT_EQ(plant.advance_to(0.1), PlantStatus::ok);
-  const long before = g_allocations.load();
+  const long before = test::allocation_count();
   for (int k = 101; k <= 500; ++k) {
     plant.set_thrust_commands(command);
     plant.advance_to(k * 1e-3);
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(test::allocation_count() - before, 0);
   EXPECT_TRUE(plant.outputs().in_contact);
   EXPECT_EQ(plant.status(), PlantStatus::ok);
 }

@@ -12,4 +12,10 @@ Design load_design(const std::string& parameter, const std::string& resource_dir
   return read_design(design_path(parameter, resource_dir));
 }
 
+std::string design_summary(const std::string& parameter, const std::string& resource_dir,
+                           const Design& design) {
+  return "design '" + design_path(parameter, resource_dir) + "' (" + design.name + ", " +
+         std::to_string(design.rotor_count()) + " rotors)";
+}
+
 }  // namespace aerowrench::fmu

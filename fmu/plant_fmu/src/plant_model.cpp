@@ -5,6 +5,7 @@
 #include "DronePlant_variables.hpp"
 #include "aerowrench/fmu/design_parameter.hpp"
 #include "aerowrench/fmu/model.hpp"
+#include "aerowrench/fmu/real_arrays.hpp"
 #include "aerowrench/plant/plant.hpp"
 #include "plant_parameters.hpp"
 #include "plant_state_io.hpp"
@@ -14,19 +15,6 @@ namespace aerowrench::fmu {
 namespace {
 
 namespace vr = DronePlant::vr;
-
-template <int N, class Vec>
-void put(ValueStore& values, const fmi2ValueReference (&refs)[N], const Vec& v) {
-  for (int i = 0; i < N; ++i) values.set_real(refs[i], v[i]);
-}
-
-void put_quaternion(ValueStore& values, const fmi2ValueReference (&refs)[4],
-                    const Eigen::Quaterniond& q) {
-  values.set_real(refs[0], q.w());
-  values.set_real(refs[1], q.x());
-  values.set_real(refs[2], q.y());
-  values.set_real(refs[3], q.z());
-}
 
 // Rotor channels beyond the design's rotor count are zero.
 void put_rotors(ValueStore& values, const fmi2ValueReference (&refs)[kMaxRotors],
@@ -45,8 +33,7 @@ class PlantModel final : public Model {
     plant_.reset();
     Design design = load_design(values.string(vr::design), resource_dir_);
     logger_.log(fmi2OK, LogCategory::Events,
-                "design '" + design_path(values.string(vr::design), resource_dir_) + "' (" +
-                    design.name + ", " + std::to_string(design.rotor_count()) + " rotors)");
+                design_summary(values.string(vr::design), resource_dir_, design));
     start_time_ = start_time;
     if (!(values.real(vr::disturbance_end) >= values.real(vr::disturbance_start)))
       throw PlantError("disturbance_end must not be before disturbance_start");
@@ -90,20 +77,20 @@ class PlantModel final : public Model {
  private:
   void write_outputs(ValueStore& values) const {
     const PlantOutputs& o = plant_->outputs();
-    put(values, vr::p_W, o.measured.p_W);
-    put(values, vr::v_W, o.measured.v_W);
+    put_reals(values, vr::p_W, o.measured.p_W);
+    put_reals(values, vr::v_W, o.measured.v_W);
     put_quaternion(values, vr::q_WB, o.measured.q_WB);
-    put(values, vr::omega_B, o.measured.omega_B);
-    put(values, vr::true_p_W, o.truth.p_W);
-    put(values, vr::true_v_W, o.truth.v_W);
+    put_reals(values, vr::omega_B, o.measured.omega_B);
+    put_reals(values, vr::true_p_W, o.truth.p_W);
+    put_reals(values, vr::true_v_W, o.truth.v_W);
     put_quaternion(values, vr::true_q_WB, o.truth.q_WB);
-    put(values, vr::true_omega_B, o.truth.omega_B);
-    put(values, vr::ft_force_B, o.ft_force_B_N);
-    put(values, vr::ft_torque_B, o.ft_torque_B_Nm);
+    put_reals(values, vr::true_omega_B, o.truth.omega_B);
+    put_reals(values, vr::ft_force_B, o.ft_force_B_N);
+    put_reals(values, vr::ft_torque_B, o.ft_torque_B_Nm);
     put_rotors(values, vr::thrust, o.thrust_N);
     put_rotors(values, vr::rotor_speed, o.rotor_speed_radps);
-    put(values, vr::body_force_B, o.body_force_B_N);
-    put(values, vr::body_torque_B, o.body_torque_B_Nm);
+    put_reals(values, vr::body_force_B, o.body_force_B_N);
+    put_reals(values, vr::body_torque_B, o.body_torque_B_Nm);
     values.set_boolean(vr::in_contact, o.in_contact);
   }
 

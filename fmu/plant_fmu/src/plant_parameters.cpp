@@ -1,17 +1,12 @@
 #include "plant_parameters.hpp"
 
 #include "DronePlant_variables.hpp"
+#include "aerowrench/fmu/real_arrays.hpp"
 
 namespace aerowrench::fmu {
 
 namespace {
-
 namespace vr = DronePlant::vr;
-
-Eigen::Vector3d vector3(const ValueStore& values, const fmi2ValueReference (&refs)[3]) {
-  return {values.real(refs[0]), values.real(refs[1]), values.real(refs[2])};
-}
-
 }  // namespace
 
 PlantParams plant_params(const ValueStore& values) {
@@ -21,12 +16,12 @@ PlantParams plant_params(const ValueStore& values) {
   p.motor_delay_s = values.real(vr::motor_delay);
   p.wall.enabled = values.boolean(vr::wall_enabled);
   p.wall.distance_m = values.real(vr::wall_distance);
-  p.wall.normal_W = vector3(values, vr::wall_normal_W);
+  get_reals(values, vr::wall_normal_W, p.wall.normal_W);
   p.wall.stiffness_Npm = values.real(vr::wall_stiffness);
   p.wall.damping_Nspm = values.real(vr::wall_damping);
   p.wall.friction_coefficient = values.real(vr::wall_friction);
   p.tool.enabled = values.boolean(vr::tool_enabled);
-  p.tool.tip_offset_B_m = vector3(values, vr::tool_offset_B);
+  get_reals(values, vr::tool_offset_B, p.tool.tip_offset_B_m);
   p.tool.tip_radius_m = values.real(vr::tool_tip_radius);
   p.ft_sensor.force_sigma_N = values.real(vr::ft_force_sigma);
   p.ft_sensor.torque_sigma_Nm = values.real(vr::ft_torque_sigma);
@@ -38,7 +33,7 @@ PlantParams plant_params(const ValueStore& values) {
   const int seed = values.integer(vr::seed);
   if (seed < 0) throw PlantError("seed " + std::to_string(seed) + " must be >= 0");
   p.seed = static_cast<std::uint64_t>(seed);
-  p.initial.p_W = vector3(values, vr::initial_p_W);
+  get_reals(values, vr::initial_p_W, p.initial.p_W);
   const auto& q = vr::initial_q_WB;
   p.initial.q_WB = Eigen::Quaterniond(values.real(q[0]), values.real(q[1]), values.real(q[2]),
                                       values.real(q[3]));

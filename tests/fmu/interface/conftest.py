@@ -15,7 +15,7 @@ DESIGNS = SOURCE_DIR / "design" / "designs"
 
 
 def default_design():
-    """The design the build packs as resources/design.json (fmu/*/CMakeLists.txt)."""
+    """The design the build packs as resources/design.json (fmu/glue/CMakeLists.txt)."""
     optimised = DESIGNS / "park_kim_optimised.json"
     return optimised if optimised.exists() else DESIGNS / "park_kim_table1.json"
 

@@ -2,6 +2,7 @@
 // a fake model (fake_model.cpp, FakeModel.xml).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -9,9 +10,11 @@
 
 #include "aerowrench/fmu/call_state.hpp"
 #include "aerowrench/fmu/logger.hpp"
+#include "aerowrench/fmu/real_arrays.hpp"
 #include "aerowrench/fmu/resource_uri.hpp"
 #include "aerowrench/fmu/state_buffer.hpp"
 #include "aerowrench/fmu/status.hpp"
+#include "FakeModel_variables.hpp"
 #include "fmi2Functions.h"
 
 namespace aerowrench::fmu {
@@ -108,6 +111,33 @@ TEST(CallState, FollowsTheTableOfSection4_2_4) {
   EXPECT_EQ(states(Call::CancelStep), "0000000");
   EXPECT_STREQ(state_name(S::StepComplete), "stepComplete");
   EXPECT_STREQ(call_name(Call::DoStep), "fmi2DoStep");
+}
+
+// A stand-in with the (w, x, y, z) constructor and accessors of Eigen::Quaterniond.
+struct Wxyz {
+  Wxyz(double w_, double x_, double y_, double z_) : v{w_, x_, y_, z_} {}
+  double w() const { return v[0]; }
+  double x() const { return v[1]; }
+  double y() const { return v[2]; }
+  double z() const { return v[3]; }
+  std::array<double, 4> v;
+};
+
+TEST(RealArrays, VectorsAndQuaternionsFollowTheValueReferences) {
+  ValueStore values(FakeModel::kModelInfo);
+  put_reals(values, FakeModel::vr::y, std::array<double, 2>{1.5, -2.25});
+  EXPECT_EQ(values.real(7), 1.5);
+  EXPECT_EQ(values.real(8), -2.25);
+  std::array<double, 2> y{};
+  get_reals(values, FakeModel::vr::y, y);
+  EXPECT_EQ(y, (std::array<double, 2>{1.5, -2.25}));
+  constexpr fmi2ValueReference q_refs[4] = {8, 0, 7, 2};  // w -> y[2], x -> x, y -> y[1], z -> offset
+  put_quaternion(values, q_refs, Wxyz(0.5, -0.5, 0.25, 0.75));
+  EXPECT_EQ(values.real(8), 0.5);
+  EXPECT_EQ(values.real(0), -0.5);
+  EXPECT_EQ(values.real(7), 0.25);
+  EXPECT_EQ(values.real(2), 0.75);
+  EXPECT_EQ(get_quaternion<Wxyz>(values, q_refs).v, (std::array<double, 4>{0.5, -0.5, 0.25, 0.75}));
 }
 
 TEST(StateBuffer, RoundTripsAndDetectsTruncation) {

@@ -10,7 +10,7 @@ import pytest
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave, fmi2CoSimulation
 
-from conftest import DESIGNS, Messages, Unit, make_callbacks
+from conftest import DESIGNS, Messages, Unit, default_design, make_callbacks
 
 FMI2_ERROR = 3
 
@@ -214,7 +214,10 @@ def test_events_are_logged_only_when_logging_is_on(name, tmp_path):
         events = [m for s, c, m in messages.records if c == "logEvents"]
         if logging_on:
             assert any("instantiated" in m for m in events), messages.text()
-            assert any("design.json" in m and "rotors" in m for m in events), messages.text()
+            design = json.loads(default_design().read_text())
+            summary = (f"design '{unit.dir}/resources/design.json' ({design['name']}, "
+                       f"{len(design['rotors'])} rotors)")
+            assert any(m.startswith(summary) for m in events), messages.text()
         else:
             assert events == []
         fmu.terminate()

@@ -41,12 +41,19 @@ def test_two_instances_of_each_stay_independent(plant_unit, controller_unit):
     assert reference[-1][0] > 0.04 and reference[-1][2] < -0.02  # A moves toward its offset
 
 
-def check_state_round_trip(sim, units, serialise):
+def serialised_size(fmu):
+    state = fmu.getFMUstate()
+    size = len(fmu.serializeFMUstate(state))
+    fmu.freeFMUstate(state)
+    return size
+
+
+def check_state_round_trip(sim, units, serialise, warmup_steps=300):
     plant_unit, controller_unit = units
     observe_refs = plant_unit.array("true_p_W", 3) + plant_unit.array("true_q_WB", 4)
     cmd_refs = controller_unit.array("thrust_cmd", 12)
     observe = lambda: sim.plant.getReal(observe_refs) + sim.controller.getReal(cmd_refs)
-    run(sim, 300, observe)
+    run(sim, warmup_steps, observe)
     states = [f.getFMUstate() for f in (sim.plant, sim.controller)]
     if serialise:
         blobs = [f.serializeFMUstate(s) for f, s in zip((sim.plant, sim.controller), states)]
@@ -77,6 +84,19 @@ def test_serialised_fmu_state_reproduces_the_trajectory(plant_unit, controller_u
                   {"noise_attitude_sigma": 0.01, "seed": 5, "motor_time_constant": 0.03},
                   {"hover_p_W[1]": -0.2})
     check_state_round_trip(sim, (plant_unit, controller_unit), serialise=True)
+
+
+def test_fmu_state_after_five_seconds_reproduces_the_trajectory(plant_unit, controller_unit):
+    """Past 5 s at 1 kHz (where a recorded step history would outgrow any reserve) the state is
+    still exact, and the controller's serialised state has the size it had after one step."""
+    sim = coupled(plant_unit, controller_unit, "L",
+                  {"noise_position_sigma": 0.005, "seed": 11, "motor_time_constant": 0.02},
+                  {"hover_p_W[1]": 0.15, "hover_p_W[3]": -0.1})
+    sim.step(0.001)
+    size_at_start = serialised_size(sim.controller)
+    check_state_round_trip(sim, (plant_unit, controller_unit), serialise=False, warmup_steps=5200)
+    assert sim.t > 5.5  # saved at 5.2 s
+    assert serialised_size(sim.controller) == size_at_start
 
 
 def test_serialised_state_moves_to_a_fresh_instance(plant_unit, controller_unit):

@@ -9,13 +9,13 @@
 
 #include "aerowrench/design/required_wrench.hpp"
 #include "aerowrench/optimise/rotor_geometry.hpp"
+#include "aerowrench/optimise/started_nlp.hpp"
 
-#include <coin/IpTNLP.hpp>
 #include <vector>
 
 namespace aerowrench::optimise {
 
-class ParkKimNlp : public Ipopt::TNLP {
+class ParkKimNlp : public StartedNlp {
  public:
   ParkKimNlp(RotorGeometry geometry, RequiredWrenchSet rw, double epsilon, Eigen::VectorXd start);
 
@@ -28,15 +28,11 @@ class ParkKimNlp : public Ipopt::TNLP {
     prune_bound_ = bound;
     prune_after_ = after;
   }
-  const Eigen::VectorXd& solution() const { return solution_; }
-  double solution_objective() const { return solution_objective_; }
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override;
   bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m, Ipopt::Number* g_l,
                        Ipopt::Number* g_u) override;
-  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z, Ipopt::Number* z_L,
-                          Ipopt::Number* z_U, Ipopt::Index m, bool init_lambda, Ipopt::Number* lambda) override;
   bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number& obj_value) override;
   bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number* grad_f) override;
   bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m, Ipopt::Number* g) override;
@@ -47,10 +43,6 @@ class ParkKimNlp : public Ipopt::TNLP {
                              Ipopt::Number regularization_size, Ipopt::Number alpha_du, Ipopt::Number alpha_pr,
                              Ipopt::Index ls_trials, const Ipopt::IpoptData* ip_data,
                              Ipopt::IpoptCalculatedQuantities* ip_cq) override;
-  void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number* z_L,
-                         const Ipopt::Number* z_U, Ipopt::Index m, const Ipopt::Number* g, const Ipopt::Number* lambda,
-                         Ipopt::Number obj_value, const Ipopt::IpoptData* ip_data,
-                         Ipopt::IpoptCalculatedQuantities* ip_cq) override;
 
  private:
   struct Subset {
@@ -64,8 +56,7 @@ class ParkKimNlp : public Ipopt::TNLP {
   RotorGeometry geometry_;
   RequiredWrenchSet rw_;
   double epsilon_;
-  Eigen::VectorXd start_, solution_, x_;
-  double solution_objective_ = 0.0;
+  Eigen::VectorXd x_;
   double prune_bound_ = 1e300;
   int prune_after_ = 0;
   std::vector<Subset> subsets_;

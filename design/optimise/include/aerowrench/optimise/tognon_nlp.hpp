@@ -7,16 +7,13 @@
 #pragma once
 
 #include "aerowrench/optimise/rotor_geometry.hpp"
-
-#include <coin/IpTNLP.hpp>
+#include "aerowrench/optimise/started_nlp.hpp"
 
 namespace aerowrench::optimise {
 
-class TognonNlp : public Ipopt::TNLP {
+class TognonNlp : public StartedNlp {
  public:
   TognonNlp(RotorGeometry geometry, Eigen::VectorXd start, int stall_iterations = 1000000);
-  const Eigen::VectorXd& solution() const { return solution_; }
-  double solution_objective() const { return solution_objective_; }
   // The evaluated point of least cond(F) with constraint violation below 1e-5 (empty if none).
   const Eigen::VectorXd& best() const { return best_; }
 
@@ -24,8 +21,6 @@ class TognonNlp : public Ipopt::TNLP {
                     IndexStyleEnum& index_style) override;
   bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m, Ipopt::Number* g_l,
                        Ipopt::Number* g_u) override;
-  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z, Ipopt::Number* z_L,
-                          Ipopt::Number* z_U, Ipopt::Index m, bool init_lambda, Ipopt::Number* lambda) override;
   bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number& obj_value) override;
   bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number* grad_f) override;
   bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m, Ipopt::Number* g) override;
@@ -36,19 +31,14 @@ class TognonNlp : public Ipopt::TNLP {
                              Ipopt::Number regularization_size, Ipopt::Number alpha_du, Ipopt::Number alpha_pr,
                              Ipopt::Index ls_trials, const Ipopt::IpoptData* ip_data,
                              Ipopt::IpoptCalculatedQuantities* ip_cq) override;
-  void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number* z_L,
-                         const Ipopt::Number* z_U, Ipopt::Index m, const Ipopt::Number* g, const Ipopt::Number* lambda,
-                         Ipopt::Number obj_value, const Ipopt::IpoptData* ip_data,
-                         Ipopt::IpoptCalculatedQuantities* ip_cq) override;
 
  private:
   int n_;
   RotorGeometry geometry_;
-  Eigen::VectorXd start_, solution_, best_;
+  Eigen::VectorXd best_;
   double best_objective_ = 0.0;
   int stall_iterations_;
   int iteration_ = 0, best_iteration_ = 0;
-  double solution_objective_ = 0.0;
 };
 
 }  // namespace aerowrench::optimise

@@ -12,5 +12,8 @@ std::string design_path(const std::string& parameter, const std::string& resourc
 // Reads and validates the design (read_design); throws DesignError naming the file and the
 // reason, also for more than kMaxRotors rotors (the FMUs have 12 rotor channels).
 Design load_design(const std::string& parameter, const std::string& resource_dir);
+// "design '<path>' (<name>, <n> rotors)": how the adapters log the design they loaded.
+std::string design_summary(const std::string& parameter, const std::string& resource_dir,
+                           const Design& design);
 
 }  // namespace aerowrench::fmu

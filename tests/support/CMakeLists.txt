@@ -1,0 +1,5 @@
+# Test support shared by the folders' tests. aerowrench_allocation_counter compiles the
+# operator new counter into each test executable that links it.
+add_library(aerowrench_allocation_counter INTERFACE)
+target_sources(aerowrench_allocation_counter INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/allocation_counter.cpp)
+target_include_directories(aerowrench_allocation_counter INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
