@@ -1,4 +1,4 @@
-foreach(part interface master systems bench)
+foreach(part interface master systems bench stress)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()
