@@ -43,7 +43,7 @@ function(aerowrench_add_fmu id)
       -DPYTHON=${AEROWRENCH_PYTHON} -DGLUE_DIR=${AEROWRENCH_FMU_GLUE_DIR}
       -P ${AEROWRENCH_FMU_GLUE_DIR}/package_fmu.cmake
     DEPENDS ${id} ${ARG_XML} ${ARG_DESIGNS} ${AEROWRENCH_FMU_GLUE_DIR}/package_fmu.cmake
-      ${AEROWRENCH_FMU_GLUE_DIR}/generate_documentation.py
+      ${AEROWRENCH_FMU_GLUE_DIR}/generate_documentation.py ${AEROWRENCH_FMU_GLUE_DIR}/write_zip.py
     COMMENT "Packing ${fmu}" VERBATIM)
   add_custom_target(${id}_fmu ALL DEPENDS ${fmu})
 endfunction()

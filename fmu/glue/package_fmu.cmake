@@ -67,9 +67,9 @@ if(NOT rc EQUAL 0)
 endif()
 
 file(REMOVE ${FMU})
-execute_process(COMMAND ${CMAKE_COMMAND} -E tar cf ${FMU} --format=zip
-  modelDescription.xml binaries resources documentation
-  WORKING_DIRECTORY ${STAGE} RESULT_VARIABLE rc)
+# The shared libraries are stored uncompressed: a master unzips the FMU at every start.
+execute_process(COMMAND ${PYTHON} ${GLUE_DIR}/write_zip.py ${FMU} ${STAGE} --store binaries/
+  modelDescription.xml binaries resources documentation RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "zipping ${FMU} failed")
 endif()

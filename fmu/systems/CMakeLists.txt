@@ -18,9 +18,9 @@ foreach(name ${aerowrench_systems})
     COMMAND ${CMAKE_COMMAND} -E copy ${fmus} ${stage}/resources/
     COMMAND ${CMAKE_COMMAND} -E copy ${fmus} ${out}/resources/
     COMMAND ${CMAKE_COMMAND} -E copy ${ssd} ${out}/${name}.ssd
-    COMMAND ${CMAKE_COMMAND} -E chdir ${stage} ${CMAKE_COMMAND} -E tar cf ${out}/${name}.ssp --format=zip
-            SystemStructure.ssd resources/DronePlant.fmu resources/DroneController.fmu
-    DEPENDS ${ssd} ${fmus} DronePlant_fmu DroneController_fmu
+    COMMAND ${AEROWRENCH_PYTHON} ${AEROWRENCH_FMU_GLUE_DIR}/write_zip.py ${out}/${name}.ssp ${stage}
+            --store resources/ SystemStructure.ssd resources/DronePlant.fmu resources/DroneController.fmu
+    DEPENDS ${ssd} ${fmus} DronePlant_fmu DroneController_fmu ${AEROWRENCH_FMU_GLUE_DIR}/write_zip.py
     COMMENT "Packaging the ${name} system")
   list(APPEND outputs ${out}/${name}.ssp)
 endforeach()

@@ -23,13 +23,70 @@ std::string number_text(double x) {
   return s.str();
 }
 
+constexpr int kSettableShift = 4;
+constexpr CallState kCallStates[] = {CallState::Instantiated, CallState::InitializationMode,
+                                     CallState::StepComplete, CallState::StepFailed,
+                                     CallState::Terminated, CallState::Error, CallState::Fatal};
+
+// Footnotes 1, 3 and 6 of the table in FMI 2.0 Sec. 4.2.4.
+bool settable_in(const VariableInfo& v, CallState state) {
+  const bool input = v.causality == Causality::Input;
+  const bool has_start = v.initial == Initial::Exact || v.initial == Initial::Approx;
+  switch (state) {
+    case CallState::Instantiated:
+      return v.variability != Variability::Constant && (has_start || input);
+    case CallState::InitializationMode:
+      return (v.variability != Variability::Constant && v.initial == Initial::Exact) || input;
+    case CallState::StepComplete:
+      return input ||
+             (v.causality == Causality::Parameter && v.variability == Variability::Tunable);
+    default: return false;
+  }
+}
+
+std::vector<std::uint16_t> access_table(const ModelInfo& info) {
+  std::vector<std::uint16_t> access(info.vr_count, 0);
+  for (size_t i = 0; i < info.variable_count; ++i) {
+    const VariableInfo& v = info.variables[i];
+    std::uint16_t bits = static_cast<std::uint16_t>(1 + static_cast<int>(v.type));
+    for (const CallState s : kCallStates) {
+      if (settable_in(v, s)) bits |= static_cast<std::uint16_t>(1u << (kSettableShift + int(s)));
+    }
+    access[v.vr] = bits;
+  }
+  return access;
+}
+
+// The refusals are out of line so that the checks of every get and set stay small.
+[[noreturn]] __attribute__((noinline)) void refuse_variable(const VariableInfo* v,
+                                                            fmi2ValueReference vr, VarType type,
+                                                            const char* action) {
+  if (v == nullptr) {
+    throw UsageError(std::string(action) + ": no variable has value reference " +
+                     std::to_string(vr));
+  }
+  throw UsageError(std::string(action) + ": " + describe(*v) + " is a " + type_name(v->type) +
+                   ", not a " + type_name(type));
+}
+
+[[noreturn]] __attribute__((noinline)) void refuse_set(const VariableInfo& v, CallState state) {
+  throw UsageError(std::string("fmi2Set: ") + describe(v) + " (causality " +
+                   causality_name(v.causality) + ") cannot be set in state " + state_name(state));
+}
+
+template <class T>
+[[noreturn]] __attribute__((noinline)) void refuse_non_finite(const VariableInfo& v, T value) {
+  throw UsageError("fmi2SetReal: " + describe(v) + " = " + number_text(value) + " is not finite");
+}
+
 }  // namespace
 
 Instance::Instance(const char* instance_name, const char* guid, const char* resource_location,
                    const fmi2CallbackFunctions& callbacks, bool logging_on)
     : logger_(callbacks.logger, callbacks.componentEnvironment,
               instance_name == nullptr ? "" : instance_name, logging_on),
-      values_(model_info()) {
+      values_(model_info()),
+      access_(access_table(model_info())) {
   const ModelInfo& info = model_info();
   if (instance_name == nullptr || *instance_name == '\0') {
     throw UsageError("fmi2Instantiate: instanceName must be a non-empty string");
@@ -97,43 +154,17 @@ void Instance::reset() {
   state_ = CallState::Instantiated;
 }
 
+
 const VariableInfo& Instance::variable(fmi2ValueReference vr, VarType type,
                                        const char* action) const {
-  const VariableInfo* v = find_variable(values_.info(), vr);
-  if (v == nullptr) {
-    throw UsageError(std::string(action) + ": no variable has value reference " +
-                     std::to_string(vr));
+  if (vr >= access_.size() || (access_[vr] & 0xFu) != 1u + static_cast<unsigned>(type)) {
+    refuse_variable(find_variable(values_.info(), vr), vr, type, action);
   }
-  if (v->type != type) {
-    throw UsageError(std::string(action) + ": " + describe(*v) + " is a " + type_name(v->type) +
-                     ", not a " + type_name(type));
-  }
-  return *v;
+  return *find_variable(values_.info(), vr);
 }
 
-// Footnotes 1, 3 and 6 of the table in FMI 2.0 Sec. 4.2.4.
 void Instance::check_settable(const VariableInfo& v) const {
-  const bool input = v.causality == Causality::Input;
-  const bool has_start = v.initial == Initial::Exact || v.initial == Initial::Approx;
-  bool ok = false;
-  switch (state_) {
-    case CallState::Instantiated:
-      ok = v.variability != Variability::Constant && (has_start || input);
-      break;
-    case CallState::InitializationMode:
-      ok = (v.variability != Variability::Constant && v.initial == Initial::Exact) || input;
-      break;
-    case CallState::StepComplete:
-      ok = input ||
-           (v.causality == Causality::Parameter && v.variability == Variability::Tunable);
-      break;
-    default: break;
-  }
-  if (!ok) {
-    throw UsageError(std::string("fmi2Set: ") + describe(v) + " (causality " +
-                     causality_name(v.causality) + ") cannot be set in state " +
-                     state_name(state_));
-  }
+  if (!((access_[v.vr] >> (kSettableShift + static_cast<int>(state_))) & 1u)) refuse_set(v, state_);
 }
 
 void Instance::update_if_dirty() {
@@ -165,10 +196,7 @@ void Instance::set_numbers(const fmi2ValueReference vr[], size_t n, VarType type
   for (size_t i = 0; i < n; ++i) {
     const VariableInfo& v = variable(vr[i], type, "fmi2Set");
     check_settable(v);
-    if (!std::isfinite(static_cast<double>(in[i]))) {
-      throw UsageError("fmi2SetReal: " + describe(v) + " = " + number_text(in[i]) +
-                       " is not finite");
-    }
+    if (!std::isfinite(static_cast<double>(in[i]))) refuse_non_finite(v, in[i]);
   }
   for (size_t i = 0; i < n; ++i) {
     const double x = static_cast<double>(in[i]);

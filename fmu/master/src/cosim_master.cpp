@@ -169,7 +169,12 @@ struct CoSimulation::Impl {
       }
       coupled.links[it->second].delay_steps = delay_steps(seconds, "into " + target_name);
     }
-    for (Link& link : coupled.links) link.ring.assign(static_cast<size_t>(link.delay_steps) + 2, 0.0);
+    for (size_t l = 0; l < coupled.links.size(); ++l) {
+      Link& link = coupled.links[l];
+      link.allocate_ring();
+      coupled.components[link.target].links_in.push_back(l);
+      coupled.components[link.source].links_out.push_back(l);
+    }
     coupled.link_values.assign(coupled.links.size(), 0.0);
     for (Component& c : coupled.components) {
       c.inputs.real_val.resize(c.inputs.real_vr.size());

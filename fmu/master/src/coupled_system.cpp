@@ -60,9 +60,10 @@ void send_inputs(Component& c, const std::vector<double>& link_values) {
 }
 
 void store_outputs(CoupledSystem& system, size_t ci, long j) {
-  const std::vector<double>& values = system.components[ci].observed.values;
-  for (Link& link : system.links) {
-    if (link.source == ci) link.store(j, values[link.source_slot]);
+  const Component& c = system.components[ci];
+  for (const size_t l : c.links_out) {
+    Link& link = system.links[l];
+    link.store(j, c.observed.values[link.source_slot]);
   }
 }
 

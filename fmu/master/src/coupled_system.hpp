@@ -38,6 +38,7 @@ struct Component {
   Observed observed;
   Inputs inputs;
   size_t position = 0;  // in the Gauss-Seidel order
+  std::vector<size_t> links_in, links_out;  // CoupledSystem::links ending / starting here
 };
 
 // One connection with the ring of its source's past values y(t_j), j = k+2-L .. k+1, where
@@ -45,9 +46,16 @@ struct Component {
 struct Link {
   size_t source = 0, source_slot = 0, target = 0;
   long delay_steps = 0;
-  std::vector<double> ring;
-  double at(long j) const { return ring[static_cast<size_t>(std::max(j, 0L)) % ring.size()]; }
-  void store(long j, double value) { ring[static_cast<size_t>(j) % ring.size()] = value; }
+  std::vector<double> ring;  // a power of two >= L entries: an index is a mask, not a division
+  size_t mask = 0;
+  void allocate_ring() {
+    size_t n = 1;
+    while (n < static_cast<size_t>(delay_steps) + 2) n <<= 1;
+    ring.assign(n, 0.0);
+    mask = n - 1;
+  }
+  double at(long j) const { return ring[static_cast<size_t>(std::max(j, 0L)) & mask]; }
+  void store(long j, double value) { ring[static_cast<size_t>(j) & mask] = value; }
 };
 
 struct CoupledSystem {

@@ -21,9 +21,8 @@ public:
   void step(CoupledSystem& s, long k, double t, double h) override {
     for (const size_t ci : s.order) {
       Component& c = s.components[ci];
-      for (size_t l = 0; l < s.links.size(); ++l) {
+      for (const size_t l : c.links_in) {
         const Link& link = s.links[l];
-        if (link.target != ci) continue;
         const bool stepped = s.components[link.source].position < c.position;
         s.link_values[l] = link.at(k + (stepped ? 1 : 0) - link.delay_steps);
       }

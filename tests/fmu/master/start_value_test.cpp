@@ -53,13 +53,21 @@ TEST(StartValue, RejectsBadValuesNamingTheCause) {
 }
 
 TEST(Link, RingHoldsTheLastDelayPlusTwoValuesAndClampsBeforeTheStart) {
-  Link link;
-  link.delay_steps = 3;
-  link.ring.assign(5, 0.0);
-  for (long j = 0; j <= 9; ++j) link.store(j, 10.0 * j);
-  for (long j = 5; j <= 9; ++j) EXPECT_EQ(link.at(j), 10.0 * j);
+  for (long delay = 0; delay <= 9; ++delay) {
+    Link link;
+    link.delay_steps = delay;
+    link.allocate_ring();
+    EXPECT_GE(link.ring.size(), static_cast<size_t>(delay + 2));
+    EXPECT_LT(link.ring.size(), static_cast<size_t>(2 * (delay + 2)));
+    for (long j = 0; j <= 40; ++j) {
+      link.store(j, 10.0 * j);
+      for (long back = 0; back <= delay + 1; ++back) {
+        EXPECT_EQ(link.at(j - back), 10.0 * std::max(j - back, 0L)) << delay << " " << j;
+      }
+    }
+  }
   Link fresh;
-  fresh.ring.assign(2, 0.0);
+  fresh.allocate_ring();
   fresh.store(0, 7.0);
   EXPECT_EQ(fresh.at(-4), 7.0);  // before t_0: y(t_0)
 }

@@ -3,6 +3,7 @@
 // thrown as exceptions and turned into statuses there.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -68,6 +69,9 @@ class Instance {
   Logger logger_;
   CallState state_ = CallState::Instantiated;
   ValueStore values_;
+  // Per value reference: 1 + VarType (0: no variable), and bit 4 + s set when the variable can
+  // be set in CallState s; one load checks a get or a set.
+  std::vector<std::uint16_t> access_;
   std::unique_ptr<Model> model_;
   const VariableInfo* independent_ = nullptr;  // the variable `time`, if declared
   double start_time_ = 0.0;
