@@ -622,6 +622,31 @@
       description="the disturbance inputs act until this time (Tognon tech. report Sec. F: 10 s)">
       <Real unit="s" start="1e30"/>
     </ScalarVariable>
+    <!-- 118 -->
+    <ScalarVariable name="divergence_max_distance" valueReference="117" causality="parameter" variability="fixed"
+      description="the plant reports divergence (fmi2Error) when |p_W - p0| exceeds this">
+      <Real unit="m" start="1e4"/>
+    </ScalarVariable>
+    <!-- 119 -->
+    <ScalarVariable name="divergence_max_speed" valueReference="118" causality="parameter" variability="fixed"
+      description="the plant reports divergence (fmi2Error) when |v_W| exceeds this">
+      <Real unit="m/s" start="1e3"/>
+    </ScalarVariable>
+    <!-- 120 -->
+    <ScalarVariable name="divergence_max_angular_speed" valueReference="119" causality="parameter" variability="fixed"
+      description="the plant reports divergence (fmi2Error) when |omega_B| exceeds this">
+      <Real unit="rad/s" start="1e4"/>
+    </ScalarVariable>
+    <!-- 121 -->
+    <ScalarVariable name="divergence_max_contact_force" valueReference="120" causality="parameter" variability="fixed"
+      description="the plant reports a contact explosion (fmi2Error) when the wall force exceeds this">
+      <Real unit="N" start="1e5"/>
+    </ScalarVariable>
+    <!-- 122 -->
+    <ScalarVariable name="divergence_max_penetration" valueReference="121" causality="parameter" variability="fixed"
+      description="the plant reports a contact explosion (fmi2Error) when the tool tip is deeper than this inside the wall">
+      <Real unit="m" start="0.05"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
