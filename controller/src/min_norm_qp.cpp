@@ -61,7 +61,31 @@ void MinNormQp::drop(int position) {
   }
 }
 
+bool MinNormQp::solve_1d(const RotorVector& lo, const RotorVector& hi, double tol, Vector& z_out) const {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double z_lo = -kInf, z_hi = kInf;
+  for (int i = 0; i < m_; ++i) {
+    const double n = N_[i][0];
+    if (n > 0.0) {
+      z_lo = std::max(z_lo, lo[i] / n);
+      z_hi = std::min(z_hi, hi[i] / n);
+    } else if (n < 0.0) {
+      z_lo = std::max(z_lo, hi[i] / n);
+      z_hi = std::min(z_hi, lo[i] / n);
+    }
+  }
+  const double z = z_lo <= z_hi ? std::clamp(0.0, z_lo, z_hi) : 0.5 * (z_lo + z_hi);
+  for (int i = 0; i < m_; ++i) {
+    const double Nz = N_[i][0] * z;
+    if (Nz - lo[i] < -tol || hi[i] - Nz < -tol) return false;
+  }
+  z_out.resize(1);
+  z_out[0] = z;
+  return true;
+}
+
 bool MinNormQp::solve(const RotorVector& lo, const RotorVector& hi, double tol, Vector& z_out) {
+  if (k_ == 1) return solve_1d(lo, hi, tol, z_out);
   constexpr double kInf = std::numeric_limits<double>::infinity();
   double z[kMaxDim] = {};
   q_ = 0;

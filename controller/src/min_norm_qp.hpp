@@ -23,6 +23,8 @@ class MinNormQp {
   bool solve(const RotorVector& lo, const RotorVector& hi, double tol, Vector& z);
 
  private:
+  // k = 1 (n = 7): the bounds cut an interval of z; the optimum is the point of it nearest 0.
+  bool solve_1d(const RotorVector& lo, const RotorVector& hi, double tol, Vector& z) const;
   // n_j = +N_i for the lower bound j = 2i, -N_i for the upper bound j = 2i + 1.
   void load_normal(int constraint, double* out) const;
   // d = (I - Q Q^T) n and t = Q^T n; returns ||d||^2.
