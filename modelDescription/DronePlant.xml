@@ -40,92 +40,92 @@
     <!-- 1 -->
     <ScalarVariable name="thrust_cmd[1]" valueReference="0" causality="input" variability="continuous"
       description="rotor thrust command; channels beyond the design's rotor count are ignored, component 1">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
     <!-- 2 -->
     <ScalarVariable name="thrust_cmd[2]" valueReference="1" causality="input" variability="continuous"
       description="rotor thrust command; channels beyond the design's rotor count are ignored, component 2">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
     <!-- 3 -->
     <ScalarVariable name="thrust_cmd[3]" valueReference="2" causality="input" variability="continuous"
       description="rotor thrust command; channels beyond the design's rotor count are ignored, component 3">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
     <!-- 4 -->
     <ScalarVariable name="thrust_cmd[4]" valueReference="3" causality="input" variability="continuous"
       description="rotor thrust command; channels beyond the design's rotor count are ignored, component 4">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
     <!-- 5 -->
     <ScalarVariable name="thrust_cmd[5]" valueReference="4" causality="input" variability="continuous"
       description="rotor thrust command; channels beyond the design's rotor count are ignored, component 5">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
     <!-- 6 -->
     <ScalarVariable name="thrust_cmd[6]" valueReference="5" causality="input" variability="continuous"
       description="rotor thrust command; channels beyond the design's rotor count are ignored, component 6">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
     <!-- 7 -->
     <ScalarVariable name="thrust_cmd[7]" valueReference="6" causality="input" variability="continuous"
       description="rotor thrust command; channels beyond the design's rotor count are ignored, component 7">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
     <!-- 8 -->
     <ScalarVariable name="thrust_cmd[8]" valueReference="7" causality="input" variability="continuous"
       description="rotor thrust command; channels beyond the design's rotor count are ignored, component 8">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
     <!-- 9 -->
     <ScalarVariable name="thrust_cmd[9]" valueReference="8" causality="input" variability="continuous"
       description="rotor thrust command; channels beyond the design's rotor count are ignored, component 9">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
     <!-- 10 -->
     <ScalarVariable name="thrust_cmd[10]" valueReference="9" causality="input" variability="continuous"
       description="rotor thrust command; channels beyond the design's rotor count are ignored, component 10">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
     <!-- 11 -->
     <ScalarVariable name="thrust_cmd[11]" valueReference="10" causality="input" variability="continuous"
       description="rotor thrust command; channels beyond the design's rotor count are ignored, component 11">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
     <!-- 12 -->
     <ScalarVariable name="thrust_cmd[12]" valueReference="11" causality="input" variability="continuous"
       description="rotor thrust command; channels beyond the design's rotor count are ignored, component 12">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
     <!-- 13 -->
     <ScalarVariable name="disturbance_force_W[1]" valueReference="12" causality="input" variability="continuous"
       description="external force on the body, world frame, applied at disturbance_point_B, component 1">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
     <!-- 14 -->
     <ScalarVariable name="disturbance_force_W[2]" valueReference="13" causality="input" variability="continuous"
       description="external force on the body, world frame, applied at disturbance_point_B, component 2">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
     <!-- 15 -->
     <ScalarVariable name="disturbance_force_W[3]" valueReference="14" causality="input" variability="continuous"
       description="external force on the body, world frame, applied at disturbance_point_B, component 3">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
     <!-- 16 -->
     <ScalarVariable name="disturbance_point_B[1]" valueReference="15" causality="input" variability="continuous"
       description="body-frame point where disturbance_force_W acts (from the centre of mass), component 1">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100" max="100"/>
     </ScalarVariable>
     <!-- 17 -->
     <ScalarVariable name="disturbance_point_B[2]" valueReference="16" causality="input" variability="continuous"
       description="body-frame point where disturbance_force_W acts (from the centre of mass), component 2">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100" max="100"/>
     </ScalarVariable>
     <!-- 18 -->
     <ScalarVariable name="disturbance_point_B[3]" valueReference="17" causality="input" variability="continuous"
       description="body-frame point where disturbance_force_W acts (from the centre of mass), component 3">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100" max="100"/>
     </ScalarVariable>
     <!-- 19 -->
     <ScalarVariable name="design" valueReference="18" causality="parameter" variability="fixed"
@@ -135,17 +135,17 @@
     <!-- 20 -->
     <ScalarVariable name="physics_step" valueReference="19" causality="parameter" variability="fixed"
       description="ODE physics step; a communication step is split into whole physics steps">
-      <Real unit="s" start="0.001"/>
+      <Real unit="s" start="0.001" min="1e-6" max="1"/>
     </ScalarVariable>
     <!-- 21 -->
     <ScalarVariable name="motor_time_constant" valueReference="20" causality="parameter" variability="fixed"
       description="first-order rotor lag time constant (0 = ideal motor)">
-      <Real unit="s" start="0.0"/>
+      <Real unit="s" start="0.0" min="0" max="10"/>
     </ScalarVariable>
     <!-- 22 -->
     <ScalarVariable name="motor_delay" valueReference="21" causality="parameter" variability="fixed"
       description="rotor command transport delay, rounded to whole physics steps">
-      <Real unit="s" start="0.0"/>
+      <Real unit="s" start="0.0" min="0" max="10"/>
     </ScalarVariable>
     <!-- 23 -->
     <ScalarVariable name="wall_enabled" valueReference="22" causality="parameter" variability="fixed"
@@ -155,37 +155,37 @@
     <!-- 24 -->
     <ScalarVariable name="wall_distance" valueReference="23" causality="parameter" variability="fixed"
       description="distance of the wall plane from the initial position along -wall_normal_W">
-      <Real unit="m" start="1.0"/>
+      <Real unit="m" start="1.0" min="0" max="1e4"/>
     </ScalarVariable>
     <!-- 25 -->
     <ScalarVariable name="wall_normal_W[1]" valueReference="24" causality="parameter" variability="fixed"
       description="outward wall normal (from the wall toward the drone), world frame, component 1">
-      <Real unit="1" start="-1.0"/>
+      <Real unit="1" start="-1.0" min="-1" max="1"/>
     </ScalarVariable>
     <!-- 26 -->
     <ScalarVariable name="wall_normal_W[2]" valueReference="25" causality="parameter" variability="fixed"
       description="outward wall normal (from the wall toward the drone), world frame, component 2">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" start="0.0" min="-1" max="1"/>
     </ScalarVariable>
     <!-- 27 -->
     <ScalarVariable name="wall_normal_W[3]" valueReference="26" causality="parameter" variability="fixed"
       description="outward wall normal (from the wall toward the drone), world frame, component 3">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" start="0.0" min="-1" max="1"/>
     </ScalarVariable>
     <!-- 28 -->
     <ScalarVariable name="wall_stiffness" valueReference="27" causality="parameter" variability="fixed"
       description="contact stiffness">
-      <Real unit="N/m" start="100000.0"/>
+      <Real unit="N/m" start="100000.0" min="1" max="1e9"/>
     </ScalarVariable>
     <!-- 29 -->
     <ScalarVariable name="wall_damping" valueReference="28" causality="parameter" variability="fixed"
       description="contact damping">
-      <Real unit="N.s/m" start="1000.0"/>
+      <Real unit="N.s/m" start="1000.0" min="0" max="1e7"/>
     </ScalarVariable>
     <!-- 30 -->
     <ScalarVariable name="wall_friction" valueReference="29" causality="parameter" variability="fixed"
       description="Coulomb friction coefficient">
-      <Real unit="1" start="0.5"/>
+      <Real unit="1" start="0.5" min="0" max="10"/>
     </ScalarVariable>
     <!-- 31 -->
     <ScalarVariable name="tool_enabled" valueReference="30" causality="parameter" variability="fixed"
@@ -195,97 +195,97 @@
     <!-- 32 -->
     <ScalarVariable name="tool_offset_B[1]" valueReference="31" causality="parameter" variability="fixed"
       description="tool tip centre from the centre of mass, body frame, component 1">
-      <Real unit="m" start="0.6"/>
+      <Real unit="m" start="0.6" min="-10" max="10"/>
     </ScalarVariable>
     <!-- 33 -->
     <ScalarVariable name="tool_offset_B[2]" valueReference="32" causality="parameter" variability="fixed"
       description="tool tip centre from the centre of mass, body frame, component 2">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-10" max="10"/>
     </ScalarVariable>
     <!-- 34 -->
     <ScalarVariable name="tool_offset_B[3]" valueReference="33" causality="parameter" variability="fixed"
       description="tool tip centre from the centre of mass, body frame, component 3">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-10" max="10"/>
     </ScalarVariable>
     <!-- 35 -->
     <ScalarVariable name="tool_tip_radius" valueReference="34" causality="parameter" variability="fixed"
       description="radius of the spherical tool tip">
-      <Real unit="m" start="0.02"/>
+      <Real unit="m" start="0.02" min="1e-4" max="0.1"/>
     </ScalarVariable>
     <!-- 36 -->
     <ScalarVariable name="ft_force_sigma" valueReference="35" causality="parameter" variability="fixed"
       description="force/torque sensor force noise standard deviation">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" start="0.0" min="0" max="1e4"/>
     </ScalarVariable>
     <!-- 37 -->
     <ScalarVariable name="ft_torque_sigma" valueReference="36" causality="parameter" variability="fixed"
       description="force/torque sensor torque noise standard deviation">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" start="0.0" min="0" max="1e4"/>
     </ScalarVariable>
     <!-- 38 -->
     <ScalarVariable name="ft_filter_time_constant" valueReference="37" causality="parameter" variability="fixed"
       description="force/torque sensor low-pass time constant (0 = none)">
-      <Real unit="s" start="0.0"/>
+      <Real unit="s" start="0.0" min="0" max="10"/>
     </ScalarVariable>
     <!-- 39 -->
     <ScalarVariable name="noise_position_sigma" valueReference="38" causality="parameter" variability="fixed"
       description="measured position noise standard deviation">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="0" max="100"/>
     </ScalarVariable>
     <!-- 40 -->
     <ScalarVariable name="noise_velocity_sigma" valueReference="39" causality="parameter" variability="fixed"
       description="measured velocity noise standard deviation">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="0" max="100"/>
     </ScalarVariable>
     <!-- 41 -->
     <ScalarVariable name="noise_attitude_sigma" valueReference="40" causality="parameter" variability="fixed"
       description="measured attitude noise standard deviation (body rotation vector, per axis)">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" start="0.0" min="0" max="3.141592653589793"/>
     </ScalarVariable>
     <!-- 42 -->
     <ScalarVariable name="noise_angular_velocity_sigma" valueReference="41" causality="parameter" variability="fixed"
       description="measured angular velocity noise standard deviation">
-      <Real unit="rad/s" start="0.0"/>
+      <Real unit="rad/s" start="0.0" min="0" max="100"/>
     </ScalarVariable>
     <!-- 43 -->
     <ScalarVariable name="seed" valueReference="42" causality="parameter" variability="fixed"
       description="seed of the noise generator">
-      <Integer start="1"/>
+      <Integer start="1" min="0" max="2147483647"/>
     </ScalarVariable>
     <!-- 44 -->
     <ScalarVariable name="initial_p_W[1]" valueReference="43" causality="parameter" variability="fixed"
       description="initial position of the centre of mass, world frame, component 1">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-1e4" max="1e4"/>
     </ScalarVariable>
     <!-- 45 -->
     <ScalarVariable name="initial_p_W[2]" valueReference="44" causality="parameter" variability="fixed"
       description="initial position of the centre of mass, world frame, component 2">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-1e4" max="1e4"/>
     </ScalarVariable>
     <!-- 46 -->
     <ScalarVariable name="initial_p_W[3]" valueReference="45" causality="parameter" variability="fixed"
       description="initial position of the centre of mass, world frame, component 3">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-1e4" max="1e4"/>
     </ScalarVariable>
     <!-- 47 -->
     <ScalarVariable name="initial_q_WB[1]" valueReference="46" causality="parameter" variability="fixed"
       description="initial attitude quaternion body to world (w, x, y, z), component 1">
-      <Real unit="1" start="1.0"/>
+      <Real unit="1" start="1.0" min="-1e3" max="1e3"/>
     </ScalarVariable>
     <!-- 48 -->
     <ScalarVariable name="initial_q_WB[2]" valueReference="47" causality="parameter" variability="fixed"
       description="initial attitude quaternion body to world (w, x, y, z), component 2">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" start="0.0" min="-1e3" max="1e3"/>
     </ScalarVariable>
     <!-- 49 -->
     <ScalarVariable name="initial_q_WB[3]" valueReference="48" causality="parameter" variability="fixed"
       description="initial attitude quaternion body to world (w, x, y, z), component 3">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" start="0.0" min="-1e3" max="1e3"/>
     </ScalarVariable>
     <!-- 50 -->
     <ScalarVariable name="initial_q_WB[4]" valueReference="49" causality="parameter" variability="fixed"
       description="initial attitude quaternion body to world (w, x, y, z), component 4">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" start="0.0" min="-1e3" max="1e3"/>
     </ScalarVariable>
     <!-- 51 -->
     <ScalarVariable name="rotor_count" valueReference="50" causality="calculatedParameter" variability="fixed"
@@ -615,37 +615,37 @@
     <!-- 116 -->
     <ScalarVariable name="disturbance_start" valueReference="115" causality="parameter" variability="fixed"
       description="the disturbance inputs act from this time on (Tognon tech. report Sec. F: 2 s)">
-      <Real unit="s" start="0.0"/>
+      <Real unit="s" start="0.0" min="-1e30" max="1e30"/>
     </ScalarVariable>
     <!-- 117 -->
     <ScalarVariable name="disturbance_end" valueReference="116" causality="parameter" variability="fixed"
       description="the disturbance inputs act until this time (Tognon tech. report Sec. F: 10 s)">
-      <Real unit="s" start="1e30"/>
+      <Real unit="s" start="1e30" min="-1e30" max="1e30"/>
     </ScalarVariable>
     <!-- 118 -->
     <ScalarVariable name="divergence_max_distance" valueReference="117" causality="parameter" variability="fixed"
       description="the plant reports divergence (fmi2Error) when |p_W - p0| exceeds this">
-      <Real unit="m" start="1e4"/>
+      <Real unit="m" start="1e4" min="0" max="1e6"/>
     </ScalarVariable>
     <!-- 119 -->
     <ScalarVariable name="divergence_max_speed" valueReference="118" causality="parameter" variability="fixed"
       description="the plant reports divergence (fmi2Error) when |v_W| exceeds this">
-      <Real unit="m/s" start="1e3"/>
+      <Real unit="m/s" start="1e3" min="0" max="1e5"/>
     </ScalarVariable>
     <!-- 120 -->
     <ScalarVariable name="divergence_max_angular_speed" valueReference="119" causality="parameter" variability="fixed"
       description="the plant reports divergence (fmi2Error) when |omega_B| exceeds this">
-      <Real unit="rad/s" start="1e4"/>
+      <Real unit="rad/s" start="1e4" min="0" max="1e6"/>
     </ScalarVariable>
     <!-- 121 -->
     <ScalarVariable name="divergence_max_contact_force" valueReference="120" causality="parameter" variability="fixed"
       description="the plant reports a contact explosion (fmi2Error) when the wall force exceeds this">
-      <Real unit="N" start="1e5"/>
+      <Real unit="N" start="1e5" min="0" max="1e7"/>
     </ScalarVariable>
     <!-- 122 -->
     <ScalarVariable name="divergence_max_penetration" valueReference="121" causality="parameter" variability="fixed"
       description="the plant reports a contact explosion (fmi2Error) when the tool tip is deeper than this inside the wall">
-      <Real unit="m" start="0.05"/>
+      <Real unit="m" start="0.05" min="0" max="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -18,7 +18,7 @@ def main(xml_path, out_path, default_design):
         rows.append("<tr>" + "".join(f"<td>{e(x or '')}</td>" for x in (
             sv.get("name"), sv.get("valueReference"), sv.get("causality", "local"),
             sv.get("variability", "continuous"), kind.tag, kind.get("unit"), kind.get("start"),
-            sv.get("description"))) + "</tr>")
+            kind.get("min"), kind.get("max"), sv.get("description"))) + "</tr>")
     experiment = root.find("DefaultExperiment")
     page = f"""<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>{e(name)}</title></head>
@@ -29,11 +29,12 @@ def main(xml_path, out_path, default_design):
 (a copy of {e(default_design)}); the other reference designs are in resources/designs/ and can be
 selected with the <code>design</code> parameter, e.g. <code>designs/tognon_n7_paper.json</code>.
 Rotor channels beyond the design's rotor count are zero; designs with more than 12 rotors are
-refused at instantiation.</p>
+refused at instantiation. A value outside its [min, max] is refused with fmi2Error: an input
+by fmi2SetXXX, a parameter when the FMU initialises.</p>
 <p>Default experiment: {e(experiment.get("startTime"))} s to {e(experiment.get("stopTime"))} s,
 step {e(experiment.get("stepSize"))} s.</p>
 <table border="1">
-<tr><th>name</th><th>vr</th><th>causality</th><th>variability</th><th>type</th><th>unit</th><th>start</th><th>description</th></tr>
+<tr><th>name</th><th>vr</th><th>causality</th><th>variability</th><th>type</th><th>unit</th><th>start</th><th>min</th><th>max</th><th>description</th></tr>
 {chr(10).join(rows)}
 </table>
 </body></html>

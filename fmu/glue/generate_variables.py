@@ -7,8 +7,9 @@ The XML is the single source of truth. Besides generating, this script fails (ex
 message naming the variable) when the XML breaks a rule of the FMU contract: every variable
 has a description, every Real a unit, parameters and inputs a start value, names are unique
 structured names (identifier or identifier[k], k = 1..N without gaps), value references are
-unique, and <ModelStructure> lists exactly the outputs (Outputs) and the outputs plus
-calculated parameters (InitialUnknowns).
+unique, a declared range [min, max] (Real, Integer) holds the start value, and
+<ModelStructure> lists exactly the outputs (Outputs) and the outputs plus calculated
+parameters (InitialUnknowns).
 """
 import re
 import sys
@@ -40,6 +41,25 @@ def c_number(type_name, text):
     return repr(float(text))
 
 
+def c_bound(text, sign):
+    return f"{sign}kUnbounded" if text is None else repr(float(text))
+
+
+def check_range(v, source):
+    """The declared [min, max] (Real and Integer only) must hold the start value."""
+    low, high = v["min"], v["max"]
+    if low is None and high is None:
+        return
+    if v["type"] not in ("Real", "Integer"):
+        fail(f"{source}: {v['type']} variable '{v['name']}' cannot declare min/max")
+    low = float("-inf") if low is None else float(low)
+    high = float("inf") if high is None else float(high)
+    if not low <= high:
+        fail(f"{source}: variable '{v['name']}' has min {low} > max {high}")
+    if v["start"] is not None and not low <= float(v["start"]) <= high:
+        fail(f"{source}: start {v['start']} of '{v['name']}' is outside [{low}, {high}]")
+
+
 def read_variables(root, source):
     variables = []
     for index, sv in enumerate(root.find("ModelVariables").findall("ScalarVariable"), 1):
@@ -53,13 +73,14 @@ def read_variables(root, source):
         v = dict(index=index, name=name, vr=int(sv.get("valueReference")), type=kind.tag,
                  causality=causality, variability=variability, initial=sv.get("initial"),
                  start=kind.get("start"), unit=kind.get("unit"),
-                 description=sv.get("description"))
+                 min=kind.get("min"), max=kind.get("max"), description=sv.get("description"))
         if not v["description"]:
             fail(f"{source}: variable '{name}' has no description")
         if v["type"] == "Real" and not v["unit"]:
             fail(f"{source}: Real variable '{name}' has no unit")
         if causality in ("parameter", "input") and v["start"] is None:
             fail(f"{source}: {causality} '{name}' has no start value")
+        check_range(v, source)
         if causality == "parameter" and v["initial"] not in (None, "exact"):
             fail(f"{source}: parameter '{name}' must have initial='exact'")
         if v["initial"] is None and causality in ("parameter",):
@@ -156,7 +177,8 @@ def generate(xml_path, out_path):
         lines.append(
             f"    {{{c_string(v['name'])}, {v['vr']}, VarType::{v['type']}, "
             f"Causality::{CAUSALITY[v['causality']]}, Variability::{VARIABILITY[v['variability']]}, "
-            f"Initial::{INITIAL[v['initial']]}, {number}, {start_string}}},")
+            f"Initial::{INITIAL[v['initial']]}, {number}, {start_string}, "
+            f"{c_bound(v['min'], '-')}, {c_bound(v['max'], '')}}},")
     lines += ["};", "", "inline constexpr int kIndexOfVr[] = {"]
     for i in range(0, vr_count, 16):
         lines.append("    " + ", ".join(str(x) for x in index_of_vr[i:i + 16]) + ",")

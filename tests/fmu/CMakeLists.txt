@@ -1,4 +1,4 @@
-foreach(part interface master systems bench stress)
+foreach(part interface master systems bench stress conformance)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

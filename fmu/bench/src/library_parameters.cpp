@@ -49,6 +49,11 @@ PlantParams plant_params(ParameterValues& values) {
   p.initial.q_WB = quaternion_wxyz(values, "initial_q_WB");
   if (p.initial.q_WB.norm() < 1e-9) throw PlantError("initial_q_WB must not be zero");
   p.initial.q_WB.normalize();
+  p.limits.max_distance_m = values.real("divergence_max_distance");
+  p.limits.max_speed_mps = values.real("divergence_max_speed");
+  p.limits.max_angular_speed_radps = values.real("divergence_max_angular_speed");
+  p.limits.max_contact_force_N = values.real("divergence_max_contact_force");
+  p.limits.max_penetration_m = values.real("divergence_max_penetration");
   values.require_every_parameter_used();
   return p;
 }

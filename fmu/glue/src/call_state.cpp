@@ -55,26 +55,4 @@ const char* state_name(CallState state) {
   return "unknown";
 }
 
-const char* call_name(Call call) {
-  switch (call) {
-    case Call::SetDebugLogging: return "fmi2SetDebugLogging";
-    case Call::FreeInstance: return "fmi2FreeInstance";
-    case Call::SetupExperiment: return "fmi2SetupExperiment";
-    case Call::EnterInitializationMode: return "fmi2EnterInitializationMode";
-    case Call::ExitInitializationMode: return "fmi2ExitInitializationMode";
-    case Call::Terminate: return "fmi2Terminate";
-    case Call::Reset: return "fmi2Reset";
-    case Call::Get: return "fmi2GetXXX";
-    case Call::Set: return "fmi2SetXXX";
-    case Call::FMUstate: return "fmi2 FMU-state function";
-    case Call::GetDirectionalDerivative: return "fmi2GetDirectionalDerivative";
-    case Call::SetRealInputDerivatives: return "fmi2SetRealInputDerivatives";
-    case Call::GetRealOutputDerivatives: return "fmi2GetRealOutputDerivatives";
-    case Call::DoStep: return "fmi2DoStep";
-    case Call::CancelStep: return "fmi2CancelStep";
-    case Call::GetStatus: return "fmi2GetXXXStatus";
-  }
-  return "unknown call";
-}
-
 }  // namespace aerowrench::fmu

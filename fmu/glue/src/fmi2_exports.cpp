@@ -24,19 +24,20 @@ void fail(Instance& inst, fmi2Status status, const std::string& message) {
                     message);
 }
 
+// `function` is the exported function's name (__func__), for the messages.
 template <class Body>
-fmi2Status guarded(fmi2Component c, Call call, Body&& body) {
+fmi2Status guarded(fmi2Component c, Call call, const char* function, Body&& body) {
   if (c == nullptr) return fmi2Error;
   Instance& inst = *static_cast<Instance*>(c);
   Status status;
   if (!aerowrench::fmu::allowed(call, inst.state())) {
     status.raise(inst.state() == CallState::Fatal ? fmi2Fatal : fmi2Error);
     fail(inst, status.value(),
-         std::string(aerowrench::fmu::call_name(call)) + " is not allowed in state " +
+         std::string(function) + " is not allowed in state " +
              aerowrench::fmu::state_name(inst.state()));
   } else {
     if (inst.logger().enabled(LogCategory::Calls)) {
-      inst.logger().log(fmi2OK, LogCategory::Calls, aerowrench::fmu::call_name(call));
+      inst.logger().log(fmi2OK, LogCategory::Calls, function);
     }
     try {
       status.raise(body(inst));
@@ -45,8 +46,8 @@ fmi2Status guarded(fmi2Component c, Call call, Body&& body) {
       fail(inst, fmi2Error, e.what());
     } catch (...) {
       status.raise(fmi2Fatal);
-      fail(inst, fmi2Fatal, std::string(aerowrench::fmu::call_name(call)) +
-                                ": unknown exception; the instance is unusable");
+      fail(inst, fmi2Fatal,
+           std::string(function) + ": unknown exception; the instance is unusable");
     }
   }
   if (status.value() == fmi2Fatal) {
@@ -57,9 +58,10 @@ fmi2Status guarded(fmi2Component c, Call call, Body&& body) {
   return status.value();
 }
 
-fmi2Status unsupported(fmi2Component c, Call call, const char* what) {
-  return guarded(c, call, [what](Instance&) -> fmi2Status {
-    throw aerowrench::fmu::UsageError(std::string(what) + " is not supported by this FMU");
+fmi2Status unsupported(fmi2Component c, Call call, const char* function, const char* why) {
+  return guarded(c, call, function, [function, why](Instance&) -> fmi2Status {
+    throw aerowrench::fmu::UsageError(std::string(function) + why +
+                                      " is not supported by this FMU");
   });
 }
 
@@ -102,42 +104,42 @@ void fmi2FreeInstance(fmi2Component c) { delete static_cast<Instance*>(c); }
 
 fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nCategories,
                                const fmi2String categories[]) {
-  return guarded(c, Call::SetDebugLogging, [&](Instance& i) {
+  return guarded(c, Call::SetDebugLogging, __func__, [&](Instance& i) {
     return i.set_debug_logging(loggingOn != fmi2False, nCategories, categories);
   });
 }
 
 fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean, fmi2Real, fmi2Real startTime,
                                fmi2Boolean, fmi2Real) {
-  return guarded(c, Call::SetupExperiment, [&](Instance& i) {
+  return guarded(c, Call::SetupExperiment, __func__, [&](Instance& i) {
     i.setup_experiment(startTime);
     return fmi2OK;
   });
 }
 
 fmi2Status fmi2EnterInitializationMode(fmi2Component c) {
-  return guarded(c, Call::EnterInitializationMode, [](Instance& i) {
+  return guarded(c, Call::EnterInitializationMode, __func__, [](Instance& i) {
     i.enter_initialization_mode();
     return fmi2OK;
   });
 }
 
 fmi2Status fmi2ExitInitializationMode(fmi2Component c) {
-  return guarded(c, Call::ExitInitializationMode, [](Instance& i) {
+  return guarded(c, Call::ExitInitializationMode, __func__, [](Instance& i) {
     i.exit_initialization_mode();
     return fmi2OK;
   });
 }
 
 fmi2Status fmi2Terminate(fmi2Component c) {
-  return guarded(c, Call::Terminate, [](Instance& i) {
+  return guarded(c, Call::Terminate, __func__, [](Instance& i) {
     i.terminate();
     return fmi2OK;
   });
 }
 
 fmi2Status fmi2Reset(fmi2Component c) {
-  return guarded(c, Call::Reset, [](Instance& i) {
+  return guarded(c, Call::Reset, __func__, [](Instance& i) {
     i.reset();
     return fmi2OK;
   });
@@ -145,7 +147,7 @@ fmi2Status fmi2Reset(fmi2Component c) {
 
 fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                        fmi2Real value[]) {
-  return guarded(c, Call::Get, [&](Instance& i) {
+  return guarded(c, Call::Get, __func__, [&](Instance& i) {
     i.get_numbers(vr, nvr, VarType::Real, value);
     return fmi2OK;
   });
@@ -153,7 +155,7 @@ fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
 
 fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                           fmi2Integer value[]) {
-  return guarded(c, Call::Get, [&](Instance& i) {
+  return guarded(c, Call::Get, __func__, [&](Instance& i) {
     i.get_numbers(vr, nvr, VarType::Integer, value);
     return fmi2OK;
   });
@@ -161,7 +163,7 @@ fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t
 
 fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                           fmi2Boolean value[]) {
-  return guarded(c, Call::Get, [&](Instance& i) {
+  return guarded(c, Call::Get, __func__, [&](Instance& i) {
     i.get_numbers(vr, nvr, VarType::Boolean, value);
     return fmi2OK;
   });
@@ -169,7 +171,7 @@ fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t
 
 fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                          fmi2String value[]) {
-  return guarded(c, Call::Get, [&](Instance& i) {
+  return guarded(c, Call::Get, __func__, [&](Instance& i) {
     i.get_strings(vr, nvr, value);
     return fmi2OK;
   });
@@ -177,7 +179,7 @@ fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t 
 
 fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                        const fmi2Real value[]) {
-  return guarded(c, Call::Set, [&](Instance& i) {
+  return guarded(c, Call::Set, __func__, [&](Instance& i) {
     i.set_numbers(vr, nvr, VarType::Real, value);
     return fmi2OK;
   });
@@ -185,7 +187,7 @@ fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
 
 fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                           const fmi2Integer value[]) {
-  return guarded(c, Call::Set, [&](Instance& i) {
+  return guarded(c, Call::Set, __func__, [&](Instance& i) {
     i.set_numbers(vr, nvr, VarType::Integer, value);
     return fmi2OK;
   });
@@ -193,7 +195,7 @@ fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t
 
 fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                           const fmi2Boolean value[]) {
-  return guarded(c, Call::Set, [&](Instance& i) {
+  return guarded(c, Call::Set, __func__, [&](Instance& i) {
     i.set_numbers(vr, nvr, VarType::Boolean, value);
     return fmi2OK;
   });
@@ -201,14 +203,14 @@ fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t
 
 fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                          const fmi2String value[]) {
-  return guarded(c, Call::Set, [&](Instance& i) {
+  return guarded(c, Call::Set, __func__, [&](Instance& i) {
     i.set_strings(vr, nvr, value);
     return fmi2OK;
   });
 }
 
 fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate* FMUstate) {
-  return guarded(c, Call::FMUstate, [&](Instance& i) {
+  return guarded(c, Call::FMUstate, __func__, [&](Instance& i) {
     if (FMUstate == nullptr) throw aerowrench::fmu::UsageError("fmi2GetFMUstate: null pointer");
     SavedState saved = i.save();
     if (*FMUstate != nullptr) {
@@ -221,7 +223,7 @@ fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate* FMUstate) {
 }
 
 fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate) {
-  return guarded(c, Call::FMUstate, [&](Instance& i) {
+  return guarded(c, Call::FMUstate, __func__, [&](Instance& i) {
     if (FMUstate == nullptr) throw aerowrench::fmu::UsageError("fmi2SetFMUstate: null state");
     i.restore(*static_cast<const SavedState*>(FMUstate));
     return fmi2OK;
@@ -229,7 +231,7 @@ fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate) {
 }
 
 fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate* FMUstate) {
-  return guarded(c, Call::FMUstate, [&](Instance&) {
+  return guarded(c, Call::FMUstate, __func__, [&](Instance&) {
     if (FMUstate != nullptr) {
       delete static_cast<SavedState*>(*FMUstate);
       *FMUstate = nullptr;
@@ -239,7 +241,7 @@ fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate* FMUstate) {
 }
 
 fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate FMUstate, size_t* size) {
-  return guarded(c, Call::FMUstate, [&](Instance&) {
+  return guarded(c, Call::FMUstate, __func__, [&](Instance&) {
     if (FMUstate == nullptr || size == nullptr) {
       throw aerowrench::fmu::UsageError("fmi2SerializedFMUstateSize: null argument");
     }
@@ -250,7 +252,7 @@ fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate FMUstate, si
 
 fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate,
                                  fmi2Byte serializedState[], size_t size) {
-  return guarded(c, Call::FMUstate, [&](Instance&) {
+  return guarded(c, Call::FMUstate, __func__, [&](Instance&) {
     if (FMUstate == nullptr || serializedState == nullptr) {
       throw aerowrench::fmu::UsageError("fmi2SerializeFMUstate: null argument");
     }
@@ -267,7 +269,7 @@ fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate,
 
 fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedState[],
                                    size_t size, fmi2FMUstate* FMUstate) {
-  return guarded(c, Call::FMUstate, [&](Instance& i) {
+  return guarded(c, Call::FMUstate, __func__, [&](Instance& i) {
     if (serializedState == nullptr || FMUstate == nullptr) {
       throw aerowrench::fmu::UsageError("fmi2DeSerializeFMUstate: null argument");
     }
@@ -285,35 +287,34 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedSta
 fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference[], size_t,
                                         const fmi2ValueReference[], size_t, const fmi2Real[],
                                         fmi2Real[]) {
-  return unsupported(c, Call::GetDirectionalDerivative, "fmi2GetDirectionalDerivative");
+  return unsupported(c, Call::GetDirectionalDerivative, __func__, "");
 }
 
 fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference[], size_t,
                                        const fmi2Integer[], const fmi2Real[]) {
-  return unsupported(c, Call::SetRealInputDerivatives,
-                     "fmi2SetRealInputDerivatives (canInterpolateInputs=false)");
+  return unsupported(c, Call::SetRealInputDerivatives, __func__, " (canInterpolateInputs=false)");
 }
 
 fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference[], size_t,
                                         const fmi2Integer[], fmi2Real[]) {
-  return unsupported(c, Call::GetRealOutputDerivatives,
-                     "fmi2GetRealOutputDerivatives (maxOutputDerivativeOrder=0)");
+  return unsupported(c, Call::GetRealOutputDerivatives, __func__,
+                     " (maxOutputDerivativeOrder=0)");
 }
 
 fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint,
                       fmi2Real communicationStepSize, fmi2Boolean) {
-  return guarded(c, Call::DoStep, [&](Instance& i) {
+  return guarded(c, Call::DoStep, __func__, [&](Instance& i) {
     i.do_step(currentCommunicationPoint, communicationStepSize);
     return fmi2OK;
   });
 }
 
 fmi2Status fmi2CancelStep(fmi2Component c) {
-  return unsupported(c, Call::CancelStep, "fmi2CancelStep (steps are synchronous)");
+  return unsupported(c, Call::CancelStep, __func__, " (steps are synchronous)");
 }
 
 fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status* value) {
-  return guarded(c, Call::GetStatus, [&](Instance& i) {
+  return guarded(c, Call::GetStatus, __func__, [&](Instance& i) {
     if (s != fmi2DoStepStatus || value == nullptr) return fmi2Discard;
     *value = i.last_step_status();
     return fmi2OK;
@@ -321,7 +322,7 @@ fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status* va
 }
 
 fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real* value) {
-  return guarded(c, Call::GetStatus, [&](Instance& i) {
+  return guarded(c, Call::GetStatus, __func__, [&](Instance& i) {
     if (s != fmi2LastSuccessfulTime || value == nullptr) return fmi2Discard;
     *value = i.time();
     return fmi2OK;
@@ -329,11 +330,11 @@ fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real* 
 }
 
 fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind, fmi2Integer*) {
-  return guarded(c, Call::GetStatus, [](Instance&) { return fmi2Discard; });
+  return guarded(c, Call::GetStatus, __func__, [](Instance&) { return fmi2Discard; });
 }
 
 fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean* value) {
-  return guarded(c, Call::GetStatus, [&](Instance&) {
+  return guarded(c, Call::GetStatus, __func__, [&](Instance&) {
     if (s != fmi2Terminated || value == nullptr) return fmi2Discard;
     *value = fmi2False;
     return fmi2OK;
@@ -341,7 +342,7 @@ fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boo
 }
 
 fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind, fmi2String*) {
-  return guarded(c, Call::GetStatus, [](Instance&) { return fmi2Discard; });
+  return guarded(c, Call::GetStatus, __func__, [](Instance&) { return fmi2Discard; });
 }
 
 }  // extern "C"

@@ -1,9 +1,9 @@
 #include "aerowrench/fmu/instance.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <sstream>
 
 #include "aerowrench/fmu/resource_uri.hpp"
 
@@ -17,10 +17,10 @@ std::string describe(const VariableInfo& v) {
   return std::string("'") + v.name + "' (vr " + std::to_string(v.vr) + ")";
 }
 
+// The shortest text that reads back as the same double (2147483647, not 2.14748e+09).
 std::string number_text(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
+  char text[32];
+  return std::string(text, std::to_chars(text, text + sizeof text, x).ptr);
 }
 
 constexpr int kSettableShift = 4;
@@ -77,6 +77,34 @@ std::vector<std::uint16_t> access_table(const ModelInfo& info) {
 template <class T>
 [[noreturn]] __attribute__((noinline)) void refuse_non_finite(const VariableInfo& v, T value) {
   throw UsageError("fmi2SetReal: " + describe(v) + " = " + number_text(value) + " is not finite");
+}
+
+// The range the modelDescription declares (min/max attributes).
+bool in_range(const VariableInfo& v, double x) { return x >= v.min && x <= v.max; }
+
+[[noreturn]] __attribute__((noinline)) void refuse_out_of_range(const char* action,
+                                                                const VariableInfo& v, double x) {
+  throw UsageError(std::string(action) + ": " + describe(v) + " = " + number_text(x) +
+                   " is outside its declared range [" + number_text(v.min) + ", " +
+                   number_text(v.max) + "]");
+}
+
+// FMI 2.0 passes strings UTF-8 encoded: the offset of the first byte of a malformed
+// sequence, or -1.
+long invalid_utf8(const unsigned char* s) {
+  for (const unsigned char* p = s; *p != 0;) {
+    const unsigned char c = *p;
+    const int more = c < 0x80 ? 0 : c < 0xC2 ? -1 : c < 0xE0 ? 1 : c < 0xF0 ? 2 : c < 0xF5 ? 3 : -1;
+    // The second byte's range excludes overlong forms, surrogates and code points > U+10FFFF.
+    const unsigned char low = c == 0xE0 ? 0xA0 : c == 0xF0 ? 0x90 : 0x80;
+    const unsigned char high = c == 0xED ? 0x9F : c == 0xF4 ? 0x8F : 0xBF;
+    if (more < 0) return p - s;
+    for (int k = 1; k <= more; ++k) {
+      if (p[k] < (k == 1 ? low : 0x80) || p[k] > (k == 1 ? high : 0xBF)) return p - s;
+    }
+    p += more + 1;
+  }
+  return -1;
 }
 
 }  // namespace
@@ -170,6 +198,12 @@ void Instance::check_settable(const VariableInfo& v) const {
 void Instance::update_if_dirty() {
   if (!dirty_) return;
   model_ready_ = false;
+  const ModelInfo& info = values_.info();
+  for (size_t i = 0; i < info.variable_count; ++i) {
+    const VariableInfo& v = info.variables[i];
+    const double x = values_.real(v.vr);
+    if (!in_range(v, x)) refuse_out_of_range("initialisation", v, x);
+  }
   model_->initialize(values_, start_time_);
   model_ready_ = true;
   dirty_ = false;
@@ -197,6 +231,10 @@ void Instance::set_numbers(const fmi2ValueReference vr[], size_t n, VarType type
     const VariableInfo& v = variable(vr[i], type, "fmi2Set");
     check_settable(v);
     if (!std::isfinite(static_cast<double>(in[i]))) refuse_non_finite(v, in[i]);
+    // Inputs change while stepping; parameters are checked when the model is initialised.
+    if (v.causality == Causality::Input && !in_range(v, static_cast<double>(in[i]))) {
+      refuse_out_of_range("fmi2Set", v, static_cast<double>(in[i]));
+    }
   }
   for (size_t i = 0; i < n; ++i) {
     const double x = static_cast<double>(in[i]);
@@ -211,6 +249,11 @@ void Instance::set_strings(const fmi2ValueReference vr[], size_t n, const fmi2St
     const VariableInfo& v = variable(vr[i], VarType::String, "fmi2SetString");
     check_settable(v);
     if (in[i] == nullptr) throw UsageError("fmi2SetString: " + describe(v) + " = NULL");
+    const long bad = invalid_utf8(reinterpret_cast<const unsigned char*>(in[i]));
+    if (bad >= 0) {
+      throw UsageError("fmi2SetString: " + describe(v) + " is not UTF-8 (malformed at byte " +
+                       std::to_string(bad) + ")");
+    }
   }
   for (size_t i = 0; i < n; ++i) values_.set_string(vr[i], in[i]);
   if (n > 0 && state_ != CallState::StepComplete) dirty_ = true;

@@ -25,18 +25,18 @@ const char* status_name(fmi2Status status) {
   return "unknown status";
 }
 
-// fmi2CallbackLogger: `message` is a printf format for the variadic arguments.
+// fmi2CallbackLogger of every instance.
 void logger(fmi2ComponentEnvironment environment, fmi2String, fmi2Status status,
             fmi2String category, fmi2String message, ...) {
-  char text[4096];
   va_list args;
   va_start(args, message);
-  std::vsnprintf(text, sizeof text, message ? message : "", args);
+  const std::string text = log_message_text(message, args);
   va_end(args);
   if (environment != nullptr) {
-    static_cast<FmuInstance*>(environment)->log(status, category, text);
+    static_cast<FmuInstance*>(environment)->log(status, category, text.c_str());
   } else {
-    std::fprintf(stderr, "[fmu] %s %s: %s\n", status_name(status), category ? category : "", text);
+    std::fprintf(stderr, "[fmu] %s %s: %s\n", status_name(status), category ? category : "",
+                 text.c_str());
   }
 }
 
@@ -50,6 +50,12 @@ F* resolve(void* library, const char* symbol, const std::filesystem::path& binar
 }
 
 }  // namespace
+
+std::string log_message_text(fmi2String message, va_list args) {
+  char text[4096];
+  std::vsnprintf(text, sizeof text, message ? message : "", args);
+  return text;
+}
 
 std::string file_uri(const std::filesystem::path& absolute_path) {
   static const char* kHex = "0123456789ABCDEF";
@@ -126,6 +132,8 @@ Fmu::Fmu(const std::filesystem::path& fmu_file) : file_(fmu_file), unzipped_("ae
   }
   resource_uri_ = file_uri(std::filesystem::absolute(unzipped_.path() / "resources"));
 }
+
+void* Fmu::symbol(const char* name) const { return dlsym(library_, name); }
 
 Fmu::~Fmu() {
   if (library_ != nullptr && !fatal_) dlclose(library_);

@@ -8,6 +8,7 @@
 
 #include <fmi2FunctionTypes.h>
 
+#include <cstdarg>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
@@ -61,6 +62,8 @@ public:
 
   const ModelDescription& model() const { return model_; }
   const Fmi2Api& api() const { return api_; }
+  // Any other exported function (dlsym), or nullptr when the binary does not export it.
+  void* symbol(const char* name) const;
   const std::filesystem::path& file() const { return file_; }
   // file:// URI of the unzipped resources folder (no trailing slash, percent-encoded).
   const std::string& resource_uri() const { return resource_uri_; }
@@ -77,6 +80,9 @@ private:
   std::string resource_uri_;
   bool fatal_ = false;
 };
+
+// The text of an fmi2CallbackLogger message: `message` is a printf format for `args`.
+std::string log_message_text(fmi2String message, va_list args);
 
 // Percent-encodes a local absolute path into a file:/// URI (RFC 3986 unreserved and '/' kept).
 std::string file_uri(const std::filesystem::path& absolute_path);

@@ -37,7 +37,11 @@ class PlantModel final : public Model {
     start_time_ = start_time;
     if (!(values.real(vr::disturbance_end) >= values.real(vr::disturbance_start)))
       throw PlantError("disturbance_end must not be before disturbance_start");
-    plant_.emplace(design, plant_params(values));
+    try {
+      plant_.emplace(design, plant_params(values));
+    } catch (const PlantError& e) {
+      throw PlantError(with_fmu_names(e.what()));
+    }
     values.set_integer(vr::rotor_count, plant_->rotor_count());
     command_N_.setZero(plant_->rotor_count());
     write_outputs(values);
@@ -59,7 +63,8 @@ class PlantModel final : public Model {
     plant_->set_disturbance(d);
     if (plant_->advance_to(t_plant + h) != PlantStatus::ok) {
       throw std::runtime_error("DronePlant: the simulation diverged at t = " +
-                               std::to_string(t + h) + " s: " + plant_->error_message());
+                               std::to_string(t + h) +
+                               " s: " + with_fmu_names(plant_->error_message()));
     }
     write_outputs(values);
   }

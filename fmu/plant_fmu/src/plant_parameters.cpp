@@ -1,5 +1,7 @@
 #include "plant_parameters.hpp"
 
+#include <utility>
+
 #include "DronePlant_variables.hpp"
 #include "aerowrench/fmu/real_arrays.hpp"
 
@@ -14,7 +16,45 @@ double divergence_limit(const ValueStore& values, fmi2ValueReference ref, const 
   if (!(limit > 0.0)) throw PlantError(std::string(name) + " must be positive");
   return limit;
 }
+
+// The fields plant_params() fills, as the library names them in its messages.
+constexpr std::pair<const char*, const char*> kFmuNames[] = {
+    {"physics_step_s", "physics_step"},
+    {"motor_time_constant_s", "motor_time_constant"},
+    {"motor_delay_s", "motor_delay"},
+    {"wall.distance_m", "wall_distance"},
+    {"wall.normal_W", "wall_normal_W"},
+    {"wall.stiffness_Npm", "wall_stiffness"},
+    {"wall.damping_Nspm", "wall_damping"},
+    {"wall.friction_coefficient", "wall_friction"},
+    {"tool.tip_offset_B_m", "tool_offset_B"},
+    {"tool.tip_radius_m", "tool_tip_radius"},
+    {"ft_sensor.force_sigma_N", "ft_force_sigma"},
+    {"ft_sensor.torque_sigma_Nm", "ft_torque_sigma"},
+    {"ft_sensor.filter_time_constant_s", "ft_filter_time_constant"},
+    {"noise.position_sigma_m", "noise_position_sigma"},
+    {"noise.velocity_sigma_mps", "noise_velocity_sigma"},
+    {"noise.attitude_sigma_rad", "noise_attitude_sigma"},
+    {"noise.angular_velocity_sigma_radps", "noise_angular_velocity_sigma"},
+    {"initial.p_W", "initial_p_W"},
+    {"initial.q_WB", "initial_q_WB"},
+    {"limits.max_distance_m", "divergence_max_distance"},
+    {"limits.max_speed_mps", "divergence_max_speed"},
+    {"limits.max_angular_speed_radps", "divergence_max_angular_speed"},
+    {"limits.max_contact_force_N", "divergence_max_contact_force"},
+    {"limits.max_penetration_m", "divergence_max_penetration"},
+};
 }  // namespace
+
+std::string with_fmu_names(std::string message) {
+  for (const auto& [library, fmu] : kFmuNames) {
+    const std::string from = library;
+    for (size_t at = message.find(from); at != std::string::npos; at = message.find(from, at)) {
+      message.replace(at, from.size(), fmu);
+    }
+  }
+  return message;
+}
 
 PlantParams plant_params(const ValueStore& values) {
   PlantParams p;

@@ -40,7 +40,9 @@ class Messages:
 
 def make_callbacks(messages):
     def log(env, instance, status, category, message):
-        messages.records.append((status, category.decode(), message.decode()))
+        # The message is a printf format without arguments: the FMUs write '%' as "%%".
+        text = message.decode().replace("%%", "%")
+        messages.records.append((status, category.decode(), text))
 
     callbacks = fmi2CallbackFunctions()
     callbacks.logger = fmi2CallbackLoggerTYPE(log)

@@ -110,7 +110,6 @@ TEST(CallState, FollowsTheTableOfSection4_2_4) {
   EXPECT_EQ(states(Call::GetRealOutputDerivatives), "0011110");
   EXPECT_EQ(states(Call::CancelStep), "0000000");
   EXPECT_STREQ(state_name(S::StepComplete), "stepComplete");
-  EXPECT_STREQ(call_name(Call::DoStep), "fmi2DoStep");
 }
 
 // A stand-in with the (w, x, y, z) constructor and accessors of Eigen::Quaterniond.

@@ -43,6 +43,10 @@ BROKEN = {
     "duplicate vr": ('valueReference="1"', 'valueReference="0"', "duplicate valueReference"),
     "outputs": ('<Outputs><Unknown index="3"/></Outputs>', "<Outputs/>", "<Outputs>"),
     "naming": ('variableNamingConvention="structured"', "", "structured"),
+    "start outside range": ('unit="s" start="0"', 'unit="s" start="0" min="1" max="2"',
+                            "outside [1.0, 2.0]"),
+    "min above max": ('unit="s" start="0"', 'unit="s" start="0" min="1" max="-1"',
+                      "min 1.0 > max -1.0"),
 }
 
 MINIMAL = """<?xml version="1.0"?>
@@ -56,6 +60,15 @@ MINIMAL = """<?xml version="1.0"?>
   <ModelStructure><Outputs><Unknown index="3"/></Outputs><InitialUnknowns><Unknown index="3"/></InitialUnknowns></ModelStructure>
 </fmiModelDescription>
 """
+
+
+def test_declared_ranges_reach_the_table(tmp_path):
+    header = tmp_path / "vars.hpp"
+    assert generate(SOURCE_DIR / "modelDescription" / "DronePlant.xml", header).returncode == 0
+    rows = dict(re.findall(r'\{"([^"]+)", .*, ([^,]+, [^,]+)\},', header.read_text()))
+    assert rows["physics_step"] == "1e-06, 1.0"
+    assert rows["seed"] == "0.0, 2147483647.0"
+    assert rows["p_W[1]"] == "-kUnbounded, kUnbounded"  # an output: no declared range
 
 
 def test_minimal_description_generates(tmp_path):

@@ -36,6 +36,5 @@ enum class Call {
 // Whether the standard allows `call` in `state` (before the per-variable rules of fmi2SetXXX).
 bool allowed(Call call, CallState state);
 const char* state_name(CallState state);
-const char* call_name(Call call);
 
 }  // namespace aerowrench::fmu

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 
 #include "fmi2TypesPlatform.h"
 
@@ -13,6 +14,8 @@ enum class Causality { Parameter, CalculatedParameter, Input, Output, Local, Ind
 enum class Variability { Constant, Fixed, Tunable, Discrete, Continuous };
 enum class Initial { None, Exact, Approx, Calculated };
 
+inline constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+
 struct VariableInfo {
   const char* name;
   fmi2ValueReference vr;
@@ -22,6 +25,8 @@ struct VariableInfo {
   Initial initial;
   double start_number;       // Real, Integer and Boolean start values
   const char* start_string;  // String start value
+  double min;                // declared range (min/max attributes), +-kUnbounded if none
+  double max;
 };
 
 struct ModelInfo {
