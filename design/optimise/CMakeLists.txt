@@ -11,6 +11,9 @@ add_library(aerowrench_optimise
   ipopt_runner.cpp
   started_nlp.cpp
   park_kim_nlp.cpp
+  park_kim_replay.cpp
+  restart_table.cpp
+  forked_workers.cpp
   park_kim.cpp
   tognon_nlp.cpp
   tognon.cpp

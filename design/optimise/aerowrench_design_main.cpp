@@ -1,10 +1,11 @@
 // aerowrench-design: the design optimisers of Park & Kim and Tognon & Franchi, and design analysis.
-//   aerowrench-design park-kim CONFIG [--seed N] [--restarts N] [--out FILE]
+//   aerowrench-design park-kim CONFIG [--seed N] [--restarts N] [--workers N] [--out FILE]
 //   aerowrench-design park-kim-isotropic CONFIG [--out FILE]
 //   aerowrench-design tognon CONFIG [--seed N] [--restarts N] [--out FILE] [--nonoptimised-out FILE]
 //   aerowrench-design analyze DESIGN.json
 // The analysis goes to stdout as JSON, a readable table to stderr. Exit 0 on success, 1 when no
-// design is found (nothing written), 2 on bad usage, config or design.
+// design is found (nothing written), 2 on bad usage, config or design. --workers sets how many
+// processes share the Park & Kim restarts (default 0: one per core); the design does not depend on it.
 #include "aerowrench/optimise/analysis.hpp"
 #include "aerowrench/optimise/config.hpp"
 
@@ -27,7 +28,7 @@ struct Args {
 
 [[noreturn]] void usage(const std::string& why) {
   std::cerr << "aerowrench-design: " << why << "\n"
-            << "usage: aerowrench-design park-kim CONFIG [--seed N] [--restarts N] [--out FILE]\n"
+            << "usage: aerowrench-design park-kim CONFIG [--seed N] [--restarts N] [--workers N] [--out FILE]\n"
             << "       aerowrench-design park-kim-isotropic CONFIG [--out FILE]\n"
             << "       aerowrench-design tognon CONFIG [--seed N] [--restarts N] [--out FILE] [--nonoptimised-out FILE]\n"
             << "       aerowrench-design analyze DESIGN.json\n";
@@ -39,7 +40,8 @@ Args parse_args(int argc, char** argv) {
   Args args{argv[1], argv[2], {}};
   for (int i = 3; i < argc; ++i) {
     const std::string key = argv[i];
-    if (key != "--seed" && key != "--restarts" && key != "--out" && key != "--nonoptimised-out") usage("unknown option " + key);
+    if (key != "--seed" && key != "--restarts" && key != "--workers" && key != "--out" && key != "--nonoptimised-out")
+      usage("unknown option " + key);
     if (i + 1 >= argc) usage(key + " needs a value");
     args.options[key] = argv[++i];
   }
@@ -82,6 +84,7 @@ int run_park_kim(const Args& args, bool isotropic) {
   ParkKimConfig config = parse_park_kim_config(read_config_file(args.input), args.input);
   config.settings.seed = static_cast<std::uint64_t>(integer_option(args, "--seed", static_cast<int>(config.settings.seed)));
   config.settings.restarts = integer_option(args, "--restarts", config.settings.restarts);
+  config.settings.workers = integer_option(args, "--workers", config.settings.workers);
   const auto out = args.options.count("--out") ? args.options.at("--out") : std::string();
   nlohmann::json provenance{{"config", config.json}, {"config_file", args.input}, {"solver", kSolver}};
   if (isotropic) {

@@ -4,10 +4,8 @@
 
 namespace aerowrench::optimise {
 
-namespace {
-
-std::string status_name(Ipopt::ApplicationReturnStatus status) {
-  switch (status) {
+std::string ipopt_status_name(int status) {
+  switch (static_cast<Ipopt::ApplicationReturnStatus>(status)) {
     case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
     case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
     case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
@@ -23,11 +21,9 @@ std::string status_name(Ipopt::ApplicationReturnStatus status) {
     case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
     case Ipopt::Invalid_Option: return "Invalid_Option";
     case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
-    default: return "Ipopt_Error_" + std::to_string(static_cast<int>(status));
+    default: return "Ipopt_Error_" + std::to_string(status);
   }
 }
-
-}  // namespace
 
 IpoptOutcome run_ipopt(const Ipopt::SmartPtr<Ipopt::TNLP>& problem, const IpoptSettings& settings) {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
@@ -38,6 +34,8 @@ IpoptOutcome run_ipopt(const Ipopt::SmartPtr<Ipopt::TNLP>& problem, const IpoptS
   app->Options()->SetIntegerValue("max_iter", settings.max_iter);
   app->Options()->SetStringValue("hessian_approximation", "limited-memory");
   app->Options()->SetIntegerValue("limited_memory_max_history", settings.lbfgs_history);
+  app->Options()->SetStringValue("limited_memory_aug_solver", settings.lbfgs_aug_solver);
+  app->Options()->SetIntegerValue("min_refinement_steps", settings.min_refinement_steps);
   app->Options()->SetStringValue("derivative_test", settings.derivative_test);
   if (settings.derivative_test != "none") {
     app->Options()->SetNumericValue("derivative_test_tol", 1e-4);
@@ -51,7 +49,7 @@ IpoptOutcome run_ipopt(const Ipopt::SmartPtr<Ipopt::TNLP>& problem, const IpoptS
   Ipopt::ApplicationReturnStatus status = app->Initialize();
   if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(problem);
   outcome.status = static_cast<int>(status);
-  outcome.status_text = status_name(status);
+  outcome.status_text = ipopt_status_name(outcome.status);
   outcome.converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   return outcome;
 }

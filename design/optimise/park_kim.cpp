@@ -3,11 +3,15 @@
 #include "aerowrench/design/allocation_matrix.hpp"
 #include "aerowrench/design/box_lp.hpp"
 #include "aerowrench/design/wrench_set.hpp"
+#include "aerowrench/optimise/forked_workers.hpp"
 #include "aerowrench/optimise/park_kim_nlp.hpp"
+#include "aerowrench/optimise/park_kim_replay.hpp"
+#include "aerowrench/optimise/restart_table.hpp"
 #include "aerowrench/optimise/rotor_geometry.hpp"
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <random>
@@ -30,6 +34,36 @@ Eigen::VectorXd hover_allocation(const Design& design, const RequiredWrenchSet& 
                                       design.thrust_max_N(), 1e-9);
   feasible = lp.feasible;
   return lp.u;
+}
+
+// Restart k under the serial pruning rule, its bound re-read from the runs published so far (an
+// upper bound of the serial one), verified when the serial multi-start might verify it.
+RestartRun run_restart(const Design& base, const RotorGeometry& geometry, const RequiredWrenchSet& rw,
+                       const ParkKimSettings& settings, const RestartTable& table, int k) {
+  const int n = base.rotor_count();
+  ParkKimReplay replay(settings.prune_ratio);
+  const auto catch_up = [&] {
+    for (std::optional<RestartRun> earlier; replay.next() < k && (earlier = table.published(replay.next()));)
+      replay.add(*earlier);
+  };
+  Ipopt::SmartPtr<ParkKimNlp> nlp = new ParkKimNlp(geometry, rw, settings.epsilon, park_kim_start(base, rw, settings.seed, k));
+  nlp->set_pruning(
+      [&] {
+        catch_up();
+        return replay.prune_bound();
+      },
+      settings.prune_iteration);
+  const IpoptOutcome outcome = run_ipopt(nlp, settings.ipopt);
+  RestartRun run;
+  run.status = outcome.status;
+  run.converged = outcome.converged && nlp->solution().size() == 4 * n;
+  run.objective = nlp->solution_objective();
+  run.late_objective_max = nlp->late_objective_max();
+  run.solution = nlp->solution();
+  catch_up();
+  if (replay.needs_verification(run))
+    run.verification = verify_design(with_directions(base, run.solution.head(3 * n)), rw, settings.verification);
+  return run;
 }
 
 }  // namespace
@@ -71,33 +105,25 @@ OptimisationResult optimise_park_kim(const Design& base, const RequiredWrenchSet
   if (!result.message.empty()) return result;
   const RotorGeometry geometry = rotor_geometry(base);
   const int n = base.rotor_count();
+  RestartTable table(settings.restarts);
+  const auto run = [&](int k) { return run_restart(base, geometry, rw, settings, table, k); };
+  const int workers = std::min(settings.workers > 0 ? settings.workers : default_worker_count(), settings.restarts);
+  run_in_forked_workers(workers, [&] {
+    for (int k = table.claim(); k >= 0; k = table.claim()) table.publish(k, run(k));
+  });
+  ParkKimReplay replay(settings.prune_ratio);
   for (int k = 0; k < settings.restarts; ++k) {
-    Ipopt::SmartPtr<ParkKimNlp> nlp = new ParkKimNlp(geometry, rw, settings.epsilon, park_kim_start(base, rw, settings.seed, k));
-    if (result.found) nlp->set_pruning(settings.prune_ratio * result.objective, settings.prune_iteration);
-    const IpoptOutcome outcome = run_ipopt(nlp, settings.ipopt);
-    RestartRecord record;
-    record.index = k;
-    record.status = outcome.status_text;
-    if (outcome.status_text == "User_Requested_Stop") record.reason = "pruned: objective above the pruning bound";
-    if (outcome.converged && nlp->solution().size() == 4 * n) {
-      record.objective = nlp->solution_objective();
-      // Only a candidate that would replace the kept design needs the (costly) verification.
-      const bool better = !result.found || record.objective < result.objective;
-      const Design candidate = with_directions(base, nlp->solution().head(3 * n));
-      const VerificationReport report = better ? verify_design(candidate, rw, settings.verification) : VerificationReport{};
-      record.verified = report.passed;
-      record.reason = better ? report.reason : "not verified: worse than the kept design";
-      if (report.passed) {
-        result.found = true;
-        result.objective = record.objective;
-        result.best_restart = k;
-        result.solver_status = outcome.status_text;
-        result.verification = report;
-        result.design = candidate;
-        result.design.hover_thrust_N = nlp->solution().tail(n);
-      }
-    }
-    result.restarts.push_back(record);
+    if (!table.published(k)) table.publish(k, run(k));  // its worker died
+    const RestartRun restart = *table.published(k);
+    result.restarts.push_back(replay.add(restart));
+    if (replay.kept() != k) continue;
+    result.found = true;
+    result.objective = restart.objective;
+    result.best_restart = k;
+    result.solver_status = ipopt_status_name(restart.status);
+    result.verification = *restart.verification;
+    result.design = with_directions(base, restart.solution.head(3 * n));
+    result.design.hover_thrust_N = restart.solution.tail(n);
   }
   if (!result.found) {
     std::ostringstream why;

@@ -4,6 +4,7 @@
 
 #include <Eigen/LU>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -30,7 +31,7 @@ ParkKimNlp::ParkKimNlp(RotorGeometry geometry, RequiredWrenchSet rw, double epsi
   if (start_point().size() != 4 * n_) throw std::invalid_argument("Park & Kim problem: start must hold 4 n values");
   std::vector<int> index{0, 1, 2, 3, 4};
   while (true) {
-    subsets_.push_back(Subset{index, Eigen::Matrix<double, 6, 1>::Zero(), Eigen::Matrix<double, 6, 5>::Zero()});
+    subsets_.push_back(Subset{index, Eigen::Matrix<double, 6, 1>::Zero(), Eigen::Matrix<double, 6, 5>::Zero(), {}, {}});
     int i = 4;
     while (i >= 0 && index[static_cast<std::size_t>(i)] == n_ - 5 + i) --i;
     if (i < 0) break;
@@ -38,6 +39,11 @@ ParkKimNlp::ParkKimNlp(RotorGeometry geometry, RequiredWrenchSet rw, double epsi
     for (int j = i + 1; j < 5; ++j) index[static_cast<std::size_t>(j)] = index[static_cast<std::size_t>(j - 1)] + 1;
   }
   x_ = Eigen::VectorXd::Constant(4 * n_, std::nan(""));
+}
+
+void ParkKimNlp::set_pruning(std::function<double()> bound, int after) {
+  prune_bound_ = std::move(bound);
+  prune_after_ = after;
 }
 
 int ParkKimNlp::constraint_count() const {
@@ -48,10 +54,9 @@ void ParkKimNlp::evaluate(const Ipopt::Number* x) {
   const Eigen::Map<const Eigen::VectorXd> xv(x, 4 * n_);
   if (xv == x_) return;
   x_ = xv;
+  jacobian_current_ = false;
   F_ = allocation_from(geometry_, x_.head(3 * n_));
-  const int facet_rows = 2 * static_cast<int>(subsets_.size()) * rows_per_facet();
-  g_.resize(facet_rows);
-  jac_.setZero(facet_rows, 3 * n_);
+  g_.resize(2 * static_cast<int>(subsets_.size()) * rows_per_facet());
   const double shift = (n_ - 5) * std::sqrt(epsilon_) / 2.0;
   int row = 0;
   for (Subset& s : subsets_) {
@@ -67,37 +72,51 @@ void ParkKimNlp::evaluate(const Ipopt::Number* x) {
     Eigen::Matrix<double, 5, 5> inv_sigma = Eigen::Matrix<double, 5, 5>::Zero();
     for (int k = 0; k < 5; ++k) inv_sigma(k, k) = sv(k) > 0.0 ? 1.0 / sv(k) : 0.0;
     s.pinv = svd.matrixV().leftCols<5>() * inv_sigma * svd.matrixU().transpose();
-    for (const double sign : {1.0, -1.0}) {
-      const Eigen::Matrix<double, 6, 1> c = sign * s.c;
+    for (int side = 0; side < 2; ++side) {
+      const Eigen::Matrix<double, 6, 1> c = (side == 0 ? 1.0 : -1.0) * s.c;
       double d = -shift;
-      Eigen::VectorXd D(n_);
-      Eigen::Matrix<double, 6, 1> gvec = Eigen::Matrix<double, 6, 1>::Zero();
+      s.D[side].setZero(n_);
+      s.gvec[side].setZero();
       for (int i = 0; i < n_; ++i) {
-        D(i) = 0.0;
         if (in_subset(s, i)) continue;  // p_i = c^T a_i = 0 identically: no term, no derivative
         const double p = c.dot(F_.col(i));
         const double span = geometry_.hi(i) - geometry_.lo(i);
         d += geometry_.lo(i) * p + smooth_max0(span * p, epsilon_);
-        D(i) = geometry_.lo(i) + span * smooth_max0_slope(span * p, epsilon_);
-        gvec += D(i) * F_.col(i);
+        s.D[side](i) = geometry_.lo(i) + span * smooth_max0_slope(span * p, epsilon_);
+        s.gvec[side] += s.D[side](i) * F_.col(i);
       }
+      for (int part = 0; part < rows_per_facet(); ++part, ++row)
+        g_(row) = part == 0 ? d - c.dot(rw_.hover) - rw_.ball_radius_N * c.head<3>().norm()
+                            : d - c.dot(rw_.contacts[static_cast<std::size_t>(part - 1)]);
+    }
+  }
+}
+
+void ParkKimNlp::evaluate_jacobian() {
+  if (jacobian_current_) return;
+  jacobian_current_ = true;
+  jac_.setZero(g_.size(), 3 * n_);
+  int row = 0;
+  for (const Subset& s : subsets_) {
+    for (int side = 0; side < 2; ++side) {
+      const Eigen::Matrix<double, 6, 1> c = (side == 0 ? 1.0 : -1.0) * s.c;
+      Eigen::Matrix<double, 3, kMaxRotors> Mc;  // column k: M_k^T c, d(c^T a_k)/dv_k
+      for (int k = 0; k < n_; ++k) Mc.col(k) = geometry_.M[static_cast<std::size_t>(k)].transpose() * c;
       for (int part = 0; part < rows_per_facet(); ++part, ++row) {
         Eigen::Matrix<double, 6, 1> w_eff;
         if (part == 0) {
           const double cf = c.head<3>().norm();
-          g_(row) = d - c.dot(rw_.hover) - rw_.ball_radius_N * cf;
           w_eff = rw_.hover;
           if (cf > 0.0) w_eff.head<3>() += rw_.ball_radius_N * c.head<3>() / cf;
         } else {
           w_eff = rw_.contacts[static_cast<std::size_t>(part - 1)];
-          g_(row) = d - c.dot(w_eff);
         }
-        const Eigen::Matrix<double, 6, 1> h = gvec - w_eff;
+        const Eigen::Matrix<double, 6, 1> h = s.gvec[side] - w_eff;
         for (int k = 0; k < n_; ++k) {
-          double factor = D(k);
+          double factor = s.D[side](k);
           for (int p = 0; p < 5; ++p)
             if (s.index[static_cast<std::size_t>(p)] == k) factor = -h.dot(s.pinv.col(p));
-          jac_.block<1, 3>(row, 3 * k) = factor * (geometry_.M[static_cast<std::size_t>(k)].transpose() * c).transpose();
+          jac_.block<1, 3>(row, 3 * k) = factor * Mc.col(k).transpose();
         }
       }
     }
@@ -187,6 +206,7 @@ bool ParkKimNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::I
     return true;
   }
   evaluate(x);
+  evaluate_jacobian();
   for (int r = 0; r < facet_rows; ++r)
     for (int j = 0; j < 3 * n_; ++j) values[e++] = jac_(r, j);
   for (int i = 0; i < n_; ++i)
@@ -203,7 +223,9 @@ bool ParkKimNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, 
                                        Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
                                        Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
                                        Ipopt::IpoptCalculatedQuantities*) {
-  return iter < prune_after_ || obj_value <= prune_bound_;
+  if (iter < prune_after_) return true;
+  late_objective_max_ = std::isnan(obj_value) ? INFINITY : std::max(late_objective_max_, obj_value);
+  return !prune_bound_ || obj_value <= prune_bound_();
 }
 
 }  // namespace aerowrench::optimise

@@ -1,7 +1,6 @@
 #include "aerowrench/optimise/verification.hpp"
 
 #include "aerowrench/design/allocation_matrix.hpp"
-#include "aerowrench/optimise/clp_lp.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,31 +9,46 @@
 
 namespace aerowrench::optimise {
 
-double thrust_margin(const Eigen::MatrixXd& F, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
-                     const Eigen::Matrix<double, 6, 1>& w) {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Variables [u; t]; rows: F u = w (w set per solve), u_i - t >= lo_i, u_i + t <= hi_i; min -t.
+ClpLp margin_lp(const Eigen::MatrixXd& F, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
   const Eigen::Index n = F.cols();
-  // Variables [u; t]; rows: F u = w, u_i - t >= lo_i, u_i + t <= hi_i.
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(6 + 2 * n, n + 1);
-  Eigen::VectorXd row_lo(6 + 2 * n), row_hi(6 + 2 * n);
+  Eigen::VectorXd row_lo = Eigen::VectorXd::Zero(6 + 2 * n), row_hi = Eigen::VectorXd::Zero(6 + 2 * n);
   A.topLeftCorner(6, n) = F;
-  row_lo.head(6) = w;
-  row_hi.head(6) = w;
-  const double inf = std::numeric_limits<double>::infinity();
   for (Eigen::Index i = 0; i < n; ++i) {
     A(6 + i, i) = 1.0;
     A(6 + i, n) = -1.0;
     row_lo(6 + i) = lo(i);
-    row_hi(6 + i) = inf;
+    row_hi(6 + i) = kInf;
     A(6 + n + i, i) = 1.0;
     A(6 + n + i, n) = 1.0;
-    row_lo(6 + n + i) = -inf;
+    row_lo(6 + n + i) = -kInf;
     row_hi(6 + n + i) = hi(i);
   }
   Eigen::VectorXd cost = Eigen::VectorXd::Zero(n + 1);
   cost(n) = -1.0;
-  const Eigen::VectorXd col_lo = Eigen::VectorXd::Constant(n + 1, -inf), col_hi = Eigen::VectorXd::Constant(n + 1, inf);
-  const LpResult lp = clp_minimise(A, row_lo, row_hi, cost, col_lo, col_hi);
-  return lp.optimal ? lp.x(n) : -inf;
+  const Eigen::VectorXd col_lo = Eigen::VectorXd::Constant(n + 1, -kInf), col_hi = Eigen::VectorXd::Constant(n + 1, kInf);
+  return ClpLp(A, row_lo, row_hi, cost, col_lo, col_hi);
+}
+
+}  // namespace
+
+ThrustMarginLp::ThrustMarginLp(const Eigen::MatrixXd& F, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi)
+    : lp_(margin_lp(F, lo, hi)), rotors_(F.cols()) {}
+
+double ThrustMarginLp::margin(const Eigen::Matrix<double, 6, 1>& w) {
+  for (int r = 0; r < 6; ++r) lp_.set_row_bounds(r, w(r), w(r));
+  const LpResult lp = lp_.solve();
+  return lp.optimal ? lp.x(rotors_) : -kInf;
+}
+
+double thrust_margin(const Eigen::MatrixXd& F, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
+                     const Eigen::Matrix<double, 6, 1>& w) {
+  return ThrustMarginLp(F, lo, hi).margin(w);
 }
 
 VerificationReport verify_design(const Design& design, const RequiredWrenchSet& rw, const VerificationOptions& options) {
@@ -48,10 +62,10 @@ VerificationReport verify_design(const Design& design, const RequiredWrenchSet& 
     report.reason = why.str();
     return report;
   }
-  const Eigen::VectorXd lo = design.thrust_min_N(), hi = design.thrust_max_N();
-  report.min_thrust_margin_N = std::numeric_limits<double>::infinity();
+  ThrustMarginLp lp(F, design.thrust_min_N(), design.thrust_max_N());
+  report.min_thrust_margin_N = kInf;
   for (const auto& w : sample_required_set(rw, options.ball_samples)) {
-    const double t = thrust_margin(F, lo, hi, w);
+    const double t = lp.margin(w);
     ++report.points;
     if (t < -options.thrust_tolerance_N) ++report.failed_points;
     report.min_thrust_margin_N = std::min(report.min_thrust_margin_N, t);

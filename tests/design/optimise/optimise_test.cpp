@@ -8,11 +8,15 @@
 #include "aerowrench/optimise/config.hpp"
 #include "aerowrench/optimise/park_kim.hpp"
 #include "aerowrench/optimise/park_kim_nlp.hpp"
+#include "park_kim_test_config.hpp"
 #include "test_paths.hpp"
 
 #include <Eigen/LU>
+#include <coin/IpReturnCodes.hpp>
 #include <gtest/gtest.h>
+#include <cmath>
 #include <cstdio>
+#include <functional>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -21,11 +25,6 @@ using namespace aerowrench;
 using namespace aerowrench::optimise;
 
 namespace {
-
-ParkKimConfig table1_config() {
-  const std::string path = source_path("design/configs/park_kim_table1.json");
-  return parse_park_kim_config(read_config_file(path), path);
-}
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path);
@@ -85,6 +84,36 @@ TEST(ClpVerification, ZeroTorqueReachAgreesWithClp) {
   }
 }
 
+TEST(ClpVerification, WarmResolveAgreesWithColdSolves) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> g;
+  const Eigen::MatrixXd F = Eigen::MatrixXd::NullaryExpr(6, 8, [&]() { return g(rng); });
+  const Eigen::VectorXd lo = Eigen::VectorXd::Zero(8), hi = Eigen::VectorXd::Constant(8, 10.0);
+  const Eigen::VectorXd cost = Eigen::VectorXd::NullaryExpr(8, [&]() { return g(rng); });
+  ClpLp warm(F, Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6), cost, lo, hi);
+  for (int k = 0; k < 20; ++k) {
+    const Eigen::VectorXd w = F * Eigen::VectorXd::NullaryExpr(8, [&]() { return 5.0 + 4.0 * std::tanh(g(rng)); });
+    for (int r = 0; r < 6; ++r) warm.set_row_bounds(r, w(r), w(r));
+    const LpResult a = warm.solve(), b = clp_minimise(F, w, w, cost, lo, hi);
+    ASSERT_TRUE(a.optimal && b.optimal) << k;
+    EXPECT_NEAR(a.objective, b.objective, 1e-9) << k;
+  }
+  EXPECT_THROW(warm.set_row_bounds(6, 0.0, 0.0), std::out_of_range);
+}
+
+TEST(ClpVerification, WarmMarginsOfTheVerificationPointsMatchTheSquareInverse) {
+  const ParkKimConfig c = table1_config();
+  const Design d = read_design(source_path("design/designs/park_kim_optimised.json"));
+  const Eigen::MatrixXd F = allocation_matrix(d);
+  const Eigen::MatrixXd F_inv = F.inverse();
+  ThrustMarginLp lp(F, d.thrust_min_N(), d.thrust_max_N());
+  for (const auto& w : sample_required_set(c.task, 200)) {
+    const Eigen::VectorXd u = F_inv * w;  // n = 6: the only u with F u = w
+    const double expected = std::min((u - d.thrust_min_N()).minCoeff(), (d.thrust_max_N() - u).minCoeff());
+    EXPECT_NEAR(lp.margin(w), expected, 1e-9);
+  }
+}
+
 TEST(ClpVerification, RankLossIsCaught) {
   Design d = read_design(source_path("design/designs/park_kim_table1.json"));
   for (auto& r : d.rotors) r.direction_B = Eigen::Vector3d::UnitZ();
@@ -108,6 +137,32 @@ TEST(ParkKimNlp, IpoptDerivativeCheckerFindsNoErrors) {
   EXPECT_NE(text.find("Starting derivative checker"), std::string::npos);
   EXPECT_NE(text.find("No errors detected by derivative checker"), std::string::npos) << text.substr(0, 4000);
   std::remove(journal.c_str());
+}
+
+TEST(ParkKimNlp, PruningStopsExactlyWhenALateObjectiveExceedsTheBound) {
+  const ParkKimConfig c = table1_config();
+  const Eigen::VectorXd x0 = park_kim_start(c.base, c.task, 1, 9);
+  const auto run = [&](std::function<double()> bound) {
+    Ipopt::SmartPtr<ParkKimNlp> nlp = new ParkKimNlp(rotor_geometry(c.base), c.task, c.settings.epsilon, x0);
+    nlp->set_pruning(std::move(bound), 40);
+    const IpoptOutcome outcome = run_ipopt(nlp, c.settings.ipopt);
+    return std::make_pair(outcome.status_text, nlp->late_objective_max());
+  };
+  const auto [free_status, late_max] = run([] { return INFINITY; });
+  EXPECT_NE(free_status, "User_Requested_Stop");
+  ASSERT_TRUE(std::isfinite(late_max));
+  EXPECT_EQ(run([bound = late_max] { return bound; }).first, free_status);
+  EXPECT_EQ(run([bound = std::nextafter(late_max, 0.0)] { return bound; }).first, "User_Requested_Stop");
+  int reads = 0;  // a bound that drops while the run goes on is read at every late iteration
+  EXPECT_EQ(run([&reads] { return ++reads < 5 ? INFINITY : 0.0; }).first, "User_Requested_Stop");
+  EXPECT_EQ(reads, 5);
+}
+
+TEST(IpoptRunner, StatusNamesAreIpoptsEnumerators) {
+  EXPECT_EQ(ipopt_status_name(Ipopt::Solve_Succeeded), "Solve_Succeeded");
+  EXPECT_EQ(ipopt_status_name(Ipopt::User_Requested_Stop), "User_Requested_Stop");
+  EXPECT_EQ(ipopt_status_name(Ipopt::Maximum_Iterations_Exceeded), "Maximum_Iterations_Exceeded");
+  EXPECT_EQ(ipopt_status_name(-12345), "Ipopt_Error_-12345");
 }
 
 TEST(ParkKimNlp, FacetRowsMatchTheExactContainmentMargin) {
@@ -190,4 +245,21 @@ TEST(Tool, AnalyzeReadsACheckedInDesign) {
   EXPECT_GE(a.at("hover").at("efficiency").get<double>(), 0.7605);
   EXPECT_GE(a.at("contact").at(0).at("efficiency").get<double>(), 0.8240);
   EXPECT_TRUE(a.at("verification").at("passed").get<bool>());
+}
+
+TEST(Tool, ParkKimDesignIsTheSameForEveryWorkerCount) {
+  std::vector<nlohmann::json> designs;
+  for (const int workers : {1, 2, 3}) {
+    const std::string out = testing::TempDir() + "park_kim_workers_" + std::to_string(workers) + ".json";
+    const std::string cmd = std::string(AEROWRENCH_DESIGN_TOOL) + " park-kim " +
+                            source_path("design/configs/park_kim_table1.json") + " --restarts 10 --workers " +
+                            std::to_string(workers) + " --out " + out + " > /dev/null 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    nlohmann::json design = nlohmann::json::parse(slurp(out));
+    design.at("provenance").erase("time_s");
+    designs.push_back(design);
+    std::remove(out.c_str());
+  }
+  EXPECT_EQ(designs[0].dump(), designs[1].dump());
+  EXPECT_EQ(designs[0].dump(), designs[2].dump());
 }

@@ -12,6 +12,13 @@ struct IpoptSettings {
   int max_iter = 300;
   int print_level = 0;
   int lbfgs_history = 6;                 // limited_memory_max_history (each pair costs KKT back-solves)
+  // limited_memory_aug_solver: "sherman-morrison" back-solves the KKT matrix once per L-BFGS update
+  // column at every factorisation; "extended" puts the update into the KKT matrix (same step, one
+  // back-solve per right-hand side; MUMPS 5.5 spends as long on each call as on the solve itself).
+  std::string lbfgs_aug_solver = "extended";
+  // Iterative refinement steps every KKT solve makes; 0 refines only when the residual ratio
+  // exceeds Ipopt's residual_ratio_max (1e-10).
+  int min_refinement_steps = 0;
   std::string derivative_test = "none";  // "first-order" runs Ipopt's derivative checker
   std::string output_file;               // empty: no journal file
 };
@@ -21,6 +28,9 @@ struct IpoptOutcome {
   int status = 0;          // Ipopt::ApplicationReturnStatus
   std::string status_text;
 };
+
+// Ipopt's name of an ApplicationReturnStatus ("Solve_Succeeded", ...).
+std::string ipopt_status_name(int status);
 
 IpoptOutcome run_ipopt(const Ipopt::SmartPtr<Ipopt::TNLP>& problem, const IpoptSettings& settings);
 

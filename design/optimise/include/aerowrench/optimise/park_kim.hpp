@@ -19,6 +19,7 @@ struct ParkKimSettings {
   int prune_iteration = 0;     // ... from this iteration on
   int restarts = 20;
   std::uint64_t seed = 1;
+  int workers = 0;  // processes sharing the restarts (0: one per core); the result does not depend on it
   IpoptSettings ipopt;
   VerificationOptions verification;
 };
@@ -49,9 +50,11 @@ std::string park_kim_task_infeasibility(const Design& base, const RequiredWrench
 
 // `base` carries mass, inertia and the etero part (positions, spin, drag, limits); its directions are ignored.
 // Restart k starts from park_kim_start(seed, k); once a design is verified, later restarts are
-// pruned when their objective stays above prune_ratio x the best after prune_iteration iterations.
+// pruned when their objective exceeds prune_ratio x the best after prune_iteration iterations.
 // Only a converged restart that beats the kept design is verified (verify_design); it replaces the
-// kept design only when the verification passes.
+// kept design only when the verification passes. These are the decisions of restarts run one
+// after the other; `workers` processes take the restarts in index order and reach the same
+// result by replaying them (park_kim_replay.hpp). Forks: call it from a single-threaded process.
 OptimisationResult optimise_park_kim(const Design& base, const RequiredWrenchSet& rw, const ParkKimSettings& settings);
 
 // Start point for one restart: directions from the seeded generator, u_h = clamp(F^+ w_hover).

@@ -11,6 +11,9 @@
 #include "aerowrench/optimise/rotor_geometry.hpp"
 #include "aerowrench/optimise/started_nlp.hpp"
 
+#include <array>
+#include <functional>
+#include <limits>
 #include <vector>
 
 namespace aerowrench::optimise {
@@ -22,12 +25,13 @@ class ParkKimNlp : public StartedNlp {
   int constraint_count() const;
   // Constraint values g(x) in the order of the TNLP (facet rows, norms, hover).
   Eigen::VectorXd constraints(const Eigen::VectorXd& x);
-  // Stop the run (User_Requested_Stop) when, from iteration `after` on, the objective exceeds `bound`:
-  // the multi-start sets bound to a multiple of the best verified objective so far.
-  void set_pruning(double bound, int after) {
-    prune_bound_ = bound;
-    prune_after_ = after;
-  }
+  // Stop the run (User_Requested_Stop) when, from iteration `after` on, the objective exceeds
+  // bound(), read at every such iteration: the multi-start passes a multiple of the best verified
+  // objective so far, which may drop while the run goes on.
+  void set_pruning(std::function<double()> bound, int after);
+  // Largest objective of the iterations from `after` on (-inf until then, +inf once one is NaN):
+  // the same run under any bound b would have stopped exactly when this exceeds b.
+  double late_objective_max() const { return late_objective_max_; }
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override;
@@ -45,20 +49,29 @@ class ParkKimNlp : public StartedNlp {
                              Ipopt::IpoptCalculatedQuantities* ip_cq) override;
 
  private:
+  using RotorValues = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRotors, 1>;
   struct Subset {
     std::vector<int> index;         // 5 rotor indices
     Eigen::Matrix<double, 6, 1> c;  // oriented unit normal
     Eigen::Matrix<double, 6, 5> pinv;
+    // Per facet side (+c, -c): D_i = d d_j / d p_i of eq. 23 (0 inside the subset), sum_i D_i a_i.
+    std::array<RotorValues, 2> D;
+    std::array<Eigen::Matrix<double, 6, 1>, 2> gvec;
   };
+  // Facet rows g_ (and what their Jacobian reuses) at x, unless x is the last point.
   void evaluate(const Ipopt::Number* x);
+  // jac_ at the last evaluated point; line-search trial points need only g_.
+  void evaluate_jacobian();
   int rows_per_facet() const { return 1 + static_cast<int>(rw_.contacts.size()); }
   int n_;
   RotorGeometry geometry_;
   RequiredWrenchSet rw_;
   double epsilon_;
   Eigen::VectorXd x_;
-  double prune_bound_ = 1e300;
+  bool jacobian_current_ = false;
+  std::function<double()> prune_bound_;
   int prune_after_ = 0;
+  double late_objective_max_ = -std::numeric_limits<double>::infinity();
   std::vector<Subset> subsets_;
   Eigen::MatrixXd F_;
   Eigen::VectorXd g_;    // facet rows

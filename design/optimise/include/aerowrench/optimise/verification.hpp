@@ -4,6 +4,7 @@
 
 #include "aerowrench/design/design.hpp"
 #include "aerowrench/design/required_wrench.hpp"
+#include "aerowrench/optimise/clp_lp.hpp"
 
 #include <string>
 
@@ -25,7 +26,19 @@ struct VerificationReport {
   std::string reason;                // empty when passed
 };
 
-// LP thrust margin of one wrench: max t s.t. F u = w, lo + t <= u <= hi - t (negative: outside AW).
+// LP thrust margin of a wrench: max t s.t. F u = w, lo + t <= u <= hi - t (negative: outside AW;
+// -inf when Clp proves no optimum). The LP is built once per F; each wrench re-solves it warm.
+class ThrustMarginLp {
+ public:
+  ThrustMarginLp(const Eigen::MatrixXd& F, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi);
+  double margin(const Eigen::Matrix<double, 6, 1>& w);
+
+ private:
+  ClpLp lp_;
+  Eigen::Index rotors_;
+};
+
+// One wrench's margin from a fresh LP.
 double thrust_margin(const Eigen::MatrixXd& F, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
                      const Eigen::Matrix<double, 6, 1>& w);
 
