@@ -4,6 +4,7 @@
 
 #include <sys/mman.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstring>
@@ -81,7 +82,7 @@ void RestartTable::publish(int restart, const RestartRun& run) {
   s.objective = run.objective;
   s.late_objective_max = run.late_objective_max;
   s.solution_size = static_cast<int>(run.solution.size());
-  std::memcpy(s.solution, run.solution.data(), sizeof(double) * static_cast<std::size_t>(s.solution_size));
+  std::copy_n(run.solution.data(), s.solution_size, s.solution);  // an empty solution has no data()
   s.verified = run.verification.has_value();
   if (s.verified) {
     copy_report_numbers(*run.verification, s);
