@@ -27,8 +27,8 @@ foreach(id DronePlant DroneController)
   endif()
 endforeach()
 
-# An AddressSanitizer build of the FMUs cannot be loaded into an uninstrumented Python.
-if(TARGET DronePlant_fmu AND TARGET DroneController_fmu AND NOT AEROWRENCH_SANITIZE)
+# In a sanitizer build scripts/test-sanitize runs it with libasan preloaded into Python.
+if(TARGET DronePlant_fmu AND TARGET DroneController_fmu)
   add_test(NAME fmu_interface_pytest
     COMMAND ${AEROWRENCH_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(fmu_interface_pytest PROPERTIES
