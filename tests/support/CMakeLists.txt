@@ -1,5 +1,8 @@
-# Test support shared by the folders' tests. aerowrench_allocation_counter compiles the
-# operator new counter into each test executable that links it.
+# Test support shared by the folders' tests. aerowrench_test_support: header-only helpers
+# (error_text.hpp). aerowrench_allocation_counter compiles the operator new counter into each
+# test executable that links it.
+add_library(aerowrench_test_support INTERFACE)
+target_include_directories(aerowrench_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(aerowrench_allocation_counter INTERFACE)
 target_sources(aerowrench_allocation_counter INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/allocation_counter.cpp)
 target_include_directories(aerowrench_allocation_counter INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -4,7 +4,7 @@ if(NOT TARGET aerowrench-monolithic OR NOT TARGET aerowrench-cosim OR NOT TARGET
   return()
 endif()
 add_executable(monolithic_unit_tests monolithic_unit_test.cpp)
-target_link_libraries(monolithic_unit_tests PRIVATE aerowrench_monolithic GTest::gtest_main)
+target_link_libraries(monolithic_unit_tests PRIVATE aerowrench_monolithic aerowrench_test_support GTest::gtest_main)
 target_compile_definitions(monolithic_unit_tests PRIVATE AEROWRENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(monolithic_unit_tests TEST_PREFIX "bench." PROPERTIES TIMEOUT 60)
 

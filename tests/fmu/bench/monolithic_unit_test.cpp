@@ -2,11 +2,14 @@
 #include "library_parameters.hpp"
 #include "output_columns.hpp"
 #include "parameter_values.hpp"
+#include "error_text.hpp"
 
 #include <gtest/gtest.h>
 
 #include <stdexcept>
 #include <string>
+
+using aerowrench::test::error_text;
 
 namespace aerowrench::bench {
 namespace {
@@ -61,29 +64,19 @@ TEST(MonolithicParameters, PlantFromTheXmlAndBindings) {
   EXPECT_EQ(p.initial.q_WB.coeffs(), Eigen::Quaterniond::Identity().coeffs());  // (2, 0, 0, 0) normalised
 }
 
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "no error";
-}
-
 TEST(MonolithicParameters, ErrorsNameTheVariable) {
   ParameterValues values(model("DronePlant.xml"), "plant", {});
-  EXPECT_NE(error_of([&] { values.require_every_parameter_used(); })
+  EXPECT_NE(error_text<std::exception>([&] { values.require_every_parameter_used(); })
                 .find("does not map these plant parameters: design, physics_step, motor_time_constant"),
             std::string::npos);
-  EXPECT_EQ(error_of([&] { values.real("design"); }), "plant.design is a String, not a Real");
-  EXPECT_EQ(error_of([&] { values.real("nothing"); }), "plant.nothing: no such variable with a start value");
-  EXPECT_EQ(error_of([&] {
+  EXPECT_EQ(error_text<std::exception>([&] { values.real("design"); }), "plant.design is a String, not a Real");
+  EXPECT_EQ(error_text<std::exception>([&] { values.real("nothing"); }), "plant.nothing: no such variable with a start value");
+  EXPECT_EQ(error_text<std::exception>([&] {
               ParameterValues(model("DronePlant.xml"), "plant", {binding("plant", "seed", "Integer", "1.5")});
             }),
             "parameter binding: '1.5' is not a valid Integer for plant.seed");
   ParameterValues negative(model("DronePlant.xml"), "plant", {binding("plant", "seed", "Integer", "-1")});
-  EXPECT_EQ(error_of([&] { plant_params(negative); }), "seed -1 must be >= 0");
+  EXPECT_EQ(error_text<std::exception>([&] { plant_params(negative); }), "seed -1 must be >= 0");
 }
 
 TEST(MonolithicColumns, PlantOutputsByFmuName) {

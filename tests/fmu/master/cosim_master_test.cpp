@@ -1,5 +1,6 @@
 #include "cosim_master.hpp"
 #include "temp_dir.hpp"
+#include "error_text.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,12 +13,8 @@ using namespace aerowrench::cosim;
 namespace {
 
 std::string error_of(const MasterOptions& options) {
-  try {
-    CoSimulation sim(options, [](const std::string&) {});
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "no error";
+  return aerowrench::test::error_text<std::exception>(
+      [&] { CoSimulation sim(options, [](const std::string&) {}); });
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 #include "temp_dir.hpp"
 
 #include "aerowrench_signals_t.h"
+#include "error_text.hpp"
 
 #include <gtest/gtest.h>
 #include <lcm/eventlog.h>
@@ -66,12 +67,7 @@ void put_be32(Bytes& b, size_t at, std::uint32_t v) {
 }
 
 std::string error_of(const std::filesystem::path& file, SignalTable& table) {
-  try {
-    read_signals_log(file, "AW_", table);
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "no error";
+  return aerowrench::test::error_text<std::runtime_error>([&] { read_signals_log(file, "AW_", table); });
 }
 
 // Event framing: 28-byte header (sync, eventnum, timestamp, channel length, data length).

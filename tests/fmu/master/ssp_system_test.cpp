@@ -1,5 +1,6 @@
 #include "ssp_system.hpp"
 #include "temp_dir.hpp"
+#include "error_text.hpp"
 
 #include <gtest/gtest.h>
 
@@ -42,12 +43,7 @@ const char* kElements = R"(<ssd:Elements>
 </ssd:Elements>)";
 
 std::string error_of(const std::string& xml) {
-  try {
-    parse_ssd(xml, "/base", "sys.ssd");
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "no error";
+  return aerowrench::test::error_text<std::runtime_error>([&] { parse_ssd(xml, "/base", "sys.ssd"); });
 }
 
 }  // namespace
@@ -159,12 +155,7 @@ std::string bound_to(const std::string& source) {
 }
 
 std::string error_in(const std::string& xml, const std::filesystem::path& folder) {
-  try {
-    parse_ssd(xml, folder, "sys.ssd");
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "no error";
+  return aerowrench::test::error_text<std::runtime_error>([&] { parse_ssd(xml, folder, "sys.ssd"); });
 }
 
 }  // namespace

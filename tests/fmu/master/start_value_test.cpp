@@ -1,5 +1,6 @@
 #include "coupled_system.hpp"
 #include "start_value.hpp"
+#include "error_text.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,12 +20,8 @@ const char* kXml = R"(<fmiModelDescription fmiVersion="2.0" guid="g"><CoSimulati
 </ModelVariables></fmiModelDescription>)";
 
 std::string error_of(const ModelDescription& md, const std::string& var, const std::string& text) {
-  try {
-    parse_start_value(md, "c", var, text, "--set");
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "no error";
+  return aerowrench::test::error_text<std::invalid_argument>(
+      [&] { parse_start_value(md, "c", var, text, "--set"); });
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "temp_dir.hpp"
 #include "zip_archive.hpp"
+#include "error_text.hpp"
 
 #include <gtest/gtest.h>
 
@@ -69,12 +70,7 @@ void write_zip(const std::filesystem::path& file,
 
 std::string error_of(const std::filesystem::path& archive, const std::filesystem::path& to,
                      const ZipLimits& limits = {}) {
-  try {
-    extract_zip(archive, to, limits);
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "no error";
+  return aerowrench::test::error_text<std::runtime_error>([&] { extract_zip(archive, to, limits); });
 }
 
 }  // namespace
