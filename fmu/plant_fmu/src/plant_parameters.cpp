@@ -10,13 +10,6 @@ namespace aerowrench::fmu {
 namespace {
 namespace vr = DronePlant::vr;
 
-// A divergence limit, refused with the FMU parameter's name unless positive.
-double divergence_limit(const ValueStore& values, fmi2ValueReference ref, const char* name) {
-  const double limit = values.real(ref);
-  if (!(limit > 0.0)) throw PlantError(std::string(name) + " must be positive");
-  return limit;
-}
-
 // The fields plant_params() fills, as the library names them in its messages.
 constexpr std::pair<const char*, const char*> kFmuNames[] = {
     {"physics_step_s", "physics_step"},
@@ -84,15 +77,11 @@ PlantParams plant_params(const ValueStore& values) {
   const auto& q = vr::initial_q_WB;
   p.initial.q_WB = Eigen::Quaterniond(values.real(q[0]), values.real(q[1]), values.real(q[2]),
                                       values.real(q[3]));
-  p.limits.max_distance_m =
-      divergence_limit(values, vr::divergence_max_distance, "divergence_max_distance");
-  p.limits.max_speed_mps = divergence_limit(values, vr::divergence_max_speed, "divergence_max_speed");
-  p.limits.max_angular_speed_radps =
-      divergence_limit(values, vr::divergence_max_angular_speed, "divergence_max_angular_speed");
-  p.limits.max_contact_force_N =
-      divergence_limit(values, vr::divergence_max_contact_force, "divergence_max_contact_force");
-  p.limits.max_penetration_m =
-      divergence_limit(values, vr::divergence_max_penetration, "divergence_max_penetration");
+  p.limits.max_distance_m = values.real(vr::divergence_max_distance);
+  p.limits.max_speed_mps = values.real(vr::divergence_max_speed);
+  p.limits.max_angular_speed_radps = values.real(vr::divergence_max_angular_speed);
+  p.limits.max_contact_force_N = values.real(vr::divergence_max_contact_force);
+  p.limits.max_penetration_m = values.real(vr::divergence_max_penetration);
   if (p.initial.q_WB.norm() < 1e-9) throw PlantError("initial_q_WB must not be zero");
   p.initial.q_WB.normalize();
   return p;

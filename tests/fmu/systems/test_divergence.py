@@ -46,4 +46,4 @@ def test_unstable_gain_ends_with_fmi2_error_and_keeps_every_good_row(tmp_path):
 def test_non_positive_divergence_limit_is_refused_with_its_name(tmp_path):
     proc, _ = cosim(tmp_path, "refused.csv", "plant.divergence_max_penetration=0")
     assert proc.returncode == 1, proc.stderr
-    assert "divergence_max_penetration must be positive" in proc.stderr
+    assert "divergence_max_penetration = 0 must be finite and positive" in proc.stderr
