@@ -63,21 +63,31 @@ void MinNormQp::drop(int position) {
 
 bool MinNormQp::solve_1d(const RotorVector& lo, const RotorVector& hi, double tol, Vector& z_out) const {
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  double z_lo = -kInf, z_hi = kInf;
+  constexpr double kTiny = 1e-14;  // |N_i| below this (N is orthonormal) bounds nothing, as in solve()
+  double z_lo = -kInf, z_hi = kInf;      // the bounds as given
+  double r_lo = -kInf, r_hi = kInf;      // relaxed by tol
   for (int i = 0; i < m_; ++i) {
     const double n = N_[i][0];
-    if (n > 0.0) {
-      z_lo = std::max(z_lo, lo[i] / n);
-      z_hi = std::min(z_hi, hi[i] / n);
-    } else if (n < 0.0) {
-      z_lo = std::max(z_lo, hi[i] / n);
-      z_hi = std::min(z_hi, lo[i] / n);
-    }
+    if (std::abs(n) <= kTiny) continue;
+    const double a = (n > 0.0 ? lo[i] : hi[i]) / n, b = (n > 0.0 ? hi[i] : lo[i]) / n;
+    const double ra = (n > 0.0 ? lo[i] - tol : hi[i] + tol) / n;
+    const double rb = (n > 0.0 ? hi[i] + tol : lo[i] - tol) / n;
+    z_lo = std::max(z_lo, a);
+    z_hi = std::min(z_hi, b);
+    r_lo = std::max(r_lo, ra);
+    r_hi = std::min(r_hi, rb);
   }
-  const double z = z_lo <= z_hi ? std::clamp(0.0, z_lo, z_hi) : 0.5 * (z_lo + z_hi);
-  for (int i = 0; i < m_; ++i) {
+  double z = 0.0;
+  if (z_lo <= z_hi) {
+    z = std::clamp(0.0, z_lo, z_hi);
+  } else if (r_lo <= r_hi) {
+    z = std::clamp(0.0, r_lo, r_hi);
+  } else {
+    return false;
+  }
+  for (int i = 0; i < m_; ++i) {  // also the rows skipped above, and NaN bounds
     const double Nz = N_[i][0] * z;
-    if (Nz - lo[i] < -tol || hi[i] - Nz < -tol) return false;
+    if (!(Nz - lo[i] >= -tol && hi[i] - Nz >= -tol)) return false;
   }
   z_out.resize(1);
   z_out[0] = z;

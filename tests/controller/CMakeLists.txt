@@ -6,8 +6,11 @@ add_executable(controller_tests
   flight_controller_test.cpp
   integrator_state_test.cpp
   closed_loop_test.cpp
+  min_norm_qp_test.cpp
 )
 target_link_libraries(controller_tests PRIVATE aerowrench::controller aerowrench_allocation_counter
   GTest::gtest_main)
 target_compile_definitions(controller_tests PRIVATE AEROWRENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# min_norm_qp_test.cpp checks the library's internal QP directly.
+target_include_directories(controller_tests PRIVATE ${PROJECT_SOURCE_DIR}/controller/src)
 gtest_discover_tests(controller_tests DISCOVERY_TIMEOUT 60)
