@@ -37,16 +37,25 @@ def main():
     a = p.parse_args()
     names = [n.replace(os.sep, "/") for e in a.entries for n in files_of(a.root, e)]
     partial = a.out + ".partial"
+    try:
+        write_entries(partial, a.root, names, a.store)
+    except BaseException:
+        if os.path.exists(partial):
+            os.remove(partial)
+        raise
+    os.replace(partial, a.out)
+
+
+def write_entries(partial, root, names, store):
     with zipfile.ZipFile(partial, "w") as z:
         for name in names:
             info = zipfile.ZipInfo(name, TIMESTAMP)
-            path = os.path.join(a.root, name)
+            path = os.path.join(root, name)
             info.external_attr = (0o755 if os.access(path, os.X_OK) else 0o644) << 16
-            stored = any(name.startswith(prefix) for prefix in a.store)
+            stored = any(name.startswith(prefix) for prefix in store)
             info.compress_type = zipfile.ZIP_STORED if stored else zipfile.ZIP_DEFLATED
             with open(path, "rb") as f:
                 z.writestr(info, f.read())
-    os.replace(partial, a.out)
 
 
 if __name__ == "__main__":

@@ -41,9 +41,10 @@ constexpr std::pair<const char*, const char*> kFmuNames[] = {
 
 std::string with_fmu_names(std::string message) {
   for (const auto& [library, fmu] : kFmuNames) {
-    const std::string from = library;
-    for (size_t at = message.find(from); at != std::string::npos; at = message.find(from, at)) {
-      message.replace(at, from.size(), fmu);
+    const std::string from = library, to = fmu;
+    for (size_t at = message.find(from); at != std::string::npos;
+         at = message.find(from, at + to.size())) {
+      message.replace(at, from.size(), to);
     }
   }
   return message;

@@ -91,6 +91,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   const int cycles = std::atoi(argv[2]), count = std::atoi(argv[3]), steps = std::atoi(argv[4]);
+  if (cycles < 1 || count < 1 || steps < 1) {
+    std::fprintf(stderr, "%s: CYCLES, INSTANCES and STEPS must be positive integers\n", argv[0]);
+    return 2;
+  }
   const double h = 0.001;
   try {
     auto fmu = std::make_shared<cosim::Fmu>(argv[1]);
