@@ -8,8 +8,10 @@
 // processes share the Park & Kim restarts (default 0: one per core); the design does not depend on it.
 #include "aerowrench/optimise/analysis.hpp"
 #include "aerowrench/optimise/config.hpp"
+#include "aerowrench/optimise/forked_workers.hpp"
 
 #include <iostream>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -48,16 +50,17 @@ Args parse_args(int argc, char** argv) {
   return args;
 }
 
-int integer_option(const Args& args, const std::string& key, int fallback) {
+int integer_option(const Args& args, const std::string& key, int fallback, int lo, int hi) {
   const auto it = args.options.find(key);
   if (it == args.options.end()) return fallback;
   try {
     std::size_t used = 0;
     const int value = std::stoi(it->second, &used);
-    if (used != it->second.size() || value < 0) throw std::invalid_argument("negative");
+    if (used != it->second.size() || value < lo || value > hi) throw std::invalid_argument("range");
     return value;
   } catch (const std::exception&) {
-    usage(key + " needs a non-negative integer, got '" + it->second + "'");
+    usage(key + " needs an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" +
+          it->second + "'");
   }
 }
 
@@ -82,9 +85,9 @@ void finish(Design design, nlohmann::json provenance, const std::optional<Requir
 
 int run_park_kim(const Args& args, bool isotropic) {
   ParkKimConfig config = parse_park_kim_config(read_config_file(args.input), args.input);
-  config.settings.seed = static_cast<std::uint64_t>(integer_option(args, "--seed", static_cast<int>(config.settings.seed)));
-  config.settings.restarts = integer_option(args, "--restarts", config.settings.restarts);
-  config.settings.workers = integer_option(args, "--workers", config.settings.workers);
+  config.settings.seed = static_cast<std::uint64_t>(integer_option(args, "--seed", static_cast<int>(config.settings.seed), 0, std::numeric_limits<int>::max()));
+  config.settings.restarts = integer_option(args, "--restarts", config.settings.restarts, 1, kMaxRestarts);
+  config.settings.workers = integer_option(args, "--workers", config.settings.workers, 0, kMaxWorkers);
   const auto out = args.options.count("--out") ? args.options.at("--out") : std::string();
   nlohmann::json provenance{{"config", config.json}, {"config_file", args.input}, {"solver", kSolver}};
   if (isotropic) {
@@ -119,8 +122,8 @@ int run_park_kim(const Args& args, bool isotropic) {
 
 int run_tognon(const Args& args) {
   TognonConfig config = parse_tognon_config(read_config_file(args.input), args.input);
-  config.settings.seed = static_cast<std::uint64_t>(integer_option(args, "--seed", static_cast<int>(config.settings.seed)));
-  config.settings.restarts = integer_option(args, "--restarts", config.settings.restarts);
+  config.settings.seed = static_cast<std::uint64_t>(integer_option(args, "--seed", static_cast<int>(config.settings.seed), 0, std::numeric_limits<int>::max()));
+  config.settings.restarts = integer_option(args, "--restarts", config.settings.restarts, 1, kMaxRestarts);
   const TognonResult r = optimise_tognon(config.base, config.settings);
   if (!r.optimised.found) {
     std::cerr << "aerowrench-design: " << r.optimised.message << "; no design written\n";

@@ -141,7 +141,7 @@ ParkKimConfig parse_park_kim_config(const nlohmann::json& j, const std::string& 
   const Reader prune = r.object("pruning");
   c.settings.prune_ratio = prune.number("objective_ratio", 1.0, 1e300);
   c.settings.prune_iteration = prune.integer("from_iteration", 0, 1000000);
-  c.settings.restarts = r.integer("restarts", 1, 100000);
+  c.settings.restarts = r.integer("restarts", 1, kMaxRestarts);
   c.settings.seed = seed_of(r);
   c.settings.ipopt = ipopt_settings(r.object("ipopt"), c.settings.ipopt);
   const Reader v = r.object("verification");
@@ -159,7 +159,7 @@ TognonConfig parse_tognon_config(const nlohmann::json& j, const std::string& sou
   if (!(f_min < f_max)) r.fail("rotor_speed_max_Hz", "must exceed rotor_speed_min_Hz");
   c.base = common_base(r, lift * f_min * f_min, lift * f_max * f_max, r.number("drag_ratio_m", 0.0, 1.0),
                        lift / (4.0 * M_PI * M_PI));
-  c.settings.restarts = r.integer("restarts", 1, 100000);
+  c.settings.restarts = r.integer("restarts", 1, kMaxRestarts);
   c.settings.newton_iterations = r.integer("newton_iterations", 0, 100000);
   c.settings.seed = seed_of(r);
   c.settings.balance_tolerance = r.positive("balance_tolerance");

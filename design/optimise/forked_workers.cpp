@@ -7,6 +7,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <exception>
+#include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -20,6 +22,10 @@ int default_worker_count() {
 }
 
 int run_in_forked_workers(int workers, const std::function<void()>& job) {
+  if (workers < 1 || workers > kMaxWorkers) {
+    throw std::invalid_argument("run_in_forked_workers: " + std::to_string(workers) + " workers, not in [1, " +
+                                std::to_string(kMaxWorkers) + "]");
+  }
   std::fflush(nullptr);  // so that no child, should it leave through exit(), writes it again
   std::vector<pid_t> children;
   for (int w = 1; w < workers; ++w) {

@@ -107,7 +107,8 @@ OptimisationResult optimise_park_kim(const Design& base, const RequiredWrenchSet
   const int n = base.rotor_count();
   RestartTable table(settings.restarts);
   const auto run = [&](int k) { return run_restart(base, geometry, rw, settings, table, k); };
-  const int workers = std::min(settings.workers > 0 ? settings.workers : default_worker_count(), settings.restarts);
+  const int workers =
+      std::min(settings.workers > 0 ? settings.workers : std::min(default_worker_count(), kMaxWorkers), settings.restarts);
   run_in_forked_workers(workers, [&] {
     for (int k = table.claim(); k >= 0; k = table.claim()) table.publish(k, run(k));
   });

@@ -20,6 +20,8 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <sys/wait.h>
+#include <utility>
 
 using namespace aerowrench;
 using namespace aerowrench::optimise;
@@ -245,6 +247,22 @@ TEST(Tool, AnalyzeReadsACheckedInDesign) {
   EXPECT_GE(a.at("hover").at("efficiency").get<double>(), 0.7605);
   EXPECT_GE(a.at("contact").at(0).at("efficiency").get<double>(), 0.8240);
   EXPECT_TRUE(a.at("verification").at("passed").get<bool>());
+}
+
+TEST(Tool, OutOfRangeMultiStartOptionsAreRefusedNamingTheRange) {
+  const std::string err = testing::TempDir() + "options.err";
+  for (const auto& [option, range] :
+       {std::pair<std::string, std::string>{"--restarts 0", "--restarts needs an integer in [1, 100000], got '0'"},
+        {"--restarts 2000000000", "--restarts needs an integer in [1, 100000], got '2000000000'"},
+        {"--workers 100000", "--workers needs an integer in [0, 256], got '100000'"},
+        {"--workers -2", "--workers needs an integer in [0, 256], got '-2'"}}) {
+    const std::string cmd = std::string(AEROWRENCH_DESIGN_TOOL) + " park-kim " +
+                            source_path("design/configs/park_kim_table1.json") + " " + option +
+                            " --out /nonexistent/never.json > /dev/null 2> " + err;
+    const int status = std::system(cmd.c_str());
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << option;
+    EXPECT_NE(slurp(err).find(range), std::string::npos) << slurp(err);
+  }
 }
 
 TEST(Tool, ParkKimDesignIsTheSameForEveryWorkerCount) {

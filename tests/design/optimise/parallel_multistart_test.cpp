@@ -212,6 +212,14 @@ TEST(ForkedWorkers, EveryClaimIsRunOnceAndFailingChildrenAreCounted) {
   EXPECT_THROW(run_in_forked_workers(2, [] { throw std::runtime_error("parent"); }), std::runtime_error);
 }
 
+TEST(ForkedWorkers, ACountOutsideOneToTheMaximumIsRefused) {
+  int runs = 0;
+  for (const int workers : {0, -1, kMaxWorkers + 1}) {
+    EXPECT_THROW(run_in_forked_workers(workers, [&] { ++runs; }), std::invalid_argument) << workers;
+  }
+  EXPECT_EQ(runs, 0);
+}
+
 TEST(ForkedWorkers, DefaultCountFollowsTheCpuAffinity) {
   EXPECT_GE(default_worker_count(), 1);
   EXPECT_LE(default_worker_count(), static_cast<int>(std::thread::hardware_concurrency()));

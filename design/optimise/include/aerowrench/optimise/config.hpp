@@ -31,6 +31,9 @@ struct TognonConfig {
   nlohmann::json json;
 };
 
+// The number of restarts, in configs and on the command line.
+constexpr int kMaxRestarts = 100000;
+
 nlohmann::json read_config_file(const std::string& path);
 // Rotors on a star: r_i = R_z(phase + 2 pi (i-1) / n) [arm_radius, 0, 0] (Park & Kim eq. 22 with
 // phase = pi / n; Tognon Sec. VII with phase = 0).
