@@ -1,10 +1,12 @@
 #include "aerowrench/optimise/forked_workers.hpp"
 
 #include <sched.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <stdexcept>
@@ -28,9 +30,12 @@ int run_in_forked_workers(int workers, const std::function<void()>& job) {
   }
   std::fflush(nullptr);  // so that no child, should it leave through exit(), writes it again
   std::vector<pid_t> children;
+  const pid_t parent = getpid();
   for (int w = 1; w < workers; ++w) {
     const pid_t pid = fork();
     if (pid == 0) {
+      // A child dies with its parent instead of claiming restarts for nobody.
+      if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || getppid() != parent) _exit(1);
       int code = 0;
       try {
         job();

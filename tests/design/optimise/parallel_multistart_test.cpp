@@ -16,7 +16,10 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <csignal>
+#include <fstream>
 #include <stdexcept>
+#include <string>
 #include <thread>
 
 using namespace aerowrench;
@@ -210,6 +213,37 @@ TEST(ForkedWorkers, EveryClaimIsRunOnceAndFailingChildrenAreCounted) {
             }),
             2);
   EXPECT_THROW(run_in_forked_workers(2, [] { throw std::runtime_error("parent"); }), std::runtime_error);
+}
+
+// A worker whose parent is killed is killed too (it is gone or a zombie within 5 s).
+TEST(ForkedWorkers, ChildrenDieWithTheirParent) {
+  int fds[2];
+  ASSERT_EQ(pipe(fds), 0);
+  const pid_t parent = fork();
+  ASSERT_GE(parent, 0);
+  if (parent == 0) {
+    const pid_t self = getpid();
+    run_in_forked_workers(2, [&] {
+      const pid_t me = getpid();
+      if (me != self && write(fds[1], &me, sizeof me) != sizeof me) _exit(3);
+      sleep(30);
+    });
+    _exit(0);
+  }
+  pid_t child = 0;
+  ASSERT_EQ(read(fds[0], &child, sizeof child), static_cast<ssize_t>(sizeof child));
+  close(fds[0]);
+  close(fds[1]);
+  kill(parent, SIGKILL);
+  waitpid(parent, nullptr, 0);
+  const auto alive = [child] {
+    std::ifstream stat("/proc/" + std::to_string(child) + "/stat");
+    std::string pid, name, state;
+    return static_cast<bool>(stat >> pid >> name >> state) && state != "Z";
+  };
+  for (int i = 0; i < 50 && alive(); ++i) usleep(100000);
+  EXPECT_FALSE(alive()) << "worker " << child << " outlived its parent";
+  if (alive()) kill(child, SIGKILL);
 }
 
 TEST(ForkedWorkers, ACountOutsideOneToTheMaximumIsRefused) {
