@@ -1,6 +1,6 @@
 // FlightController::integrators() / set_integrators(): the documented layout ([int e_p; int e_R]
 // for pose, [int e_f; int e_m] for hybrid) against hand-summed integrals and the control law, and
-// a closed loop that a fresh controller continues bit for bit from a snapshot taken after 5 s.
+// a closed loop that a fresh controller continues bit for bit from a snapshot taken after 6 s.
 #include "aerowrench/controller/error.hpp"
 #include "aerowrench/controller/flight_controller.hpp"
 #include "closed_loop_support.hpp"

@@ -199,8 +199,9 @@ void Instance::update_if_dirty() {
   if (!dirty_) return;
   model_ready_ = false;
   const ModelInfo& info = values_.info();
-  for (size_t i = 0; i < info.variable_count; ++i) {
+  for (size_t i = 0; i < info.variable_count; ++i) {  // parameters (inputs: at fmi2Set)
     const VariableInfo& v = info.variables[i];
+    if (v.causality != Causality::Parameter) continue;
     const double x = values_.real(v.vr);
     if (!in_range(v, x)) refuse_out_of_range("initialisation", v, x);
   }
