@@ -23,21 +23,29 @@ class ControllerModel final : public Model {
  public:
   explicit ControllerModel(const ModelContext& context)
       : resource_dir_(context.resource_dir), logger_(*context.logger) {
-    load_design("", resource_dir_);  // instantiation fails when the packaged design is bad
+    designs_.load("", resource_dir_);  // instantiation fails when the packaged design is bad
   }
 
   void initialize(ValueStore& values, double start_time) override {
+    io_.reset();
     controller_.reset();
-    design_.emplace(load_design(values.string(vr::design), resource_dir_));
+    const Design& design = designs_.load(values.string(vr::design), resource_dir_);
     params_ = controller_params(values);
     logger_.log(fmi2OK, LogCategory::Events,
-                design_summary(values.string(vr::design), resource_dir_, *design_) + ", controller " +
+                design_summary(values.string(vr::design), resource_dir_, design) + ", controller " +
                     values.string(vr::controller) + ", allocator " + values.string(vr::allocator) +
                     ", reference " + values.string(vr::reference));
-    controller_.emplace(*design_, params_);
+    controller_.emplace(design, params_);
+    io_.emplace(controller_->rotor_count());
     values.set_integer(vr::rotor_count, controller_->rotor_count());
     step(values, start_time, 0.0);
   }
+
+  // The first command again, from the new sensor values (the controller step at t0 with
+  // dt = 0 holds the integrators).
+  void inputs_changed(ValueStore& values, double start_time) override { step(values, start_time, 0.0); }
+
+  const OutputTable* outputs() const override { return &io_->command_table(); }
 
   void do_step(ValueStore& values, double t, double h) override { step(values, t, h); }
 
@@ -55,15 +63,16 @@ class ControllerModel final : public Model {
 
  private:
   void step(ValueStore& values, double t, double dt) {
-    const ControllerInputs in = read_inputs(values);
-    write_command(values, controller_->step(t, dt, in.sensors, in.external));
+    const ControllerInputs& in = io_->read_inputs(values);
+    io_->write_command(values, controller_->step(t, dt, in.sensors, in.external));
   }
 
   std::string resource_dir_;
   const Logger& logger_;
-  std::optional<Design> design_;
+  DesignCache designs_;
   controller::FlightControllerParams params_;
   std::optional<controller::FlightController> controller_;
+  std::optional<ControllerIo> io_;
 };
 
 }  // namespace

@@ -14,7 +14,6 @@ using aerowrench::fmu::CallState;
 using aerowrench::fmu::Instance;
 using aerowrench::fmu::LogCategory;
 using aerowrench::fmu::SavedState;
-using aerowrench::fmu::Status;
 using aerowrench::fmu::VarType;
 
 namespace {
@@ -24,38 +23,55 @@ void fail(Instance& inst, fmi2Status status, const std::string& message) {
                     message);
 }
 
-// `function` is the exported function's name (__func__), for the messages.
+// The outcome of a call that did not return fmi2OK: an error or a fatal error changes the state.
+__attribute__((noinline)) fmi2Status settle(Instance& inst, fmi2Status status) {
+  if (status == fmi2Fatal) {
+    inst.set_state(CallState::Fatal);
+  } else if (aerowrench::fmu::failed(status) && inst.state() != CallState::Fatal) {
+    inst.set_state(CallState::Error);
+  }
+  return status;
+}
+
+__attribute__((noinline)) fmi2Status refuse_call(Instance& inst, const char* function) {
+  const fmi2Status status = inst.state() == CallState::Fatal ? fmi2Fatal : fmi2Error;
+  fail(inst, status,
+       std::string(function) + " is not allowed in state " +
+           aerowrench::fmu::state_name(inst.state()));
+  return settle(inst, status);
+}
+
+__attribute__((noinline)) void log_call(Instance& inst, const char* function) {
+  inst.logger().log(fmi2OK, LogCategory::Calls, function);
+}
+
+// Called in a catch block: logs the exception being handled and returns its status.
+__attribute__((noinline)) fmi2Status fail_with_exception(Instance& inst, const char* function) {
+  try {
+    throw;
+  } catch (const std::exception& e) {
+    fail(inst, fmi2Error, e.what());
+    return settle(inst, fmi2Error);
+  } catch (...) {
+    fail(inst, fmi2Fatal, std::string(function) + ": unknown exception; the instance is unusable");
+    return settle(inst, fmi2Fatal);
+  }
+}
+
+// `function` is the exported function's name (__func__), for the messages. The slow paths are
+// out of line so that the code each fmi2 call runs stays short.
 template <class Body>
 fmi2Status guarded(fmi2Component c, Call call, const char* function, Body&& body) {
   if (c == nullptr) return fmi2Error;
   Instance& inst = *static_cast<Instance*>(c);
-  Status status;
-  if (!aerowrench::fmu::allowed(call, inst.state())) {
-    status.raise(inst.state() == CallState::Fatal ? fmi2Fatal : fmi2Error);
-    fail(inst, status.value(),
-         std::string(function) + " is not allowed in state " +
-             aerowrench::fmu::state_name(inst.state()));
-  } else {
-    if (inst.logger().enabled(LogCategory::Calls)) {
-      inst.logger().log(fmi2OK, LogCategory::Calls, function);
-    }
-    try {
-      status.raise(body(inst));
-    } catch (const std::exception& e) {
-      status.raise(fmi2Error);
-      fail(inst, fmi2Error, e.what());
-    } catch (...) {
-      status.raise(fmi2Fatal);
-      fail(inst, fmi2Fatal,
-           std::string(function) + ": unknown exception; the instance is unusable");
-    }
+  if (!aerowrench::fmu::allowed(call, inst.state())) return refuse_call(inst, function);
+  if (inst.logger().enabled(LogCategory::Calls)) log_call(inst, function);
+  try {
+    const fmi2Status status = body(inst);
+    return status == fmi2OK ? status : settle(inst, status);
+  } catch (...) {
+    return fail_with_exception(inst, function);
   }
-  if (status.value() == fmi2Fatal) {
-    inst.set_state(CallState::Fatal);
-  } else if (status.failed() && inst.state() != CallState::Fatal) {
-    inst.set_state(CallState::Error);
-  }
-  return status.value();
 }
 
 fmi2Status unsupported(fmi2Component c, Call call, const char* function, const char* why) {

@@ -1,9 +1,11 @@
 #include "aerowrench/fmu/instance.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 
 #include "aerowrench/fmu/resource_uri.hpp"
 
@@ -11,7 +13,7 @@ namespace aerowrench::fmu {
 
 namespace {
 
-constexpr char kStateMagic[] = "aerowrench-fmu-state/1";
+constexpr char kStateMagic[] = "aerowrench-fmu-state/2";
 
 std::string describe(const VariableInfo& v) {
   return std::string("'") + v.name + "' (vr " + std::to_string(v.vr) + ")";
@@ -44,23 +46,32 @@ bool settable_in(const VariableInfo& v, CallState state) {
   }
 }
 
-std::vector<std::uint16_t> access_table(const ModelInfo& info) {
-  std::vector<std::uint16_t> access(info.vr_count, 0);
+// fmi2Set accepts finite numbers, for an input within its declared range (inputs change while
+// stepping; parameters are checked when the model is initialised).
+std::vector<VariableAccess> access_table(const ModelInfo& info) {
+  constexpr double kFinite = std::numeric_limits<double>::max();
+  std::vector<VariableAccess> access(info.vr_count,
+                                     VariableAccess{0, false, Range{-kFinite, kFinite}});
   for (size_t i = 0; i < info.variable_count; ++i) {
     const VariableInfo& v = info.variables[i];
-    std::uint16_t bits = static_cast<std::uint16_t>(1 + static_cast<int>(v.type));
+    VariableAccess& a = access[v.vr];
+    a.bits = static_cast<std::uint16_t>(1 + static_cast<int>(v.type));
     for (const CallState s : kCallStates) {
-      if (settable_in(v, s)) bits |= static_cast<std::uint16_t>(1u << (kSettableShift + int(s)));
+      if (settable_in(v, s)) a.bits |= static_cast<std::uint16_t>(1u << (kSettableShift + int(s)));
     }
-    access[v.vr] = bits;
+    if (v.causality == Causality::Input) {
+      a.input = true;
+      a.settable = Range{std::max(v.min, -kFinite), std::min(v.max, kFinite)};
+    }
   }
   return access;
 }
 
 // The refusals are out of line so that the checks of every get and set stay small.
-[[noreturn]] __attribute__((noinline)) void refuse_variable(const VariableInfo* v,
+[[noreturn]] __attribute__((noinline)) void refuse_variable(const ModelInfo& info,
                                                             fmi2ValueReference vr, VarType type,
                                                             const char* action) {
+  const VariableInfo* v = find_variable(info, vr);
   if (v == nullptr) {
     throw UsageError(std::string(action) + ": no variable has value reference " +
                      std::to_string(vr));
@@ -74,13 +85,6 @@ std::vector<std::uint16_t> access_table(const ModelInfo& info) {
                    causality_name(v.causality) + ") cannot be set in state " + state_name(state));
 }
 
-template <class T>
-[[noreturn]] __attribute__((noinline)) void refuse_non_finite(const VariableInfo& v, T value) {
-  throw UsageError("fmi2SetReal: " + describe(v) + " = " + number_text(value) + " is not finite");
-}
-
-// The range the modelDescription declares (min/max attributes).
-bool in_range(const VariableInfo& v, double x) { return x >= v.min && x <= v.max; }
 
 [[noreturn]] __attribute__((noinline)) void refuse_out_of_range(const char* action,
                                                                 const VariableInfo& v, double x) {
@@ -114,7 +118,9 @@ Instance::Instance(const char* instance_name, const char* guid, const char* reso
     : logger_(callbacks.logger, callbacks.componentEnvironment,
               instance_name == nullptr ? "" : instance_name, logging_on),
       values_(model_info()),
-      access_(access_table(model_info())) {
+      access_(access_table(model_info())),
+      read_from_(model_info().vr_count) {
+  for (size_t vr = 0; vr < read_from_.size(); ++vr) read_from_[vr] = &values_.numbers()[vr];
   const ModelInfo& info = model_info();
   if (instance_name == nullptr || *instance_name == '\0') {
     throw UsageError("fmi2Instantiate: instanceName must be a non-empty string");
@@ -173,54 +179,115 @@ void Instance::exit_initialization_mode() {
 void Instance::terminate() { state_ = CallState::Terminated; }
 
 void Instance::reset() {
+  unbind_outputs();
   values_.reset_to_start();
   start_time_ = 0.0;
   time_ = 0.0;
   dirty_ = true;
+  inputs_dirty_ = false;
   model_ready_ = false;
   last_step_status_ = fmi2OK;
   state_ = CallState::Instantiated;
 }
 
-
-const VariableInfo& Instance::variable(fmi2ValueReference vr, VarType type,
-                                       const char* action) const {
-  if (vr >= access_.size() || (access_[vr] & 0xFu) != 1u + static_cast<unsigned>(type)) {
-    refuse_variable(find_variable(values_.info(), vr), vr, type, action);
-  }
-  return *find_variable(values_.info(), vr);
+void Instance::bind_outputs() {
+  bound_ = model_->outputs();
+  if (bound_ == nullptr) return;
+  for (const OutputTable::Entry& e : bound_->entries()) read_from_[e.vr] = e.source;
 }
 
-void Instance::check_settable(const VariableInfo& v) const {
-  if (!((access_[v.vr] >> (kSettableShift + static_cast<int>(state_))) & 1u)) refuse_set(v, state_);
+void Instance::unbind_outputs() {
+  if (bound_ == nullptr) return;
+  for (const OutputTable::Entry& e : bound_->entries()) {
+    values_.set_real(e.vr, *e.source);
+    read_from_[e.vr] = &values_.numbers()[e.vr];
+  }
+  bound_ = nullptr;
+}
+
+
+void Instance::check_type(fmi2ValueReference vr, VarType type, const char* action) const {
+  if (vr >= access_.size() || (access_[vr].bits & 0xFu) != 1u + static_cast<unsigned>(type)) {
+    refuse_variable(values_.info(), vr, type, action);
+  }
+}
+
+unsigned Instance::settable_bit() const {
+  return 1u << (kSettableShift + static_cast<int>(state_));
+}
+
+__attribute__((noinline)) void Instance::refuse_set_call(fmi2ValueReference vr, VarType type) const {
+  check_type(vr, type, "fmi2Set");
+  refuse_set(*find_variable(values_.info(), vr), state_);
+}
+
+void Instance::check_settable(fmi2ValueReference vr, VarType type) const {
+  const unsigned settable = settable_bit();
+  const unsigned wanted = (1u + static_cast<unsigned>(type)) | settable;
+  if (vr >= access_.size() || (access_[vr].bits & (0xFu | settable)) != wanted) {
+    refuse_set_call(vr, type);
+  }
+}
+
+__attribute__((noinline)) void Instance::refuse_value(fmi2ValueReference vr, double x) const {
+  const VariableInfo& v = *find_variable(values_.info(), vr);
+  if (!std::isfinite(x)) {
+    throw UsageError("fmi2SetReal: " + describe(v) + " = " + number_text(x) + " is not finite");
+  }
+  refuse_out_of_range("fmi2Set", v, x);
+}
+
+void Instance::mark_changed(const fmi2ValueReference vr[], size_t n) {
+  bool inputs_only = state_ == CallState::InitializationMode;
+  for (size_t i = 0; i < n && inputs_only; ++i) inputs_only = access_[vr[i]].input;
+  (inputs_only ? inputs_dirty_ : dirty_) = true;
 }
 
 void Instance::update_if_dirty() {
-  if (!dirty_) return;
-  model_ready_ = false;
-  const ModelInfo& info = values_.info();
-  for (size_t i = 0; i < info.variable_count; ++i) {  // parameters (inputs: at fmi2Set)
-    const VariableInfo& v = info.variables[i];
-    if (v.causality != Causality::Parameter) continue;
-    const double x = values_.real(v.vr);
-    if (!in_range(v, x)) refuse_out_of_range("initialisation", v, x);
+  if (dirty_) {
+    model_ready_ = false;
+    const ModelInfo& info = values_.info();
+    for (size_t i = 0; i < info.variable_count; ++i) {  // parameters (inputs: at fmi2Set)
+      const VariableInfo& v = info.variables[i];
+      if (v.causality != Causality::Parameter) continue;
+      const double x = values_.real(v.vr);
+      if (!(x >= v.min && x <= v.max)) refuse_out_of_range("initialisation", v, x);
+    }
+    unbind_outputs();
+    model_->initialize(values_, start_time_);
+    model_ready_ = true;
+  } else if (inputs_dirty_) {
+    unbind_outputs();
+    model_->inputs_changed(values_, start_time_);
+  } else {
+    return;
   }
-  model_->initialize(values_, start_time_);
-  model_ready_ = true;
+  bind_outputs();
   dirty_ = false;
+  inputs_dirty_ = false;
 }
 
 template <class T>
 void Instance::get_numbers(const fmi2ValueReference vr[], size_t n, VarType type, T out[]) {
   if (n > 0 && (vr == nullptr || out == nullptr)) throw UsageError("fmi2Get: null array");
-  for (size_t i = 0; i < n; ++i) variable(vr[i], type, "fmi2Get");
-  if (state_ == CallState::InitializationMode) update_if_dirty();
-  for (size_t i = 0; i < n; ++i) out[i] = static_cast<T>(values_.real(vr[i]));
+  const VariableAccess* access = access_.data();
+  const size_t count = access_.size();
+  const unsigned tag = 1u + static_cast<unsigned>(type);
+  if (state_ == CallState::InitializationMode) {  // outputs of the current values
+    for (size_t i = 0; i < n; ++i) check_type(vr[i], type, "fmi2Get");
+    update_if_dirty();
+  }
+  const double* const* from = read_from_.data();
+  for (size_t i = 0; i < n; ++i) {
+    const fmi2ValueReference r = vr[i];
+    if (r >= count || (access[r].bits & 0xFu) != tag) check_type(r, type, "fmi2Get");
+    out[i] = static_cast<T>(*from[r]);
+  }
 }
 
 void Instance::get_strings(const fmi2ValueReference vr[], size_t n, fmi2String out[]) {
   if (n > 0 && (vr == nullptr || out == nullptr)) throw UsageError("fmi2GetString: null array");
-  for (size_t i = 0; i < n; ++i) variable(vr[i], VarType::String, "fmi2GetString");
+  for (size_t i = 0; i < n; ++i) check_type(vr[i], VarType::String, "fmi2GetString");
   for (size_t i = 0; i < n; ++i) out[i] = values_.string(vr[i]).c_str();
 }
 
@@ -228,27 +295,30 @@ template <class T>
 void Instance::set_numbers(const fmi2ValueReference vr[], size_t n, VarType type,
                            const T in[]) {
   if (n > 0 && (vr == nullptr || in == nullptr)) throw UsageError("fmi2Set: null array");
+  const VariableAccess* access = access_.data();
+  const size_t count = access_.size();
+  const unsigned settable = settable_bit();
+  const unsigned mask = 0xFu | settable, wanted = (1u + static_cast<unsigned>(type)) | settable;
   for (size_t i = 0; i < n; ++i) {
-    const VariableInfo& v = variable(vr[i], type, "fmi2Set");
-    check_settable(v);
-    if (!std::isfinite(static_cast<double>(in[i]))) refuse_non_finite(v, in[i]);
-    // Inputs change while stepping; parameters are checked when the model is initialised.
-    if (v.causality == Causality::Input && !in_range(v, static_cast<double>(in[i]))) {
-      refuse_out_of_range("fmi2Set", v, static_cast<double>(in[i]));
-    }
-  }
-  for (size_t i = 0; i < n; ++i) {
+    const fmi2ValueReference r = vr[i];
     const double x = static_cast<double>(in[i]);
-    values_.set_real(vr[i], type == VarType::Boolean ? (x != 0.0 ? 1.0 : 0.0) : x);
+    if (r >= count || (access[r].bits & mask) != wanted) refuse_set_call(r, type);
+    if (!access[r].settable.contains(x)) refuse_value(r, x);
   }
-  if (n > 0 && state_ != CallState::StepComplete) dirty_ = true;
+  double* numbers = values_.numbers().data();
+  if (type == VarType::Boolean) {
+    for (size_t i = 0; i < n; ++i) numbers[vr[i]] = in[i] != 0 ? 1.0 : 0.0;
+  } else {
+    for (size_t i = 0; i < n; ++i) numbers[vr[i]] = static_cast<double>(in[i]);
+  }
+  if (n > 0 && state_ != CallState::StepComplete) mark_changed(vr, n);
 }
 
 void Instance::set_strings(const fmi2ValueReference vr[], size_t n, const fmi2String in[]) {
   if (n > 0 && (vr == nullptr || in == nullptr)) throw UsageError("fmi2SetString: null array");
   for (size_t i = 0; i < n; ++i) {
-    const VariableInfo& v = variable(vr[i], VarType::String, "fmi2SetString");
-    check_settable(v);
+    check_settable(vr[i], VarType::String);
+    const VariableInfo& v = *find_variable(values_.info(), vr[i]);
     if (in[i] == nullptr) throw UsageError("fmi2SetString: " + describe(v) + " = NULL");
     const long bad = invalid_utf8(reinterpret_cast<const unsigned char*>(in[i]));
     if (bad >= 0) {
@@ -257,7 +327,7 @@ void Instance::set_strings(const fmi2ValueReference vr[], size_t n, const fmi2St
     }
   }
   for (size_t i = 0; i < n; ++i) values_.set_string(vr[i], in[i]);
-  if (n > 0 && state_ != CallState::StepComplete) dirty_ = true;
+  if (n > 0 && state_ != CallState::StepComplete) mark_changed(vr, n);
 }
 
 void Instance::do_step(double t, double h) {
@@ -271,6 +341,7 @@ void Instance::do_step(double t, double h) {
   }
   last_step_status_ = fmi2Error;
   model_->do_step(values_, t, h);  // the master's communication point, not a running sum
+  if (bound_ == nullptr) bind_outputs();
   set_time(t + h);
   last_step_status_ = fmi2OK;
 }
@@ -285,9 +356,14 @@ SavedState Instance::save() const {
   w.put(start_time_);
   w.put(time_);
   w.put(dirty_);
+  w.put(inputs_dirty_);
   w.put(model_ready_);
   w.put(last_step_status_);
-  w.put_doubles(values_.numbers());
+  std::vector<double> numbers = values_.numbers();
+  if (bound_ != nullptr) {
+    for (const OutputTable::Entry& e : bound_->entries()) numbers[e.vr] = *e.source;
+  }
+  w.put_doubles(numbers);
   w.put(values_.strings().size());
   for (const auto& s : values_.strings()) w.put_string(s);
   if (model_ready_) model_->save(w);
@@ -314,6 +390,7 @@ void Instance::restore(const SavedState& saved) {
   const double start_time = r.get<double>();
   const double time = r.get<double>();
   const bool dirty = r.get<bool>();
+  const bool inputs_dirty = r.get<bool>();
   const bool ready = r.get<bool>();
   const auto last_step = r.get<fmi2Status>();
   std::vector<double> numbers = r.get_doubles();
@@ -324,19 +401,23 @@ void Instance::restore(const SavedState& saved) {
   std::vector<std::string> strings(n_strings);
   for (auto& s : strings) s = r.get_string();
 
+  // Until the next step the outputs are the saved ones, in values_ (the read_from_ pointers
+  // stay valid: the store is copied into, never reallocated).
+  unbind_outputs();
   values_.strings() = strings;
-  values_.numbers() = numbers;
+  std::copy(numbers.begin(), numbers.end(), values_.numbers().begin());
   model_ready_ = false;
   if (ready) {
     model_->initialize(values_, start_time);  // rebuild from the saved parameters
     model_->restore(r);
-    values_.numbers() = numbers;              // the outputs as they were saved
+    std::copy(numbers.begin(), numbers.end(), values_.numbers().begin());
   }
   if (!r.at_end()) throw UsageError("FMU state: trailing bytes");
   state_ = state;
   start_time_ = start_time;
   time_ = time;
   dirty_ = dirty;
+  inputs_dirty_ = inputs_dirty;
   model_ready_ = ready;
   last_step_status_ = last_step;
 }

@@ -18,7 +18,8 @@ namespace aerowrench::cosim {
 namespace {
 
 struct Column {
-  size_t component, slot;
+  size_t component;
+  Slot slot;
 };
 
 const ScalarVariable& variable_of(const Component& c, const std::string& name,
@@ -44,6 +45,7 @@ struct CoSimulation::Impl {
   std::unique_ptr<SteppingScheme> scheme;
   std::vector<Column> columns;
   std::vector<std::string> column_names;
+  std::vector<const double*> column_values;  // once sealed
   std::vector<double> row;
   long lcm_every = 1;
   std::unique_ptr<CsvWriter> csv;
@@ -133,25 +135,10 @@ struct CoSimulation::Impl {
         throw std::invalid_argument("input " + target_name + " has more than one connection");
       }
       link.source_slot = observe(src, out);
-      const double delay = k.delay_s.value_or(0.0);
+      link.delay_steps = delay_steps(k.delay_s.value_or(0.0), label);
       link_into[target_name] = coupled.links.size();
+      add_input(dst, in, coupled.links.size());
       coupled.links.push_back(link);
-      coupled.links.back().delay_steps = delay_steps(delay, label);
-      Inputs& inputs = dst.inputs;
-      switch (in.type) {
-        case VarType::Real:
-          inputs.real_vr.push_back(in.value_reference);
-          inputs.real_link.push_back(coupled.links.size() - 1);
-          break;
-        case VarType::Boolean:
-          inputs.bool_vr.push_back(in.value_reference);
-          inputs.bool_link.push_back(coupled.links.size() - 1);
-          break;
-        default:
-          inputs.int_vr.push_back(in.value_reference);
-          inputs.int_link.push_back(coupled.links.size() - 1);
-          break;
-      }
     }
     for (const Assignment& d : options.delays) {
       const std::string target_name = d.component + "." + d.variable;
@@ -168,18 +155,6 @@ struct CoSimulation::Impl {
         throw std::invalid_argument("--delay " + target_name + ": '" + d.value + "' is not a number");
       }
       coupled.links[it->second].delay_steps = delay_steps(seconds, "into " + target_name);
-    }
-    for (size_t l = 0; l < coupled.links.size(); ++l) {
-      Link& link = coupled.links[l];
-      link.allocate_ring();
-      coupled.components[link.target].links_in.push_back(l);
-      coupled.components[link.source].links_out.push_back(l);
-    }
-    coupled.link_values.assign(coupled.links.size(), 0.0);
-    for (Component& c : coupled.components) {
-      c.inputs.real_val.resize(c.inputs.real_vr.size());
-      c.inputs.int_val.resize(c.inputs.int_vr.size());
-      c.inputs.bool_val.resize(c.inputs.bool_vr.size());
     }
   }
 
@@ -273,6 +248,18 @@ struct CoSimulation::Impl {
     }
   }
 
+  // Observes what the drone-state message reads (before sealing).
+  void observe_drone_state() {
+    if (options.lcm_url && !options.lcm_drone.empty()) drone_state_sources(drone_state_lookup(false));
+  }
+
+  void seal_system() {
+    seal(coupled, [&](const Link& link) { return scheme->ring_offset(coupled, link); });
+    for (const Column& c : columns) {
+      column_values.push_back(coupled.components[c.component].observed.address(c.slot));
+    }
+  }
+
   void make_outputs() {
     csv = std::make_unique<CsvWriter>(options.csv_file, column_names);
     if (!options.lcm_url) return;
@@ -288,35 +275,31 @@ struct CoSimulation::Impl {
                  groups.end());
     lcm = std::make_unique<LcmTelemetry>(*options.lcm_url, options.lcm_prefix, std::move(groups));
     lcm_every = std::max(1L, std::lround(1.0 / (options.lcm_rate_hz * step)));
-    if (!options.lcm_drone.empty()) make_drone_state();
+    if (!options.lcm_drone.empty()) {
+      drone = std::make_unique<DroneStateTelemetry>(lcm->handle(), options.lcm_prefix + "DRONE_STATE",
+                                                    drone_state_sources(drone_state_lookup(true)));
+    }
   }
 
-  // Observes the drone-state variables first (the value arrays grow), then takes their
-  // addresses (observe() of a known variable does not grow them).
-  void make_drone_state() {
+  // For drone_state_sources: observes the variable of the plant (options.lcm_drone[0]) or the
+  // controller ([1]) and, once sealed, returns the address of its value.
+  std::function<const double*(const std::string&, const std::string&)> drone_state_lookup(bool sealed) {
     std::map<std::string, size_t> role;
     role["plant"] = component_index(options.lcm_drone[0], "--lcm-drone");
     if (options.lcm_drone.size() > 1) role["controller"] = component_index(options.lcm_drone[1], "--lcm-drone");
-    auto lookup = [&](bool take_address) {
-      return [&, take_address](const std::string& r, const std::string& name) -> const double* {
-        const auto it = role.find(r);
-        if (it == role.end()) return nullptr;
-        Component& c = coupled.components[it->second];
-        const ScalarVariable* v = c.instance->model().find(name);
-        if (v == nullptr || v->type == VarType::String) return nullptr;
-        const size_t slot = observe(c, *v);
-        return take_address ? &c.observed.values[slot] : nullptr;
-      };
+    return [this, role, sealed](const std::string& r, const std::string& name) -> const double* {
+      const auto it = role.find(r);
+      if (it == role.end()) return nullptr;
+      Component& c = coupled.components[it->second];
+      const ScalarVariable* v = c.instance->model().find(name);
+      if (v == nullptr || v->type == VarType::String) return nullptr;
+      const Slot slot = observe(c, *v);
+      return sealed ? c.observed.address(slot) : nullptr;
     };
-    drone_state_sources(lookup(false));
-    drone = std::make_unique<DroneStateTelemetry>(lcm->handle(), options.lcm_prefix + "DRONE_STATE",
-                                                  drone_state_sources(lookup(true)));
   }
 
   void emit_row(long k) {
-    for (size_t i = 0; i < columns.size(); ++i) {
-      row[i] = coupled.components[columns[i].component].observed.values[columns[i].slot];
-    }
+    for (size_t i = 0; i < column_values.size(); ++i) row[i] = *column_values[i];
     const double t = start + static_cast<double>(k) * step;
     csv->write_row(t, row.data());
     if (lcm && k % lcm_every == 0) {
@@ -334,11 +317,7 @@ struct CoSimulation::Impl {
     for (Component& c : coupled.components) read_observed(c);
     for (size_t pass = 0; pass < coupled.components.size(); ++pass) {
       for (const size_t ci : coupled.order) {
-        for (size_t l = 0; l < coupled.links.size(); ++l) {
-          const Link& link = coupled.links[l];
-          coupled.link_values[l] = coupled.components[link.source].observed.values[link.source_slot];
-        }
-        send_inputs(coupled.components[ci], coupled.link_values);
+        send_current_inputs(coupled.components[ci]);
         read_observed(coupled.components[ci]);
       }
     }
@@ -378,8 +357,10 @@ CoSimulation::CoSimulation(const MasterOptions& options, std::function<void(cons
   s.resolve_order();
   s.resolve_links(loaded.system);
   s.resolve_columns();
-  s.make_outputs();
+  s.observe_drone_state();
   s.scheme = make_stepping_scheme(s.algorithm);
+  s.seal_system();
+  s.make_outputs();
 }
 
 CoSimulation::~CoSimulation() = default;

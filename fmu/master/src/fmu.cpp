@@ -189,9 +189,7 @@ void FmuInstance::exit_initialization_mode() {
   check(fmu_->api().exitInitializationMode(component_), "fmi2ExitInitializationMode");
 }
 
-void FmuInstance::do_step(double current_time, double step) {
-  const fmi2Status status = fmu_->api().doStep(component_, current_time, step, fmi2True);
-  if (status == fmi2OK || status == fmi2Warning) return;
+void FmuInstance::fail_step(fmi2Status status, double current_time, double step) {
   char what[96];
   std::snprintf(what, sizeof what, "fmi2DoStep(t=%.9g s, h=%.9g s)", current_time, step);
   check(status, what);
@@ -202,28 +200,10 @@ void FmuInstance::terminate() {
   initialized_ = false;
 }
 
-void FmuInstance::get_real(const fmi2ValueReference* vr, size_t n, fmi2Real* out) {
-  if (n) check(fmu_->api().getReal(component_, vr, n, out), "fmi2GetReal");
-}
-void FmuInstance::get_integer(const fmi2ValueReference* vr, size_t n, fmi2Integer* out) {
-  if (n) check(fmu_->api().getInteger(component_, vr, n, out), "fmi2GetInteger");
-}
-void FmuInstance::get_boolean(const fmi2ValueReference* vr, size_t n, fmi2Boolean* out) {
-  if (n) check(fmu_->api().getBoolean(component_, vr, n, out), "fmi2GetBoolean");
-}
 std::string FmuInstance::get_string(fmi2ValueReference vr) {
   fmi2String value = nullptr;
   check(fmu_->api().getString(component_, &vr, 1, &value), "fmi2GetString");
   return value ? value : "";
-}
-void FmuInstance::set_real(const fmi2ValueReference* vr, size_t n, const fmi2Real* in) {
-  if (n) check(fmu_->api().setReal(component_, vr, n, in), "fmi2SetReal");
-}
-void FmuInstance::set_integer(const fmi2ValueReference* vr, size_t n, const fmi2Integer* in) {
-  if (n) check(fmu_->api().setInteger(component_, vr, n, in), "fmi2SetInteger");
-}
-void FmuInstance::set_boolean(const fmi2ValueReference* vr, size_t n, const fmi2Boolean* in) {
-  if (n) check(fmu_->api().setBoolean(component_, vr, n, in), "fmi2SetBoolean");
 }
 void FmuInstance::set_string(fmi2ValueReference vr, const std::string& value) {
   const fmi2String text = value.c_str();

@@ -105,23 +105,45 @@ public:
   void setup_experiment(double start_time, double stop_time);
   void enter_initialization_mode();
   void exit_initialization_mode();
-  void do_step(double current_time, double step);
+  // The calls of every step are inline; a failed one throws FmuCallError out of line.
+  void do_step(double current_time, double step) {
+    const fmi2Status s = fmu_->api().doStep(component_, current_time, step, fmi2True);
+    if (!succeeded(s)) fail_step(s, current_time, step);
+  }
   void terminate();
 
-  void get_real(const fmi2ValueReference* vr, size_t n, fmi2Real* out);
-  void get_integer(const fmi2ValueReference* vr, size_t n, fmi2Integer* out);
-  void get_boolean(const fmi2ValueReference* vr, size_t n, fmi2Boolean* out);
+  void get_real(const fmi2ValueReference* vr, size_t n, fmi2Real* out) {
+    if (n) check_fast(fmu_->api().getReal(component_, vr, n, out), "fmi2GetReal");
+  }
+  void get_integer(const fmi2ValueReference* vr, size_t n, fmi2Integer* out) {
+    if (n) check_fast(fmu_->api().getInteger(component_, vr, n, out), "fmi2GetInteger");
+  }
+  void get_boolean(const fmi2ValueReference* vr, size_t n, fmi2Boolean* out) {
+    if (n) check_fast(fmu_->api().getBoolean(component_, vr, n, out), "fmi2GetBoolean");
+  }
   std::string get_string(fmi2ValueReference vr);
-  void set_real(const fmi2ValueReference* vr, size_t n, const fmi2Real* in);
-  void set_integer(const fmi2ValueReference* vr, size_t n, const fmi2Integer* in);
-  void set_boolean(const fmi2ValueReference* vr, size_t n, const fmi2Boolean* in);
+  void set_real(const fmi2ValueReference* vr, size_t n, const fmi2Real* in) {
+    if (n) check_fast(fmu_->api().setReal(component_, vr, n, in), "fmi2SetReal");
+  }
+  void set_integer(const fmi2ValueReference* vr, size_t n, const fmi2Integer* in) {
+    if (n) check_fast(fmu_->api().setInteger(component_, vr, n, in), "fmi2SetInteger");
+  }
+  void set_boolean(const fmi2ValueReference* vr, size_t n, const fmi2Boolean* in) {
+    if (n) check_fast(fmu_->api().setBoolean(component_, vr, n, in), "fmi2SetBoolean");
+  }
   void set_string(fmi2ValueReference vr, const std::string& value);
 
   // Called by the logger callback.
   void log(fmi2Status status, const char* category, const char* message);
 
 private:
+  static bool succeeded(fmi2Status s) { return s == fmi2OK || s == fmi2Warning; }
+  void check_fast(fmi2Status status, const char* function) {
+    if (!succeeded(status)) check(status, function);
+  }
+  // Throws FmuCallError for a status other than fmi2OK and fmi2Warning.
   void check(fmi2Status status, const char* function);
+  void fail_step(fmi2Status status, double current_time, double step);
 
   std::shared_ptr<Fmu> fmu_;
   std::string name_;

@@ -5,9 +5,10 @@ namespace {
 
 class Jacobi final : public SteppingScheme {
 public:
+  long ring_offset(const CoupledSystem&, const Link& link) const override { return -link.delay_steps; }
+
   void step(CoupledSystem& s, long k, double t, double h) override {
-    for (size_t l = 0; l < s.links.size(); ++l) s.link_values[l] = s.links[l].at(k - s.links[l].delay_steps);
-    for (Component& c : s.components) send_inputs(c, s.link_values);
+    for (Component& c : s.components) send_inputs(c, k);
     for (Component& c : s.components) c.instance->do_step(t, h);
     for (size_t ci = 0; ci < s.components.size(); ++ci) {
       read_observed(s.components[ci]);
@@ -18,15 +19,15 @@ public:
 
 class GaussSeidel final : public SteppingScheme {
 public:
+  long ring_offset(const CoupledSystem& s, const Link& link) const override {
+    const bool stepped = s.components[link.source].position < s.components[link.target].position;
+    return (stepped ? 1 : 0) - link.delay_steps;
+  }
+
   void step(CoupledSystem& s, long k, double t, double h) override {
     for (const size_t ci : s.order) {
       Component& c = s.components[ci];
-      for (const size_t l : c.links_in) {
-        const Link& link = s.links[l];
-        const bool stepped = s.components[link.source].position < c.position;
-        s.link_values[l] = link.at(k + (stepped ? 1 : 0) - link.delay_steps);
-      }
-      send_inputs(c, s.link_values);
+      send_inputs(c, k);
       c.instance->do_step(t, h);
       read_observed(c);
       store_outputs(s, ci, k + 1);

@@ -12,7 +12,10 @@ namespace aerowrench::cosim {
 class SteppingScheme {
 public:
   virtual ~SteppingScheme() = default;
-  // Steps every component from t_k = t to t + h and stores y(t_{k+1}) in the links.
+  // The ring offset j - k of the value y(t_j) a delayed link applies in step k (seal()).
+  virtual long ring_offset(const CoupledSystem& system, const Link& link) const = 0;
+  // Steps every component from t_k = t to t + h and stores y(t_{k+1}) in the delayed links;
+  // an undelayed link applies its source's latest output, y(t_k) or, once stepped, y(t_{k+1}).
   virtual void step(CoupledSystem& system, long k, double t, double h) = 0;
 };
 

@@ -11,6 +11,7 @@
 #include "aerowrench/fmu/call_state.hpp"
 #include "aerowrench/fmu/logger.hpp"
 #include "aerowrench/fmu/real_arrays.hpp"
+#include "aerowrench/fmu/value_tables.hpp"
 #include "aerowrench/fmu/resource_uri.hpp"
 #include "aerowrench/fmu/state_buffer.hpp"
 #include "aerowrench/fmu/status.hpp"
@@ -67,22 +68,15 @@ TEST(ResourceUri, RefusesWithTheReason) {
   EXPECT_THROW(resource_directory(nullptr), std::invalid_argument);
 }
 
-TEST(Status, OnlyGrowsInSeverity) {
-  Status s;
-  EXPECT_EQ(s.value(), fmi2OK);
-  s.raise(fmi2Warning);
-  s.raise(fmi2OK);
-  EXPECT_EQ(s.value(), fmi2Warning);
-  s.raise(fmi2Pending);  // ranked with Warning: does not replace it
-  EXPECT_EQ(s.value(), fmi2Warning);
-  EXPECT_FALSE(s.failed());
-  s.raise(fmi2Error);
-  s.raise(fmi2Discard);
-  EXPECT_EQ(s.value(), fmi2Error);
-  EXPECT_TRUE(s.failed());
-  s.raise(fmi2Fatal);
-  s.raise(fmi2Error);
-  EXPECT_EQ(s.value(), fmi2Fatal);
+TEST(Status, RanksBySeverity) {
+  EXPECT_LT(severity(fmi2OK), severity(fmi2Warning));
+  EXPECT_EQ(severity(fmi2Pending), severity(fmi2Warning));  // not an outcome of a finished call
+  EXPECT_LT(severity(fmi2Warning), severity(fmi2Discard));
+  EXPECT_LT(severity(fmi2Discard), severity(fmi2Error));
+  EXPECT_LT(severity(fmi2Error), severity(fmi2Fatal));
+  for (const fmi2Status s : {fmi2OK, fmi2Warning, fmi2Discard, fmi2Pending}) EXPECT_FALSE(failed(s)) << s;
+  EXPECT_TRUE(failed(fmi2Error));
+  EXPECT_TRUE(failed(fmi2Fatal));
   EXPECT_STREQ(status_name(fmi2Discard), "fmi2Discard");
 }
 
@@ -112,31 +106,59 @@ TEST(CallState, FollowsTheTableOfSection4_2_4) {
   EXPECT_STREQ(state_name(S::StepComplete), "stepComplete");
 }
 
-// A stand-in with the (w, x, y, z) constructor and accessors of Eigen::Quaterniond.
+// A stand-in with the (w, x, y, z) constructor of Eigen::Quaterniond.
 struct Wxyz {
   Wxyz(double w_, double x_, double y_, double z_) : v{w_, x_, y_, z_} {}
-  double w() const { return v[0]; }
-  double x() const { return v[1]; }
-  double y() const { return v[2]; }
-  double z() const { return v[3]; }
   std::array<double, 4> v;
 };
 
 TEST(RealArrays, VectorsAndQuaternionsFollowTheValueReferences) {
   ValueStore values(FakeModel::kModelInfo);
-  put_reals(values, FakeModel::vr::y, std::array<double, 2>{1.5, -2.25});
-  EXPECT_EQ(values.real(7), 1.5);
-  EXPECT_EQ(values.real(8), -2.25);
+  values.set_real(7, 1.5);
+  values.set_real(8, -2.25);
   std::array<double, 2> y{};
   get_reals(values, FakeModel::vr::y, y);
   EXPECT_EQ(y, (std::array<double, 2>{1.5, -2.25}));
+  values.set_real(0, -0.5);
+  values.set_real(2, 0.75);
   constexpr fmi2ValueReference q_refs[4] = {8, 0, 7, 2};  // w -> y[2], x -> x, y -> y[1], z -> offset
-  put_quaternion(values, q_refs, Wxyz(0.5, -0.5, 0.25, 0.75));
-  EXPECT_EQ(values.real(8), 0.5);
-  EXPECT_EQ(values.real(0), -0.5);
-  EXPECT_EQ(values.real(7), 0.25);
-  EXPECT_EQ(values.real(2), 0.75);
-  EXPECT_EQ(get_quaternion<Wxyz>(values, q_refs).v, (std::array<double, 4>{0.5, -0.5, 0.25, 0.75}));
+  EXPECT_EQ(get_quaternion<Wxyz>(values, q_refs).v, (std::array<double, 4>{-2.25, -0.5, 1.5, 0.75}));
+}
+
+TEST(ValueTables, PairEachValueReferenceWithItsAddress) {
+  const std::array<double, 2> y{1.5, -2.25};
+  const std::array<double, 4> xyzw{0.25, -0.5, 0.125, 0.75};  // Eigen's coefficient order
+  const double offset = 3.0;
+  constexpr fmi2ValueReference q_refs[4] = {8, 0, 7, 2};      // (w, x, y, z)
+  OutputTable out;
+  out.add(FakeModel::vr::y, y.data());
+  out.add(2, &offset);
+  out.add_wxyz(q_refs, xyzw.data());
+  ASSERT_EQ(out.size(), 7u);
+  const std::vector<std::pair<fmi2ValueReference, const double*>> expected = {
+      {7, &y[0]}, {8, &y[1]}, {2, &offset}, {8, &xyzw[3]}, {0, &xyzw[0]}, {7, &xyzw[1]}, {2, &xyzw[2]}};
+  for (size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(out.entries()[i].vr, expected[i].first) << i;
+    EXPECT_EQ(out.entries()[i].source, expected[i].second) << i;
+  }
+
+  ValueStore values(FakeModel::kModelInfo);
+  values.set_real(7, -0.5);
+  values.set_real(8, 0.75);
+  values.set_real(0, 0.25);
+  values.set_real(2, 0.125);
+  std::array<double, 2> y_in{};
+  std::array<double, 4> q_in{};
+  InputTable in;
+  in.add(FakeModel::vr::y, y_in.data());
+  in.add_wxyz(q_refs, q_in.data());
+  EXPECT_EQ(in.size(), 6u);
+  in.read(values);
+  EXPECT_EQ(y_in, (std::array<double, 2>{-0.5, 0.75}));
+  EXPECT_EQ(q_in, xyzw);
+  values.set_real(7, 9.0);  // a table reads the store as it is when read() runs
+  in.read(values);
+  EXPECT_EQ(y_in[0], 9.0);
 }
 
 TEST(StateBuffer, RoundTripsAndDetectsTruncation) {

@@ -2,6 +2,9 @@
 // absolute path as given, a relative path relative to resources/ (ARCHITECTURE.md, FMU contract).
 #pragma once
 
+#include <cstdint>
+#include <filesystem>
+#include <optional>
 #include <string>
 
 #include "aerowrench/design/design.hpp"
@@ -12,6 +15,21 @@ std::string design_path(const std::string& parameter, const std::string& resourc
 // Reads and validates the design (read_design); throws DesignError naming the file and the
 // reason, also for more than kMaxRotors rotors (the FMUs have 12 rotor channels).
 Design load_design(const std::string& parameter, const std::string& resource_dir);
+// The last design read, read again only when the parameter names another file or the file's
+// size or modification time changed: the glue initialises a model again whenever a value
+// changes in initialisation mode, and a design is the same file each time.
+class DesignCache {
+ public:
+  // load_design(), or the design it returned last time; the reference holds until the next load.
+  const Design& load(const std::string& parameter, const std::string& resource_dir);
+
+ private:
+  std::string path_;
+  std::uintmax_t size_ = 0;
+  std::filesystem::file_time_type modified_;
+  std::optional<Design> design_;
+};
+
 // "design '<path>' (<name>, <n> rotors)": how the adapters log the design they loaded.
 std::string design_summary(const std::string& parameter, const std::string& resource_dir,
                            const Design& design);

@@ -22,6 +22,21 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A declared range (min/max attributes of modelDescription.xml).
+struct Range {
+  double min, max;
+  bool contains(double x) const { return x >= min && x <= max; }
+};
+
+// What a value reference allows: bits = 1 + VarType (0: no variable) | bit 4 + s when the
+// variable can be set in CallState s; settable = the numbers fmi2Set accepts. One record
+// checks a get or a set.
+struct VariableAccess {
+  std::uint16_t bits;
+  bool input;
+  Range settable;
+};
+
 // The data behind an fmi2FMUstate: the serialised instance.
 struct SavedState {
   std::vector<char> bytes;
@@ -61,22 +76,34 @@ class Instance {
   void check_serialised(const char* bytes, size_t size) const;
 
  private:
-  const VariableInfo& variable(fmi2ValueReference vr, VarType type, const char* action) const;
-  void check_settable(const VariableInfo& v) const;
+  // Each throws UsageError naming the variable; the refusals are out of line.
+  void check_type(fmi2ValueReference vr, VarType type, const char* action) const;
+  void check_settable(fmi2ValueReference vr, VarType type) const;  // in the current state
+  unsigned settable_bit() const;  // VariableAccess::bits flag of the current state
+  [[noreturn]] void refuse_set_call(fmi2ValueReference vr, VarType type) const;
+  [[noreturn]] void refuse_value(fmi2ValueReference vr, double x) const;  // outside VariableAccess::settable
+  // A value set outside stepComplete: inputs alone in initialisation mode only refresh the
+  // outputs (Model::inputs_changed), anything else initialises the model again.
+  void mark_changed(const fmi2ValueReference vr[], size_t n);
   void update_if_dirty();
+  // The model's outputs (Model::outputs) are read in place while bound; unbinding copies them
+  // into values_ first, so it must come before the model's objects change.
+  void bind_outputs();
+  void unbind_outputs();
   void set_time(double t);
 
   Logger logger_;
   CallState state_ = CallState::Instantiated;
   ValueStore values_;
-  // Per value reference: 1 + VarType (0: no variable), and bit 4 + s set when the variable can
-  // be set in CallState s; one load checks a get or a set.
-  std::vector<std::uint16_t> access_;
+  std::vector<VariableAccess> access_;  // per value reference
+  std::vector<const double*> read_from_;  // per value reference: where fmi2Get reads a number
+  const OutputTable* bound_ = nullptr;    // the model's outputs read in place, if any
   std::unique_ptr<Model> model_;
   const VariableInfo* independent_ = nullptr;  // the variable `time`, if declared
   double start_time_ = 0.0;
   double time_ = 0.0;
   bool dirty_ = true;           // a value changed since the model was last initialised
+  bool inputs_dirty_ = false;   // only inputs changed, in initialisation mode
   bool model_ready_ = false;    // initialize() succeeded for the current values
   fmi2Status last_step_status_ = fmi2OK;
 };

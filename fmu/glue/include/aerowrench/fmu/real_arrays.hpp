@@ -1,7 +1,7 @@
-// Groups of Real variables through the generated value-reference arrays (vr::name[N], see
-// generate_variables.py): vectors, and quaternions in the order (w, x, y, z) of the
-// modelDescription files. Any type with operator[] / w() x() y() z() and a (w, x, y, z)
-// constructor serves (Eigen vectors and quaternions).
+// Reads groups of Real variables through the generated value-reference arrays (vr::name[N],
+// see generate_variables.py): vectors, and quaternions in the order (w, x, y, z) of the
+// modelDescription files. Any type with operator[] or a (w, x, y, z) constructor serves
+// (Eigen vectors and quaternions).
 #pragma once
 
 #include "aerowrench/fmu/value_store.hpp"
@@ -13,23 +13,10 @@ void get_reals(const ValueStore& values, const fmi2ValueReference (&refs)[N], Ve
   for (int i = 0; i < N; ++i) out[i] = values.real(refs[i]);
 }
 
-template <int N, class Vector>
-void put_reals(ValueStore& values, const fmi2ValueReference (&refs)[N], const Vector& v) {
-  for (int i = 0; i < N; ++i) values.set_real(refs[i], v[i]);
-}
-
 template <class Quaternion>
 Quaternion get_quaternion(const ValueStore& values, const fmi2ValueReference (&refs)[4]) {
   return Quaternion(values.real(refs[0]), values.real(refs[1]), values.real(refs[2]),
                     values.real(refs[3]));
-}
-
-template <class Quaternion>
-void put_quaternion(ValueStore& values, const fmi2ValueReference (&refs)[4], const Quaternion& q) {
-  values.set_real(refs[0], q.w());
-  values.set_real(refs[1], q.x());
-  values.set_real(refs[2], q.y());
-  values.set_real(refs[3], q.z());
 }
 
 }  // namespace aerowrench::fmu

@@ -1,4 +1,4 @@
-// A status that only grows in severity (FMI 2.0 Sec. 2.1.3): OK < Warning < Discard < Error < Fatal.
+// Statuses ranked by severity (FMI 2.0 Sec. 2.1.3): OK < Warning < Discard < Error < Fatal.
 #pragma once
 
 #include "fmi2FunctionTypes.h"
@@ -10,17 +10,8 @@ constexpr int severity(fmi2Status s) {
   return s == fmi2Pending ? 1 : static_cast<int>(s);
 }
 
-class Status {
- public:
-  void raise(fmi2Status s) {
-    if (severity(s) > severity(value_)) value_ = s;
-  }
-  fmi2Status value() const { return value_; }
-  bool failed() const { return severity(value_) >= severity(fmi2Error); }
-
- private:
-  fmi2Status value_ = fmi2OK;
-};
+// An error or a fatal error: the instance leaves its state for Error or Fatal.
+constexpr bool failed(fmi2Status s) { return severity(s) >= severity(fmi2Error); }
 
 const char* status_name(fmi2Status s);
 
