@@ -299,17 +299,16 @@ void Instance::set_numbers(const fmi2ValueReference vr[], size_t n, VarType type
   const size_t count = access_.size();
   const unsigned settable = settable_bit();
   const unsigned mask = 0xFu | settable, wanted = (1u + static_cast<unsigned>(type)) | settable;
+  const bool boolean = type == VarType::Boolean;
+  double* numbers = values_.numbers().data();
+  // A refusal ends the call with the values before it set: the instance is then in the error
+  // state, which only fmi2Reset or fmi2SetFMUstate (both set every value) leave.
   for (size_t i = 0; i < n; ++i) {
     const fmi2ValueReference r = vr[i];
-    const double x = static_cast<double>(in[i]);
+    const double x = boolean ? (in[i] != 0 ? 1.0 : 0.0) : static_cast<double>(in[i]);
     if (r >= count || (access[r].bits & mask) != wanted) refuse_set_call(r, type);
     if (!access[r].settable.contains(x)) refuse_value(r, x);
-  }
-  double* numbers = values_.numbers().data();
-  if (type == VarType::Boolean) {
-    for (size_t i = 0; i < n; ++i) numbers[vr[i]] = in[i] != 0 ? 1.0 : 0.0;
-  } else {
-    for (size_t i = 0; i < n; ++i) numbers[vr[i]] = static_cast<double>(in[i]);
+    numbers[r] = x;
   }
   if (n > 0 && state_ != CallState::StepComplete) mark_changed(vr, n);
 }

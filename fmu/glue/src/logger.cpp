@@ -38,7 +38,6 @@ bool Logger::set_categories(bool on, size_t count, const fmi2String names[],
   return all_known;
 }
 
-bool Logger::enabled(LogCategory c) const { return enabled_[static_cast<int>(c)]; }
 
 void Logger::log(fmi2Status status, LogCategory category, const std::string& message) const {
   const bool always = status == fmi2Error || status == fmi2Fatal;

@@ -22,7 +22,7 @@ class Logger {
 
   // Enables or disables categories; returns false and names the first unknown one.
   bool set_categories(bool on, size_t count, const fmi2String names[], std::string* unknown);
-  bool enabled(LogCategory c) const;
+  bool enabled(LogCategory c) const { return enabled_[static_cast<int>(c)]; }
   void log(fmi2Status status, LogCategory category, const std::string& message) const;
   const std::string& instance_name() const { return instance_name_; }
 
