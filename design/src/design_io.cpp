@@ -148,14 +148,16 @@ Design parse_design(const std::string& json_text, const std::string& source) {
   return design;
 }
 
-Design read_design(const std::string& path) {
+std::string read_design_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DesignError(path + ": cannot open the design file");
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw DesignError(path + ": read error");
-  return parse_design(text.str(), path);
+  return text.str();
 }
+
+Design read_design(const std::string& path) { return parse_design(read_design_text(path), path); }
 
 std::string design_to_json(const Design& design) {
   json root = json::object();

@@ -18,6 +18,16 @@ std::string table1_text() {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
+TEST(DesignIo, ReadsTheTextOfADesignFileOrNamesTheFile) {
+  EXPECT_EQ(read_design_text(source_path("design/designs/park_kim_table1.json")), table1_text());
+  try {
+    read_design_text("/no/such/design.json");
+    ADD_FAILURE() << "no error";
+  } catch (const DesignError& e) {
+    EXPECT_STREQ(e.what(), "/no/such/design.json: cannot open the design file");
+  }
+}
+
 TEST(DesignIo, ReadsTableOneWithNormalisedDirections) {
   const Design d = read_design(source_path("design/designs/park_kim_table1.json"));
   ASSERT_EQ(d.rotor_count(), 6);

@@ -14,15 +14,11 @@ Design load_design(const std::string& parameter, const std::string& resource_dir
 
 const Design& DesignCache::load(const std::string& parameter, const std::string& resource_dir) {
   const std::string path = design_path(parameter, resource_dir);
-  std::error_code size_error, time_error;
-  const std::uintmax_t size = std::filesystem::file_size(path, size_error);
-  const std::filesystem::file_time_type modified = std::filesystem::last_write_time(path, time_error);
-  if (size_error || time_error || !design_ || path != path_ || size != size_ || modified != modified_) {
+  std::string text = read_design_text(path);
+  if (!design_ || text != text_) {
     design_.reset();
-    design_.emplace(load_design(parameter, resource_dir));
-    path_ = path;
-    size_ = size;
-    modified_ = modified;
+    design_.emplace(parse_design(text, path));
+    text_ = std::move(text);
   }
   return *design_;
 }

@@ -1,4 +1,4 @@
-# FMU interface tests: the glue with a fake model (GoogleTest), instantiate/free cycles of the
+# FMU interface tests: the glue with a fake model and the design parameter (GoogleTest), instantiate/free cycles of the
 # built FMUs under valgrind, and the pytest suite on the packed .fmu files (FMPy).
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/FakeModel_variables.hpp
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
@@ -9,7 +9,7 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/FakeModel_variab
 add_executable(fmu_glue_test glue_test.cpp fake_model.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/FakeModel_variables.hpp)
 target_include_directories(fmu_glue_test PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(fmu_glue_test PRIVATE aerowrench::fmu_glue GTest::gtest_main)
+target_link_libraries(fmu_glue_test PRIVATE aerowrench::fmu_glue aerowrench::fmu_design GTest::gtest_main)
 gtest_discover_tests(fmu_glue_test TEST_PREFIX "fmu_glue.")
 
 add_executable(fmu_lifecycle_test fmu_lifecycle_test.cpp)

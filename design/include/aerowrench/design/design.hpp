@@ -49,7 +49,9 @@ struct Design {
 
 // Parses the JSON text of a design; `source` (a file name) is used in error messages.
 Design parse_design(const std::string& json_text, const std::string& source);
-// Reads and validates a design file.
+// The text of a design file; throws DesignError naming the file when it cannot be read.
+std::string read_design_text(const std::string& path);
+// Reads and validates a design file: parse_design(read_design_text(path), path).
 Design read_design(const std::string& path);
 // Serialises to the schema "aerowrench-design/1" (pretty-printed, unknown keys included).
 std::string design_to_json(const Design& design);

@@ -2,8 +2,6 @@
 // absolute path as given, a relative path relative to resources/ (ARCHITECTURE.md, FMU contract).
 #pragma once
 
-#include <cstdint>
-#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -15,18 +13,18 @@ std::string design_path(const std::string& parameter, const std::string& resourc
 // Reads and validates the design (read_design); throws DesignError naming the file and the
 // reason, also for more than kMaxRotors rotors (the FMUs have 12 rotor channels).
 Design load_design(const std::string& parameter, const std::string& resource_dir);
-// The last design read, read again only when the parameter names another file or the file's
-// size or modification time changed: the glue initialises a model again whenever a value
-// changes in initialisation mode, and a design is the same file each time.
+// The last design parsed, parsed again only when the file's text differs: the glue
+// initialises a model again whenever a parameter changes in initialisation mode, and both
+// the packaged resources/design.json and a design under resources/designs/ are often the
+// same text.
 class DesignCache {
  public:
-  // load_design(), or the design it returned last time; the reference holds until the next load.
+  // load_design(), or the design it returned for the same text; the reference holds until
+  // the next load.
   const Design& load(const std::string& parameter, const std::string& resource_dir);
 
  private:
-  std::string path_;
-  std::uintmax_t size_ = 0;
-  std::filesystem::file_time_type modified_;
+  std::string text_;
   std::optional<Design> design_;
 };
 
