@@ -51,7 +51,7 @@ void add_to(InputGroup<Value>& g, const ScalarVariable& v, size_t link) {
 
 template <class Value>
 void bind_sources(InputGroup<Value>& g, const CoupledSystem& system,
-          const std::function<long(const Link&)>& offset) {
+                  const std::function<long(const Link&)>& offset) {
   g.values.assign(g.vr.size(), Value{});
   g.current.clear();
   g.delayed.clear();

@@ -41,6 +41,7 @@ add_executable(master_unit_tests
   drone_state_telemetry_test.cpp
   master_options_test.cpp
   start_value_test.cpp
+  coupled_system_test.cpp
   cosim_master_test.cpp
   zip_archive_test.cpp
   lcm_log_reader_test.cpp)

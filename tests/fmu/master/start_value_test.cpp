@@ -1,4 +1,3 @@
-#include "coupled_system.hpp"
 #include "start_value.hpp"
 #include "error_text.hpp"
 
@@ -47,24 +46,4 @@ TEST(StartValue, RejectsBadValuesNamingTheCause) {
   EXPECT_EQ(error_of(md, "b", "yes"), "--set: 'yes' is not a valid Boolean for c.b");
   EXPECT_EQ(error_of(md, "q", "1"), "--set: component 'c' has no variable 'q'");
   EXPECT_NE(error_of(md, "y", "1").find("c.y (causality output) cannot be set"), std::string::npos);
-}
-
-TEST(Link, RingHoldsTheLastDelayPlusTwoValuesAndClampsBeforeTheStart) {
-  for (long delay = 0; delay <= 9; ++delay) {
-    Link link;
-    link.delay_steps = delay;
-    link.allocate_ring();
-    EXPECT_GE(link.ring.size(), static_cast<size_t>(delay + 2));
-    EXPECT_LT(link.ring.size(), static_cast<size_t>(2 * (delay + 2)));
-    for (long j = 0; j <= 40; ++j) {
-      link.store(j, 10.0 * j);
-      for (long back = 0; back <= delay + 1; ++back) {
-        EXPECT_EQ(link.at(j - back), 10.0 * std::max(j - back, 0L)) << delay << " " << j;
-      }
-    }
-  }
-  Link fresh;
-  fresh.allocate_ring();
-  fresh.store(0, 7.0);
-  EXPECT_EQ(fresh.at(-4), 7.0);  // before t_0: y(t_0)
 }
