@@ -26,6 +26,23 @@ TEST(DesignIo, ReadsTheTextOfADesignFileOrNamesTheFile) {
   } catch (const DesignError& e) {
     EXPECT_STREQ(e.what(), "/no/such/design.json: cannot open the design file");
   }
+  for (const char* special : {"/dev/zero", "/tmp"}) {  // would read forever / is a folder
+    try {
+      read_design_text(special);
+      ADD_FAILURE() << special;
+    } catch (const DesignError& e) {
+      EXPECT_EQ(std::string(e.what()), std::string(special) + ": not a regular file");
+    }
+  }
+  const std::string big = testing::TempDir() + "aerowrench_big_design.json";
+  std::ofstream(big, std::ios::binary) << std::string((16u << 20) + 1, ' ');
+  try {
+    read_design(big);
+    ADD_FAILURE() << "no error for a 16 MiB + 1 file";
+  } catch (const DesignError& e) {
+    EXPECT_EQ(std::string(e.what()), big + ": larger than 16 MiB, not a design file");
+  }
+  std::remove(big.c_str());
 }
 
 TEST(DesignIo, ReadsTableOneWithNormalisedDirections) {

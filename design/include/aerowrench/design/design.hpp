@@ -49,7 +49,8 @@ struct Design {
 
 // Parses the JSON text of a design; `source` (a file name) is used in error messages.
 Design parse_design(const std::string& json_text, const std::string& source);
-// The text of a design file; throws DesignError naming the file when it cannot be read.
+// The text of a design file; throws DesignError naming the file when it cannot be read, is
+// not a regular file or is larger than 16 MiB.
 std::string read_design_text(const std::string& path);
 // Reads and validates a design file: parse_design(read_design_text(path), path).
 Design read_design(const std::string& path);
