@@ -182,11 +182,11 @@ void FmuInstance::setup_experiment(double start_time, double stop_time) {
 
 void FmuInstance::enter_initialization_mode() {
   check(fmu_->api().enterInitializationMode(component_), "fmi2EnterInitializationMode");
-  initialized_ = true;
 }
 
 void FmuInstance::exit_initialization_mode() {
   check(fmu_->api().exitInitializationMode(component_), "fmi2ExitInitializationMode");
+  initialized_ = true;  // fmi2Terminate is allowed from here on, not in initialisation mode
 }
 
 void FmuInstance::fail_step(fmi2Status status, double current_time, double step) {

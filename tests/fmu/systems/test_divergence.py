@@ -1,5 +1,5 @@
-"""A run that blows up ends with fmi2Error and the plant's message, the master exits non-zero, and
-its CSV holds every row up to the last good step (issue 8)."""
+"""A run that blows up, or cannot start, ends with fmi2Error and the FMU's message, the master
+exits non-zero, and its CSV holds every row up to the last good step (issue 8)."""
 import os
 import re
 import subprocess
@@ -47,3 +47,16 @@ def test_non_positive_divergence_limit_is_refused_with_its_name(tmp_path):
     proc, _ = cosim(tmp_path, "refused.csv", "plant.divergence_max_penetration=0")
     assert proc.returncode == 1, proc.stderr
     assert "divergence_max_penetration = 0 must be finite and positive" in proc.stderr
+
+
+def test_a_design_path_that_is_not_a_file_fails_at_initialisation_naming_it(tmp_path):
+    """design=/dev/zero used to be read until memory ran out; a folder is refused the same way.
+    The other component, left in initialisation mode, is freed without an fmi2Terminate."""
+    for path in ("/dev/zero", "/tmp"):
+        args = [str(COSIM), str(BUILD / "systems/pk_contact.ssp"), "-o", str(tmp_path / "z.csv"),
+                "--no-progress", "--set", f"plant.design={path}"]
+        proc = subprocess.run(args, capture_output=True, text=True, timeout=60)
+        assert proc.returncode == 1, proc.stderr
+        assert f"plant: fmi2EnterInitializationMode returned fmi2Error: {path}: not a regular file" \
+            in proc.stderr
+        assert "not allowed" not in proc.stderr, proc.stderr
