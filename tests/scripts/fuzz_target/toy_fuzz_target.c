@@ -1,7 +1,7 @@
 /* A libFuzzer target for the tests of scripts/fuzz-target. Inputs that start with "SLOW":
- * TOY_MODE=slow sleeps TOY_SLEEP_MS every time; TOY_MODE=stall sleeps once, on the first
- * such input after 1000 executions (libFuzzer times only the inputs it makes, not the seeds),
- * and creates the file TOY_MARKER then, like a machine that stalled once; TOY_MODE=crash
+ * TOY_MODE=slow sleeps TOY_SLEEP_MS every time (the seed itself times out); TOY_MODE=stall
+ * sleeps once, on the first such input libFuzzer makes after 1000 executions, and creates the
+ * file TOY_MARKER then, like a machine that stalled once in the middle of a run; TOY_MODE=crash
  * aborts. Every other input returns at once. */
 #include <stdint.h>
 #include <stdio.h>
