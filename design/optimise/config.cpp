@@ -3,7 +3,6 @@
 #include "aerowrench/design/json_text.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 namespace aerowrench::optimise {
@@ -117,11 +116,7 @@ std::uint64_t seed_of(const Reader& r) { return static_cast<std::uint64_t>(r.int
 }  // namespace
 
 nlohmann::json read_config_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ": cannot open the config file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_json_text<ConfigError>(text.str(), path);
+  return parse_json_text<ConfigError>(read_json_file_text<ConfigError>(path, "config"), path);
 }
 
 ParkKimConfig parse_park_kim_config(const nlohmann::json& j, const std::string& source) {

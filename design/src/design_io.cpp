@@ -6,10 +6,8 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <set>
-#include <sstream>
 
 namespace aerowrench {
 namespace {
@@ -150,25 +148,7 @@ Design parse_design(const std::string& json_text, const std::string& source) {
 }
 
 std::string read_design_text(const std::string& path) {
-  // A regular file of bounded size: a design parameter naming /dev/zero or a FIFO must fail,
-  // not read forever.
-  constexpr std::uintmax_t kMaxDesignBytes = 16u << 20;
-  std::error_code error;
-  if (std::filesystem::exists(std::filesystem::status(path, error))) {  // else: cannot open
-    if (!std::filesystem::is_regular_file(path, error)) {
-      throw DesignError(path + ": not a regular file");
-    }
-    const std::uintmax_t size = std::filesystem::file_size(path, error);
-    if (!error && size > kMaxDesignBytes) {
-      throw DesignError(path + ": larger than 16 MiB, not a design file");
-    }
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw DesignError(path + ": cannot open the design file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw DesignError(path + ": read error");
-  return text.str();
+  return read_json_file_text<DesignError>(path, "design");
 }
 
 Design read_design(const std::string& path) { return parse_design(read_design_text(path), path); }

@@ -40,6 +40,21 @@ TEST(ConfigLimits, DeepNestingIsRefusedBeforeAnyRecursion) {
   std::remove(path.c_str());
 }
 
+TEST(ConfigLimits, SpecialFoldersAndHugeFilesAreRefusedNamingThePath) {
+  EXPECT_EQ(config_error([] { read_config_file("/no/such/config.json"); }),
+            "/no/such/config.json: cannot open the config file");
+  for (const std::string special : {"/dev/zero", "/tmp"}) {  // would read forever / is a folder
+    EXPECT_EQ(config_error([&] { read_config_file(special); }), special + ": not a regular file");
+  }
+  const std::string big = write_temp("huge_config.json", std::string((16u << 20) + 1, ' '));
+  EXPECT_EQ(config_error([&] { read_config_file(big); }),
+            big + ": larger than 16 MiB, not a config file");
+  std::remove(big.c_str());
+  const std::string limit = write_temp("limit_config.json", "{}" + std::string((16u << 20) - 2, ' '));
+  EXPECT_EQ(read_config_file(limit), nlohmann::json::object());  // 16 MiB exactly is read
+  std::remove(limit.c_str());
+}
+
 TEST(ConfigLimits, DerivedDesignIsValidated) {
   nlohmann::json j = read_config_file(source_path("design/configs/park_kim_table1.json"));
   j["thrust_coefficient"] = 1e-300;

@@ -238,6 +238,22 @@ TEST(Tool, InfeasibleTaskExitsNonZeroAndWritesNothing) {
   EXPECT_FALSE(std::ifstream(out).good());
 }
 
+TEST(Tool, ConfigOrDesignThatIsNotAFileIsRefusedNamingIt) {
+  const std::string err = testing::TempDir() + "special.err";
+  // Capped in memory and time: these used to read /dev/zero until memory ran out.
+  for (const auto& [command, path] : {std::pair<std::string, std::string>{"park-kim", "/dev/zero"},
+                                      {"park-kim-isotropic", "/dev/zero"},
+                                      {"tognon", "/dev/zero"},
+                                      {"tognon", "/tmp"},
+                                      {"analyze", "/dev/zero"}}) {
+    const std::string cmd = "ulimit -v 4000000; timeout 60 " + std::string(AEROWRENCH_DESIGN_TOOL) +
+                            " " + command + " " + path + " > /dev/null 2> " + err;
+    const int status = std::system(cmd.c_str());
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << command << " " << path << ": " << status;
+    EXPECT_EQ(slurp(err), "aerowrench-design: " + path + ": not a regular file\n") << command;
+  }
+}
+
 TEST(Tool, AnalyzeReadsACheckedInDesign) {
   const std::string out = testing::TempDir() + "analysis.json";
   const std::string cmd = std::string(AEROWRENCH_DESIGN_TOOL) + " analyze " +
