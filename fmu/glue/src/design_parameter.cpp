@@ -17,6 +17,7 @@ const Design& DesignCache::load(const std::string& parameter, const std::string&
   std::string text = read_design_text(path);
   if (!design_ || text != text_) {
     design_.reset();
+    ++parses_;
     design_.emplace(parse_design(text, path));
     text_ = std::move(text);
   }

@@ -196,21 +196,28 @@ TEST(DesignCache, ParsesAgainOnlyWhenTheTextDiffers) {
   folder.write("design.json", design_text("a", 2.0));
   folder.write("same.json", design_text("a", 2.0));
   DesignCache cache;
-  const Design* first = &cache.load("", folder.dir());
-  EXPECT_EQ(first->name, "a");
-  EXPECT_EQ(first->mass_kg, 2.0);
-  EXPECT_EQ(&cache.load("same.json", folder.dir()), first);  // another file, the same text
+  const Design& first = cache.load("", folder.dir());
+  EXPECT_EQ(first.name, "a");
+  EXPECT_EQ(first.mass_kg, 2.0);
+  EXPECT_EQ(cache.parses(), 1);
+  EXPECT_EQ(cache.load("same.json", folder.dir()).name, "a");  // another file, the same text
+  EXPECT_EQ(cache.load("", folder.dir()).mass_kg, 2.0);
+  EXPECT_EQ(cache.parses(), 1);
   folder.write("design.json", design_text("b", 3.0));
   const Design& changed = cache.load("", folder.dir());
   EXPECT_EQ(changed.name, "b");
   EXPECT_EQ(changed.mass_kg, 3.0);
+  EXPECT_EQ(cache.parses(), 2);
   EXPECT_EQ(load_design("", folder.dir()).mass_kg, 3.0);
+  folder.write("broken.json", "{");
+  EXPECT_THROW(cache.load("broken.json", folder.dir()), DesignError);
+  EXPECT_EQ(cache.load("", folder.dir()).mass_kg, 3.0);  // a failed parse leaves no stale design
+  EXPECT_EQ(cache.parses(), 4);
   try {
     cache.load("missing.json", folder.dir());
     ADD_FAILURE() << "no error";
   } catch (const DesignError& e) {
-    EXPECT_NE(std::string(e.what()).find("missing.json: cannot open the design file"),
-              std::string::npos);
+    EXPECT_EQ(std::string(e.what()), folder.dir() + "/missing.json: cannot open the design file");
   }
 }
 

@@ -22,10 +22,13 @@ class DesignCache {
   // load_design(), or the design it returned for the same text; the reference holds until
   // the next load.
   const Design& load(const std::string& parameter, const std::string& resource_dir);
+  // How many times load() parsed a design text so far.
+  int parses() const { return parses_; }
 
  private:
   std::string text_;
   std::optional<Design> design_;
+  int parses_ = 0;
 };
 
 // "design '<path>' (<name>, <n> rotors)": how the adapters log the design they loaded.
