@@ -87,3 +87,11 @@ def test_a_quiet_target_is_ok_with_its_executions(toy, tmp_path):
     assert name == "toy_fuzz_target" and verdict == "ok"
     assert int(executions) > 1000 and int(rate) > 0
     assert artifacts(work) == []
+
+
+def test_a_missing_binary_is_a_usage_error(tmp_path):
+    result = subprocess.run([str(SCRIPT), str(tmp_path / "no_such_fuzzer"), str(tmp_path / "w")],
+                            env=plain_env(), capture_output=True, text=True, timeout=30)
+    assert result.returncode == 2
+    assert result.stderr.startswith("usage: scripts/fuzz-target BINARY WORK [DICT]")
+    assert not (tmp_path / "w").exists()
