@@ -20,6 +20,7 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <utility>
 
@@ -239,19 +240,24 @@ TEST(Tool, InfeasibleTaskExitsNonZeroAndWritesNothing) {
 }
 
 TEST(Tool, ConfigOrDesignThatIsNotAFileIsRefusedNamingIt) {
+  // A FIFO with no writer: the old reader blocked in open() (`timeout` turns that into a
+  // failure); /dev/zero took the same path and read until memory ran out.
+  const std::string fifo = testing::TempDir() + "aerowrench_config_fifo";
+  std::remove(fifo.c_str());
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
   const std::string err = testing::TempDir() + "special.err";
-  // Capped in memory and time: these used to read /dev/zero until memory ran out.
-  for (const auto& [command, path] : {std::pair<std::string, std::string>{"park-kim", "/dev/zero"},
-                                      {"park-kim-isotropic", "/dev/zero"},
-                                      {"tognon", "/dev/zero"},
+  for (const auto& [command, path] : {std::pair<std::string, std::string>{"park-kim", fifo},
+                                      {"park-kim-isotropic", fifo},
+                                      {"tognon", fifo},
                                       {"tognon", "/tmp"},
-                                      {"analyze", "/dev/zero"}}) {
-    const std::string cmd = "ulimit -v 4000000; timeout 60 " + std::string(AEROWRENCH_DESIGN_TOOL) +
-                            " " + command + " " + path + " > /dev/null 2> " + err;
+                                      {"analyze", fifo}}) {
+    const std::string cmd = "timeout 60 " + std::string(AEROWRENCH_DESIGN_TOOL) + " " + command +
+                            " " + path + " > /dev/null 2> " + err;
     const int status = std::system(cmd.c_str());
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << command << " " << path << ": " << status;
     EXPECT_EQ(slurp(err), "aerowrench-design: " + path + ": not a regular file\n") << command;
   }
+  std::remove(fifo.c_str());
 }
 
 TEST(Tool, AnalyzeReadsACheckedInDesign) {
