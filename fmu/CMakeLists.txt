@@ -1,6 +1,7 @@
-# FMI 2.0 glue, the two FMU adapters and packaging, and the bundled master.
-foreach(part fmi2 glue plant_fmu controller_fmu master systems bench)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
+# fmi2/: the standard's headers and the FMI vocabulary; glue/: the generic FMU glue and
+# packaging; master/: the generic FMI/SSP master (these three build alone: a test checks).
+# drone/: this project's drone parts (design parameter and packaging, drone telemetry), used
+# by the two FMU adapters, the master's executable, the systems and the benchmark host.
+foreach(part fmi2 glue master drone plant_fmu controller_fmu systems bench)
+  add_subdirectory(${part})
 endforeach()

@@ -1,12 +1,7 @@
 # aerowrench-monolithic: the DronePlant + DroneController systems run by calling the plant and
-# controller libraries directly in one process, the reference of scripts/bench (issue 6, Speed).
+# controller libraries directly in one process, the reference of scripts/bench.
 # Reuses the master's SSP, model-description and CSV code so that both read the same system
 # and write the same text.
-if(NOT TARGET aerowrench_cosim OR NOT TARGET aerowrench::plant OR NOT TARGET aerowrench::controller
-   OR NOT TARGET aerowrench::fmu_design)
-  message(STATUS "no master, plant or controller: no aerowrench-monolithic")
-  return()
-endif()
 add_library(aerowrench_monolithic STATIC
   src/monolithic_loop.cpp
   src/library_parameters.cpp

@@ -2,12 +2,9 @@
 # log categories, exception barrier, resource URIs, FMU states. Linked into each FMU's .so.
 # The parts that do not need a model (unit-testable alone).
 add_library(aerowrench_fmu_glue_core STATIC
-  src/call_state.cpp
   src/logger.cpp
   src/resource_uri.cpp
-  src/status.cpp
   src/value_store.cpp
-  src/variable_table.cpp
 )
 target_include_directories(aerowrench_fmu_glue_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(aerowrench_fmu_glue_core PUBLIC aerowrench_fmi2_headers)
@@ -21,17 +18,3 @@ set_target_properties(aerowrench_fmu_glue aerowrench_fmu_glue_core PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/add_fmu.cmake)
-# What both FMUs pack: every reference design, and as resources/design.json the optimised
-# Park & Kim design (or Table I while the optimiser has not written it).
-file(GLOB designs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/design/designs/*.json)
-set(AEROWRENCH_FMU_DESIGNS "${designs}" CACHE INTERNAL "design files packed into every FMU")
-set(AEROWRENCH_FMU_DEFAULT_DESIGNS ${PROJECT_SOURCE_DIR}/design/designs/park_kim_optimised.json
-    ${PROJECT_SOURCE_DIR}/design/designs/park_kim_table1.json CACHE INTERNAL "resources/design.json candidates")
-
-# The `design` parameter of both FMUs (path resolution against resources/, loading, checks).
-add_library(aerowrench_fmu_design STATIC src/design_parameter.cpp)
-add_library(aerowrench::fmu_design ALIAS aerowrench_fmu_design)
-target_include_directories(aerowrench_fmu_design PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(aerowrench_fmu_design PUBLIC aerowrench::design_model)
-set_target_properties(aerowrench_fmu_design PROPERTIES
-  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

@@ -1,28 +1,34 @@
 # aerowrench_add_fmu(<modelIdentifier> XML <modelDescription.xml> SOURCES <adapter sources>
-#                    LIBRARIES <libraries> DESIGNS <design json files> DEFAULT_DESIGNS <candidates>)
+#                    LIBRARIES <libraries> [RESOURCES <path in resources/>=<file> ...]
+#                    [DOCUMENTATION_NOTES <HTML fragment>])
 # Builds binaries/linux64/<id>.so (only fmi2* exported, DT_RPATH $ORIGIN), generates the
-# value-reference header <id>_variables.hpp from the XML, and packs ${CMAKE_BINARY_DIR}/fmu/<id>.fmu.
-# DEFAULT_DESIGNS: the first existing file becomes resources/design.json.
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
-set(AEROWRENCH_PYTHON ${Python3_EXECUTABLE} CACHE INTERNAL "Python used by the FMU build")
+# value-reference header <id>_variables.hpp and the packed modelDescription.xml (with its
+# <ModelStructure>) from the XML source, and packs ${CMAKE_BINARY_DIR}/fmu/<id>.fmu with the
+# RESOURCES and documentation/index.html (the variables, after DOCUMENTATION_NOTES).
 find_program(AEROWRENCH_PATCHELF patchelf REQUIRED)
-set(AEROWRENCH_FMU_GLUE_DIR ${CMAKE_CURRENT_LIST_DIR} CACHE INTERNAL "fmu/glue source directory")
 
 function(aerowrench_add_fmu id)
-  cmake_parse_arguments(ARG "" "XML" "SOURCES;LIBRARIES;DESIGNS;DEFAULT_DESIGNS" ${ARGN})
+  cmake_parse_arguments(ARG "" "XML;DOCUMENTATION_NOTES" "SOURCES;LIBRARIES;RESOURCES" ${ARGN})
+  set(glue ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
   set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
   set(header ${gen_dir}/${id}_variables.hpp)
   add_custom_command(OUTPUT ${header}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_dir}
-    COMMAND ${AEROWRENCH_PYTHON} ${AEROWRENCH_FMU_GLUE_DIR}/generate_variables.py ${ARG_XML} ${header}
-    DEPENDS ${ARG_XML} ${AEROWRENCH_FMU_GLUE_DIR}/generate_variables.py
+    COMMAND ${Python3_EXECUTABLE} ${glue}/generate_variables.py ${ARG_XML} ${header}
+    DEPENDS ${ARG_XML} ${glue}/generate_variables.py
     COMMENT "Generating ${id} value references from ${ARG_XML}" VERBATIM)
+  set(packed_xml ${gen_dir}/modelDescription.xml)
+  add_custom_command(OUTPUT ${packed_xml}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_dir}
+    COMMAND ${Python3_EXECUTABLE} ${glue}/generate_model_description.py ${ARG_XML} ${packed_xml}
+    DEPENDS ${ARG_XML} ${glue}/generate_model_description.py ${glue}/generate_variables.py
+    COMMENT "Generating ${id}'s packed modelDescription.xml" VERBATIM)
 
   set(stage ${CMAKE_BINARY_DIR}/fmu/${id})
   add_library(${id} SHARED ${ARG_SOURCES} ${header})
   target_include_directories(${id} PRIVATE ${gen_dir})
   target_link_libraries(${id} PRIVATE aerowrench::fmu_glue ${ARG_LIBRARIES})
-  set(version_script ${AEROWRENCH_FMU_GLUE_DIR}/fmi2_exports.map)
+  set(version_script ${glue}/fmi2_exports.map)
   target_link_options(${id} PRIVATE -Wl,--version-script=${version_script} -Wl,--no-undefined
     -Wl,--disable-new-dtags)
   set_target_properties(${id} PROPERTIES
@@ -33,17 +39,20 @@ function(aerowrench_add_fmu id)
     LINK_DEPENDS ${version_script})
 
   set(fmu ${CMAKE_BINARY_DIR}/fmu/${id}.fmu)
-  string(REPLACE ";" "|" designs "${ARG_DESIGNS}")
-  string(REPLACE ";" "|" defaults "${ARG_DEFAULT_DESIGNS}")
-  set(doc ${stage}/documentation/index.html)
+  set(resource_files)
+  foreach(entry IN LISTS ARG_RESOURCES)
+    string(REGEX REPLACE "^[^=]*=" "" file ${entry})
+    list(APPEND resource_files ${file})
+  endforeach()
+  string(REPLACE ";" "|" resources "${ARG_RESOURCES}")
   add_custom_command(OUTPUT ${fmu}
-    COMMAND ${CMAKE_COMMAND} -DSTAGE=${stage} -DFMU=${fmu} -DXML=${ARG_XML}
-      -DLIBRARY=$<TARGET_FILE:${id}> -DDESIGNS=${designs}
-      -DDEFAULT_DESIGNS=${defaults} -DPATCHELF=${AEROWRENCH_PATCHELF}
-      -DPYTHON=${AEROWRENCH_PYTHON} -DGLUE_DIR=${AEROWRENCH_FMU_GLUE_DIR}
-      -P ${AEROWRENCH_FMU_GLUE_DIR}/package_fmu.cmake
-    DEPENDS ${id} ${ARG_XML} ${ARG_DESIGNS} ${AEROWRENCH_FMU_GLUE_DIR}/package_fmu.cmake
-      ${AEROWRENCH_FMU_GLUE_DIR}/generate_documentation.py ${AEROWRENCH_FMU_GLUE_DIR}/write_zip.py
+    COMMAND ${CMAKE_COMMAND} -DSTAGE=${stage} -DFMU=${fmu} -DXML=${packed_xml}
+      -DLIBRARY=$<TARGET_FILE:${id}> -DRESOURCES=${resources}
+      -DDOCUMENTATION_NOTES=${ARG_DOCUMENTATION_NOTES} -DPATCHELF=${AEROWRENCH_PATCHELF}
+      -DPYTHON=${Python3_EXECUTABLE} -DGLUE_DIR=${glue}
+      -P ${glue}/package_fmu.cmake
+    DEPENDS ${id} ${packed_xml} ${resource_files} ${ARG_DOCUMENTATION_NOTES}
+      ${glue}/package_fmu.cmake ${glue}/generate_documentation.py ${glue}/write_zip.py
     COMMENT "Packing ${fmu}" VERBATIM)
   add_custom_target(${id}_fmu ALL DEPENDS ${fmu})
 endfunction()

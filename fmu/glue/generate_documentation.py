@@ -1,14 +1,17 @@
 #!/usr/bin/env python3
 """Writes an FMU's documentation/index.html from its modelDescription.xml.
 
-usage: generate_documentation.py MODEL_DESCRIPTION.xml OUTPUT.html DEFAULT_DESIGN_NAME
+usage: generate_documentation.py MODEL_DESCRIPTION.xml OUTPUT.html [NOTES.html]
+
+NOTES.html: an HTML fragment about this FMU (its resources, its parameters), placed before the
+generic part.
 """
 import html
 import sys
 import xml.etree.ElementTree as ET
 
 
-def main(xml_path, out_path, default_design):
+def main(xml_path, out_path, notes_path=None):
     root = ET.parse(xml_path).getroot()
     name = root.get("modelName")
     e = html.escape
@@ -19,18 +22,18 @@ def main(xml_path, out_path, default_design):
             sv.get("name"), sv.get("valueReference"), sv.get("causality", "local"),
             sv.get("variability", "continuous"), kind.tag, kind.get("unit"), kind.get("start"),
             kind.get("min"), kind.get("max"), sv.get("description"))) + "</tr>")
+    notes = ""
+    if notes_path:
+        with open(notes_path) as f:
+            notes = f.read()
     experiment = root.find("DefaultExperiment")
     page = f"""<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>{e(name)}</title></head>
 <body>
 <h1>{e(name)}</h1>
 <p>{e(root.get("description", ""))}</p>
-<p>FMI 2.0 co-simulation, binaries/linux64. Default design: resources/design.json
-(a copy of {e(default_design)}); the other reference designs are in resources/designs/ and can be
-selected with the <code>design</code> parameter, e.g. <code>designs/tognon_n7_paper.json</code>.
-Rotor channels beyond the design's rotor count are zero; designs with more than 12 rotors are
-refused at instantiation. A value outside its [min, max] is refused with fmi2Error: an input
-by fmi2SetXXX, a parameter when the FMU initialises.</p>
+{notes}<p>FMI 2.0 co-simulation, binaries/linux64. A value outside its [min, max] is refused
+with fmi2Error: an input by fmi2SetXXX, a parameter when the FMU initialises.</p>
 <p>Default experiment: {e(experiment.get("startTime"))} s to {e(experiment.get("stopTime"))} s,
 step {e(experiment.get("stepSize"))} s.</p>
 <table border="1">
@@ -44,6 +47,6 @@ step {e(experiment.get("stepSize"))} s.</p>
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 4:
+    if len(sys.argv) not in (3, 4):
         sys.exit(__doc__)
     main(*sys.argv[1:])

@@ -1,12 +1,12 @@
-# Packs one FMU (run by aerowrench_add_fmu with cmake -P). Inputs: STAGE, FMU, XML, LIBRARY,
-# DESIGNS, DEFAULT_DESIGNS ('|'-separated lists), PATCHELF, PYTHON, GLUE_DIR.
+# Packs one FMU (run by aerowrench_add_fmu with cmake -P). Inputs: STAGE, FMU, XML (the packed
+# modelDescription.xml), LIBRARY, RESOURCES ('|'-separated <path in resources/>=<file>),
+# DOCUMENTATION_NOTES (an HTML fragment, may be empty), PATCHELF, PYTHON, GLUE_DIR.
 # Every library the .so needs that is not part of the base system is copied next to it and
 # given DT_RPATH $ORIGIN, so that the loader finds it and its own dependencies there.
 set(base_libraries libc.so.6 libm.so.6 libstdc++.so.6 libgcc_s.so.1 libdl.so.2
   libpthread.so.0 librt.so.1 ld-linux-x86-64.so.2 linux-vdso.so.1)
 
-string(REPLACE "|" ";" DESIGNS "${DESIGNS}")
-string(REPLACE "|" ";" DEFAULT_DESIGNS "${DEFAULT_DESIGNS}")
+string(REPLACE "|" ";" RESOURCES "${RESOURCES}")
 get_filename_component(lib_dir ${LIBRARY} DIRECTORY)
 get_filename_component(lib_name ${LIBRARY} NAME)
 file(GLOB stale ${lib_dir}/*)
@@ -42,26 +42,20 @@ endforeach()
 
 file(COPY_FILE ${XML} ${STAGE}/modelDescription.xml)
 
-file(MAKE_DIRECTORY ${STAGE}/resources/designs)
-foreach(design IN LISTS DESIGNS)
-  get_filename_component(name ${design} NAME)
-  file(COPY_FILE ${design} ${STAGE}/resources/designs/${name})
-endforeach()
-set(default_design "")
-foreach(candidate IN LISTS DEFAULT_DESIGNS)
-  if(NOT default_design AND EXISTS ${candidate})
-    set(default_design ${candidate})
+file(MAKE_DIRECTORY ${STAGE}/resources)
+foreach(entry IN LISTS RESOURCES)
+  string(REGEX MATCH "^([^=]+)=(.+)$" matched ${entry})
+  if(NOT matched)
+    message(FATAL_ERROR "resource '${entry}' is not <path in resources/>=<file>")
   endif()
+  get_filename_component(folder ${STAGE}/resources/${CMAKE_MATCH_1} DIRECTORY)
+  file(MAKE_DIRECTORY ${folder})
+  file(COPY_FILE ${CMAKE_MATCH_2} ${STAGE}/resources/${CMAKE_MATCH_1})
 endforeach()
-if(NOT default_design)
-  message(FATAL_ERROR "none of the default designs exists: ${DEFAULT_DESIGNS}")
-endif()
-file(COPY_FILE ${default_design} ${STAGE}/resources/design.json)
-get_filename_component(default_name ${default_design} NAME)
 
 file(MAKE_DIRECTORY ${STAGE}/documentation)
 execute_process(COMMAND ${PYTHON} ${GLUE_DIR}/generate_documentation.py ${XML}
-  ${STAGE}/documentation/index.html ${default_name} RESULT_VARIABLE rc)
+  ${STAGE}/documentation/index.html ${DOCUMENTATION_NOTES} RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "generate_documentation.py failed")
 endif()

@@ -1,9 +1,5 @@
 # The papers' scenarios as SSP 1.0 systems: build/systems/<name>.ssp (SystemStructure.ssd and
 # resources/*.fmu in one zip) and build/systems/<name>.ssd beside build/systems/resources/.
-if(NOT TARGET DronePlant_fmu OR NOT TARGET DroneController_fmu)
-  message(STATUS "the FMUs are not built: no systems")
-  return()
-endif()
 set(aerowrench_systems pk_contact pk_contact_isotropic tf_tracking tf_tracking_nonoptimised)
 set(out ${CMAKE_BINARY_DIR}/systems)
 set(fmus ${CMAKE_BINARY_DIR}/fmu/DronePlant.fmu ${CMAKE_BINARY_DIR}/fmu/DroneController.fmu)
@@ -18,9 +14,9 @@ foreach(name ${aerowrench_systems})
     COMMAND ${CMAKE_COMMAND} -E copy ${fmus} ${stage}/resources/
     COMMAND ${CMAKE_COMMAND} -E copy ${fmus} ${out}/resources/
     COMMAND ${CMAKE_COMMAND} -E copy ${ssd} ${out}/${name}.ssd
-    COMMAND ${AEROWRENCH_PYTHON} ${AEROWRENCH_FMU_GLUE_DIR}/write_zip.py ${out}/${name}.ssp ${stage}
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/fmu/glue/write_zip.py ${out}/${name}.ssp ${stage}
             --store resources/ SystemStructure.ssd resources/DronePlant.fmu resources/DroneController.fmu
-    DEPENDS ${ssd} ${fmus} DronePlant_fmu DroneController_fmu ${AEROWRENCH_FMU_GLUE_DIR}/write_zip.py
+    DEPENDS ${ssd} ${fmus} DronePlant_fmu DroneController_fmu ${PROJECT_SOURCE_DIR}/fmu/glue/write_zip.py
     COMMENT "Packaging the ${name} system")
   list(APPEND outputs ${out}/${name}.ssp)
 endforeach()

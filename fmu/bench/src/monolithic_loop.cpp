@@ -1,6 +1,6 @@
 #include "monolithic_loop.hpp"
 
-#include "aerowrench/fmu/design_parameter.hpp"
+#include "aerowrench/drone/design_parameter.hpp"
 #include "library_parameters.hpp"
 #include "model_description.hpp"
 #include "ssp_system.hpp"

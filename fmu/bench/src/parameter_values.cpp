@@ -26,8 +26,8 @@ const cosim::StartValue& ParameterValues::value(const std::string& name, cosim::
     throw std::invalid_argument(component_ + "." + name + ": no such variable with a start value");
   }
   if (it->second.type != type) {
-    throw std::invalid_argument(component_ + "." + name + " is a " + cosim::to_string(it->second.type) +
-                                ", not a " + cosim::to_string(type));
+    throw std::invalid_argument(component_ + "." + name + " is a " + cosim::type_name(it->second.type) +
+                                ", not a " + cosim::type_name(type));
   }
   used_.insert(name);
   return it->second;

@@ -8,7 +8,7 @@
 #include <optional>
 
 #include "DroneController_variables.hpp"
-#include "aerowrench/fmu/design_parameter.hpp"
+#include "aerowrench/drone/design_parameter.hpp"
 #include "aerowrench/fmu/model.hpp"
 #include "controller_io.hpp"
 #include "controller_parameters.hpp"

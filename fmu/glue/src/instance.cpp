@@ -1,12 +1,12 @@
 #include "aerowrench/fmu/instance.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <limits>
 
+#include "aerowrench/fmi2/number_format.hpp"
 #include "aerowrench/fmu/resource_uri.hpp"
 
 namespace aerowrench::fmu {
@@ -19,32 +19,12 @@ std::string describe(const VariableInfo& v) {
   return std::string("'") + v.name + "' (vr " + std::to_string(v.vr) + ")";
 }
 
-// The shortest text that reads back as the same double (2147483647, not 2.14748e+09).
-std::string number_text(double x) {
-  char text[32];
-  return std::string(text, std::to_chars(text, text + sizeof text, x).ptr);
-}
+using fmi2::number_text;
 
 constexpr int kSettableShift = 4;
 constexpr CallState kCallStates[] = {CallState::Instantiated, CallState::InitializationMode,
                                      CallState::StepComplete, CallState::StepFailed,
                                      CallState::Terminated, CallState::Error, CallState::Fatal};
-
-// Footnotes 1, 3 and 6 of the table in FMI 2.0 Sec. 4.2.4.
-bool settable_in(const VariableInfo& v, CallState state) {
-  const bool input = v.causality == Causality::Input;
-  const bool has_start = v.initial == Initial::Exact || v.initial == Initial::Approx;
-  switch (state) {
-    case CallState::Instantiated:
-      return v.variability != Variability::Constant && (has_start || input);
-    case CallState::InitializationMode:
-      return (v.variability != Variability::Constant && v.initial == Initial::Exact) || input;
-    case CallState::StepComplete:
-      return input ||
-             (v.causality == Causality::Parameter && v.variability == Variability::Tunable);
-    default: return false;
-  }
-}
 
 // fmi2Set accepts finite numbers, for an input within its declared range (inputs change while
 // stepping; parameters are checked when the model is initialised).
@@ -57,7 +37,7 @@ std::vector<VariableAccess> access_table(const ModelInfo& info) {
     VariableAccess& a = access[v.vr];
     a.bits = static_cast<std::uint16_t>(1 + static_cast<int>(v.type));
     for (const CallState s : kCallStates) {
-      if (settable_in(v, s)) a.bits |= static_cast<std::uint16_t>(1u << (kSettableShift + int(s)));
+      if (settable(v.causality, v.variability, v.initial, s)) a.bits |= static_cast<std::uint16_t>(1u << (kSettableShift + int(s)));
     }
     if (v.causality == Causality::Input) {
       a.input = true;

@@ -1,9 +1,8 @@
 #include "cosim_master.hpp"
 
 #include "csv_writer.hpp"
-#include "drone_state_telemetry.hpp"
 #include "lcm_telemetry.hpp"
-#include "number_format.hpp"
+#include "aerowrench/fmi2/number_format.hpp"
 #include "progress_bar.hpp"
 #include "ssp_system.hpp"
 #include "start_value.hpp"
@@ -15,6 +14,9 @@
 #include <stdexcept>
 
 namespace aerowrench::cosim {
+
+using fmi2::append_number;
+
 namespace {
 
 struct Column {
@@ -50,7 +52,6 @@ struct CoSimulation::Impl {
   long lcm_every = 1;
   std::unique_ptr<CsvWriter> csv;
   std::unique_ptr<LcmTelemetry> lcm;
-  std::unique_ptr<DroneStateTelemetry> drone;
   RunSummary summary;
 
   size_t component_index(const std::string& name, const std::string& what) const {
@@ -81,7 +82,7 @@ struct CoSimulation::Impl {
       c.instance = std::make_unique<FmuInstance>(fmu, desc.name, LogOptions{options.verbose});
       for (const auto& k : desc.connectors) {
         const ScalarVariable& v = variable_of(c, k.name, "SSD connector");
-        const std::string causality = to_string(v.causality);
+        const std::string causality = causality_name(v.causality);
         if (k.kind != causality && k.kind != "inout") {
           throw std::invalid_argument("SSD connector " + c.name + "." + k.name + " has kind '" +
                                       k.kind + "' but the FMU variable has causality '" +
@@ -127,8 +128,8 @@ struct CoSimulation::Impl {
       }
       const auto numeric = [](VarType t) { return t == VarType::Integer || t == VarType::Enumeration; };
       if (out.type != in.type && !(numeric(out.type) && numeric(in.type))) {
-        throw std::invalid_argument("connection " + label + ": types differ (" + to_string(out.type) +
-                                    " output, " + to_string(in.type) + " input)");
+        throw std::invalid_argument("connection " + label + ": types differ (" + type_name(out.type) +
+                                    " output, " + type_name(in.type) + " input)");
       }
       const std::string target_name = k.end_element + "." + k.end_connector;
       if (link_into.count(target_name)) {
@@ -248,9 +249,10 @@ struct CoSimulation::Impl {
     }
   }
 
-  // Observes what the drone-state message reads (before sealing).
-  void observe_drone_state() {
-    if (options.lcm_url && !options.lcm_drone.empty()) drone_state_sources(drone_state_lookup(false));
+  // Observes what the telemetry extensions read (before sealing).
+  void observe_extensions() {
+    if (!options.lcm_url) return;
+    for (const TelemetryOption& t : options.telemetry) t.extension->bind(lookup(t.option, false));
   }
 
   void seal_system() {
@@ -275,22 +277,15 @@ struct CoSimulation::Impl {
                  groups.end());
     lcm = std::make_unique<LcmTelemetry>(*options.lcm_url, options.lcm_prefix, std::move(groups));
     lcm_every = std::max(1L, std::lround(1.0 / (options.lcm_rate_hz * step)));
-    if (!options.lcm_drone.empty()) {
-      drone = std::make_unique<DroneStateTelemetry>(lcm->handle(), options.lcm_prefix + "DRONE_STATE",
-                                                    drone_state_sources(drone_state_lookup(true)));
-    }
+    for (const TelemetryOption& t : options.telemetry) t.extension->bind(lookup(t.option, true));
   }
 
-  // For drone_state_sources: observes the variable of the plant (options.lcm_drone[0]) or the
-  // controller ([1]) and, once sealed, returns the address of its value.
-  std::function<const double*(const std::string&, const std::string&)> drone_state_lookup(bool sealed) {
-    std::map<std::string, size_t> role;
-    role["plant"] = component_index(options.lcm_drone[0], "--lcm-drone");
-    if (options.lcm_drone.size() > 1) role["controller"] = component_index(options.lcm_drone[1], "--lcm-drone");
-    return [this, role, sealed](const std::string& r, const std::string& name) -> const double* {
-      const auto it = role.find(r);
-      if (it == role.end()) return nullptr;
-      Component& c = coupled.components[it->second];
+  // For the telemetry extensions: observes a variable and, once sealed, returns the address of
+  // its value.
+  VariableLookup lookup(const std::string& option, bool sealed) {
+    return [this, option, sealed](const std::string& component,
+                                  const std::string& name) -> const double* {
+      Component& c = coupled.components[component_index(component, option)];
       const ScalarVariable* v = c.instance->model().find(name);
       if (v == nullptr || v->type == VarType::String) return nullptr;
       const Slot slot = observe(c, *v);
@@ -304,7 +299,9 @@ struct CoSimulation::Impl {
     csv->write_row(t, row.data());
     if (lcm && k % lcm_every == 0) {
       lcm->publish(t, row.data());
-      if (drone) drone->publish(t);
+      for (const TelemetryOption& option : options.telemetry) {
+        option.extension->publish(lcm->handle(), options.lcm_prefix, t);
+      }
     }
     summary.last_time = t;
   }
@@ -357,7 +354,7 @@ CoSimulation::CoSimulation(const MasterOptions& options, std::function<void(cons
   s.resolve_order();
   s.resolve_links(loaded.system);
   s.resolve_columns();
-  s.observe_drone_state();
+  s.observe_extensions();
   s.scheme = make_stepping_scheme(s.algorithm);
   s.seal_system();
   s.make_outputs();

@@ -1,12 +1,14 @@
 #include "csv_writer.hpp"
 
-#include "number_format.hpp"
+#include "aerowrench/fmi2/number_format.hpp"
 
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
 
 namespace aerowrench::cosim {
+
+using fmi2::append_number;
 
 CsvWriter::CsvWriter(const std::filesystem::path& file, const std::vector<std::string>& columns)
     : path_(file), columns_(columns.size()) {

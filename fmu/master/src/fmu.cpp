@@ -2,6 +2,8 @@
 
 #include "zip_archive.hpp"
 
+#include "aerowrench/fmi2/status.hpp"
+
 #include <dlfcn.h>
 
 #include <cctype>
@@ -13,17 +15,7 @@
 namespace aerowrench::cosim {
 namespace {
 
-const char* status_name(fmi2Status status) {
-  switch (status) {
-    case fmi2OK: return "fmi2OK";
-    case fmi2Warning: return "fmi2Warning";
-    case fmi2Discard: return "fmi2Discard";
-    case fmi2Error: return "fmi2Error";
-    case fmi2Fatal: return "fmi2Fatal";
-    case fmi2Pending: return "fmi2Pending";
-  }
-  return "unknown status";
-}
+using fmi2::status_name;
 
 // fmi2CallbackLogger of every instance.
 void logger(fmi2ComponentEnvironment environment, fmi2String, fmi2Status status,

@@ -1,9 +1,9 @@
 // aerowrench-lcm2csv: turns an LCM log of aerowrench.signals_t messages back into the CSV
 // aerowrench-cosim writes (lcm_log_reader.hpp).
 // usage: aerowrench-lcm2csv LOG [-o OUT.csv] [--prefix AEROWRENCH_]
-// The <prefix>DRONE_STATE channel (aerowrench.drone_state_t) is skipped: its values are
-// also in the per-component messages when the columns include them. On a bad event the
-// rows read before it (if any) are still written, and the exit status is 2.
+// Events of other LCM types on <prefix>* channels (e.g. a telemetry plug-in's message) are
+// skipped and counted. On a bad event the rows read before it (if any) are still written,
+// and the exit status is 2.
 #include "lcm_log_reader.hpp"
 
 #include <cstdio>

@@ -1,7 +1,7 @@
 #include "lcm_log_reader.hpp"
 
 #include "aerowrench_signals_t.h"
-#include "number_format.hpp"
+#include "aerowrench/fmi2/number_format.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -10,6 +10,9 @@
 #include <stdexcept>
 
 namespace aerowrench::cosim {
+
+using fmi2::append_number;
+
 namespace {
 
 constexpr std::uint32_t kSyncWord = 0xEDA1DA01u;
@@ -114,7 +117,6 @@ void read_signals_log(const std::filesystem::path& log, const std::string& prefi
 
   std::map<std::string, size_t> column_of;
   for (size_t c = 0; c < table.columns.size(); ++c) column_of.emplace(table.columns[c], c);
-  const std::string drone_channel = prefix + "DRONE_STATE";
   const std::int64_t signals_hash = __aerowrench_signals_t_get_hash();
   std::uint8_t header[kEventHeaderBytes];
   std::string channel;
@@ -163,7 +165,7 @@ void read_signals_log(const std::filesystem::path& log, const std::string& prefi
         std::fread(payload.data(), 1, payload.size(), file.get()) != payload.size()) {
       fail("read error");
     }
-    const bool ours = channel.compare(0, prefix.size(), prefix) == 0 && channel != drone_channel;
+    const bool ours = channel.compare(0, prefix.size(), prefix) == 0;
     if (ours) {
       std::int64_t hash = 0;
       Cursor c(payload.data(), payload.size());

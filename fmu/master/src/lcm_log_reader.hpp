@@ -30,7 +30,7 @@ struct SignalTable {
   std::uintmax_t skipped_bytes = 0;  // bytes outside events (before a sync word, trailing)
 };
 
-// Adds the signals_t messages on channels <prefix><component> (not <prefix>DRONE_STATE) to
+// Adds the signals_t messages on channels <prefix><component> (other types are skipped) to
 // `table`; consecutive messages with one sim time fill one row. Bytes before a sync word
 // are skipped as liblcm does (counted in skipped_bytes). Throws std::runtime_error
 // naming the file and the byte offset of the first bad event (truncated header, channel length

@@ -1,7 +1,10 @@
 // aerowrench-cosim: runs an SSP system of FMI 2.0 co-simulation FMUs (see cosim_master.hpp).
 // Exit status: 0 done, 1 an FMU call failed (rows so far kept), 2 bad input,
 // 130 interrupted by SIGINT/SIGTERM (rows so far kept, FMUs terminated, temporary files removed).
+// The options of the telemetry plug-ins linked into the executable (telemetry_plugin.hpp) are
+// offered besides the master's own.
 #include "cosim_master.hpp"
+#include "telemetry_plugin.hpp"
 
 #include <csignal>
 #include <cstdio>
@@ -18,10 +21,11 @@ int main(int argc, char** argv) {
   using namespace aerowrench::cosim;
   std::optional<MasterOptions> options;
   try {
-    options = parse_command_line(argc, argv);
+    options = parse_command_line(argc, argv, registered_telemetry_plugins());
     if (!options) return 0;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "aerowrench-cosim: %s\n%s", e.what(), usage());
+    std::fprintf(stderr, "aerowrench-cosim: %s\n%s", e.what(),
+                 usage(registered_telemetry_plugins()).c_str());
     return 2;
   }
   const auto warn = [](const std::string& w) {

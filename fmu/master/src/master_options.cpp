@@ -1,5 +1,6 @@
 #include "master_options.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -39,8 +40,9 @@ std::vector<std::string> split(const std::string& text, char separator) {
 
 }  // namespace
 
-const char* usage() {
-  return "usage: aerowrench-cosim SYSTEM.ssp|SYSTEM.ssd [options]\n"
+std::string usage(const std::vector<TelemetryPlugin>& plugins) {
+  std::string text =
+         "usage: aerowrench-cosim SYSTEM.ssp|SYSTEM.ssd [options]\n"
          "  -o, --output-file FILE   CSV results (default results.csv)\n"
          "  --start T, --stop T      start/stop time [s] (default: the SSD's DefaultExperiment)\n"
          "  --step H                 communication step [s] (default: the SSD's aerowrench annotation)\n"
@@ -54,10 +56,18 @@ const char* usage() {
          "  --lcm URL                publish telemetry to an LCM URL (udpm://..., file:///x.lcmlog?mode=w)\n"
          "  --lcm-rate HZ            telemetry rate (default 50; period rounded to a multiple of the step)\n"
          "  --lcm-prefix P           channel prefix (default AEROWRENCH_), channel = P<component>\n"
-         "  --lcm-drone PLANT[,CTRL] also publish aerowrench.drone_state_t on P DRONE_STATE from\n"
-         "                           these components (plant and controller variable names)\n"
          "  --no-progress            no progress bar (it is drawn only on a terminal anyway)\n"
          "  -v, --verbose            print every FMU log message (warnings and errors always print)\n";
+  for (const TelemetryPlugin& p : plugins) {
+    std::string head = "  " + p.option + " " + p.value_name;
+    head.resize(std::max<size_t>(head.size() + 1, 27), ' ');
+    std::string help = p.help;
+    for (size_t at = help.find('\n'); at != std::string::npos; at = help.find('\n', at + 28)) {
+      help.insert(at + 1, 27, ' ');
+    }
+    text += head + help + "\n";
+  }
+  return text;
 }
 
 Algorithm parse_algorithm(const std::string& text) {
@@ -68,8 +78,15 @@ Algorithm parse_algorithm(const std::string& text) {
   throw std::invalid_argument("algorithm '" + text + "' is neither jacobi nor gauss-seidel");
 }
 
-std::optional<MasterOptions> parse_command_line(int argc, const char* const* argv) {
+std::optional<MasterOptions> parse_command_line(int argc, const char* const* argv,
+                                                const std::vector<TelemetryPlugin>& plugins) {
   MasterOptions o;
+  const auto plugin_of = [&](const std::string& arg) -> const TelemetryPlugin* {
+    for (const TelemetryPlugin& p : plugins) {
+      if (p.option == arg) return &p;
+    }
+    return nullptr;
+  };
   bool have_system = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -78,7 +95,7 @@ std::optional<MasterOptions> parse_command_line(int argc, const char* const* arg
       return argv[++i];
     };
     if (arg == "-h" || arg == "--help") {
-      std::fputs(usage(), stdout);
+      std::fputs(usage(plugins).c_str(), stdout);
       return std::nullopt;
     } else if (arg == "-o" || arg == "--output-file") {
       o.csv_file = value();
@@ -105,11 +122,8 @@ std::optional<MasterOptions> parse_command_line(int argc, const char* const* arg
       if (!(o.lcm_rate_hz > 0.0)) throw std::invalid_argument("--lcm-rate must be positive");
     } else if (arg == "--lcm-prefix") {
       o.lcm_prefix = value();
-    } else if (arg == "--lcm-drone") {
-      o.lcm_drone = split(value(), ',');
-      if (o.lcm_drone.empty() || o.lcm_drone.size() > 2) {
-        throw std::invalid_argument("--lcm-drone takes PLANT or PLANT,CONTROLLER");
-      }
+    } else if (const TelemetryPlugin* plugin = plugin_of(arg)) {
+      o.telemetry.push_back({arg, plugin->make(value())});
     } else if (arg == "--no-progress") {
       o.progress = false;
     } else if (arg == "-v" || arg == "--verbose") {
@@ -124,7 +138,9 @@ std::optional<MasterOptions> parse_command_line(int argc, const char* const* arg
     }
   }
   if (!have_system) throw std::invalid_argument("no system file (.ssp or .ssd) given");
-  if (!o.lcm_drone.empty() && !o.lcm_url) throw std::invalid_argument("--lcm-drone needs --lcm");
+  if (!o.telemetry.empty() && !o.lcm_url) {
+    throw std::invalid_argument(o.telemetry.front().option + " needs --lcm");
+  }
   return o;
 }
 

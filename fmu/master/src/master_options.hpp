@@ -2,9 +2,12 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "telemetry_plugin.hpp"
 
 namespace aerowrench::cosim {
 
@@ -26,15 +29,17 @@ struct MasterOptions {
   std::optional<std::string> lcm_url;
   double lcm_rate_hz = 50.0;
   std::string lcm_prefix = "AEROWRENCH_";
-  std::vector<std::string> lcm_drone;            // {plant, controller} component names
+  std::vector<TelemetryOption> telemetry;         // from the plug-ins' options
   bool verbose = false;
   bool progress = true;
 };
 
-// Parses argv; throws std::invalid_argument with a message naming the bad option.
-// Returns std::nullopt after printing the usage for --help.
-std::optional<MasterOptions> parse_command_line(int argc, const char* const* argv);
+// Parses argv, with the options of `plugins` besides the master's own; throws
+// std::invalid_argument with a message naming the bad option. Returns std::nullopt after
+// printing the usage for --help.
+std::optional<MasterOptions> parse_command_line(int argc, const char* const* argv,
+                                                const std::vector<TelemetryPlugin>& plugins = {});
 Algorithm parse_algorithm(const std::string& text);
-const char* usage();
+std::string usage(const std::vector<TelemetryPlugin>& plugins = {});
 
 }  // namespace aerowrench::cosim

@@ -2,6 +2,8 @@
 
 #include <pugixml.hpp>
 
+#include "aerowrench/fmi2/call_state.hpp"
+
 #include <charconv>
 #include <cstdint>
 #include <cstdio>
@@ -14,31 +16,12 @@ namespace {
   throw std::runtime_error(origin + ": " + what);
 }
 
-Causality parse_causality(const std::string& text, const std::string& origin) {
-  if (text.empty() || text == "local") return Causality::Local;
-  if (text == "parameter") return Causality::Parameter;
-  if (text == "calculatedParameter") return Causality::CalculatedParameter;
-  if (text == "input") return Causality::Input;
-  if (text == "output") return Causality::Output;
-  if (text == "independent") return Causality::Independent;
-  fail(origin, "unknown causality '" + text + "'");
-}
-
-Variability parse_variability(const std::string& text, const std::string& origin) {
-  if (text.empty() || text == "continuous") return Variability::Continuous;
-  if (text == "constant") return Variability::Constant;
-  if (text == "fixed") return Variability::Fixed;
-  if (text == "tunable") return Variability::Tunable;
-  if (text == "discrete") return Variability::Discrete;
-  fail(origin, "unknown variability '" + text + "'");
-}
-
-Initial parse_initial(const std::string& text, const std::string& origin) {
-  if (text.empty()) return Initial::None;
-  if (text == "exact") return Initial::Exact;
-  if (text == "approx") return Initial::Approx;
-  if (text == "calculated") return Initial::Calculated;
-  fail(origin, "unknown initial '" + text + "'");
+template <typename Enum>
+Enum parse_attribute(const std::string& text, std::optional<Enum> (*parse)(std::string_view),
+                     Enum absent, const char* attribute, const std::string& origin) {
+  if (text.empty()) return absent;
+  if (const std::optional<Enum> value = parse(text)) return *value;
+  fail(origin, std::string("unknown ") + attribute + " '" + text + "'");
 }
 
 // fmi2ValueReference: unsigned decimal, 0 .. 2^32 - 1.
@@ -52,25 +35,6 @@ std::uint32_t parse_value_reference(const std::string& text, const std::string& 
   return value;
 }
 
-// FMI 2.0 Sec. 2.2.7: the default of `initial` depends on causality and variability.
-Initial default_initial(Causality causality, Variability variability, bool has_start) {
-  switch (causality) {
-    case Causality::Parameter:
-      return Initial::Exact;
-    case Causality::CalculatedParameter:
-      return Initial::Calculated;
-    case Causality::Input:
-      return Initial::None;
-    case Causality::Independent:
-      return Initial::None;
-    case Causality::Output:
-    case Causality::Local:
-      if (variability == Variability::Constant) return Initial::Exact;
-      return has_start ? Initial::Exact : Initial::Calculated;
-  }
-  return Initial::None;
-}
-
 }  // namespace
 
 const ScalarVariable* ModelDescription::find(const std::string& name) const {
@@ -81,32 +45,7 @@ const ScalarVariable* ModelDescription::find(const std::string& name) const {
 }
 
 bool settable_before_initialization(const ScalarVariable& v) {
-  if (v.variability == Variability::Constant) return false;
-  if (v.causality == Causality::Input) return true;
-  return v.initial == Initial::Exact || v.initial == Initial::Approx;
-}
-
-const char* to_string(VarType type) {
-  switch (type) {
-    case VarType::Real: return "Real";
-    case VarType::Integer: return "Integer";
-    case VarType::Boolean: return "Boolean";
-    case VarType::String: return "String";
-    case VarType::Enumeration: return "Enumeration";
-  }
-  return "?";
-}
-
-const char* to_string(Causality causality) {
-  switch (causality) {
-    case Causality::Parameter: return "parameter";
-    case Causality::CalculatedParameter: return "calculatedParameter";
-    case Causality::Input: return "input";
-    case Causality::Output: return "output";
-    case Causality::Local: return "local";
-    case Causality::Independent: return "independent";
-  }
-  return "?";
+  return fmi2::settable(v.causality, v.variability, v.initial, fmi2::CallState::Instantiated);
 }
 
 ModelDescription parse_model_description(const std::string& xml_text, const std::string& origin) {
@@ -135,10 +74,6 @@ ModelDescription parse_model_description(const std::string& xml_text, const std:
       cs.attribute("canBeInstantiatedOnlyOncePerProcess").as_bool(false);
   cap.can_get_and_set_fmu_state = cs.attribute("canGetAndSetFMUstate").as_bool(false);
 
-  static const std::pair<const char*, VarType> kTypes[] = {
-      {"Real", VarType::Real},       {"Integer", VarType::Integer},
-      {"Boolean", VarType::Boolean}, {"String", VarType::String},
-      {"Enumeration", VarType::Enumeration}};
 
   for (const pugi::xml_node sv : root.child("ModelVariables").children("ScalarVariable")) {
     ScalarVariable v;
@@ -148,13 +83,15 @@ ModelDescription parse_model_description(const std::string& xml_text, const std:
     const pugi::xml_attribute vr = sv.attribute("valueReference");
     if (!vr) fail(origin, where + " has no valueReference");
     v.value_reference = parse_value_reference(vr.as_string(), origin + ": " + where);
-    v.causality = parse_causality(sv.attribute("causality").as_string(), origin + ": " + where);
+    v.causality = parse_attribute(sv.attribute("causality").as_string(), fmi2::parse_causality,
+                                  fmi2::kDefaultCausality, "causality", origin + ": " + where);
     v.variability =
-        parse_variability(sv.attribute("variability").as_string(), origin + ": " + where);
+        parse_attribute(sv.attribute("variability").as_string(), fmi2::parse_variability,
+                        fmi2::kDefaultVariability, "variability", origin + ": " + where);
     bool typed = false;
     pugi::xml_node type_node;
-    for (const auto& [tag, type] : kTypes) {
-      if ((type_node = sv.child(tag))) {
+    for (const VarType type : fmi2::kVarTypes) {
+      if ((type_node = sv.child(type_name(type)))) {
         v.type = type;
         typed = true;
         break;
@@ -163,8 +100,10 @@ ModelDescription parse_model_description(const std::string& xml_text, const std:
     if (!typed) fail(origin, where + " has no Real/Integer/Boolean/String/Enumeration element");
     if (const pugi::xml_attribute start = type_node.attribute("start")) v.start = start.as_string();
     const std::string initial = sv.attribute("initial").as_string();
-    v.initial = initial.empty() ? default_initial(v.causality, v.variability, v.start.has_value())
-                                : parse_initial(initial, origin + ": " + where);
+    v.initial = parse_attribute(
+        initial, fmi2::parse_initial,
+        fmi2::default_initial(v.causality, v.variability, v.start.has_value()), "initial",
+        origin + ": " + where);
     md.variables.push_back(std::move(v));
   }
   return md;

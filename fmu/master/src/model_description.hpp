@@ -8,12 +8,16 @@
 #include <string>
 #include <vector>
 
+#include "aerowrench/fmi2/variable.hpp"
+
 namespace aerowrench::cosim {
 
-enum class VarType { Real, Integer, Boolean, String, Enumeration };
-enum class Causality { Parameter, CalculatedParameter, Input, Output, Local, Independent };
-enum class Variability { Constant, Fixed, Tunable, Discrete, Continuous };
-enum class Initial { Exact, Approx, Calculated, None };
+using fmi2::Causality;
+using fmi2::causality_name;
+using fmi2::Initial;
+using fmi2::type_name;
+using fmi2::Variability;
+using fmi2::VarType;
 
 struct ScalarVariable {
   std::string name;
@@ -50,11 +54,8 @@ struct ModelDescription {
 ModelDescription read_model_description(const std::filesystem::path& xml_file);
 ModelDescription parse_model_description(const std::string& xml_text, const std::string& origin);
 
-// True when the master may set the variable before initialisation (FMI 2.0, Sec. 2.2.7:
-// not constant, and an input or a variable with initial exact/approx).
+// True when the master may set the variable before initialisation (fmi2::settable in
+// state Instantiated).
 bool settable_before_initialization(const ScalarVariable& variable);
-
-const char* to_string(VarType type);
-const char* to_string(Causality causality);
 
 }  // namespace aerowrench::cosim

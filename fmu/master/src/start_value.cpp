@@ -25,10 +25,10 @@ StartValue parse_start_value(const ModelDescription& model, const std::string& c
   const ScalarVariable& v = *found;
   if (!settable_before_initialization(v)) {
     throw std::invalid_argument(origin + ": " + component + "." + variable + " (causality " +
-                                to_string(v.causality) +
+                                causality_name(v.causality) +
                                 ") cannot be set before initialisation (FMI 2.0 Sec. 2.2.7)");
   }
-  const std::string bad = origin + ": '" + text + "' is not a valid " + to_string(v.type) +
+  const std::string bad = origin + ": '" + text + "' is not a valid " + type_name(v.type) +
                           " for " + component + "." + variable;
   StartValue out{0, v.value_reference, v.type, 0.0, text};
   try {

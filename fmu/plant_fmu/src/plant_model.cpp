@@ -3,7 +3,7 @@
 #include <stdexcept>
 
 #include "DronePlant_variables.hpp"
-#include "aerowrench/fmu/design_parameter.hpp"
+#include "aerowrench/drone/design_parameter.hpp"
 #include "aerowrench/fmu/model.hpp"
 #include "aerowrench/fmu/value_tables.hpp"
 #include "aerowrench/plant/plant.hpp"

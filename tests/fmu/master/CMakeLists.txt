@@ -1,8 +1,5 @@
 # Tests of the bundled master (fmu/master) on a test-only FMU, AwTestLag (fmu/), packaged
 # here at build time into AwTestLag.fmu and the system two_lags.ssp.
-if(NOT TARGET aerowrench-cosim)
-  return()
-endif()
 
 set(aw_stage ${CMAKE_CURRENT_BINARY_DIR}/stage)
 add_library(AwTestLag MODULE fmu/aw_test_lag.c)
@@ -38,7 +35,6 @@ add_executable(master_unit_tests
   fmu_test.cpp
   csv_writer_test.cpp
   lcm_telemetry_test.cpp
-  drone_state_telemetry_test.cpp
   master_options_test.cpp
   start_value_test.cpp
   coupled_system_test.cpp
@@ -51,10 +47,7 @@ target_compile_definitions(master_unit_tests PRIVATE
 add_dependencies(master_unit_tests aw_master_test_packages)
 gtest_discover_tests(master_unit_tests TEST_PREFIX "master." PROPERTIES TIMEOUT 60)
 
-find_package(Python3 COMPONENTS Interpreter)
-if(Python3_Interpreter_FOUND)
-  add_test(NAME master.cosim_pytest
-    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_cosim.py)
-  set_tests_properties(master.cosim_pytest PROPERTIES TIMEOUT 300 ENVIRONMENT
-    "AW_COSIM=$<TARGET_FILE:aerowrench-cosim>;AW_LCM2CSV=$<TARGET_FILE:aerowrench-lcm2csv>;AW_TEST_SSP=${aw_test_ssp};AW_TEST_SSD=${aw_test_ssd}")
-endif()
+add_test(NAME master.cosim_pytest
+  COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_cosim.py)
+set_tests_properties(master.cosim_pytest PROPERTIES TIMEOUT 300 ENVIRONMENT
+  "AW_COSIM=$<TARGET_FILE:aerowrench-cosim>;AW_LCM2CSV=$<TARGET_FILE:aerowrench-lcm2csv>;AW_TEST_SSP=${aw_test_ssp};AW_TEST_SSD=${aw_test_ssd}")

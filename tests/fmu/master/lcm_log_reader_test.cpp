@@ -80,7 +80,6 @@ TEST(LcmLogReader, ConvertsSignalsMessagesToTheCsvTable) {
   const auto log = dir.path() / "run.lcmlog";
   write_log(log, {{"AW_A", encode(0.0, "A", {"y", "x"}, {1.5, -2.0})},
                   {"AW_B", encode(0.0, "B", {"y"}, {0.25})},
-                  {"AW_DRONE_STATE", "not read"},
                   {"OTHER_A", encode(9.0, "Z", {"q"}, {9.0})},
                   {"AW_A", encode(0.1, "A", {"y", "x"}, {3.0, 0.1})}});
   SignalTable table;

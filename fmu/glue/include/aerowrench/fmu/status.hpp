@@ -1,18 +1,12 @@
-// Statuses ranked by severity (FMI 2.0 Sec. 2.1.3): OK < Warning < Discard < Error < Fatal.
+// fmi2Status names and severities of the FMI vocabulary (fmu/fmi2), in the glue's namespace.
 #pragma once
 
-#include "fmi2FunctionTypes.h"
+#include "aerowrench/fmi2/status.hpp"
 
 namespace aerowrench::fmu {
 
-constexpr int severity(fmi2Status s) {
-  // fmi2Pending is not an outcome of a finished call; rank it with Warning.
-  return s == fmi2Pending ? 1 : static_cast<int>(s);
-}
-
-// An error or a fatal error: the instance leaves its state for Error or Fatal.
-constexpr bool failed(fmi2Status s) { return severity(s) >= severity(fmi2Error); }
-
-const char* status_name(fmi2Status s);
+using fmi2::failed;
+using fmi2::severity;
+using fmi2::status_name;
 
 }  // namespace aerowrench::fmu

@@ -5,14 +5,17 @@
 #include <cstddef>
 #include <limits>
 
+#include "aerowrench/fmi2/variable.hpp"
 #include "fmi2TypesPlatform.h"
 
 namespace aerowrench::fmu {
 
-enum class VarType { Real, Integer, Boolean, String };
-enum class Causality { Parameter, CalculatedParameter, Input, Output, Local, Independent };
-enum class Variability { Constant, Fixed, Tunable, Discrete, Continuous };
-enum class Initial { None, Exact, Approx, Calculated };
+using fmi2::Causality;
+using fmi2::causality_name;
+using fmi2::Initial;
+using fmi2::type_name;
+using fmi2::Variability;
+using fmi2::VarType;
 
 inline constexpr double kUnbounded = std::numeric_limits<double>::infinity();
 
@@ -43,8 +46,5 @@ inline const VariableInfo* find_variable(const ModelInfo& info, fmi2ValueReferen
   if (vr >= info.vr_count || info.index_of_vr[vr] < 0) return nullptr;
   return &info.variables[info.index_of_vr[vr]];
 }
-
-const char* type_name(VarType type);
-const char* causality_name(Causality causality);
 
 }  // namespace aerowrench::fmu

@@ -1,4 +1,4 @@
-#include "aerowrench/fmu/design_parameter.hpp"
+#include "aerowrench/drone/design_parameter.hpp"
 
 namespace aerowrench::fmu {
 

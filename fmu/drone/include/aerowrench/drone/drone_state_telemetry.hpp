@@ -5,7 +5,8 @@
 //               thrust[i], body_force_B/body_torque_B[1..3], ft_force_B/ft_torque_B[1..3],
 //               rotor_count
 //   controller: thrust_cmd[i], wrench_cmd[1..6], ref_p_W[1..3], ref_q_WB[1..4]
-// A variable that is absent leaves its field at zero.
+// A variable that is absent leaves its field at zero. Rotor arrays have kMaxRotors (the design
+// model's limit) elements.
 #pragma once
 
 #include <lcm/lcm.h>
@@ -15,9 +16,9 @@
 #include <string>
 #include <vector>
 
-namespace aerowrench::cosim {
+#include "aerowrench/design/design.hpp"
 
-inline constexpr int kMaxRotors = 12;
+namespace aerowrench::drone {
 
 // Where each field's values come from: a pointer per element (nullptr: zero).
 struct DroneStateSources {
@@ -46,4 +47,4 @@ private:
   std::vector<unsigned char> buffer_;
 };
 
-}  // namespace aerowrench::cosim
+}  // namespace aerowrench::drone

@@ -1,4 +1,4 @@
-#include "drone_state_telemetry.hpp"
+#include "aerowrench/drone/drone_state_telemetry.hpp"
 
 #include "aerowrench_drone_state_t.h"
 
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace aerowrench::cosim {
+namespace aerowrench::drone {
 namespace {
 
 template <size_t N>
@@ -84,4 +84,4 @@ void DroneStateTelemetry::publish(double sim_time_s) {
   }
 }
 
-}  // namespace aerowrench::cosim
+}  // namespace aerowrench::drone

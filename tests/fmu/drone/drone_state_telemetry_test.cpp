@@ -1,4 +1,4 @@
-#include "drone_state_telemetry.hpp"
+#include "aerowrench/drone/drone_state_telemetry.hpp"
 
 #include "aerowrench_drone_state_t.h"
 
@@ -7,7 +7,7 @@
 #include <map>
 #include <string>
 
-using namespace aerowrench::cosim;
+using namespace aerowrench::drone;
 
 namespace {
 
