@@ -37,1015 +37,737 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="25.0" stepSize="0.001"/>
   <ModelVariables>
-    <!-- 1 -->
     <ScalarVariable name="p_W[1]" valueReference="0" causality="input" variability="continuous"
       description="measured position of the centre of mass, world frame, component 1">
       <Real unit="m" start="0.0" min="-1e7" max="1e7"/>
     </ScalarVariable>
-    <!-- 2 -->
     <ScalarVariable name="p_W[2]" valueReference="1" causality="input" variability="continuous"
       description="measured position of the centre of mass, world frame, component 2">
       <Real unit="m" start="0.0" min="-1e7" max="1e7"/>
     </ScalarVariable>
-    <!-- 3 -->
     <ScalarVariable name="p_W[3]" valueReference="2" causality="input" variability="continuous"
       description="measured position of the centre of mass, world frame, component 3">
       <Real unit="m" start="0.0" min="-1e7" max="1e7"/>
     </ScalarVariable>
-    <!-- 4 -->
     <ScalarVariable name="v_W[1]" valueReference="3" causality="input" variability="continuous"
       description="measured velocity, world frame, component 1">
       <Real unit="m/s" start="0.0" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <!-- 5 -->
     <ScalarVariable name="v_W[2]" valueReference="4" causality="input" variability="continuous"
       description="measured velocity, world frame, component 2">
       <Real unit="m/s" start="0.0" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <!-- 6 -->
     <ScalarVariable name="v_W[3]" valueReference="5" causality="input" variability="continuous"
       description="measured velocity, world frame, component 3">
       <Real unit="m/s" start="0.0" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <!-- 7 -->
     <ScalarVariable name="q_WB[1]" valueReference="6" causality="input" variability="continuous"
       description="measured attitude quaternion body to world (w, x, y, z), component 1">
       <Real unit="1" start="1.0" min="-2" max="2"/>
     </ScalarVariable>
-    <!-- 8 -->
     <ScalarVariable name="q_WB[2]" valueReference="7" causality="input" variability="continuous"
       description="measured attitude quaternion body to world (w, x, y, z), component 2">
       <Real unit="1" start="0.0" min="-2" max="2"/>
     </ScalarVariable>
-    <!-- 9 -->
     <ScalarVariable name="q_WB[3]" valueReference="8" causality="input" variability="continuous"
       description="measured attitude quaternion body to world (w, x, y, z), component 3">
       <Real unit="1" start="0.0" min="-2" max="2"/>
     </ScalarVariable>
-    <!-- 10 -->
     <ScalarVariable name="q_WB[4]" valueReference="9" causality="input" variability="continuous"
       description="measured attitude quaternion body to world (w, x, y, z), component 4">
       <Real unit="1" start="0.0" min="-2" max="2"/>
     </ScalarVariable>
-    <!-- 11 -->
     <ScalarVariable name="omega_B[1]" valueReference="10" causality="input" variability="continuous"
       description="measured angular velocity, body frame, component 1">
       <Real unit="rad/s" start="0.0" min="-1e7" max="1e7"/>
     </ScalarVariable>
-    <!-- 12 -->
     <ScalarVariable name="omega_B[2]" valueReference="11" causality="input" variability="continuous"
       description="measured angular velocity, body frame, component 2">
       <Real unit="rad/s" start="0.0" min="-1e7" max="1e7"/>
     </ScalarVariable>
-    <!-- 13 -->
     <ScalarVariable name="omega_B[3]" valueReference="12" causality="input" variability="continuous"
       description="measured angular velocity, body frame, component 3">
       <Real unit="rad/s" start="0.0" min="-1e7" max="1e7"/>
     </ScalarVariable>
-    <!-- 14 -->
     <ScalarVariable name="ft_force_B[1]" valueReference="13" causality="input" variability="continuous"
       description="force/torque sensor: force the tool exerts on the environment, body frame, component 1">
       <Real unit="N" start="0.0" min="-1e8" max="1e8"/>
     </ScalarVariable>
-    <!-- 15 -->
     <ScalarVariable name="ft_force_B[2]" valueReference="14" causality="input" variability="continuous"
       description="force/torque sensor: force the tool exerts on the environment, body frame, component 2">
       <Real unit="N" start="0.0" min="-1e8" max="1e8"/>
     </ScalarVariable>
-    <!-- 16 -->
     <ScalarVariable name="ft_force_B[3]" valueReference="15" causality="input" variability="continuous"
       description="force/torque sensor: force the tool exerts on the environment, body frame, component 3">
       <Real unit="N" start="0.0" min="-1e8" max="1e8"/>
     </ScalarVariable>
-    <!-- 17 -->
     <ScalarVariable name="ft_torque_B[1]" valueReference="16" causality="input" variability="continuous"
       description="force/torque sensor: torque the tool exerts on the environment, body frame, component 1">
       <Real unit="N.m" start="0.0" min="-1e8" max="1e8"/>
     </ScalarVariable>
-    <!-- 18 -->
     <ScalarVariable name="ft_torque_B[2]" valueReference="17" causality="input" variability="continuous"
       description="force/torque sensor: torque the tool exerts on the environment, body frame, component 2">
       <Real unit="N.m" start="0.0" min="-1e8" max="1e8"/>
     </ScalarVariable>
-    <!-- 19 -->
     <ScalarVariable name="ft_torque_B[3]" valueReference="18" causality="input" variability="continuous"
       description="force/torque sensor: torque the tool exerts on the environment, body frame, component 3">
       <Real unit="N.m" start="0.0" min="-1e8" max="1e8"/>
     </ScalarVariable>
-    <!-- 20 -->
     <ScalarVariable name="use_external_reference" valueReference="19" causality="input" variability="discrete"
       description="use the ext_* inputs instead of the built-in reference">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- 21 -->
     <ScalarVariable name="ext_p_W[1]" valueReference="20" causality="input" variability="continuous"
       description="external reference position, world frame, component 1">
       <Real unit="m" start="0.0" min="-1e7" max="1e7"/>
     </ScalarVariable>
-    <!-- 22 -->
     <ScalarVariable name="ext_p_W[2]" valueReference="21" causality="input" variability="continuous"
       description="external reference position, world frame, component 2">
       <Real unit="m" start="0.0" min="-1e7" max="1e7"/>
     </ScalarVariable>
-    <!-- 23 -->
     <ScalarVariable name="ext_p_W[3]" valueReference="22" causality="input" variability="continuous"
       description="external reference position, world frame, component 3">
       <Real unit="m" start="0.0" min="-1e7" max="1e7"/>
     </ScalarVariable>
-    <!-- 24 -->
     <ScalarVariable name="ext_v_W[1]" valueReference="23" causality="input" variability="continuous"
       description="external reference velocity, world frame, component 1">
       <Real unit="m/s" start="0.0" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <!-- 25 -->
     <ScalarVariable name="ext_v_W[2]" valueReference="24" causality="input" variability="continuous"
       description="external reference velocity, world frame, component 2">
       <Real unit="m/s" start="0.0" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <!-- 26 -->
     <ScalarVariable name="ext_v_W[3]" valueReference="25" causality="input" variability="continuous"
       description="external reference velocity, world frame, component 3">
       <Real unit="m/s" start="0.0" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <!-- 27 -->
     <ScalarVariable name="ext_a_W[1]" valueReference="26" causality="input" variability="continuous"
       description="external reference acceleration, world frame, component 1">
       <Real unit="m/s2" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <!-- 28 -->
     <ScalarVariable name="ext_a_W[2]" valueReference="27" causality="input" variability="continuous"
       description="external reference acceleration, world frame, component 2">
       <Real unit="m/s2" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <!-- 29 -->
     <ScalarVariable name="ext_a_W[3]" valueReference="28" causality="input" variability="continuous"
       description="external reference acceleration, world frame, component 3">
       <Real unit="m/s2" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <!-- 30 -->
     <ScalarVariable name="ext_q_WB[1]" valueReference="29" causality="input" variability="continuous"
       description="external reference attitude quaternion (w, x, y, z), component 1">
       <Real unit="1" start="1.0" min="-2" max="2"/>
     </ScalarVariable>
-    <!-- 31 -->
     <ScalarVariable name="ext_q_WB[2]" valueReference="30" causality="input" variability="continuous"
       description="external reference attitude quaternion (w, x, y, z), component 2">
       <Real unit="1" start="0.0" min="-2" max="2"/>
     </ScalarVariable>
-    <!-- 32 -->
     <ScalarVariable name="ext_q_WB[3]" valueReference="31" causality="input" variability="continuous"
       description="external reference attitude quaternion (w, x, y, z), component 3">
       <Real unit="1" start="0.0" min="-2" max="2"/>
     </ScalarVariable>
-    <!-- 33 -->
     <ScalarVariable name="ext_q_WB[4]" valueReference="32" causality="input" variability="continuous"
       description="external reference attitude quaternion (w, x, y, z), component 4">
       <Real unit="1" start="0.0" min="-2" max="2"/>
     </ScalarVariable>
-    <!-- 34 -->
     <ScalarVariable name="ext_omega_B[1]" valueReference="33" causality="input" variability="continuous"
       description="external reference angular velocity, desired body frame, component 1">
       <Real unit="rad/s" start="0.0" min="-1e7" max="1e7"/>
     </ScalarVariable>
-    <!-- 35 -->
     <ScalarVariable name="ext_omega_B[2]" valueReference="34" causality="input" variability="continuous"
       description="external reference angular velocity, desired body frame, component 2">
       <Real unit="rad/s" start="0.0" min="-1e7" max="1e7"/>
     </ScalarVariable>
-    <!-- 36 -->
     <ScalarVariable name="ext_omega_B[3]" valueReference="35" causality="input" variability="continuous"
       description="external reference angular velocity, desired body frame, component 3">
       <Real unit="rad/s" start="0.0" min="-1e7" max="1e7"/>
     </ScalarVariable>
-    <!-- 37 -->
     <ScalarVariable name="ext_alpha_B[1]" valueReference="36" causality="input" variability="continuous"
       description="external reference angular acceleration, desired body frame, component 1">
       <Real unit="rad/s2" start="0.0" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <!-- 38 -->
     <ScalarVariable name="ext_alpha_B[2]" valueReference="37" causality="input" variability="continuous"
       description="external reference angular acceleration, desired body frame, component 2">
       <Real unit="rad/s2" start="0.0" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <!-- 39 -->
     <ScalarVariable name="ext_alpha_B[3]" valueReference="38" causality="input" variability="continuous"
       description="external reference angular acceleration, desired body frame, component 3">
       <Real unit="rad/s2" start="0.0" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <!-- 40 -->
     <ScalarVariable name="ext_contact_force_W[1]" valueReference="39" causality="input" variability="continuous"
       description="external desired contact force on the environment, world frame, component 1">
       <Real unit="N" start="0.0" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <!-- 41 -->
     <ScalarVariable name="ext_contact_force_W[2]" valueReference="40" causality="input" variability="continuous"
       description="external desired contact force on the environment, world frame, component 2">
       <Real unit="N" start="0.0" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <!-- 42 -->
     <ScalarVariable name="ext_contact_force_W[3]" valueReference="41" causality="input" variability="continuous"
       description="external desired contact force on the environment, world frame, component 3">
       <Real unit="N" start="0.0" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <!-- 43 -->
     <ScalarVariable name="ext_contact_torque_B[1]" valueReference="42" causality="input" variability="continuous"
       description="external desired contact torque on the environment, body frame, component 1">
       <Real unit="N.m" start="0.0" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <!-- 44 -->
     <ScalarVariable name="ext_contact_torque_B[2]" valueReference="43" causality="input" variability="continuous"
       description="external desired contact torque on the environment, body frame, component 2">
       <Real unit="N.m" start="0.0" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <!-- 45 -->
     <ScalarVariable name="ext_contact_torque_B[3]" valueReference="44" causality="input" variability="continuous"
       description="external desired contact torque on the environment, body frame, component 3">
       <Real unit="N.m" start="0.0" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <!-- 46 -->
     <ScalarVariable name="design" valueReference="45" causality="parameter" variability="fixed"
       description="design JSON path: empty = resources/design.json; relative paths are relative to resources/ (e.g. designs/tognon_n7_paper.json)">
       <String start=""/>
     </ScalarVariable>
-    <!-- 47 -->
     <ScalarVariable name="controller" valueReference="46" causality="parameter" variability="fixed"
       description="wrench controller: pose (Tognon eq. 18) or hybrid (Park &amp; Kim eqs. 25-29)">
       <String start="pose"/>
     </ScalarVariable>
-    <!-- 48 -->
     <ScalarVariable name="allocator" valueReference="47" causality="parameter" variability="fixed"
       description="allocator: pseudo_inverse, null_space_shift, bounded_min_norm or weighted_least_squares">
       <String start="bounded_min_norm"/>
     </ScalarVariable>
-    <!-- 49 -->
     <ScalarVariable name="reference" valueReference="48" causality="parameter" variability="fixed"
       description="built-in reference: hover, park_kim_contact or tognon_trajectory">
       <String start="hover"/>
     </ScalarVariable>
-    <!-- 50 -->
     <ScalarVariable name="pose_kp_position[1]" valueReference="49" causality="parameter" variability="fixed"
       description="pose controller position P gain, component 1">
       <Real unit="N/m" start="40.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 51 -->
     <ScalarVariable name="pose_kp_position[2]" valueReference="50" causality="parameter" variability="fixed"
       description="pose controller position P gain, component 2">
       <Real unit="N/m" start="40.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 52 -->
     <ScalarVariable name="pose_kp_position[3]" valueReference="51" causality="parameter" variability="fixed"
       description="pose controller position P gain, component 3">
       <Real unit="N/m" start="40.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 53 -->
     <ScalarVariable name="pose_kd_position[1]" valueReference="52" causality="parameter" variability="fixed"
       description="pose controller position D gain, component 1">
       <Real unit="N.s/m" start="20.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 54 -->
     <ScalarVariable name="pose_kd_position[2]" valueReference="53" causality="parameter" variability="fixed"
       description="pose controller position D gain, component 2">
       <Real unit="N.s/m" start="20.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 55 -->
     <ScalarVariable name="pose_kd_position[3]" valueReference="54" causality="parameter" variability="fixed"
       description="pose controller position D gain, component 3">
       <Real unit="N.s/m" start="20.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 56 -->
     <ScalarVariable name="pose_ki_position[1]" valueReference="55" causality="parameter" variability="fixed"
       description="pose controller position I gain, component 1">
       <Real unit="N/(m.s)" start="10.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 57 -->
     <ScalarVariable name="pose_ki_position[2]" valueReference="56" causality="parameter" variability="fixed"
       description="pose controller position I gain, component 2">
       <Real unit="N/(m.s)" start="10.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 58 -->
     <ScalarVariable name="pose_ki_position[3]" valueReference="57" causality="parameter" variability="fixed"
       description="pose controller position I gain, component 3">
       <Real unit="N/(m.s)" start="10.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 59 -->
     <ScalarVariable name="pose_kp_attitude[1]" valueReference="58" causality="parameter" variability="fixed"
       description="pose controller attitude P gain, component 1">
       <Real unit="N.m/rad" start="4.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 60 -->
     <ScalarVariable name="pose_kp_attitude[2]" valueReference="59" causality="parameter" variability="fixed"
       description="pose controller attitude P gain, component 2">
       <Real unit="N.m/rad" start="4.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 61 -->
     <ScalarVariable name="pose_kp_attitude[3]" valueReference="60" causality="parameter" variability="fixed"
       description="pose controller attitude P gain, component 3">
       <Real unit="N.m/rad" start="4.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 62 -->
     <ScalarVariable name="pose_kd_attitude[1]" valueReference="61" causality="parameter" variability="fixed"
       description="pose controller attitude D gain, component 1">
       <Real unit="N.m.s/rad" start="1.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 63 -->
     <ScalarVariable name="pose_kd_attitude[2]" valueReference="62" causality="parameter" variability="fixed"
       description="pose controller attitude D gain, component 2">
       <Real unit="N.m.s/rad" start="1.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 64 -->
     <ScalarVariable name="pose_kd_attitude[3]" valueReference="63" causality="parameter" variability="fixed"
       description="pose controller attitude D gain, component 3">
       <Real unit="N.m.s/rad" start="1.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 65 -->
     <ScalarVariable name="pose_ki_attitude[1]" valueReference="64" causality="parameter" variability="fixed"
       description="pose controller attitude I gain, component 1">
       <Real unit="N.m/(rad.s)" start="1.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 66 -->
     <ScalarVariable name="pose_ki_attitude[2]" valueReference="65" causality="parameter" variability="fixed"
       description="pose controller attitude I gain, component 2">
       <Real unit="N.m/(rad.s)" start="1.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 67 -->
     <ScalarVariable name="pose_ki_attitude[3]" valueReference="66" causality="parameter" variability="fixed"
       description="pose controller attitude I gain, component 3">
       <Real unit="N.m/(rad.s)" start="1.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 68 -->
     <ScalarVariable name="hybrid_selection_wrench[1]" valueReference="67" causality="parameter" variability="fixed"
       description="hybrid controller S_w diagonal (force rows world axes, torque rows body axes), component 1">
       <Real unit="1" start="1" min="0" max="1"/>
     </ScalarVariable>
-    <!-- 69 -->
     <ScalarVariable name="hybrid_selection_wrench[2]" valueReference="68" causality="parameter" variability="fixed"
       description="hybrid controller S_w diagonal (force rows world axes, torque rows body axes), component 2">
       <Real unit="1" start="0" min="0" max="1"/>
     </ScalarVariable>
-    <!-- 70 -->
     <ScalarVariable name="hybrid_selection_wrench[3]" valueReference="69" causality="parameter" variability="fixed"
       description="hybrid controller S_w diagonal (force rows world axes, torque rows body axes), component 3">
       <Real unit="1" start="0" min="0" max="1"/>
     </ScalarVariable>
-    <!-- 71 -->
     <ScalarVariable name="hybrid_selection_wrench[4]" valueReference="70" causality="parameter" variability="fixed"
       description="hybrid controller S_w diagonal (force rows world axes, torque rows body axes), component 4">
       <Real unit="1" start="0" min="0" max="1"/>
     </ScalarVariable>
-    <!-- 72 -->
     <ScalarVariable name="hybrid_selection_wrench[5]" valueReference="71" causality="parameter" variability="fixed"
       description="hybrid controller S_w diagonal (force rows world axes, torque rows body axes), component 5">
       <Real unit="1" start="0" min="0" max="1"/>
     </ScalarVariable>
-    <!-- 73 -->
     <ScalarVariable name="hybrid_selection_wrench[6]" valueReference="72" causality="parameter" variability="fixed"
       description="hybrid controller S_w diagonal (force rows world axes, torque rows body axes), component 6">
       <Real unit="1" start="0" min="0" max="1"/>
     </ScalarVariable>
-    <!-- 74 -->
     <ScalarVariable name="hybrid_selection_pose[1]" valueReference="73" causality="parameter" variability="fixed"
       description="hybrid controller S_p diagonal, component 1">
       <Real unit="1" start="0" min="0" max="1"/>
     </ScalarVariable>
-    <!-- 75 -->
     <ScalarVariable name="hybrid_selection_pose[2]" valueReference="74" causality="parameter" variability="fixed"
       description="hybrid controller S_p diagonal, component 2">
       <Real unit="1" start="1" min="0" max="1"/>
     </ScalarVariable>
-    <!-- 76 -->
     <ScalarVariable name="hybrid_selection_pose[3]" valueReference="75" causality="parameter" variability="fixed"
       description="hybrid controller S_p diagonal, component 3">
       <Real unit="1" start="1" min="0" max="1"/>
     </ScalarVariable>
-    <!-- 77 -->
     <ScalarVariable name="hybrid_selection_pose[4]" valueReference="76" causality="parameter" variability="fixed"
       description="hybrid controller S_p diagonal, component 4">
       <Real unit="1" start="1" min="0" max="1"/>
     </ScalarVariable>
-    <!-- 78 -->
     <ScalarVariable name="hybrid_selection_pose[5]" valueReference="77" causality="parameter" variability="fixed"
       description="hybrid controller S_p diagonal, component 5">
       <Real unit="1" start="1" min="0" max="1"/>
     </ScalarVariable>
-    <!-- 79 -->
     <ScalarVariable name="hybrid_selection_pose[6]" valueReference="78" causality="parameter" variability="fixed"
       description="hybrid controller S_p diagonal, component 6">
       <Real unit="1" start="1" min="0" max="1"/>
     </ScalarVariable>
-    <!-- 80 -->
     <ScalarVariable name="hybrid_kp_force[1]" valueReference="79" causality="parameter" variability="fixed"
       description="hybrid controller force P gain, component 1">
       <Real unit="1" start="0.5" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 81 -->
     <ScalarVariable name="hybrid_kp_force[2]" valueReference="80" causality="parameter" variability="fixed"
       description="hybrid controller force P gain, component 2">
       <Real unit="1" start="0.5" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 82 -->
     <ScalarVariable name="hybrid_kp_force[3]" valueReference="81" causality="parameter" variability="fixed"
       description="hybrid controller force P gain, component 3">
       <Real unit="1" start="0.5" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 83 -->
     <ScalarVariable name="hybrid_ki_force[1]" valueReference="82" causality="parameter" variability="fixed"
       description="hybrid controller force I gain, component 1">
       <Real unit="1/s" start="2.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 84 -->
     <ScalarVariable name="hybrid_ki_force[2]" valueReference="83" causality="parameter" variability="fixed"
       description="hybrid controller force I gain, component 2">
       <Real unit="1/s" start="2.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 85 -->
     <ScalarVariable name="hybrid_ki_force[3]" valueReference="84" causality="parameter" variability="fixed"
       description="hybrid controller force I gain, component 3">
       <Real unit="1/s" start="2.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 86 -->
     <ScalarVariable name="hybrid_kp_moment[1]" valueReference="85" causality="parameter" variability="fixed"
       description="hybrid controller moment P gain, component 1">
       <Real unit="1" start="0.5" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 87 -->
     <ScalarVariable name="hybrid_kp_moment[2]" valueReference="86" causality="parameter" variability="fixed"
       description="hybrid controller moment P gain, component 2">
       <Real unit="1" start="0.5" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 88 -->
     <ScalarVariable name="hybrid_kp_moment[3]" valueReference="87" causality="parameter" variability="fixed"
       description="hybrid controller moment P gain, component 3">
       <Real unit="1" start="0.5" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 89 -->
     <ScalarVariable name="hybrid_ki_moment[1]" valueReference="88" causality="parameter" variability="fixed"
       description="hybrid controller moment I gain, component 1">
       <Real unit="1/s" start="2.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 90 -->
     <ScalarVariable name="hybrid_ki_moment[2]" valueReference="89" causality="parameter" variability="fixed"
       description="hybrid controller moment I gain, component 2">
       <Real unit="1/s" start="2.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 91 -->
     <ScalarVariable name="hybrid_ki_moment[3]" valueReference="90" causality="parameter" variability="fixed"
       description="hybrid controller moment I gain, component 3">
       <Real unit="1/s" start="2.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 92 -->
     <ScalarVariable name="hybrid_kp_position[1]" valueReference="91" causality="parameter" variability="fixed"
       description="hybrid controller position P gain, component 1">
       <Real unit="N/m" start="60.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 93 -->
     <ScalarVariable name="hybrid_kp_position[2]" valueReference="92" causality="parameter" variability="fixed"
       description="hybrid controller position P gain, component 2">
       <Real unit="N/m" start="60.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 94 -->
     <ScalarVariable name="hybrid_kp_position[3]" valueReference="93" causality="parameter" variability="fixed"
       description="hybrid controller position P gain, component 3">
       <Real unit="N/m" start="60.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 95 -->
     <ScalarVariable name="hybrid_kd_position[1]" valueReference="94" causality="parameter" variability="fixed"
       description="hybrid controller position D gain, component 1">
       <Real unit="N.s/m" start="30.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 96 -->
     <ScalarVariable name="hybrid_kd_position[2]" valueReference="95" causality="parameter" variability="fixed"
       description="hybrid controller position D gain, component 2">
       <Real unit="N.s/m" start="30.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 97 -->
     <ScalarVariable name="hybrid_kd_position[3]" valueReference="96" causality="parameter" variability="fixed"
       description="hybrid controller position D gain, component 3">
       <Real unit="N.s/m" start="30.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 98 -->
     <ScalarVariable name="hybrid_kp_attitude[1]" valueReference="97" causality="parameter" variability="fixed"
       description="hybrid controller attitude P gain, component 1">
       <Real unit="N.m/rad" start="8.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 99 -->
     <ScalarVariable name="hybrid_kp_attitude[2]" valueReference="98" causality="parameter" variability="fixed"
       description="hybrid controller attitude P gain, component 2">
       <Real unit="N.m/rad" start="8.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 100 -->
     <ScalarVariable name="hybrid_kp_attitude[3]" valueReference="99" causality="parameter" variability="fixed"
       description="hybrid controller attitude P gain, component 3">
       <Real unit="N.m/rad" start="8.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 101 -->
     <ScalarVariable name="hybrid_kd_attitude[1]" valueReference="100" causality="parameter" variability="fixed"
       description="hybrid controller attitude D gain, component 1">
       <Real unit="N.m.s/rad" start="2.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 102 -->
     <ScalarVariable name="hybrid_kd_attitude[2]" valueReference="101" causality="parameter" variability="fixed"
       description="hybrid controller attitude D gain, component 2">
       <Real unit="N.m.s/rad" start="2.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 103 -->
     <ScalarVariable name="hybrid_kd_attitude[3]" valueReference="102" causality="parameter" variability="fixed"
       description="hybrid controller attitude D gain, component 3">
       <Real unit="N.m.s/rad" start="2.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 104 -->
     <ScalarVariable name="hybrid_damping_wrench[1]" valueReference="103" causality="parameter" variability="fixed"
       description="hybrid controller velocity damping in force-controlled directions, component 1">
       <Real unit="N.s/m" start="20.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 105 -->
     <ScalarVariable name="hybrid_damping_wrench[2]" valueReference="104" causality="parameter" variability="fixed"
       description="hybrid controller velocity damping in force-controlled directions, component 2">
       <Real unit="N.s/m" start="20.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 106 -->
     <ScalarVariable name="hybrid_damping_wrench[3]" valueReference="105" causality="parameter" variability="fixed"
       description="hybrid controller velocity damping in force-controlled directions, component 3">
       <Real unit="N.s/m" start="20.0" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 107 -->
     <ScalarVariable name="tool_offset_B[1]" valueReference="106" causality="parameter" variability="fixed"
       description="tool tip from the centre of mass, body frame (r_com of Park &amp; Kim eq. 29), component 1; 0 when ft_torque_B is measured about the centre of mass, as DronePlant measures it">
       <Real unit="m" start="0.0" min="-10" max="10"/>
     </ScalarVariable>
-    <!-- 108 -->
     <ScalarVariable name="tool_offset_B[2]" valueReference="107" causality="parameter" variability="fixed"
       description="tool tip from the centre of mass, body frame (r_com of Park &amp; Kim eq. 29), component 2; 0 when ft_torque_B is measured about the centre of mass, as DronePlant measures it">
       <Real unit="m" start="0.0" min="-10" max="10"/>
     </ScalarVariable>
-    <!-- 109 -->
     <ScalarVariable name="tool_offset_B[3]" valueReference="108" causality="parameter" variability="fixed"
       description="tool tip from the centre of mass, body frame (r_com of Park &amp; Kim eq. 29), component 3; 0 when ft_torque_B is measured about the centre of mass, as DronePlant measures it">
       <Real unit="m" start="0.0" min="-10" max="10"/>
     </ScalarVariable>
-    <!-- 110 -->
     <ScalarVariable name="hover_p_W[1]" valueReference="109" causality="parameter" variability="fixed"
       description="hover reference position, world frame, component 1">
       <Real unit="m" start="0.0" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <!-- 111 -->
     <ScalarVariable name="hover_p_W[2]" valueReference="110" causality="parameter" variability="fixed"
       description="hover reference position, world frame, component 2">
       <Real unit="m" start="0.0" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <!-- 112 -->
     <ScalarVariable name="hover_p_W[3]" valueReference="111" causality="parameter" variability="fixed"
       description="hover reference position, world frame, component 3">
       <Real unit="m" start="0.0" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <!-- 113 -->
     <ScalarVariable name="hover_q_WB[1]" valueReference="112" causality="parameter" variability="fixed"
       description="hover reference attitude quaternion (w, x, y, z), component 1">
       <Real unit="1" start="1.0" min="-1e3" max="1e3"/>
     </ScalarVariable>
-    <!-- 114 -->
     <ScalarVariable name="hover_q_WB[2]" valueReference="113" causality="parameter" variability="fixed"
       description="hover reference attitude quaternion (w, x, y, z), component 2">
       <Real unit="1" start="0.0" min="-1e3" max="1e3"/>
     </ScalarVariable>
-    <!-- 115 -->
     <ScalarVariable name="hover_q_WB[3]" valueReference="114" causality="parameter" variability="fixed"
       description="hover reference attitude quaternion (w, x, y, z), component 3">
       <Real unit="1" start="0.0" min="-1e3" max="1e3"/>
     </ScalarVariable>
-    <!-- 116 -->
     <ScalarVariable name="hover_q_WB[4]" valueReference="115" causality="parameter" variability="fixed"
       description="hover reference attitude quaternion (w, x, y, z), component 4">
       <Real unit="1" start="0.0" min="-1e3" max="1e3"/>
     </ScalarVariable>
-    <!-- 117 -->
     <ScalarVariable name="contact_ramp_start" valueReference="116" causality="parameter" variability="fixed"
       description="Park &amp; Kim contact profile: start of the quintic wrench ramp">
       <Real unit="s" start="5.0" min="-1e30" max="1e30"/>
     </ScalarVariable>
-    <!-- 118 -->
     <ScalarVariable name="contact_ramp_end" valueReference="117" causality="parameter" variability="fixed"
       description="Park &amp; Kim contact profile: end of the quintic wrench ramp">
       <Real unit="s" start="15.0" min="-1e30" max="1e30"/>
     </ScalarVariable>
-    <!-- 119 -->
     <ScalarVariable name="contact_final_force_W[1]" valueReference="118" causality="parameter" variability="fixed"
       description="Park &amp; Kim contact profile: final contact force on the environment, world frame, component 1">
       <Real unit="N" start="45.0" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <!-- 120 -->
     <ScalarVariable name="contact_final_force_W[2]" valueReference="119" causality="parameter" variability="fixed"
       description="Park &amp; Kim contact profile: final contact force on the environment, world frame, component 2">
       <Real unit="N" start="0.0" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <!-- 121 -->
     <ScalarVariable name="contact_final_force_W[3]" valueReference="120" causality="parameter" variability="fixed"
       description="Park &amp; Kim contact profile: final contact force on the environment, world frame, component 3">
       <Real unit="N" start="0.0" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <!-- 122 -->
     <ScalarVariable name="contact_final_torque_B[1]" valueReference="121" causality="parameter" variability="fixed"
       description="Park &amp; Kim contact profile: final contact torque, body frame, component 1">
       <Real unit="N.m" start="0.0" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <!-- 123 -->
     <ScalarVariable name="contact_final_torque_B[2]" valueReference="122" causality="parameter" variability="fixed"
       description="Park &amp; Kim contact profile: final contact torque, body frame, component 2">
       <Real unit="N.m" start="0.0" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <!-- 124 -->
     <ScalarVariable name="contact_final_torque_B[3]" valueReference="123" causality="parameter" variability="fixed"
       description="Park &amp; Kim contact profile: final contact torque, body frame, component 3">
       <Real unit="N.m" start="0.0" min="-1e6" max="1e6"/>
     </ScalarVariable>
-    <!-- 125 -->
     <ScalarVariable name="contact_p_W[1]" valueReference="124" causality="parameter" variability="fixed"
       description="Park &amp; Kim contact profile: held position, world frame, component 1">
       <Real unit="m" start="0.0" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <!-- 126 -->
     <ScalarVariable name="contact_p_W[2]" valueReference="125" causality="parameter" variability="fixed"
       description="Park &amp; Kim contact profile: held position, world frame, component 2">
       <Real unit="m" start="0.0" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <!-- 127 -->
     <ScalarVariable name="contact_p_W[3]" valueReference="126" causality="parameter" variability="fixed"
       description="Park &amp; Kim contact profile: held position, world frame, component 3">
       <Real unit="m" start="0.0" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <!-- 128 -->
     <ScalarVariable name="tognon_duration" valueReference="127" causality="parameter" variability="fixed"
       description="Tognon trajectory duration">
       <Real unit="s" start="40.0" min="0" max="1e30"/>
     </ScalarVariable>
-    <!-- 129 -->
     <ScalarVariable name="tognon_p_start_W[1]" valueReference="128" causality="parameter" variability="fixed"
       description="Tognon trajectory start position, world frame, component 1">
       <Real unit="m" start="0.0" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <!-- 130 -->
     <ScalarVariable name="tognon_p_start_W[2]" valueReference="129" causality="parameter" variability="fixed"
       description="Tognon trajectory start position, world frame, component 2">
       <Real unit="m" start="0.0" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <!-- 131 -->
     <ScalarVariable name="tognon_p_start_W[3]" valueReference="130" causality="parameter" variability="fixed"
       description="Tognon trajectory start position, world frame, component 3">
       <Real unit="m" start="0.0" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <!-- 132 -->
     <ScalarVariable name="tognon_p_final_W[1]" valueReference="131" causality="parameter" variability="fixed"
       description="Tognon trajectory final position, world frame, component 1">
       <Real unit="m" start="2.0" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <!-- 133 -->
     <ScalarVariable name="tognon_p_final_W[2]" valueReference="132" causality="parameter" variability="fixed"
       description="Tognon trajectory final position, world frame, component 2">
       <Real unit="m" start="1.0" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <!-- 134 -->
     <ScalarVariable name="tognon_p_final_W[3]" valueReference="133" causality="parameter" variability="fixed"
       description="Tognon trajectory final position, world frame, component 3">
       <Real unit="m" start="1.0" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <!-- 135 -->
     <ScalarVariable name="tognon_azimuth_turns" valueReference="134" causality="parameter" variability="fixed"
       description="Tognon trajectory: revolutions of the body z axis about z_W">
       <Real unit="1" start="4.0" min="-1e3" max="1e3"/>
     </ScalarVariable>
-    <!-- 136 -->
     <ScalarVariable name="tognon_polar_cycles" valueReference="135" causality="parameter" variability="fixed"
       description="Tognon trajectory: polar sweeps of the body z axis">
       <Real unit="1" start="2.0" min="-1e3" max="1e3"/>
     </ScalarVariable>
-    <!-- 137 -->
     <ScalarVariable name="tognon_polar_amplitude" valueReference="136" causality="parameter" variability="fixed"
       description="Tognon trajectory: polar amplitude of the body z axis">
       <Real unit="rad" start="2.356194490192345" min="-3.141592653589793" max="3.141592653589793"/>
     </ScalarVariable>
-    <!-- 138 -->
     <ScalarVariable name="rotor_count" valueReference="137" causality="calculatedParameter" variability="fixed"
       description="number of rotors of the design (live thrust channels)">
       <Integer/>
     </ScalarVariable>
-    <!-- 139 -->
     <ScalarVariable name="thrust_cmd[1]" valueReference="138" causality="output" variability="discrete"
       description="rotor thrust command (0 beyond the rotor count), component 1">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 140 -->
     <ScalarVariable name="thrust_cmd[2]" valueReference="139" causality="output" variability="discrete"
       description="rotor thrust command (0 beyond the rotor count), component 2">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 141 -->
     <ScalarVariable name="thrust_cmd[3]" valueReference="140" causality="output" variability="discrete"
       description="rotor thrust command (0 beyond the rotor count), component 3">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 142 -->
     <ScalarVariable name="thrust_cmd[4]" valueReference="141" causality="output" variability="discrete"
       description="rotor thrust command (0 beyond the rotor count), component 4">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 143 -->
     <ScalarVariable name="thrust_cmd[5]" valueReference="142" causality="output" variability="discrete"
       description="rotor thrust command (0 beyond the rotor count), component 5">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 144 -->
     <ScalarVariable name="thrust_cmd[6]" valueReference="143" causality="output" variability="discrete"
       description="rotor thrust command (0 beyond the rotor count), component 6">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 145 -->
     <ScalarVariable name="thrust_cmd[7]" valueReference="144" causality="output" variability="discrete"
       description="rotor thrust command (0 beyond the rotor count), component 7">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 146 -->
     <ScalarVariable name="thrust_cmd[8]" valueReference="145" causality="output" variability="discrete"
       description="rotor thrust command (0 beyond the rotor count), component 8">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 147 -->
     <ScalarVariable name="thrust_cmd[9]" valueReference="146" causality="output" variability="discrete"
       description="rotor thrust command (0 beyond the rotor count), component 9">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 148 -->
     <ScalarVariable name="thrust_cmd[10]" valueReference="147" causality="output" variability="discrete"
       description="rotor thrust command (0 beyond the rotor count), component 10">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 149 -->
     <ScalarVariable name="thrust_cmd[11]" valueReference="148" causality="output" variability="discrete"
       description="rotor thrust command (0 beyond the rotor count), component 11">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 150 -->
     <ScalarVariable name="thrust_cmd[12]" valueReference="149" causality="output" variability="discrete"
       description="rotor thrust command (0 beyond the rotor count), component 12">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 151 -->
     <ScalarVariable name="wrench_cmd[1]" valueReference="150" causality="output" variability="discrete"
       description="wrench the controller asked for [f_B; tau_B], body frame, component 1">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 152 -->
     <ScalarVariable name="wrench_cmd[2]" valueReference="151" causality="output" variability="discrete"
       description="wrench the controller asked for [f_B; tau_B], body frame, component 2">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 153 -->
     <ScalarVariable name="wrench_cmd[3]" valueReference="152" causality="output" variability="discrete"
       description="wrench the controller asked for [f_B; tau_B], body frame, component 3">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 154 -->
     <ScalarVariable name="wrench_cmd[4]" valueReference="153" causality="output" variability="discrete"
       description="wrench the controller asked for [f_B; tau_B], body frame, component 4">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 155 -->
     <ScalarVariable name="wrench_cmd[5]" valueReference="154" causality="output" variability="discrete"
       description="wrench the controller asked for [f_B; tau_B], body frame, component 5">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 156 -->
     <ScalarVariable name="wrench_cmd[6]" valueReference="155" causality="output" variability="discrete"
       description="wrench the controller asked for [f_B; tau_B], body frame, component 6">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 157 -->
     <ScalarVariable name="wrench_alloc[1]" valueReference="156" causality="output" variability="discrete"
       description="wrench the allocated thrusts produce, F u = [f_B; tau_B], body frame, component 1">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 158 -->
     <ScalarVariable name="wrench_alloc[2]" valueReference="157" causality="output" variability="discrete"
       description="wrench the allocated thrusts produce, F u = [f_B; tau_B], body frame, component 2">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 159 -->
     <ScalarVariable name="wrench_alloc[3]" valueReference="158" causality="output" variability="discrete"
       description="wrench the allocated thrusts produce, F u = [f_B; tau_B], body frame, component 3">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 160 -->
     <ScalarVariable name="wrench_alloc[4]" valueReference="159" causality="output" variability="discrete"
       description="wrench the allocated thrusts produce, F u = [f_B; tau_B], body frame, component 4">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 161 -->
     <ScalarVariable name="wrench_alloc[5]" valueReference="160" causality="output" variability="discrete"
       description="wrench the allocated thrusts produce, F u = [f_B; tau_B], body frame, component 5">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 162 -->
     <ScalarVariable name="wrench_alloc[6]" valueReference="161" causality="output" variability="discrete"
       description="wrench the allocated thrusts produce, F u = [f_B; tau_B], body frame, component 6">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 163 -->
     <ScalarVariable name="saturated" valueReference="162" causality="output" variability="discrete"
       description="the allocator could not produce wrench_cmd exactly">
       <Boolean/>
     </ScalarVariable>
-    <!-- 164 -->
     <ScalarVariable name="ref_p_W[1]" valueReference="163" causality="output" variability="discrete"
       description="reference position in use, world frame, component 1">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 165 -->
     <ScalarVariable name="ref_p_W[2]" valueReference="164" causality="output" variability="discrete"
       description="reference position in use, world frame, component 2">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 166 -->
     <ScalarVariable name="ref_p_W[3]" valueReference="165" causality="output" variability="discrete"
       description="reference position in use, world frame, component 3">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 167 -->
     <ScalarVariable name="ref_v_W[1]" valueReference="166" causality="output" variability="discrete"
       description="reference velocity in use, world frame, component 1">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 168 -->
     <ScalarVariable name="ref_v_W[2]" valueReference="167" causality="output" variability="discrete"
       description="reference velocity in use, world frame, component 2">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 169 -->
     <ScalarVariable name="ref_v_W[3]" valueReference="168" causality="output" variability="discrete"
       description="reference velocity in use, world frame, component 3">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 170 -->
     <ScalarVariable name="ref_q_WB[1]" valueReference="169" causality="output" variability="discrete"
       description="reference attitude in use (w, x, y, z), component 1">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 171 -->
     <ScalarVariable name="ref_q_WB[2]" valueReference="170" causality="output" variability="discrete"
       description="reference attitude in use (w, x, y, z), component 2">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 172 -->
     <ScalarVariable name="ref_q_WB[3]" valueReference="171" causality="output" variability="discrete"
       description="reference attitude in use (w, x, y, z), component 3">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 173 -->
     <ScalarVariable name="ref_q_WB[4]" valueReference="172" causality="output" variability="discrete"
       description="reference attitude in use (w, x, y, z), component 4">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 174 -->
     <ScalarVariable name="ref_omega_B[1]" valueReference="173" causality="output" variability="discrete"
       description="reference angular velocity in use, desired body frame, component 1">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 175 -->
     <ScalarVariable name="ref_omega_B[2]" valueReference="174" causality="output" variability="discrete"
       description="reference angular velocity in use, desired body frame, component 2">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 176 -->
     <ScalarVariable name="ref_omega_B[3]" valueReference="175" causality="output" variability="discrete"
       description="reference angular velocity in use, desired body frame, component 3">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 177 -->
     <ScalarVariable name="ref_contact_force_W[1]" valueReference="176" causality="output" variability="discrete"
       description="desired contact force in use, world frame, component 1">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 178 -->
     <ScalarVariable name="ref_contact_force_W[2]" valueReference="177" causality="output" variability="discrete"
       description="desired contact force in use, world frame, component 2">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 179 -->
     <ScalarVariable name="ref_contact_force_W[3]" valueReference="178" causality="output" variability="discrete"
       description="desired contact force in use, world frame, component 3">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 180 -->
     <ScalarVariable name="ref_contact_torque_B[1]" valueReference="179" causality="output" variability="discrete"
       description="desired contact torque in use, body frame, component 1">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 181 -->
     <ScalarVariable name="ref_contact_torque_B[2]" valueReference="180" causality="output" variability="discrete"
       description="desired contact torque in use, body frame, component 2">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 182 -->
     <ScalarVariable name="ref_contact_torque_B[3]" valueReference="181" causality="output" variability="discrete"
       description="desired contact torque in use, body frame, component 3">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 183 -->
     <ScalarVariable name="time" valueReference="182" causality="independent" variability="continuous"
       description="simulation time">
       <Real unit="s"/>
     </ScalarVariable>
   </ModelVariables>
-  <ModelStructure>
-    <Outputs>
-      <Unknown index="139" dependencies=""/>
-      <Unknown index="140" dependencies=""/>
-      <Unknown index="141" dependencies=""/>
-      <Unknown index="142" dependencies=""/>
-      <Unknown index="143" dependencies=""/>
-      <Unknown index="144" dependencies=""/>
-      <Unknown index="145" dependencies=""/>
-      <Unknown index="146" dependencies=""/>
-      <Unknown index="147" dependencies=""/>
-      <Unknown index="148" dependencies=""/>
-      <Unknown index="149" dependencies=""/>
-      <Unknown index="150" dependencies=""/>
-      <Unknown index="151" dependencies=""/>
-      <Unknown index="152" dependencies=""/>
-      <Unknown index="153" dependencies=""/>
-      <Unknown index="154" dependencies=""/>
-      <Unknown index="155" dependencies=""/>
-      <Unknown index="156" dependencies=""/>
-      <Unknown index="157" dependencies=""/>
-      <Unknown index="158" dependencies=""/>
-      <Unknown index="159" dependencies=""/>
-      <Unknown index="160" dependencies=""/>
-      <Unknown index="161" dependencies=""/>
-      <Unknown index="162" dependencies=""/>
-      <Unknown index="163" dependencies=""/>
-      <Unknown index="164" dependencies=""/>
-      <Unknown index="165" dependencies=""/>
-      <Unknown index="166" dependencies=""/>
-      <Unknown index="167" dependencies=""/>
-      <Unknown index="168" dependencies=""/>
-      <Unknown index="169" dependencies=""/>
-      <Unknown index="170" dependencies=""/>
-      <Unknown index="171" dependencies=""/>
-      <Unknown index="172" dependencies=""/>
-      <Unknown index="173" dependencies=""/>
-      <Unknown index="174" dependencies=""/>
-      <Unknown index="175" dependencies=""/>
-      <Unknown index="176" dependencies=""/>
-      <Unknown index="177" dependencies=""/>
-      <Unknown index="178" dependencies=""/>
-      <Unknown index="179" dependencies=""/>
-      <Unknown index="180" dependencies=""/>
-      <Unknown index="181" dependencies=""/>
-      <Unknown index="182" dependencies=""/>
-    </Outputs>
-    <InitialUnknowns>
-      <Unknown index="138"/>
-      <Unknown index="139"/>
-      <Unknown index="140"/>
-      <Unknown index="141"/>
-      <Unknown index="142"/>
-      <Unknown index="143"/>
-      <Unknown index="144"/>
-      <Unknown index="145"/>
-      <Unknown index="146"/>
-      <Unknown index="147"/>
-      <Unknown index="148"/>
-      <Unknown index="149"/>
-      <Unknown index="150"/>
-      <Unknown index="151"/>
-      <Unknown index="152"/>
-      <Unknown index="153"/>
-      <Unknown index="154"/>
-      <Unknown index="155"/>
-      <Unknown index="156"/>
-      <Unknown index="157"/>
-      <Unknown index="158"/>
-      <Unknown index="159"/>
-      <Unknown index="160"/>
-      <Unknown index="161"/>
-      <Unknown index="162"/>
-      <Unknown index="163"/>
-      <Unknown index="164"/>
-      <Unknown index="165"/>
-      <Unknown index="166"/>
-      <Unknown index="167"/>
-      <Unknown index="168"/>
-      <Unknown index="169"/>
-      <Unknown index="170"/>
-      <Unknown index="171"/>
-      <Unknown index="172"/>
-      <Unknown index="173"/>
-      <Unknown index="174"/>
-      <Unknown index="175"/>
-      <Unknown index="176"/>
-      <Unknown index="177"/>
-      <Unknown index="178"/>
-      <Unknown index="179"/>
-      <Unknown index="180"/>
-      <Unknown index="181"/>
-      <Unknown index="182"/>
-    </InitialUnknowns>
-  </ModelStructure>
 </fmiModelDescription>

@@ -37,748 +37,493 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="25.0" stepSize="0.001"/>
   <ModelVariables>
-    <!-- 1 -->
     <ScalarVariable name="thrust_cmd[1]" valueReference="0" causality="input" variability="continuous"
       description="rotor thrust command; channels beyond the design's rotor count are ignored, component 1">
       <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <!-- 2 -->
     <ScalarVariable name="thrust_cmd[2]" valueReference="1" causality="input" variability="continuous"
       description="rotor thrust command; channels beyond the design's rotor count are ignored, component 2">
       <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <!-- 3 -->
     <ScalarVariable name="thrust_cmd[3]" valueReference="2" causality="input" variability="continuous"
       description="rotor thrust command; channels beyond the design's rotor count are ignored, component 3">
       <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <!-- 4 -->
     <ScalarVariable name="thrust_cmd[4]" valueReference="3" causality="input" variability="continuous"
       description="rotor thrust command; channels beyond the design's rotor count are ignored, component 4">
       <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <!-- 5 -->
     <ScalarVariable name="thrust_cmd[5]" valueReference="4" causality="input" variability="continuous"
       description="rotor thrust command; channels beyond the design's rotor count are ignored, component 5">
       <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <!-- 6 -->
     <ScalarVariable name="thrust_cmd[6]" valueReference="5" causality="input" variability="continuous"
       description="rotor thrust command; channels beyond the design's rotor count are ignored, component 6">
       <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <!-- 7 -->
     <ScalarVariable name="thrust_cmd[7]" valueReference="6" causality="input" variability="continuous"
       description="rotor thrust command; channels beyond the design's rotor count are ignored, component 7">
       <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <!-- 8 -->
     <ScalarVariable name="thrust_cmd[8]" valueReference="7" causality="input" variability="continuous"
       description="rotor thrust command; channels beyond the design's rotor count are ignored, component 8">
       <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <!-- 9 -->
     <ScalarVariable name="thrust_cmd[9]" valueReference="8" causality="input" variability="continuous"
       description="rotor thrust command; channels beyond the design's rotor count are ignored, component 9">
       <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <!-- 10 -->
     <ScalarVariable name="thrust_cmd[10]" valueReference="9" causality="input" variability="continuous"
       description="rotor thrust command; channels beyond the design's rotor count are ignored, component 10">
       <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <!-- 11 -->
     <ScalarVariable name="thrust_cmd[11]" valueReference="10" causality="input" variability="continuous"
       description="rotor thrust command; channels beyond the design's rotor count are ignored, component 11">
       <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <!-- 12 -->
     <ScalarVariable name="thrust_cmd[12]" valueReference="11" causality="input" variability="continuous"
       description="rotor thrust command; channels beyond the design's rotor count are ignored, component 12">
       <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <!-- 13 -->
     <ScalarVariable name="disturbance_force_W[1]" valueReference="12" causality="input" variability="continuous"
       description="external force on the body, world frame, applied at disturbance_point_B, component 1">
       <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <!-- 14 -->
     <ScalarVariable name="disturbance_force_W[2]" valueReference="13" causality="input" variability="continuous"
       description="external force on the body, world frame, applied at disturbance_point_B, component 2">
       <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <!-- 15 -->
     <ScalarVariable name="disturbance_force_W[3]" valueReference="14" causality="input" variability="continuous"
       description="external force on the body, world frame, applied at disturbance_point_B, component 3">
       <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
     </ScalarVariable>
-    <!-- 16 -->
     <ScalarVariable name="disturbance_point_B[1]" valueReference="15" causality="input" variability="continuous"
       description="body-frame point where disturbance_force_W acts (from the centre of mass), component 1">
       <Real unit="m" start="0.0" min="-100" max="100"/>
     </ScalarVariable>
-    <!-- 17 -->
     <ScalarVariable name="disturbance_point_B[2]" valueReference="16" causality="input" variability="continuous"
       description="body-frame point where disturbance_force_W acts (from the centre of mass), component 2">
       <Real unit="m" start="0.0" min="-100" max="100"/>
     </ScalarVariable>
-    <!-- 18 -->
     <ScalarVariable name="disturbance_point_B[3]" valueReference="17" causality="input" variability="continuous"
       description="body-frame point where disturbance_force_W acts (from the centre of mass), component 3">
       <Real unit="m" start="0.0" min="-100" max="100"/>
     </ScalarVariable>
-    <!-- 19 -->
     <ScalarVariable name="design" valueReference="18" causality="parameter" variability="fixed"
       description="design JSON path: empty = resources/design.json; relative paths are relative to resources/ (e.g. designs/tognon_n7_paper.json)">
       <String start=""/>
     </ScalarVariable>
-    <!-- 20 -->
     <ScalarVariable name="physics_step" valueReference="19" causality="parameter" variability="fixed"
       description="ODE physics step; a communication step is split into whole physics steps">
       <Real unit="s" start="0.001" min="1e-6" max="1"/>
     </ScalarVariable>
-    <!-- 21 -->
     <ScalarVariable name="motor_time_constant" valueReference="20" causality="parameter" variability="fixed"
       description="first-order rotor lag time constant (0 = ideal motor)">
       <Real unit="s" start="0.0" min="0" max="10"/>
     </ScalarVariable>
-    <!-- 22 -->
     <ScalarVariable name="motor_delay" valueReference="21" causality="parameter" variability="fixed"
       description="rotor command transport delay, rounded to whole physics steps">
       <Real unit="s" start="0.0" min="0" max="10"/>
     </ScalarVariable>
-    <!-- 23 -->
     <ScalarVariable name="wall_enabled" valueReference="22" causality="parameter" variability="fixed"
       description="a static wall is present">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 24 -->
     <ScalarVariable name="wall_distance" valueReference="23" causality="parameter" variability="fixed"
       description="distance of the wall plane from the initial position along -wall_normal_W">
       <Real unit="m" start="1.0" min="0" max="1e4"/>
     </ScalarVariable>
-    <!-- 25 -->
     <ScalarVariable name="wall_normal_W[1]" valueReference="24" causality="parameter" variability="fixed"
       description="outward wall normal (from the wall toward the drone), world frame, component 1">
       <Real unit="1" start="-1.0" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 26 -->
     <ScalarVariable name="wall_normal_W[2]" valueReference="25" causality="parameter" variability="fixed"
       description="outward wall normal (from the wall toward the drone), world frame, component 2">
       <Real unit="1" start="0.0" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 27 -->
     <ScalarVariable name="wall_normal_W[3]" valueReference="26" causality="parameter" variability="fixed"
       description="outward wall normal (from the wall toward the drone), world frame, component 3">
       <Real unit="1" start="0.0" min="-1" max="1"/>
     </ScalarVariable>
-    <!-- 28 -->
     <ScalarVariable name="wall_stiffness" valueReference="27" causality="parameter" variability="fixed"
       description="contact stiffness">
       <Real unit="N/m" start="100000.0" min="1" max="1e9"/>
     </ScalarVariable>
-    <!-- 29 -->
     <ScalarVariable name="wall_damping" valueReference="28" causality="parameter" variability="fixed"
       description="contact damping">
       <Real unit="N.s/m" start="1000.0" min="0" max="1e7"/>
     </ScalarVariable>
-    <!-- 30 -->
     <ScalarVariable name="wall_friction" valueReference="29" causality="parameter" variability="fixed"
       description="Coulomb friction coefficient">
       <Real unit="1" start="0.5" min="0" max="10"/>
     </ScalarVariable>
-    <!-- 31 -->
     <ScalarVariable name="tool_enabled" valueReference="30" causality="parameter" variability="fixed"
       description="the tool bar with its force/torque sensor is present">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 32 -->
     <ScalarVariable name="tool_offset_B[1]" valueReference="31" causality="parameter" variability="fixed"
       description="tool tip centre from the centre of mass, body frame, component 1">
       <Real unit="m" start="0.6" min="-10" max="10"/>
     </ScalarVariable>
-    <!-- 33 -->
     <ScalarVariable name="tool_offset_B[2]" valueReference="32" causality="parameter" variability="fixed"
       description="tool tip centre from the centre of mass, body frame, component 2">
       <Real unit="m" start="0.0" min="-10" max="10"/>
     </ScalarVariable>
-    <!-- 34 -->
     <ScalarVariable name="tool_offset_B[3]" valueReference="33" causality="parameter" variability="fixed"
       description="tool tip centre from the centre of mass, body frame, component 3">
       <Real unit="m" start="0.0" min="-10" max="10"/>
     </ScalarVariable>
-    <!-- 35 -->
     <ScalarVariable name="tool_tip_radius" valueReference="34" causality="parameter" variability="fixed"
       description="radius of the spherical tool tip">
       <Real unit="m" start="0.02" min="1e-4" max="0.1"/>
     </ScalarVariable>
-    <!-- 36 -->
     <ScalarVariable name="ft_force_sigma" valueReference="35" causality="parameter" variability="fixed"
       description="force/torque sensor force noise standard deviation">
       <Real unit="N" start="0.0" min="0" max="1e4"/>
     </ScalarVariable>
-    <!-- 37 -->
     <ScalarVariable name="ft_torque_sigma" valueReference="36" causality="parameter" variability="fixed"
       description="force/torque sensor torque noise standard deviation">
       <Real unit="N.m" start="0.0" min="0" max="1e4"/>
     </ScalarVariable>
-    <!-- 38 -->
     <ScalarVariable name="ft_filter_time_constant" valueReference="37" causality="parameter" variability="fixed"
       description="force/torque sensor low-pass time constant (0 = none)">
       <Real unit="s" start="0.0" min="0" max="10"/>
     </ScalarVariable>
-    <!-- 39 -->
     <ScalarVariable name="noise_position_sigma" valueReference="38" causality="parameter" variability="fixed"
       description="measured position noise standard deviation">
       <Real unit="m" start="0.0" min="0" max="100"/>
     </ScalarVariable>
-    <!-- 40 -->
     <ScalarVariable name="noise_velocity_sigma" valueReference="39" causality="parameter" variability="fixed"
       description="measured velocity noise standard deviation">
       <Real unit="m/s" start="0.0" min="0" max="100"/>
     </ScalarVariable>
-    <!-- 41 -->
     <ScalarVariable name="noise_attitude_sigma" valueReference="40" causality="parameter" variability="fixed"
       description="measured attitude noise standard deviation (body rotation vector, per axis)">
       <Real unit="rad" start="0.0" min="0" max="3.141592653589793"/>
     </ScalarVariable>
-    <!-- 42 -->
     <ScalarVariable name="noise_angular_velocity_sigma" valueReference="41" causality="parameter" variability="fixed"
       description="measured angular velocity noise standard deviation">
       <Real unit="rad/s" start="0.0" min="0" max="100"/>
     </ScalarVariable>
-    <!-- 43 -->
     <ScalarVariable name="seed" valueReference="42" causality="parameter" variability="fixed"
       description="seed of the noise generator">
       <Integer start="1" min="0" max="2147483647"/>
     </ScalarVariable>
-    <!-- 44 -->
     <ScalarVariable name="initial_p_W[1]" valueReference="43" causality="parameter" variability="fixed"
       description="initial position of the centre of mass, world frame, component 1">
       <Real unit="m" start="0.0" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <!-- 45 -->
     <ScalarVariable name="initial_p_W[2]" valueReference="44" causality="parameter" variability="fixed"
       description="initial position of the centre of mass, world frame, component 2">
       <Real unit="m" start="0.0" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <!-- 46 -->
     <ScalarVariable name="initial_p_W[3]" valueReference="45" causality="parameter" variability="fixed"
       description="initial position of the centre of mass, world frame, component 3">
       <Real unit="m" start="0.0" min="-1e4" max="1e4"/>
     </ScalarVariable>
-    <!-- 47 -->
     <ScalarVariable name="initial_q_WB[1]" valueReference="46" causality="parameter" variability="fixed"
       description="initial attitude quaternion body to world (w, x, y, z), component 1">
       <Real unit="1" start="1.0" min="-1e3" max="1e3"/>
     </ScalarVariable>
-    <!-- 48 -->
     <ScalarVariable name="initial_q_WB[2]" valueReference="47" causality="parameter" variability="fixed"
       description="initial attitude quaternion body to world (w, x, y, z), component 2">
       <Real unit="1" start="0.0" min="-1e3" max="1e3"/>
     </ScalarVariable>
-    <!-- 49 -->
     <ScalarVariable name="initial_q_WB[3]" valueReference="48" causality="parameter" variability="fixed"
       description="initial attitude quaternion body to world (w, x, y, z), component 3">
       <Real unit="1" start="0.0" min="-1e3" max="1e3"/>
     </ScalarVariable>
-    <!-- 50 -->
     <ScalarVariable name="initial_q_WB[4]" valueReference="49" causality="parameter" variability="fixed"
       description="initial attitude quaternion body to world (w, x, y, z), component 4">
       <Real unit="1" start="0.0" min="-1e3" max="1e3"/>
     </ScalarVariable>
-    <!-- 51 -->
     <ScalarVariable name="rotor_count" valueReference="50" causality="calculatedParameter" variability="fixed"
       description="number of rotors of the design (live thrust channels)">
       <Integer/>
     </ScalarVariable>
-    <!-- 52 -->
     <ScalarVariable name="p_W[1]" valueReference="51" causality="output" variability="continuous"
       description="measured position of the centre of mass, world frame, component 1">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 53 -->
     <ScalarVariable name="p_W[2]" valueReference="52" causality="output" variability="continuous"
       description="measured position of the centre of mass, world frame, component 2">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 54 -->
     <ScalarVariable name="p_W[3]" valueReference="53" causality="output" variability="continuous"
       description="measured position of the centre of mass, world frame, component 3">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 55 -->
     <ScalarVariable name="v_W[1]" valueReference="54" causality="output" variability="continuous"
       description="measured velocity, world frame, component 1">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 56 -->
     <ScalarVariable name="v_W[2]" valueReference="55" causality="output" variability="continuous"
       description="measured velocity, world frame, component 2">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 57 -->
     <ScalarVariable name="v_W[3]" valueReference="56" causality="output" variability="continuous"
       description="measured velocity, world frame, component 3">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 58 -->
     <ScalarVariable name="q_WB[1]" valueReference="57" causality="output" variability="continuous"
       description="measured attitude quaternion body to world (w, x, y, z), component 1">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 59 -->
     <ScalarVariable name="q_WB[2]" valueReference="58" causality="output" variability="continuous"
       description="measured attitude quaternion body to world (w, x, y, z), component 2">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 60 -->
     <ScalarVariable name="q_WB[3]" valueReference="59" causality="output" variability="continuous"
       description="measured attitude quaternion body to world (w, x, y, z), component 3">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 61 -->
     <ScalarVariable name="q_WB[4]" valueReference="60" causality="output" variability="continuous"
       description="measured attitude quaternion body to world (w, x, y, z), component 4">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 62 -->
     <ScalarVariable name="omega_B[1]" valueReference="61" causality="output" variability="continuous"
       description="measured angular velocity, body frame, component 1">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 63 -->
     <ScalarVariable name="omega_B[2]" valueReference="62" causality="output" variability="continuous"
       description="measured angular velocity, body frame, component 2">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 64 -->
     <ScalarVariable name="omega_B[3]" valueReference="63" causality="output" variability="continuous"
       description="measured angular velocity, body frame, component 3">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 65 -->
     <ScalarVariable name="true_p_W[1]" valueReference="64" causality="output" variability="continuous"
       description="true position of the centre of mass, world frame, component 1">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 66 -->
     <ScalarVariable name="true_p_W[2]" valueReference="65" causality="output" variability="continuous"
       description="true position of the centre of mass, world frame, component 2">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 67 -->
     <ScalarVariable name="true_p_W[3]" valueReference="66" causality="output" variability="continuous"
       description="true position of the centre of mass, world frame, component 3">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 68 -->
     <ScalarVariable name="true_v_W[1]" valueReference="67" causality="output" variability="continuous"
       description="true velocity, world frame, component 1">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 69 -->
     <ScalarVariable name="true_v_W[2]" valueReference="68" causality="output" variability="continuous"
       description="true velocity, world frame, component 2">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 70 -->
     <ScalarVariable name="true_v_W[3]" valueReference="69" causality="output" variability="continuous"
       description="true velocity, world frame, component 3">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 71 -->
     <ScalarVariable name="true_q_WB[1]" valueReference="70" causality="output" variability="continuous"
       description="true attitude quaternion body to world (w, x, y, z), component 1">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 72 -->
     <ScalarVariable name="true_q_WB[2]" valueReference="71" causality="output" variability="continuous"
       description="true attitude quaternion body to world (w, x, y, z), component 2">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 73 -->
     <ScalarVariable name="true_q_WB[3]" valueReference="72" causality="output" variability="continuous"
       description="true attitude quaternion body to world (w, x, y, z), component 3">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 74 -->
     <ScalarVariable name="true_q_WB[4]" valueReference="73" causality="output" variability="continuous"
       description="true attitude quaternion body to world (w, x, y, z), component 4">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 75 -->
     <ScalarVariable name="true_omega_B[1]" valueReference="74" causality="output" variability="continuous"
       description="true angular velocity, body frame, component 1">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 76 -->
     <ScalarVariable name="true_omega_B[2]" valueReference="75" causality="output" variability="continuous"
       description="true angular velocity, body frame, component 2">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 77 -->
     <ScalarVariable name="true_omega_B[3]" valueReference="76" causality="output" variability="continuous"
       description="true angular velocity, body frame, component 3">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 78 -->
     <ScalarVariable name="ft_force_B[1]" valueReference="77" causality="output" variability="continuous"
       description="force/torque sensor: force the tool exerts on the environment, body frame, component 1">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 79 -->
     <ScalarVariable name="ft_force_B[2]" valueReference="78" causality="output" variability="continuous"
       description="force/torque sensor: force the tool exerts on the environment, body frame, component 2">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 80 -->
     <ScalarVariable name="ft_force_B[3]" valueReference="79" causality="output" variability="continuous"
       description="force/torque sensor: force the tool exerts on the environment, body frame, component 3">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 81 -->
     <ScalarVariable name="ft_torque_B[1]" valueReference="80" causality="output" variability="continuous"
       description="force/torque sensor: torque the tool exerts on the environment about the bar root, body frame, component 1">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 82 -->
     <ScalarVariable name="ft_torque_B[2]" valueReference="81" causality="output" variability="continuous"
       description="force/torque sensor: torque the tool exerts on the environment about the bar root, body frame, component 2">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 83 -->
     <ScalarVariable name="ft_torque_B[3]" valueReference="82" causality="output" variability="continuous"
       description="force/torque sensor: torque the tool exerts on the environment about the bar root, body frame, component 3">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 84 -->
     <ScalarVariable name="thrust[1]" valueReference="83" causality="output" variability="continuous"
       description="actual rotor thrust (0 beyond the rotor count), component 1">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 85 -->
     <ScalarVariable name="thrust[2]" valueReference="84" causality="output" variability="continuous"
       description="actual rotor thrust (0 beyond the rotor count), component 2">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 86 -->
     <ScalarVariable name="thrust[3]" valueReference="85" causality="output" variability="continuous"
       description="actual rotor thrust (0 beyond the rotor count), component 3">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 87 -->
     <ScalarVariable name="thrust[4]" valueReference="86" causality="output" variability="continuous"
       description="actual rotor thrust (0 beyond the rotor count), component 4">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 88 -->
     <ScalarVariable name="thrust[5]" valueReference="87" causality="output" variability="continuous"
       description="actual rotor thrust (0 beyond the rotor count), component 5">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 89 -->
     <ScalarVariable name="thrust[6]" valueReference="88" causality="output" variability="continuous"
       description="actual rotor thrust (0 beyond the rotor count), component 6">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 90 -->
     <ScalarVariable name="thrust[7]" valueReference="89" causality="output" variability="continuous"
       description="actual rotor thrust (0 beyond the rotor count), component 7">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 91 -->
     <ScalarVariable name="thrust[8]" valueReference="90" causality="output" variability="continuous"
       description="actual rotor thrust (0 beyond the rotor count), component 8">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 92 -->
     <ScalarVariable name="thrust[9]" valueReference="91" causality="output" variability="continuous"
       description="actual rotor thrust (0 beyond the rotor count), component 9">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 93 -->
     <ScalarVariable name="thrust[10]" valueReference="92" causality="output" variability="continuous"
       description="actual rotor thrust (0 beyond the rotor count), component 10">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 94 -->
     <ScalarVariable name="thrust[11]" valueReference="93" causality="output" variability="continuous"
       description="actual rotor thrust (0 beyond the rotor count), component 11">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 95 -->
     <ScalarVariable name="thrust[12]" valueReference="94" causality="output" variability="continuous"
       description="actual rotor thrust (0 beyond the rotor count), component 12">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 96 -->
     <ScalarVariable name="rotor_speed[1]" valueReference="95" causality="output" variability="continuous"
       description="rotor speed from T = c_f omega^2 (0 beyond the rotor count), component 1">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 97 -->
     <ScalarVariable name="rotor_speed[2]" valueReference="96" causality="output" variability="continuous"
       description="rotor speed from T = c_f omega^2 (0 beyond the rotor count), component 2">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 98 -->
     <ScalarVariable name="rotor_speed[3]" valueReference="97" causality="output" variability="continuous"
       description="rotor speed from T = c_f omega^2 (0 beyond the rotor count), component 3">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 99 -->
     <ScalarVariable name="rotor_speed[4]" valueReference="98" causality="output" variability="continuous"
       description="rotor speed from T = c_f omega^2 (0 beyond the rotor count), component 4">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 100 -->
     <ScalarVariable name="rotor_speed[5]" valueReference="99" causality="output" variability="continuous"
       description="rotor speed from T = c_f omega^2 (0 beyond the rotor count), component 5">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 101 -->
     <ScalarVariable name="rotor_speed[6]" valueReference="100" causality="output" variability="continuous"
       description="rotor speed from T = c_f omega^2 (0 beyond the rotor count), component 6">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 102 -->
     <ScalarVariable name="rotor_speed[7]" valueReference="101" causality="output" variability="continuous"
       description="rotor speed from T = c_f omega^2 (0 beyond the rotor count), component 7">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 103 -->
     <ScalarVariable name="rotor_speed[8]" valueReference="102" causality="output" variability="continuous"
       description="rotor speed from T = c_f omega^2 (0 beyond the rotor count), component 8">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 104 -->
     <ScalarVariable name="rotor_speed[9]" valueReference="103" causality="output" variability="continuous"
       description="rotor speed from T = c_f omega^2 (0 beyond the rotor count), component 9">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 105 -->
     <ScalarVariable name="rotor_speed[10]" valueReference="104" causality="output" variability="continuous"
       description="rotor speed from T = c_f omega^2 (0 beyond the rotor count), component 10">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 106 -->
     <ScalarVariable name="rotor_speed[11]" valueReference="105" causality="output" variability="continuous"
       description="rotor speed from T = c_f omega^2 (0 beyond the rotor count), component 11">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 107 -->
     <ScalarVariable name="rotor_speed[12]" valueReference="106" causality="output" variability="continuous"
       description="rotor speed from T = c_f omega^2 (0 beyond the rotor count), component 12">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 108 -->
     <ScalarVariable name="body_force_B[1]" valueReference="107" causality="output" variability="continuous"
       description="rotor force F_1 T over the last physics step, body frame, component 1">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 109 -->
     <ScalarVariable name="body_force_B[2]" valueReference="108" causality="output" variability="continuous"
       description="rotor force F_1 T over the last physics step, body frame, component 2">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 110 -->
     <ScalarVariable name="body_force_B[3]" valueReference="109" causality="output" variability="continuous"
       description="rotor force F_1 T over the last physics step, body frame, component 3">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 111 -->
     <ScalarVariable name="body_torque_B[1]" valueReference="110" causality="output" variability="continuous"
       description="rotor torque F_2 T over the last physics step, body frame, component 1">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 112 -->
     <ScalarVariable name="body_torque_B[2]" valueReference="111" causality="output" variability="continuous"
       description="rotor torque F_2 T over the last physics step, body frame, component 2">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 113 -->
     <ScalarVariable name="body_torque_B[3]" valueReference="112" causality="output" variability="continuous"
       description="rotor torque F_2 T over the last physics step, body frame, component 3">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- 114 -->
     <ScalarVariable name="in_contact" valueReference="113" causality="output" variability="discrete"
       description="the tool tip touched the wall in the last physics step">
       <Boolean/>
     </ScalarVariable>
-    <!-- 115 -->
     <ScalarVariable name="time" valueReference="114" causality="independent" variability="continuous"
       description="simulation time">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- 116 -->
     <ScalarVariable name="disturbance_start" valueReference="115" causality="parameter" variability="fixed"
       description="the disturbance inputs act from this time on (Tognon tech. report Sec. F: 2 s)">
       <Real unit="s" start="0.0" min="-1e30" max="1e30"/>
     </ScalarVariable>
-    <!-- 117 -->
     <ScalarVariable name="disturbance_end" valueReference="116" causality="parameter" variability="fixed"
       description="the disturbance inputs act until this time (Tognon tech. report Sec. F: 10 s)">
       <Real unit="s" start="1e30" min="-1e30" max="1e30"/>
     </ScalarVariable>
-    <!-- 118 -->
     <ScalarVariable name="divergence_max_distance" valueReference="117" causality="parameter" variability="fixed"
       description="the plant reports divergence (fmi2Error) when |p_W - p0| exceeds this">
       <Real unit="m" start="1e4" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 119 -->
     <ScalarVariable name="divergence_max_speed" valueReference="118" causality="parameter" variability="fixed"
       description="the plant reports divergence (fmi2Error) when |v_W| exceeds this">
       <Real unit="m/s" start="1e3" min="0" max="1e5"/>
     </ScalarVariable>
-    <!-- 120 -->
     <ScalarVariable name="divergence_max_angular_speed" valueReference="119" causality="parameter" variability="fixed"
       description="the plant reports divergence (fmi2Error) when |omega_B| exceeds this">
       <Real unit="rad/s" start="1e4" min="0" max="1e6"/>
     </ScalarVariable>
-    <!-- 121 -->
     <ScalarVariable name="divergence_max_contact_force" valueReference="120" causality="parameter" variability="fixed"
       description="the plant reports a contact explosion (fmi2Error) when the wall force exceeds this">
       <Real unit="N" start="1e5" min="0" max="1e7"/>
     </ScalarVariable>
-    <!-- 122 -->
     <ScalarVariable name="divergence_max_penetration" valueReference="121" causality="parameter" variability="fixed"
       description="the plant reports a contact explosion (fmi2Error) when the tool tip is deeper than this inside the wall">
       <Real unit="m" start="0.05" min="0" max="1"/>
     </ScalarVariable>
   </ModelVariables>
-  <ModelStructure>
-    <Outputs>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies=""/>
-      <Unknown index="80" dependencies=""/>
-      <Unknown index="81" dependencies=""/>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies=""/>
-      <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
-      <Unknown index="97" dependencies=""/>
-      <Unknown index="98" dependencies=""/>
-      <Unknown index="99" dependencies=""/>
-      <Unknown index="100" dependencies=""/>
-      <Unknown index="101" dependencies=""/>
-      <Unknown index="102" dependencies=""/>
-      <Unknown index="103" dependencies=""/>
-      <Unknown index="104" dependencies=""/>
-      <Unknown index="105" dependencies=""/>
-      <Unknown index="106" dependencies=""/>
-      <Unknown index="107" dependencies=""/>
-      <Unknown index="108" dependencies=""/>
-      <Unknown index="109" dependencies=""/>
-      <Unknown index="110" dependencies=""/>
-      <Unknown index="111" dependencies=""/>
-      <Unknown index="112" dependencies=""/>
-      <Unknown index="113" dependencies=""/>
-      <Unknown index="114" dependencies=""/>
-    </Outputs>
-    <InitialUnknowns>
-      <Unknown index="51"/>
-      <Unknown index="52"/>
-      <Unknown index="53"/>
-      <Unknown index="54"/>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
-      <Unknown index="57"/>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
-      <Unknown index="62"/>
-      <Unknown index="63"/>
-      <Unknown index="64"/>
-      <Unknown index="65"/>
-      <Unknown index="66"/>
-      <Unknown index="67"/>
-      <Unknown index="68"/>
-      <Unknown index="69"/>
-      <Unknown index="70"/>
-      <Unknown index="71"/>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
-      <Unknown index="85"/>
-      <Unknown index="86"/>
-      <Unknown index="87"/>
-      <Unknown index="88"/>
-      <Unknown index="89"/>
-      <Unknown index="90"/>
-      <Unknown index="91"/>
-      <Unknown index="92"/>
-      <Unknown index="93"/>
-      <Unknown index="94"/>
-      <Unknown index="95"/>
-      <Unknown index="96"/>
-      <Unknown index="97"/>
-      <Unknown index="98"/>
-      <Unknown index="99"/>
-      <Unknown index="100"/>
-      <Unknown index="101"/>
-      <Unknown index="102"/>
-      <Unknown index="103"/>
-      <Unknown index="104"/>
-      <Unknown index="105"/>
-      <Unknown index="106"/>
-      <Unknown index="107"/>
-      <Unknown index="108"/>
-      <Unknown index="109"/>
-      <Unknown index="110"/>
-      <Unknown index="111"/>
-      <Unknown index="112"/>
-      <Unknown index="113"/>
-      <Unknown index="114"/>
-    </InitialUnknowns>
-  </ModelStructure>
 </fmiModelDescription>

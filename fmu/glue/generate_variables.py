@@ -7,9 +7,12 @@ The XML is the single source of truth. Besides generating, this script fails (ex
 message naming the variable) when the XML breaks a rule of the FMU contract: every variable
 has a description, every Real a unit, parameters and inputs a start value, names are unique
 structured names (identifier or identifier[k], k = 1..N without gaps), value references are
-unique, a declared range [min, max] (Real, Integer) holds the start value, and
-<ModelStructure> lists exactly the outputs (Outputs) and the outputs plus calculated
-parameters (InitialUnknowns).
+unique, a declared range [min, max] (Real, Integer) holds the start value, and there is no
+<ModelStructure> (generate_model_description.py writes it into the packed FMU's copy).
+
+The enumerators it writes (VarType::Real, Causality::Output, Initial::Exact, ...) are the
+FMI vocabulary of fmu/fmi2/include/aerowrench/fmi2/variable.hpp: the XML word with its first
+letter capitalised, so that a word the standard does not define fails to compile.
 """
 import re
 import sys
@@ -17,12 +20,22 @@ import xml.etree.ElementTree as ET
 
 TYPES = ("Real", "Integer", "Boolean", "String")
 NAME = re.compile(r"^([A-Za-z_][A-Za-z0-9_]*)(?:\[([1-9][0-9]*)\])?$")
-CAUSALITY = {"parameter": "Parameter", "calculatedParameter": "CalculatedParameter",
-             "input": "Input", "output": "Output", "local": "Local",
-             "independent": "Independent"}
-VARIABILITY = {"constant": "Constant", "fixed": "Fixed", "tunable": "Tunable",
-               "discrete": "Discrete", "continuous": "Continuous"}
-INITIAL = {None: "None", "exact": "Exact", "approx": "Approx", "calculated": "Calculated"}
+
+
+def enumerator(word):
+    """The C++ enumerator of an XML attribute value: Initial::None when absent."""
+    return "None" if word is None else word[0].upper() + word[1:]
+
+
+def default_initial(causality, variability, has_start):
+    """FMI 2.0 Sec. 2.2.7, as fmi2::default_initial in fmu/fmi2 (the master reads it so)."""
+    if causality == "parameter":
+        return "exact"
+    if causality == "calculatedParameter":
+        return "calculated"
+    if causality in ("output", "local"):
+        return "exact" if variability == "constant" or has_start else "calculated"
+    return None
 
 
 def fail(message):
@@ -83,12 +96,8 @@ def read_variables(root, source):
         check_range(v, source)
         if causality == "parameter" and v["initial"] not in (None, "exact"):
             fail(f"{source}: parameter '{name}' must have initial='exact'")
-        if v["initial"] is None and causality in ("parameter",):
-            v["initial"] = "exact"
-        if v["initial"] is None and causality == "output":
-            v["initial"] = "calculated"
-        if v["initial"] is None and causality == "calculatedParameter":
-            v["initial"] = "calculated"
+        if v["initial"] is None:
+            v["initial"] = default_initial(causality, variability, v["start"] is not None)
         variables.append(v)
     return variables
 
@@ -119,26 +128,8 @@ def check_names(variables, source):
     return arrays
 
 
-def check_structure(root, variables, source):
-    structure = root.find("ModelStructure")
-    if structure is None:
-        fail(f"{source}: no <ModelStructure>")
-
-    def listed(tag):
-        element = structure.find(tag)
-        return [] if element is None else [int(u.get("index")) for u in element.findall("Unknown")]
-
-    outputs = [v["index"] for v in variables if v["causality"] == "output"]
-    if listed("Outputs") != outputs:
-        fail(f"{source}: <Outputs> must list the outputs {outputs} in order")
-    initial = [v["index"] for v in variables
-               if (v["causality"] == "output" and v["initial"] in ("approx", "calculated"))
-               or v["causality"] == "calculatedParameter"]
-    if listed("InitialUnknowns") != initial:
-        fail(f"{source}: <InitialUnknowns> must list {initial} in order")
-
-
-def generate(xml_path, out_path):
+def read_model(xml_path):
+    """The checked description: (root, model identifier, variables in XML order, arrays)."""
     root = ET.parse(xml_path).getroot()
     source = xml_path
     if root.get("variableNamingConvention") != "structured":
@@ -146,10 +137,16 @@ def generate(xml_path, out_path):
     cs = root.find("CoSimulation")
     if cs is None:
         fail(f"{source}: no <CoSimulation> element")
-    model_id, guid = cs.get("modelIdentifier"), root.get("guid")
+    if root.find("ModelStructure") is not None:
+        fail(f"{source}: <ModelStructure> is generated from the variables; remove it")
     variables = read_variables(root, source)
     arrays = check_names(variables, source)
-    check_structure(root, variables, source)
+    return root, cs.get("modelIdentifier"), variables, arrays
+
+
+def generate(xml_path, out_path):
+    root, model_id, variables, arrays = read_model(xml_path)
+    guid = root.get("guid")
 
     by_vr = sorted(variables, key=lambda v: v["vr"])
     vr_count = by_vr[-1]["vr"] + 1
@@ -176,8 +173,9 @@ def generate(xml_path, out_path):
         number = "0.0" if v["type"] == "String" else c_number(v["type"], v["start"])
         lines.append(
             f"    {{{c_string(v['name'])}, {v['vr']}, VarType::{v['type']}, "
-            f"Causality::{CAUSALITY[v['causality']]}, Variability::{VARIABILITY[v['variability']]}, "
-            f"Initial::{INITIAL[v['initial']]}, {number}, {start_string}, "
+            f"Causality::{enumerator(v['causality'])}, "
+            f"Variability::{enumerator(v['variability'])}, "
+            f"Initial::{enumerator(v['initial'])}, {number}, {start_string}, "
             f"{c_bound(v['min'], '-')}, {c_bound(v['max'], '')}}},")
     lines += ["};", "", "inline constexpr int kIndexOfVr[] = {"]
     for i in range(0, vr_count, 16):

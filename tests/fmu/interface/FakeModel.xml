@@ -24,8 +24,4 @@
     <ScalarVariable name="time" valueReference="9" causality="independent"
       variability="continuous" description="time"><Real unit="s"/></ScalarVariable>
   </ModelVariables>
-  <ModelStructure>
-    <Outputs><Unknown index="7" dependencies=""/><Unknown index="8" dependencies=""/></Outputs>
-    <InitialUnknowns><Unknown index="7"/><Unknown index="8"/></InitialUnknowns>
-  </ModelStructure>
 </fmiModelDescription>

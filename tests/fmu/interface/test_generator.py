@@ -10,6 +10,7 @@ import pytest
 from conftest import SOURCE_DIR
 
 SCRIPT = SOURCE_DIR / "fmu" / "glue" / "generate_variables.py"
+PACKED = SOURCE_DIR / "fmu" / "glue" / "generate_model_description.py"
 
 
 def generate(xml_path, out_path):
@@ -41,7 +42,8 @@ BROKEN = {
     "no start": ('<Real unit="m" start="0"/>', '<Real unit="m"/>', "has no start value"),
     "gap": ('name="a[2]"', 'name="a[3]"', "without gaps"),
     "duplicate vr": ('valueReference="1"', 'valueReference="0"', "duplicate valueReference"),
-    "outputs": ('<Outputs><Unknown index="3"/></Outputs>', "<Outputs/>", "<Outputs>"),
+    "written structure": ("</ModelVariables>", "</ModelVariables><ModelStructure/>",
+                          "<ModelStructure> is generated"),
     "naming": ('variableNamingConvention="structured"', "", "structured"),
     "start outside range": ('unit="s" start="0"', 'unit="s" start="0" min="1" max="2"',
                             "outside [1.0, 2.0]"),
@@ -57,7 +59,6 @@ MINIMAL = """<?xml version="1.0"?>
     <ScalarVariable name="a[2]" valueReference="1" causality="input" description="input 2"><Real unit="s" start="0"/></ScalarVariable>
     <ScalarVariable name="y" valueReference="2" causality="output" description="output"><Real unit="1"/></ScalarVariable>
   </ModelVariables>
-  <ModelStructure><Outputs><Unknown index="3"/></Outputs><InitialUnknowns><Unknown index="3"/></InitialUnknowns></ModelStructure>
 </fmiModelDescription>
 """
 
@@ -85,3 +86,34 @@ def test_broken_descriptions_are_refused_with_the_reason(case, tmp_path):
     (tmp_path / "m.xml").write_text(MINIMAL.replace(old, new, 1))
     result = generate(tmp_path / "m.xml", tmp_path / "m.hpp")
     assert result.returncode != 0 and reason in result.stderr, result.stderr
+
+
+def test_packed_description_adds_index_comments_and_the_model_structure(tmp_path):
+    (tmp_path / "m.xml").write_text(MINIMAL.replace(
+        "</ModelVariables>",
+        '  <ScalarVariable name="n" valueReference="3" causality="calculatedParameter"'
+        ' variability="fixed" description="count"><Integer/></ScalarVariable>\n'
+        '    <ScalarVariable name="z" valueReference="4" causality="output" initial="exact"'
+        ' description="z"><Real unit="1" start="1"/></ScalarVariable>\n  </ModelVariables>'))
+    out = tmp_path / "packed.xml"
+    result = subprocess.run([sys.executable, str(PACKED), str(tmp_path / "m.xml"), str(out)],
+                            capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    text = out.read_text()
+    assert re.findall(r"<!-- (\d+) -->\s*<ScalarVariable name=\"([^\"]+)\"", text) == [
+        ("1", "a[1]"), ("2", "a[2]"), ("3", "y"), ("4", "n"), ("5", "z")]
+    structure = ET.fromstring(text).find("ModelStructure")
+    # Outputs: y and z (indices 3, 5) without direct feedthrough. Initial unknowns: the
+    # calculated output y and the calculated parameter n, not the exact output z.
+    assert [(u.get("index"), u.get("dependencies")) for u in structure.find("Outputs")] == [
+        ("3", ""), ("5", "")]
+    assert [u.get("index") for u in structure.find("InitialUnknowns")] == ["3", "4"]
+    assert all(u.get("dependencies") is None for u in structure.find("InitialUnknowns"))
+
+
+def test_packed_description_refuses_hand_written_index_comments(tmp_path):
+    (tmp_path / "m.xml").write_text(MINIMAL.replace("<ScalarVariable name=\"y\"",
+                                                    "<!-- 3 -->\n    <ScalarVariable name=\"y\""))
+    result = subprocess.run([sys.executable, str(PACKED), str(tmp_path / "m.xml"),
+                             str(tmp_path / "packed.xml")], capture_output=True, text=True)
+    assert result.returncode != 0 and "are generated; remove them" in result.stderr

@@ -3,6 +3,7 @@ and the NEEDED entries of every shared object (only base-system libraries or bun
 import json
 import re
 import subprocess
+import sys
 import xml.etree.ElementTree as ET
 import zipfile
 
@@ -10,6 +11,9 @@ import pytest
 from fmpy.validation import validate_fmu
 
 from conftest import DESIGNS, SOURCE_DIR, default_design, fmu_path
+
+sys.path.insert(0, str(SOURCE_DIR / "fmu" / "glue"))
+from generate_model_description import complete  # noqa: E402
 
 NAMES = ["DronePlant", "DroneController"]
 BASE_LIBRARIES = {"libc.so.6", "libm.so.6", "libstdc++.so.6", "libgcc_s.so.1", "libdl.so.2",
@@ -36,8 +40,9 @@ def test_archive_layout_and_resources(name):
         names = set(z.namelist())
         assert {"modelDescription.xml", f"binaries/linux64/{name}.so",
                 "resources/design.json", "documentation/index.html"} <= names
-        packaged = z.read("modelDescription.xml")
-        assert packaged == (SOURCE_DIR / "modelDescription" / f"{name}.xml").read_bytes()
+        packaged = z.read("modelDescription.xml").decode()
+        # The source plus what follows from it (index comments, <ModelStructure>).
+        assert packaged == complete(SOURCE_DIR / "modelDescription" / f"{name}.xml")
         assert json.loads(z.read("resources/design.json")) == json.loads(
             default_design().read_text())
         for design in DESIGNS.glob("*.json"):
