@@ -18,11 +18,7 @@ install(DIRECTORY include/aerowrench/design DESTINATION ${CMAKE_INSTALL_INCLUDED
 install(DIRECTORY designs DESTINATION ${CMAKE_INSTALL_DATADIR}/aerowrench)
 
 # Wrench sets (hyperplane shifting, required sets, margins, efficiencies): Eigen only.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/wrench/CMakeLists.txt)
-  add_subdirectory(wrench)
-endif()
+add_subdirectory(wrench)
 
 # The optimisers and the command-line tool (Ipopt, Clp) live in optimise/.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/optimise/CMakeLists.txt)
-  add_subdirectory(optimise)
-endif()
+add_subdirectory(optimise)

@@ -1,4 +1,4 @@
-# The ODE drone plant (issue 4): linked into DronePlant.fmu, not part of the installed package.
+# The ODE drone plant: linked into DronePlant.fmu, not part of the installed package.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 

@@ -1,4 +1,4 @@
-"""Parameter sweeps over the bundled master (issue 7): one or two swept parameters, several
+"""Parameter sweeps over the bundled master: one or two swept parameters, several
 seeds, cases run in parallel, each finished case saved so that a rerun skips it."""
 import concurrent.futures
 import itertools

@@ -10,7 +10,7 @@ add_executable(controller_tests
 )
 target_link_libraries(controller_tests PRIVATE aerowrench::controller aerowrench_allocation_counter
   GTest::gtest_main)
-target_compile_definitions(controller_tests PRIVATE AEROWRENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(controller_tests PRIVATE aerowrench_test_designs)
 # min_norm_qp_test.cpp checks the library's internal QP directly.
 target_include_directories(controller_tests PRIVATE ${PROJECT_SOURCE_DIR}/controller/src)
 gtest_discover_tests(controller_tests DISCOVERY_TIMEOUT 60)

@@ -3,6 +3,7 @@
 
 #include "aerowrench/design/allocation_matrix.hpp"
 #include "aerowrench/design/design.hpp"
+#include "reference_designs.hpp"
 
 #include <Eigen/Geometry>
 #include <random>
@@ -10,11 +11,8 @@
 
 namespace aerowrench::controller::test {
 
-inline Design load_design(const std::string& file) {
-  return read_design(std::string(AEROWRENCH_SOURCE_DIR) + "/design/designs/" + file);
-}
-inline Design tognon_n7() { return load_design("tognon_n7_paper.json"); }
-inline Design park_kim() { return load_design("park_kim_table1.json"); }
+inline Design tognon_n7() { return aerowrench::test::reference_design("tognon_n7_paper"); }
+inline Design park_kim() { return aerowrench::test::reference_design("park_kim_table1"); }
 
 // Tognon's etero-vectoring (d_i = 0.4 R_z(2 pi (i-1)/n) e1, k = 0.0192, c_i = (-1)^i) with seeded
 // random unit directions; the first seed giving an omniplus design is used.

@@ -1,5 +1,5 @@
 #include "aerowrench/design/design.hpp"
-#include "test_paths.hpp"
+#include "reference_designs.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -1,6 +1,6 @@
 // The checked-in reference designs against the papers' printed numbers.
 #include "aerowrench/design/allocation_matrix.hpp"
-#include "test_paths.hpp"
+#include "reference_designs.hpp"
 
 #include <gtest/gtest.h>
 

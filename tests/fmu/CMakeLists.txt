@@ -1,5 +1,3 @@
-foreach(part interface master systems bench stress conformance)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
+foreach(part interface master drone standalone systems bench stress conformance)
+  add_subdirectory(${part})
 endforeach()

@@ -10,5 +10,5 @@ add_executable(plant_tests
 )
 target_link_libraries(plant_tests PRIVATE aerowrench::plant aerowrench_allocation_counter GTest::gtest_main
   Threads::Threads)
-target_compile_definitions(plant_tests PRIVATE AEROWRENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(plant_tests PRIVATE aerowrench_test_designs)
 gtest_discover_tests(plant_tests DISCOVERY_TIMEOUT 60)

@@ -1,4 +1,4 @@
-// Wall, tool bar and force/torque sensor (issue 4 test 5).
+// Wall, tool bar and force/torque sensor.
 #include "aerowrench/plant/plant.hpp"
 #include "aerowrench/plant/wall_contact.hpp"
 #include "plant_test_support.hpp"

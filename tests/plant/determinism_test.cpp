@@ -1,5 +1,4 @@
-// Determinism, independent plants in one process and on several threads, state snapshots
-// (issue 4 test 7).
+// Determinism, independent plants in one process and on several threads, state snapshots.
 #include "aerowrench/plant/plant.hpp"
 #include "plant_test_support.hpp"
 

@@ -1,4 +1,4 @@
-// Random generator, measurement noise and F/T sensor (issue 4 test 6).
+// Random generator, measurement noise and F/T sensor.
 #include "aerowrench/plant/ft_sensor.hpp"
 #include "aerowrench/plant/measurement_noise.hpp"
 #include "aerowrench/plant/plant.hpp"

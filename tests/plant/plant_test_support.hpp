@@ -3,15 +3,12 @@
 
 #include "aerowrench/design/allocation_matrix.hpp"
 #include "aerowrench/design/design.hpp"
+#include "reference_designs.hpp"
 
 #include <Eigen/Dense>
 #include <string>
 
 namespace aerowrench::test {
-
-inline Design reference_design(const std::string& name) {
-  return read_design(std::string(AEROWRENCH_SOURCE_DIR) + "/design/designs/" + name + ".json");
-}
 
 // The design's printed hover thrust corrected by least squares so that F u = [0, 0, m g, 0, 0, 0]
 // to rounding (the files print 4 decimals, which would leave a 1e-4 N residual force).

@@ -1,4 +1,4 @@
-// Rigid body: free fall, torque-free spin, hover, F(design) columns, disturbance (issue 4 tests 1-3).
+// Rigid body: free fall, torque-free spin, hover, F(design) columns, disturbance.
 #include "aerowrench/plant/plant.hpp"
 #include "plant_test_support.hpp"
 

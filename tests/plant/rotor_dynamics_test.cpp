@@ -1,4 +1,4 @@
-// Rotor dynamics: first-order lag, transport delay, thrust limits, rotor speed (issue 4 test 4).
+// Rotor dynamics: first-order lag, transport delay, thrust limits, rotor speed.
 #include "aerowrench/plant/plant.hpp"
 #include "aerowrench/plant/rotor_dynamics.hpp"
 #include "plant_test_support.hpp"

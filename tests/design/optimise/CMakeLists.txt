@@ -1,8 +1,8 @@
 add_executable(design_optimise_tests optimise_test.cpp tognon_test.cpp config_limits_test.cpp
   parallel_multistart_test.cpp)
-target_link_libraries(design_optimise_tests PRIVATE aerowrench::optimise GTest::gtest_main)
-target_include_directories(design_optimise_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_compile_definitions(design_optimise_tests PRIVATE AEROWRENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+target_link_libraries(design_optimise_tests PRIVATE aerowrench::optimise aerowrench_test_designs
+  GTest::gtest_main)
+target_compile_definitions(design_optimise_tests PRIVATE
   AEROWRENCH_DESIGN_TOOL="$<TARGET_FILE:aerowrench-design>")
 add_dependencies(design_optimise_tests aerowrench-design)
 gtest_discover_tests(design_optimise_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

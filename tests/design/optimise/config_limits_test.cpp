@@ -1,6 +1,6 @@
 // Config files that once crashed the reader (fuzzing, tests/fuzz/corpus/fuzz_design_config/).
 #include "aerowrench/optimise/config.hpp"
-#include "test_paths.hpp"
+#include "reference_designs.hpp"
 
 #include <gtest/gtest.h>
 

@@ -9,7 +9,7 @@
 #include "aerowrench/optimise/park_kim.hpp"
 #include "aerowrench/optimise/park_kim_nlp.hpp"
 #include "park_kim_test_config.hpp"
-#include "test_paths.hpp"
+#include "reference_designs.hpp"
 
 #include <Eigen/LU>
 #include <coin/IpReturnCodes.hpp>

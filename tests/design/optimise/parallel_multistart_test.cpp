@@ -7,7 +7,7 @@
 #include "aerowrench/optimise/park_kim_replay.hpp"
 #include "aerowrench/optimise/restart_table.hpp"
 #include "park_kim_test_config.hpp"
-#include "test_paths.hpp"
+#include "reference_designs.hpp"
 
 #include <coin/IpReturnCodes.hpp>
 #include <gtest/gtest.h>

@@ -2,7 +2,7 @@
 #pragma once
 
 #include "aerowrench/optimise/config.hpp"
-#include "test_paths.hpp"
+#include "reference_designs.hpp"
 
 inline aerowrench::optimise::ParkKimConfig table1_config() {
   const std::string path = source_path("design/configs/park_kim_table1.json");

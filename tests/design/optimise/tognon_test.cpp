@@ -3,7 +3,7 @@
 #include "aerowrench/optimise/config.hpp"
 #include "aerowrench/optimise/tognon.hpp"
 #include "aerowrench/optimise/tognon_nlp.hpp"
-#include "test_paths.hpp"
+#include "reference_designs.hpp"
 
 #include <gtest/gtest.h>
 #include <cstdio>

@@ -1,5 +1,5 @@
 add_executable(design_wrench_tests wrench_sets_test.cpp)
-target_link_libraries(design_wrench_tests PRIVATE aerowrench::wrench_sets GTest::gtest_main)
+target_link_libraries(design_wrench_tests PRIVATE aerowrench::wrench_sets aerowrench_test_designs
+  GTest::gtest_main)
 target_include_directories(design_wrench_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_compile_definitions(design_wrench_tests PRIVATE AEROWRENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(design_wrench_tests DISCOVERY_TIMEOUT 60)

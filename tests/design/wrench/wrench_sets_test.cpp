@@ -4,7 +4,7 @@
 #include "aerowrench/design/force_efficiency.hpp"
 #include "aerowrench/design/required_wrench.hpp"
 #include "aerowrench/design/wrench_set.hpp"
-#include "test_paths.hpp"
+#include "reference_designs.hpp"
 
 #include <Eigen/LU>
 #include <gtest/gtest.h>

@@ -1,14 +1,10 @@
 # The monolithic loop (fmu/bench): its parameter mapping and columns, its runs against the
 # bundled master, and pk_contact in FMPy.
-if(NOT TARGET aerowrench-monolithic OR NOT TARGET aerowrench-cosim OR NOT TARGET aerowrench_systems)
-  return()
-endif()
 add_executable(monolithic_unit_tests monolithic_unit_test.cpp)
 target_link_libraries(monolithic_unit_tests PRIVATE aerowrench_monolithic aerowrench_test_support GTest::gtest_main)
-target_compile_definitions(monolithic_unit_tests PRIVATE AEROWRENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(monolithic_unit_tests PRIVATE aerowrench_test_designs)
 gtest_discover_tests(monolithic_unit_tests TEST_PREFIX "bench." PROPERTIES TIMEOUT 60)
 
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(aw_bench_env
   "AW_COSIM=$<TARGET_FILE:aerowrench-cosim>;AW_MONOLITHIC=$<TARGET_FILE:aerowrench-monolithic>;AEROWRENCH_BUILD_DIR=${PROJECT_BINARY_DIR};AEROWRENCH_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 add_test(NAME bench.monolithic_pytest

@@ -1,9 +1,6 @@
 # FMI 2.0 conformance of the built FMUs through their real .so, loaded by the master's loader:
 # the call-order matrix (under valgrind when it is there), the footnotes of fmi2SetXXX and
 # fmi2Reset reruns.
-if(NOT TARGET DronePlant_fmu OR NOT TARGET DroneController_fmu OR NOT TARGET aerowrench_cosim)
-  return()
-endif()
 add_executable(fmu_conformance_test built_fmu.cpp state_machine.cpp call_order_test.cpp
   settable_test.cpp reset_test.cpp)
 target_link_libraries(fmu_conformance_test PRIVATE aerowrench_cosim GTest::gtest_main)

@@ -2,6 +2,7 @@
 through FMPy's FMU2Slave with a logger that records every message, and couple two FMUs."""
 import os
 import pathlib
+import sys
 
 import pytest
 from fmpy import extract, read_model_description
@@ -11,13 +12,8 @@ from fmpy import calloc, free
 
 BUILD_DIR = pathlib.Path(os.environ.get("AEROWRENCH_BUILD_DIR", "/work/main/build"))
 SOURCE_DIR = pathlib.Path(__file__).resolve().parents[3]
-DESIGNS = SOURCE_DIR / "design" / "designs"
-
-
-def default_design():
-    """The design the build packs as resources/design.json (fmu/glue/CMakeLists.txt)."""
-    optimised = DESIGNS / "park_kim_optimised.json"
-    return optimised if optimised.exists() else DESIGNS / "park_kim_table1.json"
+sys.path.insert(0, str(SOURCE_DIR / "tests" / "support"))
+from reference_designs import DESIGNS, default_design, design  # noqa: E402, F401
 
 
 def fmu_path(name):

@@ -6,11 +6,7 @@ import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
-from conftest import DESIGNS, CoSimulation, default_design, fmu_path
-
-
-def design(name):
-    return json.loads((DESIGNS / name).read_text())
+from conftest import DESIGNS, CoSimulation, default_design, design, fmu_path
 
 
 def allocation_matrix(d):

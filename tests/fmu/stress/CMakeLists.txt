@@ -1,7 +1,4 @@
 # Stress of the built FMUs through their real .so, under valgrind when it is there.
-if(NOT TARGET DronePlant_fmu OR NOT TARGET DroneController_fmu OR NOT TARGET aerowrench_cosim)
-  return()
-endif()
 add_executable(fmu_stress_test fmu_stress_test.cpp)
 target_link_libraries(fmu_stress_test PRIVATE aerowrench_cosim)
 find_program(VALGRIND valgrind)

@@ -1,5 +1,5 @@
 """A run that blows up, or cannot start, ends with fmi2Error and the FMU's message, the master
-exits non-zero, and its CSV holds every row up to the last good step (issue 8)."""
+exits non-zero, and its CSV holds every row up to the last good step."""
 import os
 import re
 import subprocess

@@ -1,5 +1,5 @@
 """scripts/sweep on a built system: deterministic, resumable, and a diverging case is recorded
-without losing the others (issue 7)."""
+without losing the others."""
 import csv
 import json
 import os

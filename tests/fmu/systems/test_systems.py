@@ -1,4 +1,4 @@
-"""The papers' scenarios run by the bundled master on the built .ssp systems (issue 6)."""
+"""The papers' scenarios run by the bundled master on the built .ssp systems."""
 import json
 import math
 import os
@@ -15,14 +15,12 @@ COSIM = BUILD / "fmu/master/aerowrench-cosim"
 SYSTEMS = BUILD / "systems"
 sys.path.insert(0, str(SOURCE / "scripts"))
 sys.path.insert(0, str(SOURCE / "fmu/systems"))
+sys.path.insert(0, str(SOURCE / "tests/support"))
 from aerowrench_py import metrics  # noqa: E402
 import generate_ssd  # noqa: E402
+from reference_designs import design  # noqa: E402
 
 NAMES = ["pk_contact", "pk_contact_isotropic", "tf_tracking", "tf_tracking_nonoptimised"]
-
-
-def design(name):
-    return json.loads((SOURCE / "design/designs" / name).read_text())
 
 
 def run(system, tmp_path, *args):

@@ -1,4 +1,4 @@
-// Parameters of the ODE drone plant (issue 4). All const after construction; SI units.
+// Parameters of the ODE drone plant. All const after construction; SI units.
 #pragma once
 
 #include "aerowrench/design/allocation_matrix.hpp"

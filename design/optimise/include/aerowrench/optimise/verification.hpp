@@ -1,4 +1,4 @@
-// Independent verification of a returned design (issue 3): rank check and RW_total inside AW
+// Independent verification of a returned design: rank check and RW_total inside AW
 // by a linear program at the contact points and a dense sample of the F_h ball.
 #pragma once
 
