@@ -17,7 +17,7 @@ within a step (dependencies=""); an initial unknown may depend on every known (n
 import re
 import sys
 
-from generate_variables import read_model
+from generate_variables import read_model, write_if_changed
 
 SCALAR = re.compile(r"^([ \t]*)<ScalarVariable\b", re.MULTILINE)
 
@@ -61,19 +61,7 @@ def complete(source_path):
     return text[:end] + model_structure(variables, indent) + text[end:]
 
 
-def main(source_path, out_path):
-    text = complete(source_path)
-    try:
-        with open(out_path) as f:
-            if f.read() == text:
-                return
-    except OSError:
-        pass
-    with open(out_path, "w") as f:
-        f.write(text)
-
-
 if __name__ == "__main__":
     if len(sys.argv) != 3:
         sys.exit(__doc__)
-    main(*sys.argv[1:])
+    write_if_changed(sys.argv[2], complete(sys.argv[1]))

@@ -184,14 +184,18 @@ def generate(xml_path, out_path):
               "inline constexpr ModelInfo kModelInfo = {",
               f"    {c_string(model_id)}, {c_string(guid)}, kVariables, {len(by_vr)}, kIndexOfVr, {vr_count}}};",
               "", f"}}  // namespace aerowrench::fmu::{model_id}", ""]
-    text = "\n".join(lines)
+    write_if_changed(out_path, "\n".join(lines))
+
+
+def write_if_changed(path, text):
+    """Writes `text` unless the file holds it already (the build then rebuilds nothing)."""
     try:
-        with open(out_path) as f:
+        with open(path) as f:
             if f.read() == text:
                 return
     except OSError:
         pass
-    with open(out_path, "w") as f:
+    with open(path, "w") as f:
         f.write(text)
 
 
