@@ -20,6 +20,7 @@ inline constexpr Causality kCausalities[] = {Causality::Parameter, Causality::Ca
 inline constexpr Variability kVariabilities[] = {Variability::Constant, Variability::Fixed,
                                                  Variability::Tunable, Variability::Discrete,
                                                  Variability::Continuous};
+// The values of the initial attribute (Initial::None is its absence).
 inline constexpr Initial kInitials[] = {Initial::Exact, Initial::Approx, Initial::Calculated};
 
 // The element name (Real, Integer, ...) and the attribute values, as in the XML schema.
