@@ -1,3 +1,3 @@
-foreach(part interface master drone standalone systems bench stress conformance)
+foreach(part fmi2 interface master drone standalone systems bench stress conformance)
   add_subdirectory(${part})
 endforeach()
