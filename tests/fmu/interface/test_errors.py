@@ -10,7 +10,8 @@ import pytest
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave, fmi2CoSimulation
 
-from conftest import DESIGNS, Messages, Unit, default_design, make_callbacks
+from conftest import Messages, Unit, default_design, make_callbacks
+from conftest import design as reference_design
 
 FMI2_ERROR = 3
 
@@ -45,7 +46,7 @@ def test_non_finite_input_is_refused_naming_the_variable(name, tmp_path):
 
 
 def write_design_copy(directory, mutate):
-    design = json.loads((DESIGNS / "tognon_n7_paper.json").read_text())
+    design = reference_design("tognon_n7_paper.json")
     mutate(design)
     path = directory / "design.json"
     path.write_text(json.dumps(design))
