@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 using namespace aerowrench::cosim;
@@ -56,4 +58,53 @@ TEST(MasterOptions, DefaultsAndErrors) {
   EXPECT_THROW(parse({"a.ssp", "--set", "nodot=1"}), std::invalid_argument);
   EXPECT_THROW(parse({"a.ssp", "--lcm-rate", "0"}), std::invalid_argument);
   EXPECT_THROW(parse({"a.ssp", "--bogus"}), std::invalid_argument);
+}
+
+namespace {
+
+// A telemetry plug-in that records the value its option was given.
+class RecordingExtension : public TelemetryExtension {
+ public:
+  explicit RecordingExtension(std::string value) : value(std::move(value)) {}
+  void bind(const VariableLookup&) override {}
+  void publish(lcm_t*, const std::string&, double) override {}
+  std::string value;
+};
+
+const std::vector<TelemetryPlugin> kPlugins = {
+    {"--lcm-extra", "COMPONENT", "publish an extra message\nfrom COMPONENT",
+     [](const std::string& value) -> std::shared_ptr<TelemetryExtension> {
+       if (value.empty()) throw std::invalid_argument("--lcm-extra needs a component");
+       return std::make_shared<RecordingExtension>(value);
+     }}};
+
+std::optional<MasterOptions> parse_with_plugins(std::vector<const char*> args) {
+  args.insert(args.begin(), "aerowrench-cosim");
+  return parse_command_line(static_cast<int>(args.size()), args.data(), kPlugins);
+}
+
+}  // namespace
+
+TEST(MasterOptions, PluginOptionsMakeTheirExtensionsAndNeedLcm) {
+  const auto o = parse_with_plugins({"sys.ssp", "--lcm", "memq://", "--lcm-extra", "a",
+                                     "--lcm-extra", "b"});
+  ASSERT_TRUE(o);
+  ASSERT_EQ(o->telemetry.size(), 2u);
+  EXPECT_EQ(o->telemetry[0].option, "--lcm-extra");
+  EXPECT_EQ(dynamic_cast<RecordingExtension&>(*o->telemetry[1].extension).value, "b");
+  try {
+    parse_with_plugins({"sys.ssp", "--lcm-extra", "a"});
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "--lcm-extra needs --lcm");
+  }
+  EXPECT_THROW(parse_with_plugins({"sys.ssp", "--lcm", "memq://", "--lcm-extra", ""}),
+               std::invalid_argument);
+  EXPECT_THROW(parse({"sys.ssp", "--lcm-extra", "a"}), std::invalid_argument);  // not offered
+  const std::string text = usage(kPlugins);
+  EXPECT_NE(text.find("  --lcm-extra COMPONENT    publish an extra message\n"
+                      "                           from COMPONENT\n"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(usage().find("--lcm-extra"), std::string::npos);
 }
