@@ -14,8 +14,9 @@ void require_in_range(const Eigen::Ref<const Eigen::VectorXd>& value, const std:
     if (!std::isfinite(x) || x < lo || x > hi) {
       std::string range = "[" + std::to_string(lo) + ", " +
                           (std::isinf(hi) ? std::string("inf") : std::to_string(hi)) + "]";
-      throw ControllerError(name + "[" + std::to_string(i) + "] = " + std::to_string(x) +
-                            " must be finite and in " + range);
+      throw ControllerError(name + "[" + std::to_string(i) + "]",
+                            " = " + std::to_string(x) + " must be finite and in " + range,
+                            value.data() + i);
     }
   }
 }

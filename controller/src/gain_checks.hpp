@@ -6,7 +6,8 @@
 
 namespace aerowrench::controller {
 
-// Every entry finite and within [lo, hi]; ControllerError "<name>[i] ..." otherwise.
+// Every entry finite and within [lo, hi]; ControllerError "<name>[i] ..." pointing at the entry
+// otherwise (`value` must be the parameter itself, not a copy).
 void require_in_range(const Eigen::Ref<const Eigen::VectorXd>& value, const std::string& name,
                       double lo, double hi);
 void require_finite_vector(const Eigen::Ref<const Eigen::VectorXd>& value, const std::string& name);

@@ -11,16 +11,20 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-void require_finite(double value, const std::string& name) {
-  if (!std::isfinite(value)) throw ControllerError(name + " must be finite");
+// The checks point at the parameter (ControllerError::field): pass the parameter itself.
+void require_finite(const double& value, const std::string& name) {
+  if (!std::isfinite(value)) throw ControllerError(name, " must be finite", &value);
 }
-template <typename Derived>
-void require_finite(const Eigen::MatrixBase<Derived>& value, const std::string& name) {
-  if (!value.allFinite()) throw ControllerError(name + " must be finite");
+void require_finite(const Eigen::Ref<const Eigen::VectorXd>& value, const std::string& name) {
+  for (Eigen::Index i = 0; i < value.size(); ++i) {
+    if (!std::isfinite(value[i])) throw ControllerError(name, " must be finite", value.data() + i);
+  }
 }
 Eigen::Quaterniond checked_rotation(const Eigen::Quaterniond& q, const std::string& name) {
   require_finite(q.coeffs(), name);
-  if (q.norm() < 1e-6) throw ControllerError(name + " must be a non-zero quaternion");
+  if (q.norm() < 1e-6) {
+    throw ControllerError(name, " must be a non-zero quaternion", q.coeffs().data(), 4);
+  }
   return q.normalized();
 }
 
@@ -43,8 +47,14 @@ class ContactProfileReference final : public ReferenceGenerator {
   explicit ContactProfileReference(const ContactProfileParams& p) : params_(p) {
     require_finite(p.t_ramp_start_s, "reference.contact.t_ramp_start_s");
     require_finite(p.t_ramp_end_s, "reference.contact.t_ramp_end_s");
-    if (!(p.t_ramp_end_s > p.t_ramp_start_s))
-      throw ControllerError("reference.contact.t_ramp_end_s must be after t_ramp_start_s");
+    if (!(p.t_ramp_end_s > p.t_ramp_start_s)) {
+      throw ControllerError("reference.contact.t_ramp_end_s",
+                            " = " + std::to_string(p.t_ramp_end_s) +
+                                " s must be after the ramp start " +
+                                std::to_string(p.t_ramp_start_s) + " s",
+                            &p.t_ramp_end_s, 1, &p.t_ramp_start_s,
+                            "reference.contact.t_ramp_start_s");
+    }
     require_finite(p.final_contact_wrench, "reference.contact.final_contact_wrench");
     require_finite(p.p_W, "reference.contact.p_W");
     hold_.p_W = p.p_W;
@@ -66,7 +76,9 @@ class TognonTrajectoryReference final : public ReferenceGenerator {
  public:
   explicit TognonTrajectoryReference(const TognonTrajectoryParams& p) : params_(p) {
     require_finite(p.duration_s, "reference.tognon.duration_s");
-    if (!(p.duration_s > 0.0)) throw ControllerError("reference.tognon.duration_s must be > 0");
+    if (!(p.duration_s > 0.0)) {
+      throw ControllerError("reference.tognon.duration_s", " must be > 0", &p.duration_s);
+    }
     require_finite(p.p_start_W, "reference.tognon.p_start_W");
     require_finite(p.p_final_W, "reference.tognon.p_final_W");
     require_finite(p.azimuth_turns, "reference.tognon.azimuth_turns");

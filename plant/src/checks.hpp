@@ -1,4 +1,5 @@
-// Parameter checks shared by the plant's parts; each throws PlantError naming the parameter.
+// Parameter checks shared by the plant's parts; each throws PlantError naming the parameter and
+// pointing at the checked value (so `value` is the parameter itself, not a copy).
 #pragma once
 
 #include "aerowrench/plant/plant_params.hpp"
@@ -16,21 +17,26 @@ inline std::string number_text(double value) {
   return std::string(text, result.ptr);
 }
 
-inline void require_positive(double value, const std::string& name) {
+inline void require_positive(const double& value, const std::string& name) {
   if (!(std::isfinite(value) && value > 0.0)) {
-    throw PlantError(name + " = " + number_text(value) + " must be finite and positive");
+    throw PlantError(name, " = " + number_text(value) + " must be finite and positive", &value);
   }
 }
 
-inline void require_non_negative(double value, const std::string& name) {
+inline void require_non_negative(const double& value, const std::string& name) {
   if (!(std::isfinite(value) && value >= 0.0)) {
-    throw PlantError(name + " = " + number_text(value) + " must be finite and >= 0");
+    throw PlantError(name, " = " + number_text(value) + " must be finite and >= 0", &value);
   }
 }
 
+inline void require_finite(const double& value, const std::string& name) {
+  if (!std::isfinite(value)) throw PlantError(name, " must be finite", &value);
+}
+
+// Points at the first entry that is not finite.
 inline void require_finite(const Eigen::Ref<const Eigen::VectorXd>& value, const std::string& name) {
-  if (!value.allFinite()) {
-    throw PlantError(name + " must be finite");
+  for (Eigen::Index i = 0; i < value.size(); ++i) {
+    if (!std::isfinite(value[i])) throw PlantError(name, " must be finite", value.data() + i);
   }
 }
 

@@ -54,6 +54,7 @@ struct Plant::Impl {
   std::int64_t step_index = 0;
   PlantStatus status = PlantStatus::ok;
   std::string error_message;
+  Divergence divergence;
   ToolWrench last_tool;             // the last physics step's contact, for the outputs
   bool last_in_contact = false;
   double last_penetration_m = 0.0;
@@ -163,30 +164,39 @@ struct Plant::Impl {
     outputs.penetration_m = penetration_m;
   }
 
-  void fail(const std::string& message) {
+  // `limit` is the DivergenceLimits field exceeded, `name` its name (both null for a
+  // non-finite state).
+  void fail(const std::string& reason, double DivergenceLimits::*limit = nullptr,
+            const char* name = nullptr) {
     status = PlantStatus::diverged;
-    error_message = "plant diverged at t = " + number_text(step_index * step_s) + " s: " + message;
+    divergence = Divergence{step_index * step_s, reason, limit};
+    error_message = "plant diverged at t = " + number_text(divergence.t_s) + " s: " + reason +
+                    (name != nullptr ? std::string(" ") + name : std::string());
   }
 
   void check_divergence(double contact_force_N, double penetration_m) {
     const RigidBodyState s = true_state();
     const DivergenceLimits& limits = params.limits;
+    using L = DivergenceLimits;
     if (!(s.p_W.allFinite() && s.v_W.allFinite() && s.q_WB.coeffs().allFinite() &&
           s.omega_B.allFinite() && std::isfinite(contact_force_N))) {
       fail("the state is not finite (NaN or Inf)");
     } else if ((s.p_W - params.initial.p_W).norm() > limits.max_distance_m) {
-      fail("the body is far away: |p_W - p0| = " + number_text((s.p_W - params.initial.p_W).norm()) +
-           " m > limits.max_distance_m");
+      fail("the body is far away: |p_W - p0| = " +
+               number_text((s.p_W - params.initial.p_W).norm()) + " m >",
+           &L::max_distance_m, "limits.max_distance_m");
     } else if (s.v_W.norm() > limits.max_speed_mps) {
-      fail("|v_W| = " + number_text(s.v_W.norm()) + " m/s > limits.max_speed_mps");
+      fail("|v_W| = " + number_text(s.v_W.norm()) + " m/s >", &L::max_speed_mps,
+           "limits.max_speed_mps");
     } else if (s.omega_B.norm() > limits.max_angular_speed_radps) {
-      fail("|omega| = " + number_text(s.omega_B.norm()) + " rad/s > limits.max_angular_speed_radps");
+      fail("|omega| = " + number_text(s.omega_B.norm()) + " rad/s >",
+           &L::max_angular_speed_radps, "limits.max_angular_speed_radps");
     } else if (contact_force_N > limits.max_contact_force_N) {
-      fail("contact explosion: contact force " + number_text(contact_force_N) +
-           " N > limits.max_contact_force_N");
+      fail("contact explosion: contact force " + number_text(contact_force_N) + " N >",
+           &L::max_contact_force_N, "limits.max_contact_force_N");
     } else if (penetration_m > limits.max_penetration_m) {
-      fail("contact explosion: tool tip penetration " + number_text(penetration_m) +
-           " m > limits.max_penetration_m");
+      fail("contact explosion: tool tip penetration " + number_text(penetration_m) + " m >",
+           &L::max_penetration_m, "limits.max_penetration_m");
     }
   }
 
@@ -289,6 +299,11 @@ PlantStatus Plant::advance_to(double t_s) {
 double Plant::time() const { return impl_->step_index * impl_->step_s; }
 PlantStatus Plant::status() const { return impl_->status; }
 const std::string& Plant::error_message() const { return impl_->error_message; }
+const Divergence& Plant::divergence() const { return impl_->divergence; }
+const double* Plant::exceeded_limit() const {
+  const Divergence& d = impl_->divergence;
+  return d.limit != nullptr ? &(impl_->params.limits.*d.limit) : nullptr;
+}
 const PlantOutputs& Plant::outputs() const { return impl_->outputs; }
 int Plant::rotor_count() const { return impl_->design.rotor_count(); }
 double Plant::motor_delay_s() const { return impl_->rotors.delay_s(); }
@@ -310,6 +325,7 @@ PlantState Plant::save_state() const {
   s.disturbance = p.disturbance;
   s.status = p.status;
   s.error_message = p.error_message;
+  s.divergence = p.divergence;
   s.outputs = p.outputs;
   return s;
 }
@@ -337,6 +353,7 @@ void Plant::restore_state(const PlantState& s) {
   p.disturbance = s.disturbance;
   p.status = s.status;
   p.error_message = s.error_message;
+  p.divergence = s.divergence;
   p.outputs = s.outputs;
   p.last_tool.force_B_N = s.outputs.ft_true_force_B_N;
   p.last_tool.torque_B_Nm = s.outputs.ft_true_torque_B_Nm;

@@ -18,9 +18,10 @@ void validate_plant_params(const Design& design, const PlantParams& params) {
   require_finite(initial.omega_B, "initial.omega_B");
   require_finite(initial.q_WB.coeffs(), "initial.q_WB");
   if (!(initial.q_WB.norm() > 1e-9)) {
-    throw PlantError("initial.q_WB must be a non-zero quaternion");
+    throw PlantError("initial.q_WB", " must be a non-zero quaternion", initial.q_WB.coeffs().data(), 4);
   }
   require_finite(initial.thrust_N, "initial.thrust_N");
+  check_rotor_timing(params.physics_step_s, params.motor_time_constant_s, params.motor_delay_s);
   const RotorVector initial_thrust_N =
       initial.thrust_N.size() > 0 ? initial.thrust_N : RotorVector::Zero(design.rotor_count());
   const RotorDynamics rotors(design, params.physics_step_s, params.motor_time_constant_s,
@@ -30,9 +31,8 @@ void validate_plant_params(const Design& design, const PlantParams& params) {
 
   require_finite(params.disturbance.force_W_N, "disturbance.force_W_N");
   require_finite(params.disturbance.point_B_m, "disturbance.point_B_m");
-  if (!(std::isfinite(params.disturbance.start_s) && std::isfinite(params.disturbance.end_s))) {
-    throw PlantError("disturbance.start_s and disturbance.end_s must be finite");
-  }
+  require_finite(params.disturbance.start_s, "disturbance.start_s");
+  require_finite(params.disturbance.end_s, "disturbance.end_s");
   const DivergenceLimits& limits = params.limits;
   require_positive(limits.max_distance_m, "limits.max_distance_m");
   require_positive(limits.max_speed_mps, "limits.max_speed_mps");
@@ -51,8 +51,11 @@ void validate_plant_params(const Design& design, const PlantParams& params) {
           initial.p_W + initial.q_WB.normalized() * params.tool.tip_offset_B_m;
       const double gap_m = wall.signed_distance_m(tip_W) - params.tool.tip_radius_m;
       if (gap_m < 0.0) {
-        throw PlantError("tool.tip_offset_B_m: the tool tip starts inside the wall (penetration " +
-                         number_text(-gap_m) + " m; see wall.distance_m)");
+        throw PlantError("tool.tip_offset_B_m",
+                         ": the tool tip starts inside the wall (penetration " +
+                             number_text(-gap_m) + " m)",
+                         params.tool.tip_offset_B_m.data(), 3, &params.wall.distance_m,
+                         "wall.distance_m");
       }
     }
   }

@@ -7,16 +7,21 @@
 
 namespace aerowrench {
 
-RotorDynamics::RotorDynamics(const Design& design, double physics_step_s, double time_constant_s,
-                             double delay_s, const RotorVector& initial_thrust_N)
-    : step_s_(physics_step_s) {
+void check_rotor_timing(const double& physics_step_s, const double& time_constant_s,
+                        const double& delay_s) {
   require_positive(physics_step_s, "physics_step_s");
   require_non_negative(time_constant_s, "motor_time_constant_s");
   require_non_negative(delay_s, "motor_delay_s");
-  if (delay_s > kMaxMotorDelay_s) {
-    throw PlantError("motor_delay_s = " + number_text(delay_s) + " exceeds " +
-                     number_text(kMaxMotorDelay_s) + " s");
+  if (delay_s > RotorDynamics::kMaxMotorDelay_s) {
+    throw PlantError("motor_delay_s", " = " + number_text(delay_s) + " exceeds " +
+                     number_text(RotorDynamics::kMaxMotorDelay_s) + " s", &delay_s);
   }
+}
+
+RotorDynamics::RotorDynamics(const Design& design, double physics_step_s, double time_constant_s,
+                             double delay_s, const RotorVector& initial_thrust_N)
+    : step_s_(physics_step_s) {
+  check_rotor_timing(physics_step_s, time_constant_s, delay_s);
   const int n = design.rotor_count();
   if (initial_thrust_N.size() != n) {
     throw PlantError("initial.thrust_N has " + std::to_string(initial_thrust_N.size()) +

@@ -38,6 +38,15 @@ struct PlantOutputs {
   double penetration_m = 0.0;          // tip depth into the wall in the last physics step
 };
 
+// Why the plant diverged, at plant time t_s: `reason` says what left its bounds and `limit` is
+// the DivergenceLimits field it exceeded (nullptr when the state became non-finite).
+// Plant::error_message() says the same in one sentence, naming the field.
+struct Divergence {
+  double t_s = 0.0;
+  std::string reason;
+  double DivergenceLimits::*limit = nullptr;
+};
+
 // Everything needed to resume bit for bit (for fmi2GetFMUstate / fmi2SetFMUstate).
 struct PlantState {
   std::int64_t step_index = 0;
@@ -52,6 +61,7 @@ struct PlantState {
   DisturbanceParams disturbance;
   PlantStatus status = PlantStatus::ok;
   std::string error_message;
+  Divergence divergence;
   PlantOutputs outputs;
 };
 
@@ -80,6 +90,9 @@ class Plant {
   double time() const;                 // step_index * physics_step_s
   PlantStatus status() const;
   const std::string& error_message() const;
+  const Divergence& divergence() const;
+  // The limit the state exceeded (inside params().limits), nullptr if none.
+  const double* exceeded_limit() const;
   const PlantOutputs& outputs() const;
   int rotor_count() const;
   double motor_delay_s() const;        // the delay actually applied (whole physics steps)

@@ -16,6 +16,12 @@ struct RotorDynamicsState {
   RotorVector thrust_N;            // lag state at the current time (within the limits)
 };
 
+// The checks of RotorDynamics' timing arguments (step > 0, tau >= 0, 0 <= delay <= 10 s): throws
+// PlantError naming the parameter and pointing at the argument, so pass the parameters
+// themselves (validate_plant_params passes PlantParams' fields).
+void check_rotor_timing(const double& physics_step_s, const double& time_constant_s,
+                        const double& delay_s);
+
 class RotorDynamics {
  public:
   // Throws PlantError for tau < 0, delay < 0, step <= 0. initial_thrust_N sizes n and fills the
