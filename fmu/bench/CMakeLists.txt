@@ -1,19 +1,15 @@
-# aerowrench-monolithic: the DronePlant + DroneController systems run by calling the plant and
-# controller libraries directly in one process, the reference of scripts/bench (issue 6, Speed).
-# Reuses the master's SSP, model-description and CSV code so that both read the same system
-# and write the same text.
-if(NOT TARGET aerowrench_cosim OR NOT TARGET aerowrench::plant OR NOT TARGET aerowrench::controller
-   OR NOT TARGET aerowrench::fmu_design)
+# aerowrench-monolithic: a system of DronePlant and DroneController components run in one
+# process through the FMUs' own models (no FMI), the reference of scripts/bench. Reuses the
+# master's SSP, model-description and CSV code so that both read the same system and write
+# the same text.
+if(NOT TARGET aerowrench_cosim OR NOT TARGET aerowrench_drone_plant_model
+   OR NOT TARGET aerowrench_drone_controller_model)
   message(STATUS "no master, plant or controller: no aerowrench-monolithic")
   return()
 endif()
-add_library(aerowrench_monolithic STATIC
-  src/monolithic_loop.cpp
-  src/library_parameters.cpp
-  src/output_columns.cpp
-  src/parameter_values.cpp)
+add_library(aerowrench_monolithic STATIC src/monolithic_loop.cpp)
 target_include_directories(aerowrench_monolithic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(aerowrench_monolithic PUBLIC
-  aerowrench_cosim aerowrench::plant aerowrench::controller aerowrench::fmu_design)
+  aerowrench_cosim aerowrench_drone_plant_model aerowrench_drone_controller_model)
 add_executable(aerowrench-monolithic src/main.cpp)
 target_link_libraries(aerowrench-monolithic PRIVATE aerowrench_monolithic)

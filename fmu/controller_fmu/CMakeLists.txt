@@ -1,11 +1,21 @@
-# DroneController.fmu: the thin adapter between the FMI glue and aerowrench::controller.
+# DroneController.fmu: the thin adapter between the FMI glue and aerowrench::controller. The
+# model (its binding tables and the adapter) is a library of its own, so that the in-process
+# benchmark host (fmu/bench) runs the same code; the FMU adds the glue's entry points.
 if(NOT TARGET aerowrench::controller)
   message(STATUS "aerowrench::controller is not available: DroneController.fmu is not built")
   return()
 endif()
 aerowrench_add_fmu(DroneController
   XML ${PROJECT_SOURCE_DIR}/modelDescription/DroneController.xml
-  SOURCES src/controller_model.cpp src/controller_parameters.cpp src/controller_io.cpp
-  LIBRARIES aerowrench::controller aerowrench::fmu_design
+  SOURCES src/fmu_entry.cpp
+  LIBRARIES aerowrench_drone_controller_model
   DESIGNS ${AEROWRENCH_FMU_DESIGNS}
   DEFAULT_DESIGNS ${AEROWRENCH_FMU_DEFAULT_DESIGNS})
+add_library(aerowrench_drone_controller_model STATIC src/controller_binding.cpp
+  src/controller_model.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/DroneController_variables.hpp)
+target_include_directories(aerowrench_drone_controller_model
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(aerowrench_drone_controller_model
+  PUBLIC aerowrench_fmu_glue_core aerowrench::controller aerowrench::fmu_design)
+set_target_properties(aerowrench_drone_controller_model PROPERTIES
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

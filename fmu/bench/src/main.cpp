@@ -1,5 +1,5 @@
-// aerowrench-monolithic: runs a DronePlant + DroneController system (pk_contact) by calling the
-// plant and controller libraries directly, the reference loop of scripts/bench (issue 6, Speed).
+// aerowrench-monolithic: runs a DronePlant + DroneController system (pk_contact) through the
+// FMUs' own models in one process, without FMI: the reference loop of scripts/bench.
 #include "csv_writer.hpp"
 #include "monolithic_loop.hpp"
 

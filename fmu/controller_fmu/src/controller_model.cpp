@@ -1,4 +1,4 @@
-// DroneController adapter: value references <-> aerowrench::controller::FlightController.
+// DroneController adapter: the controller_binding.hpp tables <-> FlightController.
 // One control step per communication step, on the inputs at its start: the command computed
 // in doStep(t, h) from the sensors at t is the output from t + h on. fmi2ExitInitializationMode
 // computes the first command (dt = 0, integrators hold) so that a master has one at t0.
@@ -9,11 +9,10 @@
 
 #include "DroneController_variables.hpp"
 #include "aerowrench/fmu/design_parameter.hpp"
-#include "aerowrench/fmu/model.hpp"
-#include "controller_io.hpp"
-#include "controller_parameters.hpp"
+#include "controller_binding.hpp"
+#include "drone_controller.hpp"
 
-namespace aerowrench::fmu {
+namespace aerowrench::fmu::drone_controller {
 
 namespace {
 
@@ -27,25 +26,19 @@ class ControllerModel final : public Model {
   }
 
   void initialize(ValueStore& values, double start_time) override {
-    io_.reset();
     controller_.reset();
     const Design& design = designs_.load(values.string(vr::design), resource_dir_);
-    params_ = controller_params(values);
+    controller::FlightControllerParams params;
+    parameters().read(values, params);
     logger_.log(fmi2OK, LogCategory::Events,
                 design_summary(values.string(vr::design), resource_dir_, design) + ", controller " +
                     values.string(vr::controller) + ", allocator " + values.string(vr::allocator) +
                     ", reference " + values.string(vr::reference));
-    controller_.emplace(design, params_);
-    io_.emplace(controller_->rotor_count());
+    rethrow_named<controller::ControllerError>(parameters(), params,
+                                               [&] { controller_.emplace(design, params); });
     values.set_integer(vr::rotor_count, controller_->rotor_count());
     step(values, start_time, 0.0);
   }
-
-  // The first command again, from the new sensor values (the controller step at t0 with
-  // dt = 0 holds the integrators).
-  void inputs_changed(ValueStore& values, double start_time) override { step(values, start_time, 0.0); }
-
-  const OutputTable* outputs() const override { return &io_->command_table(); }
 
   void do_step(ValueStore& values, double t, double h) override { step(values, t, h); }
 
@@ -63,24 +56,23 @@ class ControllerModel final : public Model {
 
  private:
   void step(ValueStore& values, double t, double dt) {
-    const ControllerInputs& in = io_->read_inputs(values);
-    io_->write_command(values, controller_->step(t, dt, in.sensors, in.external));
+    inputs().read(values, inputs_);
+    outputs().write(controller_->step(t, dt, inputs_.sensors, inputs_.external), values);
   }
 
   std::string resource_dir_;
   const Logger& logger_;
   DesignCache designs_;
-  controller::FlightControllerParams params_;
   std::optional<controller::FlightController> controller_;
-  std::optional<ControllerIo> io_;
+  ControllerInputs inputs_;
 };
 
 }  // namespace
 
-const ModelInfo& model_info() { return DroneController::kModelInfo; }
+const ModelInfo& info() { return DroneController::kModelInfo; }
 
-std::unique_ptr<Model> create_model(const ModelContext& context) {
+std::unique_ptr<Model> make_model(const ModelContext& context) {
   return std::make_unique<ControllerModel>(context);
 }
 
-}  // namespace aerowrench::fmu
+}  // namespace aerowrench::fmu::drone_controller

@@ -1,7 +1,6 @@
 #include "aerowrench/fmu/instance.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -13,19 +12,8 @@ namespace aerowrench::fmu {
 
 namespace {
 
-constexpr char kStateMagic[] = "aerowrench-fmu-state/2";
+constexpr char kStateMagic[] = "aerowrench-fmu-state/3";
 
-std::string describe(const VariableInfo& v) {
-  return std::string("'") + v.name + "' (vr " + std::to_string(v.vr) + ")";
-}
-
-// The shortest text that reads back as the same double (2147483647, not 2.14748e+09).
-std::string number_text(double x) {
-  char text[32];
-  return std::string(text, std::to_chars(text, text + sizeof text, x).ptr);
-}
-
-constexpr int kSettableShift = 4;
 constexpr CallState kCallStates[] = {CallState::Instantiated, CallState::InitializationMode,
                                      CallState::StepComplete, CallState::StepFailed,
                                      CallState::Terminated, CallState::Error, CallState::Fatal};
@@ -47,24 +35,21 @@ bool settable_in(const VariableInfo& v, CallState state) {
 }
 
 // fmi2Set accepts finite numbers, for an input within its declared range (inputs change while
-// stepping; parameters are checked when the model is initialised).
-std::vector<VariableAccess> access_table(const ModelInfo& info) {
+// stepping; parameters are checked when the model is built).
+std::vector<VariableRecord> variable_records(const ModelInfo& info) {
   constexpr double kFinite = std::numeric_limits<double>::max();
-  std::vector<VariableAccess> access(info.vr_count,
-                                     VariableAccess{0, false, Range{-kFinite, kFinite}});
+  std::vector<VariableRecord> records(info.vr_count);
   for (size_t i = 0; i < info.variable_count; ++i) {
     const VariableInfo& v = info.variables[i];
-    VariableAccess& a = access[v.vr];
-    a.bits = static_cast<std::uint16_t>(1 + static_cast<int>(v.type));
-    for (const CallState s : kCallStates) {
-      if (settable_in(v, s)) a.bits |= static_cast<std::uint16_t>(1u << (kSettableShift + int(s)));
-    }
-    if (v.causality == Causality::Input) {
-      a.input = true;
-      a.settable = Range{std::max(v.min, -kFinite), std::min(v.max, kFinite)};
-    }
+    VariableRecord& r = records[v.vr];
+    r.variable = &v;
+    r.type = v.type;
+    for (const CallState s : kCallStates) r.settable[static_cast<int>(s)] = settable_in(v, s);
+    const bool input = v.causality == Causality::Input;
+    r.min = input ? std::max(v.min, -kFinite) : -kFinite;
+    r.max = input ? std::min(v.max, kFinite) : kFinite;
   }
-  return access;
+  return records;
 }
 
 // The refusals are out of line so that the checks of every get and set stay small.
@@ -85,13 +70,6 @@ std::vector<VariableAccess> access_table(const ModelInfo& info) {
                    causality_name(v.causality) + ") cannot be set in state " + state_name(state));
 }
 
-
-[[noreturn]] __attribute__((noinline)) void refuse_out_of_range(const char* action,
-                                                                const VariableInfo& v, double x) {
-  throw UsageError(std::string(action) + ": " + describe(v) + " = " + number_text(x) +
-                   " is outside its declared range [" + number_text(v.min) + ", " +
-                   number_text(v.max) + "]");
-}
 
 // FMI 2.0 passes strings UTF-8 encoded: the offset of the first byte of a malformed
 // sequence, or -1.
@@ -118,9 +96,7 @@ Instance::Instance(const char* instance_name, const char* guid, const char* reso
     : logger_(callbacks.logger, callbacks.componentEnvironment,
               instance_name == nullptr ? "" : instance_name, logging_on),
       values_(model_info()),
-      access_(access_table(model_info())),
-      read_from_(model_info().vr_count) {
-  for (size_t vr = 0; vr < read_from_.size(); ++vr) read_from_[vr] = &values_.numbers()[vr];
+      records_(variable_records(model_info())) {
   const ModelInfo& info = model_info();
   if (instance_name == nullptr || *instance_name == '\0') {
     throw UsageError("fmi2Instantiate: instanceName must be a non-empty string");
@@ -164,14 +140,10 @@ void Instance::set_time(double t) {
   if (independent_ != nullptr) values_.set_real(independent_->vr, t);
 }
 
-void Instance::enter_initialization_mode() {
-  state_ = CallState::InitializationMode;
-  dirty_ = true;
-  update_if_dirty();
-}
+void Instance::enter_initialization_mode() { state_ = CallState::InitializationMode; }
 
 void Instance::exit_initialization_mode() {
-  update_if_dirty();
+  build_model();
   set_time(start_time_);
   state_ = CallState::StepComplete;
 }
@@ -179,115 +151,66 @@ void Instance::exit_initialization_mode() {
 void Instance::terminate() { state_ = CallState::Terminated; }
 
 void Instance::reset() {
-  unbind_outputs();
   values_.reset_to_start();
   start_time_ = 0.0;
   time_ = 0.0;
-  dirty_ = true;
-  inputs_dirty_ = false;
-  model_ready_ = false;
+  built_ = false;
   last_step_status_ = fmi2OK;
   state_ = CallState::Instantiated;
 }
 
-void Instance::bind_outputs() {
-  bound_ = model_->outputs();
-  if (bound_ == nullptr) return;
-  for (const OutputTable::Entry& e : bound_->entries()) read_from_[e.vr] = e.source;
+void Instance::build_model() {
+  if (built_) return;
+  check_parameter_ranges(values_);
+  model_->initialize(values_, start_time_);
+  built_ = true;
 }
 
-void Instance::unbind_outputs() {
-  if (bound_ == nullptr) return;
-  for (const OutputTable::Entry& e : bound_->entries()) {
-    values_.set_real(e.vr, *e.source);
-    read_from_[e.vr] = &values_.numbers()[e.vr];
-  }
-  bound_ = nullptr;
+void Instance::values_changed() {
+  if (state_ != CallState::StepComplete) built_ = false;
 }
-
 
 void Instance::check_type(fmi2ValueReference vr, VarType type, const char* action) const {
-  if (vr >= access_.size() || (access_[vr].bits & 0xFu) != 1u + static_cast<unsigned>(type)) {
+  if (vr >= records_.size() || records_[vr].variable == nullptr || records_[vr].type != type) {
     refuse_variable(values_.info(), vr, type, action);
   }
 }
 
-unsigned Instance::settable_bit() const {
-  return 1u << (kSettableShift + static_cast<int>(state_));
-}
-
 __attribute__((noinline)) void Instance::refuse_set_call(fmi2ValueReference vr, VarType type) const {
   check_type(vr, type, "fmi2Set");
-  refuse_set(*find_variable(values_.info(), vr), state_);
+  refuse_set(*records_[vr].variable, state_);
 }
 
 void Instance::check_settable(fmi2ValueReference vr, VarType type) const {
-  const unsigned settable = settable_bit();
-  const unsigned wanted = (1u + static_cast<unsigned>(type)) | settable;
-  if (vr >= access_.size() || (access_[vr].bits & (0xFu | settable)) != wanted) {
+  if (vr >= records_.size() || records_[vr].variable == nullptr || records_[vr].type != type ||
+      !records_[vr].settable[static_cast<int>(state_)]) {
     refuse_set_call(vr, type);
   }
 }
 
 __attribute__((noinline)) void Instance::refuse_value(fmi2ValueReference vr, double x) const {
-  const VariableInfo& v = *find_variable(values_.info(), vr);
+  const VariableInfo& v = *records_[vr].variable;
   if (!std::isfinite(x)) {
     throw UsageError("fmi2SetReal: " + describe(v) + " = " + number_text(x) + " is not finite");
   }
-  refuse_out_of_range("fmi2Set", v, x);
-}
-
-void Instance::mark_changed(const fmi2ValueReference vr[], size_t n) {
-  bool inputs_only = state_ == CallState::InitializationMode;
-  for (size_t i = 0; i < n && inputs_only; ++i) inputs_only = access_[vr[i]].input;
-  (inputs_only ? inputs_dirty_ : dirty_) = true;
-}
-
-void Instance::update_if_dirty() {
-  if (dirty_) {
-    model_ready_ = false;
-    const ModelInfo& info = values_.info();
-    for (size_t i = 0; i < info.variable_count; ++i) {  // parameters (inputs: at fmi2Set)
-      const VariableInfo& v = info.variables[i];
-      if (v.causality != Causality::Parameter) continue;
-      const double x = values_.real(v.vr);
-      if (!(x >= v.min && x <= v.max)) refuse_out_of_range("initialisation", v, x);
-    }
-    unbind_outputs();
-    model_->initialize(values_, start_time_);
-    model_ready_ = true;
-  } else if (inputs_dirty_) {
-    unbind_outputs();
-    model_->inputs_changed(values_, start_time_);
-  } else {
-    return;
-  }
-  bind_outputs();
-  dirty_ = false;
-  inputs_dirty_ = false;
+  throw UsageError("fmi2Set: " + describe(v) + " = " + number_text(x) +
+                   " is outside its declared range [" + number_text(v.min) + ", " +
+                   number_text(v.max) + "]");
 }
 
 template <class T>
 void Instance::get_numbers(const fmi2ValueReference vr[], size_t n, VarType type, T out[]) {
   if (n > 0 && (vr == nullptr || out == nullptr)) throw UsageError("fmi2Get: null array");
-  const VariableAccess* access = access_.data();
-  const size_t count = access_.size();
-  const unsigned tag = 1u + static_cast<unsigned>(type);
-  if (state_ == CallState::InitializationMode) {  // outputs of the current values
-    for (size_t i = 0; i < n; ++i) check_type(vr[i], type, "fmi2Get");
-    update_if_dirty();
-  }
-  const double* const* from = read_from_.data();
-  for (size_t i = 0; i < n; ++i) {
-    const fmi2ValueReference r = vr[i];
-    if (r >= count || (access[r].bits & 0xFu) != tag) check_type(r, type, "fmi2Get");
-    out[i] = static_cast<T>(*from[r]);
-  }
+  for (size_t i = 0; i < n; ++i) check_type(vr[i], type, "fmi2Get");
+  if (state_ == CallState::InitializationMode) build_model();  // outputs of the current values
+  const double* numbers = values_.numbers().data();
+  for (size_t i = 0; i < n; ++i) out[i] = static_cast<T>(numbers[vr[i]]);
 }
 
 void Instance::get_strings(const fmi2ValueReference vr[], size_t n, fmi2String out[]) {
   if (n > 0 && (vr == nullptr || out == nullptr)) throw UsageError("fmi2GetString: null array");
   for (size_t i = 0; i < n; ++i) check_type(vr[i], VarType::String, "fmi2GetString");
+  if (state_ == CallState::InitializationMode) build_model();
   for (size_t i = 0; i < n; ++i) out[i] = values_.string(vr[i]).c_str();
 }
 
@@ -295,10 +218,6 @@ template <class T>
 void Instance::set_numbers(const fmi2ValueReference vr[], size_t n, VarType type,
                            const T in[]) {
   if (n > 0 && (vr == nullptr || in == nullptr)) throw UsageError("fmi2Set: null array");
-  const VariableAccess* access = access_.data();
-  const size_t count = access_.size();
-  const unsigned settable = settable_bit();
-  const unsigned mask = 0xFu | settable, wanted = (1u + static_cast<unsigned>(type)) | settable;
   const bool boolean = type == VarType::Boolean;
   double* numbers = values_.numbers().data();
   // A refusal ends the call with the values before it set: the instance is then in the error
@@ -306,18 +225,18 @@ void Instance::set_numbers(const fmi2ValueReference vr[], size_t n, VarType type
   for (size_t i = 0; i < n; ++i) {
     const fmi2ValueReference r = vr[i];
     const double x = boolean ? (in[i] != 0 ? 1.0 : 0.0) : static_cast<double>(in[i]);
-    if (r >= count || (access[r].bits & mask) != wanted) refuse_set_call(r, type);
-    if (!access[r].settable.contains(x)) refuse_value(r, x);
+    check_settable(r, type);
+    if (!(x >= records_[r].min && x <= records_[r].max)) refuse_value(r, x);
     numbers[r] = x;
   }
-  if (n > 0 && state_ != CallState::StepComplete) mark_changed(vr, n);
+  if (n > 0) values_changed();
 }
 
 void Instance::set_strings(const fmi2ValueReference vr[], size_t n, const fmi2String in[]) {
   if (n > 0 && (vr == nullptr || in == nullptr)) throw UsageError("fmi2SetString: null array");
   for (size_t i = 0; i < n; ++i) {
     check_settable(vr[i], VarType::String);
-    const VariableInfo& v = *find_variable(values_.info(), vr[i]);
+    const VariableInfo& v = *records_[vr[i]].variable;
     if (in[i] == nullptr) throw UsageError("fmi2SetString: " + describe(v) + " = NULL");
     const long bad = invalid_utf8(reinterpret_cast<const unsigned char*>(in[i]));
     if (bad >= 0) {
@@ -326,7 +245,7 @@ void Instance::set_strings(const fmi2ValueReference vr[], size_t n, const fmi2St
     }
   }
   for (size_t i = 0; i < n; ++i) values_.set_string(vr[i], in[i]);
-  if (n > 0 && state_ != CallState::StepComplete) mark_changed(vr, n);
+  if (n > 0) values_changed();
 }
 
 void Instance::do_step(double t, double h) {
@@ -340,7 +259,6 @@ void Instance::do_step(double t, double h) {
   }
   last_step_status_ = fmi2Error;
   model_->do_step(values_, t, h);  // the master's communication point, not a running sum
-  if (bound_ == nullptr) bind_outputs();
   set_time(t + h);
   last_step_status_ = fmi2OK;
 }
@@ -354,18 +272,12 @@ SavedState Instance::save() const {
   w.put(static_cast<int>(state_));
   w.put(start_time_);
   w.put(time_);
-  w.put(dirty_);
-  w.put(inputs_dirty_);
-  w.put(model_ready_);
+  w.put(built_);
   w.put(last_step_status_);
-  std::vector<double> numbers = values_.numbers();
-  if (bound_ != nullptr) {
-    for (const OutputTable::Entry& e : bound_->entries()) numbers[e.vr] = *e.source;
-  }
-  w.put_doubles(numbers);
+  w.put_doubles(values_.numbers());
   w.put(values_.strings().size());
   for (const auto& s : values_.strings()) w.put_string(s);
-  if (model_ready_) model_->save(w);
+  if (built_) model_->save(w);
   return SavedState{std::move(w.bytes())};
 }
 
@@ -388,9 +300,7 @@ void Instance::restore(const SavedState& saved) {
   const auto state = static_cast<CallState>(r.get<int>());
   const double start_time = r.get<double>();
   const double time = r.get<double>();
-  const bool dirty = r.get<bool>();
-  const bool inputs_dirty = r.get<bool>();
-  const bool ready = r.get<bool>();
+  const bool built = r.get<bool>();
   const auto last_step = r.get<fmi2Status>();
   std::vector<double> numbers = r.get_doubles();
   const auto n_strings = r.get<size_t>();
@@ -400,24 +310,19 @@ void Instance::restore(const SavedState& saved) {
   std::vector<std::string> strings(n_strings);
   for (auto& s : strings) s = r.get_string();
 
-  // Until the next step the outputs are the saved ones, in values_ (the read_from_ pointers
-  // stay valid: the store is copied into, never reallocated).
-  unbind_outputs();
   values_.strings() = strings;
-  std::copy(numbers.begin(), numbers.end(), values_.numbers().begin());
-  model_ready_ = false;
-  if (ready) {
+  values_.numbers() = numbers;
+  built_ = false;
+  if (built) {
     model_->initialize(values_, start_time);  // rebuild from the saved parameters
     model_->restore(r);
-    std::copy(numbers.begin(), numbers.end(), values_.numbers().begin());
+    values_.numbers() = numbers;  // the outputs as saved
   }
   if (!r.at_end()) throw UsageError("FMU state: trailing bytes");
   state_ = state;
   start_time_ = start_time;
   time_ = time;
-  dirty_ = dirty;
-  inputs_dirty_ = inputs_dirty;
-  model_ready_ = ready;
+  built_ = built;
   last_step_status_ = last_step;
 }
 

@@ -1,6 +1,6 @@
 #include "plant_state_io.hpp"
 
-namespace aerowrench::fmu {
+namespace aerowrench::fmu::drone_plant {
 
 namespace {
 
@@ -57,6 +57,9 @@ void write_plant_state(const PlantState& s, StateWriter& out) {
   out.put(s.disturbance.end_s);
   out.put(s.status);
   out.put_string(s.error_message);
+  out.put(s.divergence.t_s);
+  out.put_string(s.divergence.reason);
+  out.put(s.divergence.limit);  // a member pointer: meaningful in this same library build
   const PlantOutputs& o = s.outputs;
   put_body(out, o.measured);
   put_body(out, o.truth);
@@ -93,6 +96,9 @@ PlantState read_plant_state(StateReader& in) {
   s.disturbance.end_s = in.get<double>();
   s.status = in.get<PlantStatus>();
   s.error_message = in.get_string();
+  s.divergence.t_s = in.get<double>();
+  s.divergence.reason = in.get_string();
+  s.divergence.limit = in.get<double DivergenceLimits::*>();
   PlantOutputs& o = s.outputs;
   get_body(in, o.measured);
   get_body(in, o.truth);
@@ -110,4 +116,4 @@ PlantState read_plant_state(StateReader& in) {
   return s;
 }
 
-}  // namespace aerowrench::fmu
+}  // namespace aerowrench::fmu::drone_plant

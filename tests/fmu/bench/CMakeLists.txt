@@ -1,11 +1,12 @@
-# The monolithic loop (fmu/bench): its parameter mapping and columns, its runs against the
-# bundled master, and pk_contact in FMPy.
+# The in-process host (fmu/bench): its columns and rows, its runs against the bundled master,
+# and pk_contact in FMPy.
 if(NOT TARGET aerowrench-monolithic OR NOT TARGET aerowrench-cosim OR NOT TARGET aerowrench_systems)
   return()
 endif()
 add_executable(monolithic_unit_tests monolithic_unit_test.cpp)
-target_link_libraries(monolithic_unit_tests PRIVATE aerowrench_monolithic aerowrench_test_support GTest::gtest_main)
-target_compile_definitions(monolithic_unit_tests PRIVATE AEROWRENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(monolithic_unit_tests PRIVATE aerowrench_monolithic GTest::gtest_main)
+target_compile_definitions(monolithic_unit_tests PRIVATE AEROWRENCH_BUILD_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(monolithic_unit_tests aerowrench_systems)
 gtest_discover_tests(monolithic_unit_tests TEST_PREFIX "bench." PROPERTIES TIMEOUT 60)
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

@@ -1,5 +1,6 @@
-"""aerowrench-monolithic (fmu/bench) against the bundled master: the same system gives the same
-CSV text, so the same doubles (both print the shortest round-trip text), column for column."""
+"""aerowrench-monolithic (fmu/bench) against the bundled master: the FMUs' own models run
+in-process give the same CSV text as the FMUs in the master, so the same doubles (both print the
+shortest round-trip text), column for column."""
 import os
 import subprocess
 from pathlib import Path
@@ -81,15 +82,17 @@ def real(name, value):
     return f'<ssv:Parameter name="{name}"><ssv:Real value="{value}"/></ssv:Parameter>'
 
 
-def test_parameter_bindings_reach_the_libraries_as_in_the_fmus(tmp_path):
-    """Bindings for parameters whose FMU defaults differ from the library structs' (the
+def test_parameter_bindings_reach_the_models_as_in_the_fmus(tmp_path):
+    """Bindings for parameters whose FMU start values differ from the library structs' (the
     controller's tool_offset_B: 0 in the XML, 0.5 m in HybridGains), rotor lag and delay, sensor
-    noise with a seed and filter, gains: the monolithic loop equals the master and differs from
-    the unmodified run, so each binding was applied."""
+    noise with a seed and filter, gains, and a start value for the disturbance input: the
+    monolithic loop equals the master and differs from the unmodified run, so each binding was
+    applied."""
     plant_anchor = '<ssv:Parameter name="tool_tip_radius"><ssv:Real value="0.02"/></ssv:Parameter>'
     controller_anchor = '<ssv:Parameter name="allocator"><ssv:String value="bounded_min_norm"/></ssv:Parameter>'
     plant = [real("motor_time_constant", 0.02), real("motor_delay", 0.002), real("ft_force_sigma", 0.05),
              real("ft_filter_time_constant", 0.01), real("noise_position_sigma", 0.001),
+             real("disturbance_force_W[3]", -2.0), real("disturbance_start", 6.0),
              '<ssv:Parameter name="seed"><ssv:Integer value="7"/></ssv:Parameter>']
     controller = [real("tool_offset_B[1]", 0.6), real("hybrid_kp_force[1]", 0.8), real("contact_ramp_end", 8.0)]
     system = variant(tmp_path, [(plant_anchor, plant_anchor + "".join(plant)),
@@ -120,12 +123,14 @@ DELAYED = ('endElement="controller" endConnector="p_W[1]"><ssd:Annotations><ssc:
 @pytest.mark.parametrize("replacement, message", [
     (('algorithm="gauss-seidel"', 'algorithm="jacobi"'), "runs Gauss-Seidel; the system asks for jacobi"),
     ((CONNECTION, DELAYED), "no connection delays: plant.p_W[1] -> controller.p_W[1]"),
-    ((CONNECTION, 'endElement="controller" endConnector="ext_p_W[1]"/>'),
-     "needs the connection plant.p_W[1] -> controller.p_W[1]"),
-    (('<ssv:Parameter name="wall_enabled">', real("disturbance_force_W[1]", 2.0) + '<ssv:Parameter name="wall_enabled">'),
-     "no disturbance"),
+    ((CONNECTION, 'endElement="controller" endConnector="pose_kp_position[1]"/>'),
+     "the connection plant.p_W[1] -> controller.pose_kp_position[1] is not from an output to an input"),
+    ((CONNECTION, 'endElement="controller" endConnector="no_such_input"/>'),
+     "controller (DroneController) has no variable 'no_such_input'"),
     (('<ssv:Parameter name="wall_distance"><ssv:Real value="0.62"/>', '<ssv:Parameter name="wall_distance"><ssv:Real value="near"/>'),
      "'near' is not a valid Real for plant.wall_distance"),
+    (('<ssv:Parameter name="wall_distance"><ssv:Real value="0.62"/>', '<ssv:Parameter name="wall_distance"><ssv:Real value="0.5"/>'),
+     "tool_offset_B: the tool tip starts inside the wall"),
 ])
 def test_systems_the_loop_cannot_reproduce_are_refused(tmp_path, replacement, message):
     stderr = monolithic(variant(tmp_path, [replacement]), tmp_path / "x.csv", "--stop", "0.01", expect=1)

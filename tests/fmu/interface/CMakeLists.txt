@@ -1,5 +1,6 @@
-# FMU interface tests: the glue with a fake model and the design parameter (GoogleTest), instantiate/free cycles of the
-# built FMUs under valgrind, and the pytest suite on the packed .fmu files (FMPy).
+# FMU interface tests: the glue with a fake model and the design parameter (GoogleTest), the
+# drone bindings, instantiate/free cycles of the built FMUs under valgrind, and the pytest
+# suite on the packed .fmu files (FMPy).
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/FakeModel_variables.hpp
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
   COMMAND ${AEROWRENCH_PYTHON} ${AEROWRENCH_FMU_GLUE_DIR}/generate_variables.py
@@ -11,6 +12,15 @@ add_executable(fmu_glue_test glue_test.cpp fake_model.cpp
 target_include_directories(fmu_glue_test PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(fmu_glue_test PRIVATE aerowrench::fmu_glue aerowrench::fmu_design GTest::gtest_main)
 gtest_discover_tests(fmu_glue_test TEST_PREFIX "fmu_glue.")
+
+# The two FMUs' binding tables against their model descriptions and libraries.
+if(TARGET aerowrench_drone_plant_model AND TARGET aerowrench_drone_controller_model)
+  add_executable(fmu_binding_test binding_test.cpp)
+  target_link_libraries(fmu_binding_test PRIVATE aerowrench_drone_plant_model
+    aerowrench_drone_controller_model GTest::gtest_main)
+  target_compile_definitions(fmu_binding_test PRIVATE AEROWRENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(fmu_binding_test TEST_PREFIX "fmu_binding.")
+endif()
 
 add_executable(fmu_lifecycle_test fmu_lifecycle_test.cpp)
 target_link_libraries(fmu_lifecycle_test PRIVATE aerowrench_fmi2_headers ${CMAKE_DL_LIBS})

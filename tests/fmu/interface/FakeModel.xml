@@ -14,7 +14,7 @@
     <ScalarVariable name="label" valueReference="3" causality="parameter" variability="fixed"
       description="a string parameter"><String start="fake"/></ScalarVariable>
     <ScalarVariable name="count" valueReference="4" causality="parameter" variability="fixed"
-      description="an integer parameter"><Integer start="3"/></ScalarVariable>
+      description="an integer parameter"><Integer start="3" min="0" max="10"/></ScalarVariable>
     <ScalarVariable name="enabled" valueReference="5" causality="input" variability="discrete"
       description="a boolean input"><Boolean start="true"/></ScalarVariable>
     <ScalarVariable name="y[1]" valueReference="7" causality="output" variability="continuous"

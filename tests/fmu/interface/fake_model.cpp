@@ -1,6 +1,6 @@
 // A minimal adapter for the glue tests: y[1] = tunable_offset + integral of gain * x (exact for
-// a piecewise-constant x), read in place (Model::outputs); y[2] = count, in the value store.
-// initialize() throws for gain < 0.
+// a piecewise-constant x); y[2] = count. initialize() throws for gain < 0; fake_model_builds()
+// counts its calls, so that the tests see when the glue builds the model.
 #include <stdexcept>
 
 #include "FakeModel_variables.hpp"
@@ -8,15 +8,16 @@
 
 namespace aerowrench::fmu {
 
+int g_fake_model_builds = 0;
+
 namespace {
 
 namespace vr = FakeModel::vr;
 
 class Integrator final : public Model {
  public:
-  Integrator() { outputs_.add(vr::y[0], &y1_); }
-
   void initialize(ValueStore& values, double) override {
+    ++g_fake_model_builds;
     if (values.real(vr::gain) < 0.0) throw std::invalid_argument("gain must be >= 0");
     integral_ = 0.0;
     write(values);
@@ -25,18 +26,15 @@ class Integrator final : public Model {
     if (values.boolean(vr::enabled)) integral_ += values.real(vr::gain) * values.real(vr::x) * h;
     write(values);
   }
-  const OutputTable* outputs() const override { return &outputs_; }
   void save(StateWriter& out) const override { out.put(integral_); }
   void restore(StateReader& in) override { integral_ = in.get<double>(); }
 
  private:
-  void write(ValueStore& values) {
-    y1_ = values.real(vr::tunable_offset) + integral_;
+  void write(ValueStore& values) const {
+    values.set_real(vr::y[0], values.real(vr::tunable_offset) + integral_);
     values.set_real(vr::y[1], values.integer(vr::count));
   }
   double integral_ = 0.0;
-  double y1_ = 0.0;
-  OutputTable outputs_;
 };
 
 }  // namespace

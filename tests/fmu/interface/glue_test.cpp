@@ -13,8 +13,7 @@
 #include "aerowrench/fmu/call_state.hpp"
 #include "aerowrench/fmu/design_parameter.hpp"
 #include "aerowrench/fmu/logger.hpp"
-#include "aerowrench/fmu/real_arrays.hpp"
-#include "aerowrench/fmu/value_tables.hpp"
+#include "aerowrench/fmu/binding.hpp"
 #include "aerowrench/fmu/resource_uri.hpp"
 #include "aerowrench/fmu/state_buffer.hpp"
 #include "aerowrench/fmu/status.hpp"
@@ -22,6 +21,9 @@
 #include "fmi2Functions.h"
 
 namespace aerowrench::fmu {
+
+extern int g_fake_model_builds;  // fake_model.cpp
+
 namespace {
 
 std::vector<std::string> g_log;  // messages seen by the test logger (tests run serially)
@@ -109,59 +111,125 @@ TEST(CallState, FollowsTheTableOfSection4_2_4) {
   EXPECT_STREQ(state_name(S::StepComplete), "stepComplete");
 }
 
-// A stand-in with the (w, x, y, z) constructor of Eigen::Quaterniond.
-struct Wxyz {
-  Wxyz(double w_, double x_, double y_, double z_) : v{w_, x_, y_, z_} {}
-  std::array<double, 4> v;
+// A library struct as a binding sees it (FakeModel's value references): a scalar, a quaternion
+// stored as Eigen stores one, channels of which only `live` exist, a flag and a converted value.
+struct Fields {
+  double gain = 0.0;
+  std::array<double, 4> xyzw{};  // (x, y, z, w)
+  std::array<double, 2> channels{};
+  int live = 2;
+  bool enabled = false;
+  int count = 0;
 };
 
-TEST(RealArrays, VectorsAndQuaternionsFollowTheValueReferences) {
-  ValueStore values(FakeModel::kModelInfo);
-  values.set_real(7, 1.5);
-  values.set_real(8, -2.25);
-  std::array<double, 2> y{};
-  get_reals(values, FakeModel::vr::y, y);
-  EXPECT_EQ(y, (std::array<double, 2>{1.5, -2.25}));
-  values.set_real(0, -0.5);
-  values.set_real(2, 0.75);
-  constexpr fmi2ValueReference q_refs[4] = {8, 0, 7, 2};  // w -> y[2], x -> x, y -> y[1], z -> offset
-  EXPECT_EQ(get_quaternion<Wxyz>(values, q_refs).v, (std::array<double, 4>{-2.25, -0.5, 1.5, 0.75}));
+using FieldBinding = Binding<Fields>;
+constexpr fmi2ValueReference kWxyzRefs[4] = {8, 0, 7, 2};  // w -> y[2], x -> x, y -> y[1], z -> offset
+
+const FieldBinding& fields_binding() {
+  static const FieldBinding binding(FakeModel::kModelInfo, {
+      FieldBinding::real(FakeModel::vr::gain, [](Fields& f) { return &f.gain; }),
+      FieldBinding::wxyz(kWxyzRefs, [](Fields& f) { return f.xyzw.data(); }),
+      FieldBinding::boolean(FakeModel::vr::enabled, [](Fields& f) { return &f.enabled; }),
+      FieldBinding::converted(
+          FakeModel::vr::count,
+          [](const ValueStore& v, fmi2ValueReference r, Fields& f) { f.count = v.integer(r) * 10; },
+          [](const Fields& f, fmi2ValueReference r, ValueStore& v) { v.set_integer(r, f.count / 10); }),
+  });
+  return binding;
 }
 
-TEST(ValueTables, PairEachValueReferenceWithItsAddress) {
-  const std::array<double, 2> y{1.5, -2.25};
-  const std::array<double, 4> xyzw{0.25, -0.5, 0.125, 0.75};  // Eigen's coefficient order
-  const double offset = 3.0;
-  constexpr fmi2ValueReference q_refs[4] = {8, 0, 7, 2};      // (w, x, y, z)
-  OutputTable out;
-  out.add(FakeModel::vr::y, y.data());
-  out.add(2, &offset);
-  out.add_wxyz(q_refs, xyzw.data());
-  ASSERT_EQ(out.size(), 7u);
-  const std::vector<std::pair<fmi2ValueReference, const double*>> expected = {
-      {7, &y[0]}, {8, &y[1]}, {2, &offset}, {8, &xyzw[3]}, {0, &xyzw[0]}, {7, &xyzw[1]}, {2, &xyzw[2]}};
-  for (size_t i = 0; i < expected.size(); ++i) {
-    EXPECT_EQ(out.entries()[i].vr, expected[i].first) << i;
-    EXPECT_EQ(out.entries()[i].source, expected[i].second) << i;
-  }
-
+TEST(Binding, ReadsAndWritesEveryKindOfField) {
   ValueStore values(FakeModel::kModelInfo);
-  values.set_real(7, -0.5);
-  values.set_real(8, 0.75);
-  values.set_real(0, 0.25);
-  values.set_real(2, 0.125);
-  std::array<double, 2> y_in{};
-  std::array<double, 4> q_in{};
-  InputTable in;
-  in.add(FakeModel::vr::y, y_in.data());
-  in.add_wxyz(q_refs, q_in.data());
-  EXPECT_EQ(in.size(), 6u);
-  in.read(values);
-  EXPECT_EQ(y_in, (std::array<double, 2>{-0.5, 0.75}));
-  EXPECT_EQ(q_in, xyzw);
-  values.set_real(7, 9.0);  // a table reads the store as it is when read() runs
-  in.read(values);
-  EXPECT_EQ(y_in[0], 9.0);
+  values.set_real(1, 2.5);     // gain
+  values.set_real(8, -2.25);   // w
+  values.set_real(0, -0.5);    // x
+  values.set_real(7, 1.5);     // y
+  values.set_real(2, 0.75);    // z
+  values.set_boolean(5, true);
+  values.set_integer(4, 7);
+  Fields f;
+  fields_binding().read(values, f);
+  EXPECT_EQ(f.gain, 2.5);
+  EXPECT_EQ(f.xyzw, (std::array<double, 4>{-0.5, 1.5, 0.75, -2.25}));
+  EXPECT_TRUE(f.enabled);
+  EXPECT_EQ(f.count, 70);
+
+  ValueStore written(FakeModel::kModelInfo);
+  fields_binding().write(f, written);
+  for (const fmi2ValueReference vr : {0u, 1u, 2u, 4u, 5u, 7u, 8u}) {
+    EXPECT_EQ(written.real(vr), values.real(vr)) << "vr " << vr;
+  }
+}
+
+TEST(Binding, ChannelsBeyondTheLiveCountAreIgnoredAndWrittenAsZero) {
+  const FieldBinding binding(FakeModel::kModelInfo, {FieldBinding::channels(
+      FakeModel::vr::y, [](Fields& f) { return f.channels.data(); }, [](const Fields& f) { return f.live; })});
+  ValueStore values(FakeModel::kModelInfo);
+  values.set_real(7, 3.0);
+  values.set_real(8, 4.0);
+  Fields f;
+  f.live = 1;
+  f.channels = {0.0, -9.0};
+  binding.read(values, f);
+  EXPECT_EQ(f.channels, (std::array<double, 2>{3.0, -9.0}));  // y[2] is not a live channel
+  binding.write(f, values);
+  EXPECT_EQ(values.real(7), 3.0);
+  EXPECT_EQ(values.real(8), 0.0);
+}
+
+TEST(Binding, NamesTheValueAFieldPointerMeans) {
+  const FieldBinding& binding = fields_binding();
+  Fields f;
+  EXPECT_EQ(binding.name(f, &f.gain), "gain");
+  EXPECT_EQ(binding.name(f, &f.xyzw[3]), "y[2]");   // Eigen's w is the first (w, x, y, z) entry
+  EXPECT_EQ(binding.name(f, &f.xyzw[0]), "x");
+  EXPECT_EQ(binding.name(f, &f.xyzw[1], 1), "y[1]");
+  EXPECT_EQ(binding.name(f, &f.xyzw[3], 4), "y");   // the group as a whole: its base name
+  EXPECT_EQ(binding.name(f, &f.channels[0]), "");   // not bound
+  Fields copy = f;                                  // any instance: no addresses are kept
+  EXPECT_EQ(binding.name(copy, &copy.gain), "gain");
+  EXPECT_EQ(binding.name(copy, &f.gain), "");
+}
+
+// A library error pointing at a field, as PlantError and ControllerError do.
+struct FieldError : std::runtime_error {
+  FieldError(const double* f, const std::string& why) : std::runtime_error("gain_field" + why), at(f), text(why) {}
+  const double* field() const { return at; }
+  int field_count() const { return 1; }
+  const double* see_also() const { return nullptr; }
+  const std::string& reason() const { return text; }
+  const double* at;
+  std::string text;
+};
+
+TEST(Binding, RethrowNamedUsesTheFmuNameAndKeepsOtherErrors) {
+  Fields f;
+  try {
+    rethrow_named<FieldError>(fields_binding(), f, [&] { throw FieldError(&f.gain, " = -1 must be >= 0"); });
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "gain = -1 must be >= 0");
+  }
+  double unbound = 0.0;
+  EXPECT_THROW(rethrow_named<FieldError>(fields_binding(), f, [&] { throw FieldError(&unbound, "!"); }),
+               FieldError);
+  EXPECT_THROW(rethrow_named<FieldError>(fields_binding(), f, [] { throw std::out_of_range("other"); }),
+               std::out_of_range);
+}
+
+TEST(ValueStore, ParameterRangesAreCheckedNamingTheParameter) {
+  ValueStore values(FakeModel::kModelInfo);
+  EXPECT_NO_THROW(check_parameter_ranges(values));
+  values.set_integer(FakeModel::vr::count, 11);
+  try {
+    check_parameter_ranges(values);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "initialisation: 'count' (vr 4) = 11 is outside its declared range [0, 10]");
+  }
+  values.set_integer(FakeModel::vr::count, 10);
+  values.set_real(FakeModel::vr::x, 1e300);  // an input: checked by fmi2Set, not here
+  EXPECT_NO_THROW(check_parameter_ranges(values));
 }
 
 // A design in a temporary resources folder, written as text.
@@ -351,6 +419,31 @@ TEST_F(Fmi2Api, StepsTheModelWithInputsAndParameters) {
   EXPECT_DOUBLE_EQ(get(kY1), 5.5);  // readable after terminate
 }
 
+TEST_F(Fmi2Api, BuildsTheModelOnceWhenItsOutputsAreFirstNeeded) {
+  g_fake_model_builds = 0;
+  ASSERT_EQ(set(kGain, 3.0), fmi2OK);
+  ASSERT_EQ(fmi2SetupExperiment(c_, fmi2False, 0, 0.0, fmi2False, 0), fmi2OK);
+  ASSERT_EQ(fmi2EnterInitializationMode(c_), fmi2OK);
+  ASSERT_EQ(set(kOffset, 0.5), fmi2OK);
+  EXPECT_EQ(g_fake_model_builds, 0);  // nothing read yet
+  EXPECT_EQ(get(kY1), 0.5);
+  EXPECT_EQ(get(kY2), 3.0);
+  EXPECT_EQ(g_fake_model_builds, 1);
+  ASSERT_EQ(set(kX, 1.0), fmi2OK);  // a value set after the build: built again when read
+  EXPECT_EQ(g_fake_model_builds, 1);
+  ASSERT_EQ(fmi2ExitInitializationMode(c_), fmi2OK);
+  EXPECT_EQ(g_fake_model_builds, 2);
+  for (int k = 0; k < 3; ++k) {
+    ASSERT_EQ(set(kX, 2.0), fmi2OK);
+    ASSERT_EQ(fmi2DoStep(c_, 0.1 * k, 0.1, fmi2True), fmi2OK);
+  }
+  EXPECT_DOUBLE_EQ(get(kY1), 0.5 + 3.0 * 2.0 * 0.3);
+  EXPECT_EQ(g_fake_model_builds, 2);  // inputs set while stepping do not build it again
+  ASSERT_EQ(fmi2Reset(c_), fmi2OK);
+  initialise();
+  EXPECT_EQ(g_fake_model_builds, 3);
+}
+
 TEST_F(Fmi2Api, StringsAndTypeChecks) {
   const fmi2ValueReference label = kLabel;
   fmi2String value = nullptr;
@@ -387,8 +480,18 @@ TEST_F(Fmi2Api, IllegalCallsAndValuesReturnErrorAndLog) {
   EXPECT_TRUE(logged("differs from the FMU's time 0"));
   EXPECT_EQ(fmi2Reset(c_), fmi2OK);
   ASSERT_EQ(set(kGain, -1.0), fmi2OK);
-  EXPECT_EQ(fmi2EnterInitializationMode(c_), fmi2Error);
+  ASSERT_EQ(fmi2EnterInitializationMode(c_), fmi2OK);  // built when first needed
+  EXPECT_EQ(fmi2ExitInitializationMode(c_), fmi2Error);
   EXPECT_TRUE(logged("gain must be >= 0"));
+  EXPECT_EQ(fmi2Reset(c_), fmi2OK);
+  const fmi2ValueReference count = kCount;
+  const fmi2Integer eleven = 11;
+  ASSERT_EQ(fmi2SetInteger(c_, &count, 1, &eleven), fmi2OK);  // a parameter: checked when built
+  ASSERT_EQ(fmi2EnterInitializationMode(c_), fmi2OK);
+  double y = 0.0;
+  const fmi2ValueReference y1 = kY1;
+  EXPECT_EQ(fmi2GetReal(c_, &y1, 1, &y), fmi2Error);
+  EXPECT_TRUE(logged("'count' (vr 4) = 11 is outside its declared range [0, 10]"));
   EXPECT_EQ(fmi2Reset(c_), fmi2OK);
   const fmi2String unknown[] = {"logNothing"};
   EXPECT_EQ(fmi2SetDebugLogging(c_, fmi2True, 1, unknown), fmi2Warning);

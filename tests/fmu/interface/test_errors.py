@@ -90,24 +90,38 @@ def test_invalid_design_parameter_fails_initialisation_with_reason(name, tmp_pat
     messages = Messages()
     missing = str(tmp_path / "no such design.json")
     fmu = unit.slave("missing", messages, parameters={"design": missing}, initialize=False)
-    expect_error(fmu.enterInitializationMode, messages, missing, "cannot open")
+    fmu.enterInitializationMode()  # the model is built when its outputs are first needed
+    expect_error(fmu.exitInitializationMode, messages, missing, "cannot open")
     fmu.reset()
     too_many = str(write_design_copy(tmp_path, thirteen_rotors))
     unit.set(fmu, "design", too_many)
-    expect_error(fmu.enterInitializationMode, messages, too_many, "13 rotors")
+    fmu.enterInitializationMode()
+    output = next(v for v in unit.md.modelVariables if v.causality == "output" and v.type == "Real")
+    expect_error(lambda: fmu.getReal([output.valueReference]), messages, too_many, "13 rotors")
 
 
-@pytest.mark.parametrize("parameters, expected", [
-    ({"disturbance_start": 10.0, "disturbance_end": 2.0}, "disturbance_end must not be before"),
-    ({"motor_time_constant": -0.01}, "motor_time_constant"),
-    ({"physics_step": 0.0}, "physics_step"),
-    ({"seed": -1}, "seed"),
+@pytest.mark.parametrize("name, parameters, expected", [
+    ("DronePlant", {"disturbance_start": 10.0, "disturbance_end": 2.0},
+     "disturbance_end must not be before"),
+    ("DronePlant", {"motor_time_constant": -0.01}, "motor_time_constant"),
+    ("DronePlant", {"physics_step": 0.0}, "physics_step"),
+    ("DronePlant", {"seed": -1}, "seed"),
+    ("DronePlant", {"wall_distance": 0.5}, "tool_offset_B: the tool tip starts inside the wall"),
+    ("DronePlant", {"divergence_max_speed": 0.0},
+     "divergence_max_speed = 0 must be finite and positive"),
+    ("DroneController", {"reference": "park_kim_contact", "contact_ramp_end": 4.0},
+     "contact_ramp_end = 4.000000 s must be after the ramp start 5.000000 s"),
+    ("DroneController", {"reference": "tognon_trajectory", "tognon_duration": 0.0},
+     "tognon_duration must be > 0"),
 ])
-def test_invalid_plant_parameter_fails_initialisation_naming_it(parameters, expected, tmp_path):
-    unit = Unit("DronePlant", tmp_path)
+def test_invalid_parameter_fails_initialisation_naming_it(name, parameters, expected, tmp_path):
+    """The FMU's names, never the library's (wall.distance_m, reference.tognon.duration_s)."""
+    unit = Unit(name, tmp_path)
     messages = Messages()
     fmu = unit.slave("bad", messages, parameters=parameters, initialize=False)
-    expect_error(fmu.enterInitializationMode, messages, expected)
+    fmu.enterInitializationMode()
+    text = expect_error(fmu.exitInitializationMode, messages, expected)
+    assert "limits." not in text and "reference." not in text and "_gains." not in text, text
 
 
 @pytest.mark.parametrize("name", ["DronePlant", "DroneController"])

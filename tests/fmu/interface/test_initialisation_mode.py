@@ -1,6 +1,6 @@
-"""Values set in initialisation mode: inputs alone only bring the outputs up to date
-(Model::inputs_changed), a parameter initialises the model again. Either way the outputs, and
-the run after them, equal those of an instance that had the same values before
+"""Values set in initialisation mode: the model is built when its outputs are first read (or at
+fmi2ExitInitializationMode), and built again when a value was set after that. Either way the
+outputs, and the run after them, equal those of an instance that had the same values before
 fmi2EnterInitializationMode."""
 import numpy as np
 

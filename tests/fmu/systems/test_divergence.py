@@ -57,6 +57,6 @@ def test_a_design_path_that_is_not_a_file_fails_at_initialisation_naming_it(tmp_
                 "--no-progress", "--set", f"plant.design={path}"]
         proc = subprocess.run(args, capture_output=True, text=True, timeout=60)
         assert proc.returncode == 1, proc.stderr
-        assert f"plant: fmi2EnterInitializationMode returned fmi2Error: {path}: not a regular file" \
-            in proc.stderr
+        # The plant is built when the master first reads its outputs in initialisation mode.
+        assert f"plant: fmi2GetReal returned fmi2Error: {path}: not a regular file" in proc.stderr
         assert "not allowed" not in proc.stderr, proc.stderr

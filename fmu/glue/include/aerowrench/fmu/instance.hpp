@@ -3,7 +3,6 @@
 // thrown as exceptions and turned into statuses there.
 #pragma once
 
-#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,19 +21,14 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// A declared range (min/max attributes of modelDescription.xml).
-struct Range {
-  double min, max;
-  bool contains(double x) const { return x >= min && x <= max; }
-};
+inline constexpr int kCallStateCount = static_cast<int>(CallState::Fatal) + 1;
 
-// What a value reference allows: bits = 1 + VarType (0: no variable) | bit 4 + s when the
-// variable can be set in CallState s; settable = the numbers fmi2Set accepts. One record
-// checks a get or a set.
-struct VariableAccess {
-  std::uint16_t bits;
-  bool input;
-  Range settable;
+// What fmi2Get and fmi2Set check for one value reference.
+struct VariableRecord {
+  const VariableInfo* variable = nullptr;  // nullptr: no variable has this value reference
+  VarType type = VarType::Real;
+  bool settable[kCallStateCount] = {};     // fmi2Set allowed in each CallState
+  double min = 0.0, max = 0.0;             // the numbers fmi2Set accepts
 };
 
 // The data behind an fmi2FMUstate: the serialised instance.
@@ -79,32 +73,23 @@ class Instance {
   // Each throws UsageError naming the variable; the refusals are out of line.
   void check_type(fmi2ValueReference vr, VarType type, const char* action) const;
   void check_settable(fmi2ValueReference vr, VarType type) const;  // in the current state
-  unsigned settable_bit() const;  // VariableAccess::bits flag of the current state
   [[noreturn]] void refuse_set_call(fmi2ValueReference vr, VarType type) const;
-  [[noreturn]] void refuse_value(fmi2ValueReference vr, double x) const;  // outside VariableAccess::settable
-  // A value set outside stepComplete: inputs alone in initialisation mode only refresh the
-  // outputs (Model::inputs_changed), anything else initialises the model again.
-  void mark_changed(const fmi2ValueReference vr[], size_t n);
-  void update_if_dirty();
-  // The model's outputs (Model::outputs) are read in place while bound; unbinding copies them
-  // into values_ first, so it must come before the model's objects change.
-  void bind_outputs();
-  void unbind_outputs();
+  [[noreturn]] void refuse_value(fmi2ValueReference vr, double x) const;  // outside min/max
+  // Builds the model from the current values unless it is built for them already.
+  void build_model();
+  // A value set before stepping: the model is built again when it is next needed.
+  void values_changed();
   void set_time(double t);
 
   Logger logger_;
   CallState state_ = CallState::Instantiated;
   ValueStore values_;
-  std::vector<VariableAccess> access_;  // per value reference
-  std::vector<const double*> read_from_;  // per value reference: where fmi2Get reads a number
-  const OutputTable* bound_ = nullptr;    // the model's outputs read in place, if any
+  std::vector<VariableRecord> records_;  // per value reference
   std::unique_ptr<Model> model_;
   const VariableInfo* independent_ = nullptr;  // the variable `time`, if declared
   double start_time_ = 0.0;
   double time_ = 0.0;
-  bool dirty_ = true;           // a value changed since the model was last initialised
-  bool inputs_dirty_ = false;   // only inputs changed, in initialisation mode
-  bool model_ready_ = false;    // initialize() succeeded for the current values
+  bool built_ = false;  // model_ is initialised from the current values
   fmi2Status last_step_status_ = fmi2OK;
 };
 

@@ -1,5 +1,6 @@
 // The interface between the generic glue and one FMU adapter. The adapter maps value
-// references to the library's input/output structs; it contains no physics.
+// references to the library's structs through its binding tables (binding.hpp); it contains
+// no physics.
 #pragma once
 
 #include <memory>
@@ -8,7 +9,6 @@
 #include "aerowrench/fmu/logger.hpp"
 #include "aerowrench/fmu/state_buffer.hpp"
 #include "aerowrench/fmu/value_store.hpp"
-#include "aerowrench/fmu/value_tables.hpp"
 #include "aerowrench/fmu/variable_table.hpp"
 
 namespace aerowrench::fmu {
@@ -22,16 +22,11 @@ class Model {
  public:
   virtual ~Model() = default;
   // Builds the library objects from the parameters and inputs in `values` and writes the
-  // outputs at `start_time`. Idempotent: called again whenever a value other than an input
-  // changed during initialisation mode. Throws std::exception with a message naming the cause.
+  // outputs at `start_time`. The glue calls it once per initialisation, when the outputs are
+  // first needed (a get in initialisation mode, or fmi2ExitInitializationMode), and again
+  // only when a value was set in initialisation mode after that. Throws std::exception with a
+  // message naming the cause.
   virtual void initialize(ValueStore& values, double start_time) = 0;
-  // In initialisation mode, when only inputs changed since initialize(): brings the outputs
-  // that depend on inputs up to date. The default initialises again.
-  virtual void inputs_changed(ValueStore& values, double start_time) { initialize(values, start_time); }
-  // The outputs the model keeps in its own objects: after initialize(), inputs_changed() and
-  // do_step() the glue reads them there instead of from `values`. nullptr: every output is in
-  // `values`. Valid until the next initialize().
-  virtual const OutputTable* outputs() const { return nullptr; }
   // Advances from t to t + h with the inputs in `values` and writes the outputs at t + h.
   virtual void do_step(ValueStore& values, double t, double h) = 0;
   // The internal state after initialize(); restore() follows an initialize() with the same

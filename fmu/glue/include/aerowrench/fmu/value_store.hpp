@@ -37,4 +37,12 @@ class ValueStore {
   std::vector<std::string> strings_;
 };
 
+// The shortest text that reads back as the same double (2147483647, not 2.14748e+09).
+std::string number_text(double x);
+// "'name' (vr N)", how messages name a variable.
+std::string describe(const VariableInfo& v);
+// Throws std::invalid_argument naming the first parameter whose value is outside its declared
+// [min, max] (inputs are checked when they are set).
+void check_parameter_ranges(const ValueStore& values);
+
 }  // namespace aerowrench::fmu
