@@ -25,16 +25,8 @@ const Binding<controller::ControllerCommand>& outputs();
 // Where a start value of DroneController.xml differs from the library default, with the
 // reason; and the FlightControllerParams fields the FMU does not expose. binding_test checks
 // both against the tables above.
-struct StartValueDifference {
-  const char* variable;
-  const char* reason;
-};
 extern const StartValueDifference kStartValueDifferences[];
 extern const int kStartValueDifferenceCount;
-struct NotExposed {
-  const char* field;  // the FlightControllerParams field
-  const char* reason;
-};
 extern const NotExposed kNotExposed[];
 extern const int kNotExposedCount;
 

@@ -1,7 +1,8 @@
 // DroneController adapter: the controller_binding.hpp tables <-> FlightController.
 // One control step per communication step, on the inputs at its start: the command computed
-// in doStep(t, h) from the sensors at t is the output from t + h on. fmi2ExitInitializationMode
-// computes the first command (dt = 0, integrators hold) so that a master has one at t0.
+// in doStep(t, h) from the sensors at t is the output from t + h on. Building the model (when
+// the glue first needs its outputs in initialisation mode) computes the first command (dt = 0,
+// integrators hold) so that a master has one at t0.
 // FMU states: the controller's integrators are its whole mutable state (flight_controller.hpp);
 // the glue saves the time and every variable value (the last outputs included), so the adapter
 // saves just the integrators: a fixed-size state, nothing recorded in the control loop.

@@ -24,7 +24,7 @@ void fail(Instance& inst, fmi2Status status, const std::string& message) {
 }
 
 // The outcome of a call that did not return fmi2OK: an error or a fatal error changes the state.
-__attribute__((noinline)) fmi2Status settle(Instance& inst, fmi2Status status) {
+fmi2Status settle(Instance& inst, fmi2Status status) {
   if (status == fmi2Fatal) {
     inst.set_state(CallState::Fatal);
   } else if (aerowrench::fmu::failed(status) && inst.state() != CallState::Fatal) {
@@ -33,7 +33,7 @@ __attribute__((noinline)) fmi2Status settle(Instance& inst, fmi2Status status) {
   return status;
 }
 
-__attribute__((noinline)) fmi2Status refuse_call(Instance& inst, const char* function) {
+fmi2Status refuse_call(Instance& inst, const char* function) {
   const fmi2Status status = inst.state() == CallState::Fatal ? fmi2Fatal : fmi2Error;
   fail(inst, status,
        std::string(function) + " is not allowed in state " +
@@ -41,12 +41,12 @@ __attribute__((noinline)) fmi2Status refuse_call(Instance& inst, const char* fun
   return settle(inst, status);
 }
 
-__attribute__((noinline)) void log_call(Instance& inst, const char* function) {
+void log_call(Instance& inst, const char* function) {
   inst.logger().log(fmi2OK, LogCategory::Calls, function);
 }
 
 // Called in a catch block: logs the exception being handled and returns its status.
-__attribute__((noinline)) fmi2Status fail_with_exception(Instance& inst, const char* function) {
+fmi2Status fail_with_exception(Instance& inst, const char* function) {
   try {
     throw;
   } catch (const std::exception& e) {
@@ -58,8 +58,7 @@ __attribute__((noinline)) fmi2Status fail_with_exception(Instance& inst, const c
   }
 }
 
-// `function` is the exported function's name (__func__), for the messages. The slow paths are
-// out of line so that the code each fmi2 call runs stays short.
+// `function` is the exported function's name (__func__), for the messages.
 template <class Body>
 fmi2Status guarded(fmi2Component c, Call call, const char* function, Body&& body) {
   if (c == nullptr) return fmi2Error;

@@ -52,8 +52,7 @@ std::vector<VariableRecord> variable_records(const ModelInfo& info) {
   return records;
 }
 
-// The refusals are out of line so that the checks of every get and set stay small.
-[[noreturn]] __attribute__((noinline)) void refuse_variable(const ModelInfo& info,
+[[noreturn]] void refuse_variable(const ModelInfo& info,
                                                             fmi2ValueReference vr, VarType type,
                                                             const char* action) {
   const VariableInfo* v = find_variable(info, vr);
@@ -65,7 +64,7 @@ std::vector<VariableRecord> variable_records(const ModelInfo& info) {
                    ", not a " + type_name(type));
 }
 
-[[noreturn]] __attribute__((noinline)) void refuse_set(const VariableInfo& v, CallState state) {
+[[noreturn]] void refuse_set(const VariableInfo& v, CallState state) {
   throw UsageError(std::string("fmi2Set: ") + describe(v) + " (causality " +
                    causality_name(v.causality) + ") cannot be set in state " + state_name(state));
 }
@@ -176,7 +175,7 @@ void Instance::check_type(fmi2ValueReference vr, VarType type, const char* actio
   }
 }
 
-__attribute__((noinline)) void Instance::refuse_set_call(fmi2ValueReference vr, VarType type) const {
+void Instance::refuse_set_call(fmi2ValueReference vr, VarType type) const {
   check_type(vr, type, "fmi2Set");
   refuse_set(*records_[vr].variable, state_);
 }
@@ -188,7 +187,7 @@ void Instance::check_settable(fmi2ValueReference vr, VarType type) const {
   }
 }
 
-__attribute__((noinline)) void Instance::refuse_value(fmi2ValueReference vr, double x) const {
+void Instance::refuse_value(fmi2ValueReference vr, double x) const {
   const VariableInfo& v = *records_[vr].variable;
   if (!std::isfinite(x)) {
     throw UsageError("fmi2SetReal: " + describe(v) + " = " + number_text(x) + " is not finite");

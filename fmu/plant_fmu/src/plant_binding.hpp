@@ -25,16 +25,8 @@ const Binding<PlantOutputs>& outputs();
 // Where a start value of DronePlant.xml differs from the PlantParams default, with the reason;
 // and the PlantParams fields the FMU does not expose. binding_test checks both against the
 // tables above.
-struct StartValueDifference {
-  const char* variable;
-  const char* reason;
-};
 extern const StartValueDifference kStartValueDifferences[];
 extern const int kStartValueDifferenceCount;
-struct NotExposed {
-  const char* field;  // the PlantParams field
-  const char* reason;
-};
 extern const NotExposed kNotExposed[];
 extern const int kNotExposedCount;
 

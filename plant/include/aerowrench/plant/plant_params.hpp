@@ -3,6 +3,7 @@
 
 #include "aerowrench/design/allocation_matrix.hpp"
 #include "aerowrench/design/design.hpp"
+#include "aerowrench/design/parameter_error.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -12,31 +13,11 @@
 
 namespace aerowrench {
 
-// Thrown for invalid plant parameters and misuse; the message names the parameter. A parameter
-// check also says which value failed: field() points at it inside the PlantParams that was
-// checked (the first of field_count() values when a vector is refused as a whole), and
-// reason() is the message without the parameter's name, so that a host with its own names for
-// the fields (an FMU) can name it.
-class PlantError : public std::runtime_error {
+// Thrown for invalid plant parameters and misuse; the message names the parameter, and a
+// parameter check says which value failed (parameter_error.hpp).
+class PlantError : public ParameterError<std::runtime_error> {
  public:
-  using std::runtime_error::runtime_error;
-  // `see_also`: another parameter the check involves (named at the end of the message).
-  PlantError(const std::string& name, const std::string& reason, const double* field,
-             int field_count = 1, const double* see_also = nullptr,
-             const std::string& see_also_name = "")
-      : std::runtime_error(name + reason + (see_also != nullptr ? " (see " + see_also_name + ")" : "")),
-        reason_(reason), field_(field), count_(field_count), see_also_(see_also) {}
-
-  const double* field() const { return field_; }  // nullptr: not about one parameter
-  int field_count() const { return count_; }
-  const double* see_also() const { return see_also_; }
-  const std::string& reason() const { return reason_; }
-
- private:
-  std::string reason_;
-  const double* field_ = nullptr;
-  int count_ = 0;
-  const double* see_also_ = nullptr;
+  using ParameterError::ParameterError;
 };
 
 // A static plane n . x = n . P with outward normal n (pointing from the wall toward the drone).

@@ -127,6 +127,18 @@ class Binding {
   std::vector<Field> fields_;
 };
 
+// Where an FMU's start value differs from the library default, and why; and a library field
+// the FMU does not expose, and why. Each adapter keeps one table of each beside its bindings,
+// and a test checks them against the bindings (tests/fmu/interface/binding_test.cpp).
+struct StartValueDifference {
+  const char* variable;
+  const char* reason;
+};
+struct NotExposed {
+  const char* field;  // the library's name of the field
+  const char* reason;
+};
+
 // Runs f(); a library error E that points at a field of s (E::field(), E::field_count(),
 // E::reason(), and E::see_also(): another field the check involves, or nullptr) is thrown again
 // as std::invalid_argument naming the FMU variables instead of the library fields. Other

@@ -70,7 +70,7 @@ class Instance {
   void check_serialised(const char* bytes, size_t size) const;
 
  private:
-  // Each throws UsageError naming the variable; the refusals are out of line.
+  // Each throws UsageError naming the variable.
   void check_type(fmi2ValueReference vr, VarType type, const char* action) const;
   void check_settable(fmi2ValueReference vr, VarType type) const;  // in the current state
   [[noreturn]] void refuse_set_call(fmi2ValueReference vr, VarType type) const;
