@@ -27,11 +27,19 @@ Kind parsed(Kind (*parse)(const std::string&), const ValueStore& values, fmi2Val
   }
 }
 
-P::Field kind_parameter(const fmi2ValueReference& ref,
-                        void (*read)(const ValueStore&, fmi2ValueReference, FlightControllerParams&),
-                        void (*write)(const FlightControllerParams&, fmi2ValueReference, ValueStore&)) {
-  return P::converted(ref, read, write);
+// A String parameter for the library kind at(p): read with parse, written with to_string.
+template <class Kind, Kind& (*at)(FlightControllerParams&), Kind (*parse)(const std::string&)>
+P::Field kind(const fmi2ValueReference& ref) {
+  return P::converted(
+      ref,
+      [](const ValueStore& v, fmi2ValueReference r, FlightControllerParams& p) { at(p) = parsed(parse, v, r); },
+      [](const FlightControllerParams& p, fmi2ValueReference r, ValueStore& v) {
+        v.set_string(r, to_string(at(const_cast<FlightControllerParams&>(p))));  // read only
+      });
 }
+controller::ControllerKind& controller_kind(FlightControllerParams& p) { return p.controller; }
+controller::AllocatorKind& allocator_kind(FlightControllerParams& p) { return p.allocator; }
+controller::ReferenceKind& reference_kind(FlightControllerParams& p) { return p.reference.kind; }
 
 int live_commands(const ControllerCommand& c) { return static_cast<int>(c.thrust_cmd_N.size()); }
 }  // namespace
@@ -39,30 +47,9 @@ int live_commands(const ControllerCommand& c) { return static_cast<int>(c.thrust
 const Binding<FlightControllerParams>& parameters() {
   using namespace controller;
   static const P binding(DroneController::kModelInfo, {
-      kind_parameter(
-          vr::controller,
-          [](const ValueStore& v, fmi2ValueReference r, FlightControllerParams& p) {
-            p.controller = parsed(parse_controller_kind, v, r);
-          },
-          [](const FlightControllerParams& p, fmi2ValueReference r, ValueStore& v) {
-            v.set_string(r, to_string(p.controller));
-          }),
-      kind_parameter(
-          vr::allocator,
-          [](const ValueStore& v, fmi2ValueReference r, FlightControllerParams& p) {
-            p.allocator = parsed(parse_allocator_kind, v, r);
-          },
-          [](const FlightControllerParams& p, fmi2ValueReference r, ValueStore& v) {
-            v.set_string(r, to_string(p.allocator));
-          }),
-      kind_parameter(
-          vr::reference,
-          [](const ValueStore& v, fmi2ValueReference r, FlightControllerParams& p) {
-            p.reference.kind = parsed(parse_reference_kind, v, r);
-          },
-          [](const FlightControllerParams& p, fmi2ValueReference r, ValueStore& v) {
-            v.set_string(r, to_string(p.reference.kind));
-          }),
+      kind<ControllerKind, controller_kind, parse_controller_kind>(vr::controller),
+      kind<AllocatorKind, allocator_kind, parse_allocator_kind>(vr::allocator),
+      kind<ReferenceKind, reference_kind, parse_reference_kind>(vr::reference),
       P::real(vr::pose_kp_position, [](FlightControllerParams& p) { return p.pose_gains.kp_position.data(); }),
       P::real(vr::pose_kd_position, [](FlightControllerParams& p) { return p.pose_gains.kd_position.data(); }),
       P::real(vr::pose_ki_position, [](FlightControllerParams& p) { return p.pose_gains.ki_position.data(); }),
