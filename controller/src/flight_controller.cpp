@@ -26,9 +26,11 @@ VehicleState to_state(const ControllerSensors& s) {
   require_finite_input(s.ft_force_B, "ft_force_B");
   require_finite_input(s.ft_torque_B, "ft_torque_B");
   const double norm = s.q_WB.norm();
-  if (!(norm >= 0.5 && norm <= 2.0))
-    throw ControllerError("sensor input q_WB has norm " + std::to_string(norm) +
-                          ", expected a unit quaternion");
+  if (!(norm >= 0.5 && norm <= 2.0)) {
+    throw ControllerError("sensor input q_WB",
+                          " has norm " + std::to_string(norm) + ", expected a unit quaternion",
+                          s.q_WB.coeffs().data(), 4);
+  }
   VehicleState x;
   x.p_W = s.p_W;
   x.v_W = s.v_W;
@@ -47,8 +49,12 @@ void check_external(const Reference& r) {
   require_finite_input(r.omega_B, "reference.omega_B");
   require_finite_input(r.alpha_B, "reference.alpha_B");
   require_finite_input(r.contact_wrench_d, "reference.contact_wrench_d");
-  if (!(r.q_WB.norm() >= 0.5 && r.q_WB.norm() <= 2.0))
-    throw ControllerError("reference.q_WB is not a unit quaternion");
+  if (!(r.q_WB.norm() >= 0.5 && r.q_WB.norm() <= 2.0)) {
+    throw ControllerError("reference.q_WB",
+                          " has norm " + std::to_string(r.q_WB.norm()) +
+                              ", expected a unit quaternion",
+                          r.q_WB.coeffs().data(), 4);
+  }
 }
 
 }  // namespace

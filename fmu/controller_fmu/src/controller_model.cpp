@@ -56,9 +56,12 @@ class ControllerModel final : public Model {
   }
 
  private:
+  // A refused input (a quaternion far from unit norm) is named with the FMU's name.
   void step(ValueStore& values, double t, double dt) {
     inputs().read(values, inputs_);
-    outputs().write(controller_->step(t, dt, inputs_.sensors, inputs_.external), values);
+    rethrow_named<controller::ControllerError>(inputs(), inputs_, [&] {
+      outputs().write(controller_->step(t, dt, inputs_.sensors, inputs_.external), values);
+    });
   }
 
   std::string resource_dir_;

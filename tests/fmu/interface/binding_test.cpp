@@ -204,6 +204,14 @@ TEST(Bindings, ControllerErrorsNameTheFmuVariableOneBased) {
             }),
             "hover_q_WB must be a non-zero quaternion");
   EXPECT_EQ(error(with("allocator", "fastest")).rfind("allocator: unknown allocator 'fastest'", 0), 0u);
+  // Inputs too: the first command is computed when the model is built.
+  EXPECT_EQ(error([](ValueStore& v) {
+              v.set_boolean(by_name(v.info(), "use_external_reference")->vr, true);
+              for (const char* n : {"ext_q_WB[1]", "ext_q_WB[2]", "ext_q_WB[3]", "ext_q_WB[4]"}) set(v, n, 0.1);
+            }),
+            "ext_q_WB has norm 0.200000, expected a unit quaternion");
+  EXPECT_EQ(error([](ValueStore& v) { set(v, "q_WB[1]", 0.25); }),
+            "q_WB has norm 0.250000, expected a unit quaternion");
 }
 
 TEST(Bindings, PlantDivergenceNamesTheExceededLimit) {
