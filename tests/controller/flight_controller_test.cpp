@@ -102,6 +102,57 @@ TEST(FlightController, ParameterErrorsAtConstruction) {
   EXPECT_THROW(FlightController(broken, FlightControllerParams()), DesignError);
 }
 
+// A parameter error points at the value it refused inside the params the caller passed, so
+// that a host can name it (the FMU does); what() keeps the library's name.
+TEST(FlightController, ParameterErrorsPointAtTheRefusedValue) {
+  FlightControllerParams p;
+  p.controller = ControllerKind::kHybrid;
+  p.hybrid_gains.selection_pose[4] = 1.5;
+  try {
+    FlightController fc(test::park_kim(), p);
+    FAIL();
+  } catch (const ControllerError& e) {
+    EXPECT_EQ(e.field(), &p.hybrid_gains.selection_pose[4]);
+    EXPECT_EQ(e.field_count(), 1);
+    EXPECT_EQ(e.see_also(), nullptr);
+    EXPECT_EQ(e.reason(), " = 1.500000 must be finite and in [0.000000, 1.000000]");
+    EXPECT_EQ(std::string(e.what()), "hybrid_gains.selection_pose[4]" + e.reason());
+  }
+  p = FlightControllerParams();
+  p.reference.kind = ReferenceKind::kContactProfile;
+  p.reference.contact.t_ramp_end_s = 1.0;
+  try {
+    FlightController fc(test::park_kim(), p);
+    FAIL();
+  } catch (const ControllerError& e) {
+    EXPECT_EQ(e.field(), &p.reference.contact.t_ramp_end_s);
+    EXPECT_EQ(e.see_also(), &p.reference.contact.t_ramp_start_s);
+    EXPECT_EQ(std::string(e.what()),
+              "reference.contact.t_ramp_end_s = 1.000000 s must be after the ramp start 5.000000 s "
+              "(see reference.contact.t_ramp_start_s)");
+  }
+  p = FlightControllerParams();
+  p.reference.hover.q_WB.coeffs().setZero();
+  try {
+    FlightController fc(test::park_kim(), p);
+    FAIL();
+  } catch (const ControllerError& e) {
+    EXPECT_EQ(e.field(), p.reference.hover.q_WB.coeffs().data());
+    EXPECT_EQ(e.field_count(), 4);
+  }
+  FlightController fc(test::park_kim(), FlightControllerParams());
+  ExternalReference external;
+  external.use = true;
+  external.reference.q_WB.coeffs() << 0.1, 0.0, 0.0, 0.1;
+  try {
+    fc.step(0.0, 0.0, ControllerSensors(), external);
+    FAIL();
+  } catch (const ControllerError& e) {
+    EXPECT_EQ(e.field(), external.reference.q_WB.coeffs().data());
+    EXPECT_EQ(e.field_count(), 4);
+  }
+}
+
 // The counter behind StepDoesNotAllocate sees an allocation (a std::string beyond the small buffer).
 TEST(FlightController, AllocationCounterCountsOperatorNew) {
   const long before = aerowrench::test::allocation_count();

@@ -160,6 +160,69 @@ TEST(Divergence, FarAwayIsAnErrorState) {
   EXPECT_EQ(plant.time(), stopped_at);
 }
 
+// A parameter error points at the value it refused inside the params the caller passed, so
+// that a host can name it (the FMU does); what() keeps the library's name.
+TEST(PlantParams, ErrorsPointAtTheRefusedValue) {
+  const Design design = test::reference_design("park_kim_table1");
+  auto refused = [&](const PlantParams& params) -> PlantError {
+    try {
+      validate_plant_params(design, params);
+    } catch (const PlantError& e) {
+      return e;
+    }
+    ADD_FAILURE() << "accepted";
+    return PlantError("none");
+  };
+  PlantParams p;
+  p.motor_delay_s = -0.25;
+  PlantError e = refused(p);
+  EXPECT_EQ(e.field(), &p.motor_delay_s);
+  EXPECT_EQ(e.reason(), " = -0.25 must be finite and >= 0");
+  EXPECT_EQ(std::string(e.what()), "motor_delay_s = -0.25 must be finite and >= 0");
+  p = PlantParams();
+  p.initial.p_W[2] = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(refused(p).field(), &p.initial.p_W[2]);
+  p = PlantParams();
+  p.wall.normal_W.setZero();
+  e = refused(p);
+  EXPECT_EQ(e.field(), p.wall.normal_W.data());
+  EXPECT_EQ(e.field_count(), 3);
+  p = PlantParams();
+  p.wall.distance_m = 0.5;  // tip at 0.6 m, radius 0.02 m: 0.12 m inside
+  e = refused(p);
+  EXPECT_EQ(e.field(), p.tool.tip_offset_B_m.data());
+  EXPECT_EQ(e.see_also(), &p.wall.distance_m);
+  EXPECT_NE(std::string(e.what()).find("(see wall.distance_m)"), std::string::npos) << e.what();
+  p = PlantParams();
+  p.limits.max_penetration_m = 0.0;
+  EXPECT_EQ(refused(p).field(), &p.limits.max_penetration_m);
+  EXPECT_EQ(PlantError("misuse").field(), nullptr);
+}
+
+TEST(Divergence, TheExceededLimitIsNamedAndPointedAt) {
+  const Design design = test::reference_design("park_kim_table1");
+  PlantParams params;
+  params.wall.enabled = false;
+  params.initial.thrust_N = RotorVector::Zero(6);
+  params.limits.max_distance_m = 0.05;
+  Plant plant(design, params);
+  EXPECT_EQ(plant.exceeded_limit(), nullptr);
+  ASSERT_EQ(plant.advance_to(1.0), PlantStatus::diverged);
+  EXPECT_EQ(plant.exceeded_limit(), &plant.params().limits.max_distance_m);
+  const Divergence& d = plant.divergence();
+  EXPECT_EQ(d.t_s, plant.time());
+  EXPECT_EQ(d.reason.rfind("the body is far away: |p_W - p0| = ", 0), 0u) << d.reason;
+  const std::string message = plant.error_message();
+  EXPECT_EQ(message.rfind("plant diverged at t = ", 0), 0u) << message;
+  const std::string tail = " s: " + d.reason + " limits.max_distance_m";
+  ASSERT_GT(message.size(), tail.size());
+  EXPECT_EQ(message.substr(message.size() - tail.size()), tail) << message;
+  Plant copy(design, params);  // the divergence survives a saved state
+  copy.restore_state(plant.save_state());
+  EXPECT_EQ(copy.exceeded_limit(), &copy.params().limits.max_distance_m);
+  EXPECT_EQ(copy.divergence().reason, d.reason);
+}
+
 TEST(Divergence, ContactExplosionIsAnErrorState) {
   const Design design = test::reference_design("park_kim_table1");
   Wrench push = Wrench::Zero();
