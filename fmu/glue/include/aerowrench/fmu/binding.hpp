@@ -3,15 +3,15 @@
 //   read(values, s)   value store -> S (parameters, inputs),
 //   write(s, values)  S -> value store (outputs, and the library defaults for the defaults test),
 //   name(s, field)    the FMU's structured name of the value `field` points at in s.
-// Library errors name the value that failed by pointing at it (PlantError::field(),
-// ControllerError::field()); name() turns that address into the FMU name, so that an error
-// reaches the user as "pose_kp_position[1] = -1 ..." without rewriting the library's text
+// A library error may name the value that failed by pointing at it (field(), as
+// aerowrench::ParameterError does); name() turns that address into the FMU name, so that the
+// error reaches the user as "gain[1] = -1 ..." without rewriting the library's text
 // (rethrow_named). The binding keeps no pointers into any S: it works for the struct the
 // adapter filled and for the copy a library object keeps.
 //
 // A field is a scalar (name) or a group name[1..N] in the generated value-reference arrays, and
 // one of: Real values at consecutive addresses (optionally only the first `live` of them exist:
-// rotor channels beyond the design's rotor count read as ignored and write as 0); a
+// channels beyond a count known at run time are ignored when read and written as 0); a
 // quaternion in the model descriptions' (w, x, y, z) order stored as Eigen's (x, y, z, w);
 // a Boolean; or a converted value with its own read/write functions (strings, integers).
 #pragma once
