@@ -4,11 +4,14 @@
 
 #include <stdexcept>
 
+#include "aerowrench/design/parameter_error.hpp"
+
 namespace aerowrench::controller {
 
-class ControllerError : public std::invalid_argument {
+// A parameter check also says which value failed (parameter_error.hpp).
+class ControllerError : public ParameterError<std::invalid_argument> {
  public:
-  using std::invalid_argument::invalid_argument;
+  using ParameterError::ParameterError;
 };
 
 }  // namespace aerowrench::controller

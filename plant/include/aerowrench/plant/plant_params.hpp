@@ -3,18 +3,21 @@
 
 #include "aerowrench/design/allocation_matrix.hpp"
 #include "aerowrench/design/design.hpp"
+#include "aerowrench/design/parameter_error.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <stdexcept>
+#include <string>
 
 namespace aerowrench {
 
-// Thrown for invalid plant parameters and misuse; the message names the parameter.
-class PlantError : public std::runtime_error {
+// Thrown for invalid plant parameters and misuse; the message names the parameter, and a
+// parameter check says which value failed (parameter_error.hpp).
+class PlantError : public ParameterError<std::runtime_error> {
  public:
-  using std::runtime_error::runtime_error;
+  using ParameterError::ParameterError;
 };
 
 // A static plane n . x = n . P with outward normal n (pointing from the wall toward the drone).

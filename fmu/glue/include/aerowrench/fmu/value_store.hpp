@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "aerowrench/fmi2/number_format.hpp"
 #include "aerowrench/fmu/variable_table.hpp"
 
 namespace aerowrench::fmu {
@@ -36,5 +37,12 @@ class ValueStore {
   std::vector<double> numbers_;       // Real, Integer (exact up to 2^53) and Boolean values
   std::vector<std::string> strings_;
 };
+
+using fmi2::number_text;
+// "'name' (vr N)", how messages name a variable.
+std::string describe(const VariableInfo& v);
+// Throws std::invalid_argument naming the first parameter whose value is outside its declared
+// [min, max] (inputs are checked when they are set).
+void check_parameter_ranges(const ValueStore& values);
 
 }  // namespace aerowrench::fmu
