@@ -1,8 +1,32 @@
 #include "plant_state_io.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace aerowrench::fmu::drone_plant {
 
 namespace {
+
+// The exceeded limit travels as its index in kLimits (-1: none), never as a member pointer.
+using Limit = double DivergenceLimits::*;
+constexpr Limit kLimits[] = {&DivergenceLimits::max_distance_m, &DivergenceLimits::max_speed_mps,
+                             &DivergenceLimits::max_angular_speed_radps,
+                             &DivergenceLimits::max_contact_force_N,
+                             &DivergenceLimits::max_penetration_m};
+constexpr int kLimitCount = static_cast<int>(sizeof kLimits / sizeof kLimits[0]);
+
+int limit_index(Limit limit) {
+  for (int i = 0; i < kLimitCount; ++i)
+    if (kLimits[i] == limit) return i;
+  return -1;
+}
+
+Limit limit_at(int index) {
+  if (index < -1 || index >= kLimitCount)
+    throw std::runtime_error("FMU state: divergence limit index " + std::to_string(index) +
+                             " is not one of the plant's limits");
+  return index < 0 ? nullptr : kLimits[index];
+}
 
 template <class Derived>
 void put_matrix(StateWriter& out, const Eigen::MatrixBase<Derived>& m) {
@@ -59,7 +83,7 @@ void write_plant_state(const PlantState& s, StateWriter& out) {
   out.put_string(s.error_message);
   out.put(s.divergence.t_s);
   out.put_string(s.divergence.reason);
-  out.put(s.divergence.limit);  // a member pointer: meaningful in this same library build
+  out.put(limit_index(s.divergence.limit));
   const PlantOutputs& o = s.outputs;
   put_body(out, o.measured);
   put_body(out, o.truth);
@@ -98,7 +122,7 @@ PlantState read_plant_state(StateReader& in) {
   s.error_message = in.get_string();
   s.divergence.t_s = in.get<double>();
   s.divergence.reason = in.get_string();
-  s.divergence.limit = in.get<double DivergenceLimits::*>();
+  s.divergence.limit = limit_at(in.get<int>());
   PlantOutputs& o = s.outputs;
   get_body(in, o.measured);
   get_body(in, o.truth);
