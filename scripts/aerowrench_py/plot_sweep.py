@@ -3,29 +3,39 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import math  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .sweep import aggregate  # noqa: E402
+from . import metrics  # noqa: E402
 
 MARKERS = {"stable": ("o", "C2"), "oscillating": ("s", "C1"), "diverged": ("x", "C3")}
 
 
-def plot_time_series(study, out_dir, path):
-    """For studies that keep their CSVs: ||p_d - p|| and ||e_R|| against time, one line per case."""
-    import json
+def aggregate(records, key):
+    """Per x: mean over seeds of the metric, and the mean of its companion std if present."""
+    xs = sorted({r["x"] for r in records})
+    mean, std, classes = [], [], []
+    for x in xs:
+        rs = [r for r in records if r["x"] == x]
+        vals = [r[key] for r in rs if key in r and r["class"] != "diverged"]
+        stds = [r[key.replace("_mean", "_std")] for r in rs
+                if key.replace("_mean", "_std") in r and r["class"] != "diverged"]
+        mean.append(float(np.mean(vals)) if vals else math.nan)
+        std.append(float(np.mean(stds)) if stds else math.nan)
+        order = ["diverged", "oscillating", "stable"]
+        classes.append(min((r["class"] for r in rs), key=order.index))
+    return np.array(xs), np.array(mean), np.array(std), classes
 
-    from . import metrics
-    cases = sorted((out_dir / "cases").glob("*.csv"))
+
+def plot_time_series(study, records, cases_dir, path):
+    """For studies that keep their CSVs: ||p_d - p|| and ||e_R|| against time, one line per case."""
     name = study["axes"][0].get("label", "x")
-    if not cases:
-        return None
     fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
-    for csv in cases:
-        cols = metrics.load_csv(csv)
+    for record in records:
+        cols = metrics.load_csv(cases_dir / f"{record['case']}.csv")
         if len(cols["time"]) < 2:
             continue
         m = metrics.tracking_metrics(cols)
-        record = json.loads(csv.with_suffix(".json").read_text())
         label = f"{name} = {record['x']:g}" + (f", seed {record['seed']}" if study.get("seeds", 1) > 1 else "")
         axes[0].plot(cols["time"], m["_e_p_norm"], label=label)
         axes[1].plot(cols["time"], m["_e_R_norm"], label=label)

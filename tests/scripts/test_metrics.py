@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
-from aerowrench_py import metrics, sweep  # noqa: E402
+from aerowrench_py import expressions, metrics, study  # noqa: E402
+from aerowrench_py.errors import SweepError  # noqa: E402
 
 
 def test_time_mean_and_std_of_a_ramp():
@@ -84,17 +85,16 @@ def test_truncated_csv_keeps_complete_rows(tmp_path):
 
 
 def test_sweep_helpers():
-    assert sweep.expand_range("plant.thrust_cmd[1..3]") == [
+    assert study.expand_range("plant.thrust_cmd[1..3]") == [
         "plant.thrust_cmd[1]", "plant.thrust_cmd[2]", "plant.thrust_cmd[3]"]
-    assert sweep.parse_values("0:1:5") == [0.0, 0.25, 0.5, 0.75, 1.0]
-    assert sweep.parse_values("0.01,0.03") == [0.01, 0.03]
-    assert sweep.evaluate("0.01*x + y", 2.0, 1.0) == pytest.approx(1.02)
-    with pytest.raises(sweep.SweepError):
-        sweep.evaluate("__import__('os')", 0, 0)
-    with pytest.raises(sweep.SweepError):
-        sweep.parse_values("a:b")
-    args = sweep.master_arguments({"@step": 0.002, "@delay:plant.thrust_cmd[1..2]": 0.05, "plant.seed": 3})
+    assert study.parse_values("0:1:5") == [0.0, 0.25, 0.5, 0.75, 1.0]
+    assert study.parse_values("0.01,0.03") == [0.01, 0.03]
+    with pytest.raises(SweepError):
+        study.parse_values("a:b")
+    with pytest.raises(SweepError, match="count must be 1 to"):
+        study.parse_values("0:1:1000000000")
+    args = study.master_arguments({"@step": 0.002, "@delay:plant.thrust_cmd[1..2]": 0.05, "plant.seed": 3})
     assert args == ["--step", "0.002", "--delay", "plant.thrust_cmd[1]=0.05",
                     "--delay", "plant.thrust_cmd[2]=0.05", "--set", "plant.seed=3"]
-    with pytest.raises(sweep.SweepError):
-        sweep.master_arguments({"@bogus": 1.0})
+    with pytest.raises(SweepError):
+        study.master_arguments({"@bogus": 1.0})

@@ -1,0 +1,207 @@
+"""Study specifications: loading and checking a study file or an ad-hoc sweep, and expanding it
+into the cases a worker runs.
+
+Paths given on the command line resolve against the working folder, paths inside a study file
+against the study file's folder. A system is a path to an .ssp archive or the name of a built
+system (build/systems/<name>.ssp).
+"""
+import itertools
+import json
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+
+from . import expressions
+from .errors import SweepError
+
+MAX_VALUES = 10000
+MAX_SEEDS = 1000
+MAX_CASES = 100000
+DEFAULT_STOP_S = 25.0
+METRIC_COLUMNS = [
+    "plant.true_p_W[1..3]", "plant.true_q_WB[1..4]", "plant.thrust[1..12]", "plant.ft_force_B[1..3]",
+    "controller.ref_p_W[1..3]", "controller.ref_q_WB[1..4]", "controller.saturated",
+    "controller.ref_contact_force_W[1..3]",
+]
+
+
+def expand_range(name):
+    """'plant.thrust_cmd[1..12]' -> ['plant.thrust_cmd[1]', ..., 'plant.thrust_cmd[12]']."""
+    m = re.fullmatch(r"(.*)\[(\d+)\.\.(\d+)\]", name)
+    if not m:
+        return [name]
+    return [f"{m.group(1)}[{i}]" for i in range(int(m.group(2)), int(m.group(3)) + 1)]
+
+
+def _finite_number(value, what):
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise SweepError(f"{what}: {value!r} is not a finite number")
+    return value
+
+
+def parse_values(spec):
+    """'a:b:n' (n values from a to b) or 'v1,v2,...'."""
+    try:
+        if ":" in spec:
+            a, b, n = spec.split(":")
+            count = int(n)
+            if not 1 <= count <= MAX_VALUES:
+                raise SweepError(f"'{spec}': the count must be 1 to {MAX_VALUES}")
+            values = [float(v) for v in np.linspace(float(a), float(b), count)]
+        else:
+            values = [float(v) for v in spec.split(",") if v]
+    except ValueError:
+        raise SweepError(f"'{spec}' is neither start:stop:count nor a comma list of numbers") from None
+    for v in values:
+        _finite_number(v, f"'{spec}'")
+    if not values:
+        raise SweepError(f"'{spec}' gives no value")
+    return values
+
+
+def format_value(value):
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    return repr(float(value)) if isinstance(value, float) else str(value)
+
+
+def master_arguments(assignments):
+    """{'plant.k': v, '@step': v, '@delay:plant.thrust_cmd[1..12]': v} -> master options."""
+    args = []
+    for key, value in assignments.items():
+        text = format_value(value)
+        if key in ("@step", "@stop", "@start"):
+            args += [f"--{key[1:]}", text]
+        elif key.startswith("@delay:"):
+            for target in key[len("@delay:"):].split(","):
+                for name in expand_range(target):
+                    args += ["--delay", f"{name}={text}"]
+        elif key.startswith("@"):
+            raise SweepError(f"unknown master option '{key}' (use @start, @step, @stop, @delay:comp.input)")
+        else:
+            args += ["--set", f"{key}={text}"]
+    return args
+
+
+def resolve_system(value, base, systems_dir):
+    """An existing path (against `base`), else a built system's name."""
+    path = (Path(base) / value).resolve()
+    if path.is_file():
+        if path.suffix != ".ssp":
+            raise SweepError(f"{value}: a sweep runs an .ssp archive (its bytes, FMUs included, identify the cases)")
+        return str(path)
+    built = Path(systems_dir) / f"{value}.ssp"
+    if "/" not in value and built.is_file():
+        return str(built.resolve())
+    raise SweepError(f"system '{value}': no such file ({path}) nor a built system ({built})")
+
+
+def resolve_file(value, base, what):
+    path = (Path(base) / value).resolve()
+    if not path.is_file():
+        raise SweepError(f"{what} '{value}': no such file ({path})")
+    return str(path)
+
+
+def check(study, label):
+    """Checks a study's keys and values (its expressions are checked per case by
+    case_specifications); SweepError names the first problem."""
+    for key in ("name", "system", "design", "axes", "set"):
+        if key not in study:
+            raise SweepError(f"{label}: missing key '{key}'")
+    axes = study["axes"]
+    if not isinstance(axes, list) or not 1 <= len(axes) <= 2:
+        raise SweepError(f"{label}: a study sweeps one or two parameters ('axes')")
+    for i, axis in enumerate(axes):
+        values = axis.get("values") if isinstance(axis, dict) else None
+        if not isinstance(values, list) or not 1 <= len(values) <= MAX_VALUES:
+            raise SweepError(f"{label}: axes[{i}].values must be a list of 1 to {MAX_VALUES} numbers")
+        for v in values:
+            _finite_number(v, f"{label}: axes[{i}].values")
+    seeds = study.get("seeds", 1)
+    if isinstance(seeds, bool) or not isinstance(seeds, int) or not 1 <= seeds <= MAX_SEEDS:
+        raise SweepError(f"{label}: seeds must be an integer from 1 to {MAX_SEEDS}")
+    stop = _finite_number(study.get("stop", DEFAULT_STOP_S), f"{label}: stop")
+    if stop <= 0:
+        raise SweepError(f"{label}: stop must be positive")
+    count = math.prod(len(a["values"]) for a in axes) * seeds
+    if count > MAX_CASES:
+        raise SweepError(f"{label}: {count} cases, more than {MAX_CASES}")
+    for group in ("set", "fixed"):
+        if not isinstance(study.get(group, {}), dict):
+            raise SweepError(f"{label}: '{group}' must map names to values")
+    for key, value in study["set"].items():
+        if not isinstance(value, str):
+            _finite_number(value, f"{label}: set '{key}'")
+    for key, value in study.get("fixed", {}).items():
+        if not isinstance(value, (bool, str)):
+            _finite_number(value, f"{label}: fixed '{key}'")
+    master_arguments({**study["set"], **study.get("fixed", {})})
+
+
+def load_study_file(path, cwd, systems_dir):
+    """The study of a JSON file, its paths resolved (against the file's folder)."""
+    file = (Path(cwd) / path).resolve()
+    try:
+        study = json.loads(file.read_text())
+    except OSError as e:
+        raise SweepError(f"{path}: {e.strerror}") from None
+    except ValueError as e:
+        raise SweepError(f"{path}: not JSON ({e})") from None
+    if not isinstance(study, dict):
+        raise SweepError(f"{path}: a study is a JSON object")
+    check(study, path)
+    study["system"] = resolve_system(study["system"], file.parent, systems_dir)
+    study["design"] = resolve_file(study["design"], file.parent, "design")
+    return study
+
+
+def adhoc_study(system, design, params, cwd, systems_dir):
+    """The study of `--system S --design D --param NAME=SPEC [--param NAME=SPEC]`."""
+    study = {"name": "sweep_" + "_".join(re.sub(r"[^\w.-]+", "-", p.partition("=")[0]) for p in params),
+             "system": resolve_system(system, cwd, systems_dir), "design": resolve_file(design, cwd, "design"),
+             "axes": [], "set": {}}
+    for p, var in zip(params, "xy"):
+        name, sep, spec = p.partition("=")
+        if not sep or not name:
+            raise SweepError(f"--param '{p}': expected NAME=start:stop:count or NAME=v1,v2")
+        study["axes"].append({"label": name, "values": parse_values(spec)})
+        study["set"][name] = var
+    check(study, "the sweep")
+    return study
+
+
+def cases(study):
+    """(case name, x, y, seed) of every case, in the order of metrics.csv."""
+    axes = study["axes"]
+    xs = axes[0]["values"]
+    ys = axes[1]["values"] if len(axes) == 2 else [None]
+    for (ix, x), (iy, y), seed in itertools.product(enumerate(xs), enumerate(ys),
+                                                    range(1, int(study.get("seeds", 1)) + 1)):
+        name = f"x{ix:03d}" + (f"_y{iy:03d}" if y is not None else "") + f"_s{seed}"
+        yield name, x, y, seed
+
+
+def case_specifications(study, design_components):
+    """What a worker needs to run each case, besides the system and design files."""
+    stop = float(study.get("stop", DEFAULT_STOP_S))
+    columns = [c for pattern in study.get("columns", METRIC_COLUMNS) for c in expand_range(pattern)]
+    specs = []
+    for name, x, y, seed in cases(study):
+        variables = {"x": x, "y": y}
+        assignments = {}
+        for key, value in study["set"].items():
+            try:
+                assignments[key] = expressions.evaluate(value, variables) if isinstance(value, str) else value
+            except expressions.ExpressionError as e:
+                raise SweepError(f"case {name} (x = {x!r}, y = {y!r}): set '{key}': {e}") from None
+        assignments.update(study.get("fixed", {}))
+        assignments[study.get("seed_variable", "plant.seed")] = seed
+        assignments["@stop"] = stop
+        specs.append({"case": name, "x": x, "y": y, "seed": seed, "stop": stop, "columns": columns,
+                      "design_components": design_components, "master_arguments": master_arguments(assignments),
+                      "contact_window": study.get("contact_window"), "contact_target_N": study.get("contact_target_N"),
+                      "keep_csv": bool(study.get("keep_csv", False))})
+    return specs
