@@ -39,6 +39,19 @@ def write_atomically(path, data):
         os.close(dir_fd)
 
 
+def replace_atomically(path, write):
+    """Calls write(temporary path) (same folder and suffix as `path`), then renames it to `path`."""
+    path = Path(path)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix="." + path.stem + ".", suffix=".tmp" + path.suffix)
+    os.close(fd)
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
 def specification(study):
     """What makes two sweeps the same sweep: the study without its labels."""
     spec = {k: v for k, v in study.items() if k not in COSMETIC_KEYS}
@@ -77,7 +90,7 @@ class CaseStore:
                 raise SweepError(f"{self.folder} is not empty and holds no sweep (no study.json); "
                                  "give the sweep an empty or new folder with --out")
             self.cases.mkdir(exist_ok=True)
-            for tmp in list(self.folder.glob(".*.tmp")) + list(self.cases.glob(".*.tmp")):
+            for tmp in list(self.folder.glob(".*.tmp*")) + list(self.cases.glob(".*.tmp*")):
                 tmp.unlink()
             shutil.rmtree(self.work, ignore_errors=True)
             self.work.mkdir()

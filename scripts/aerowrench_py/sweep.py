@@ -15,7 +15,7 @@ import uuid
 from pathlib import Path
 
 from . import case_identity, case_runner, study as studies
-from .case_store import CaseStore, write_atomically
+from .case_store import CaseStore, replace_atomically, write_atomically
 from .errors import SweepError
 from .local_pool import LocalPool
 from .progress import Progress
@@ -129,7 +129,7 @@ def run_study(study, out_dir, cosim, jobs=1, scheduler=None, outputs=()):
         if complete:
             write_summary(records, store.folder / "metrics.csv")
             for name, write in outputs:
-                write(records, store.folder / name)
+                replace_atomically(store.folder / name, lambda tmp: write(records, tmp))
         done = [r for r in records if r]
         summary = progress.summary(done) if progress else ""
         return Result(records if complete else None, summary, failures, interrupted)

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
-from aerowrench_py import expressions, metrics, study  # noqa: E402
+from aerowrench_py import metrics, study  # noqa: E402
 from aerowrench_py.errors import SweepError  # noqa: E402
 
 

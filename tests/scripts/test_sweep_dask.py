@@ -1,0 +1,55 @@
+"""scripts/sweep --scheduler: a real `dask scheduler` and two `dask worker` processes on
+127.0.0.1 give the local run's metrics.csv byte for byte, also when a worker is killed in the
+middle of the sweep. Every process the test starts is stopped."""
+import subprocess
+import sys
+import time
+
+import pytest
+
+from aerowrench_py.loopback_cluster import LoopbackCluster
+from conftest import COSIM, DESIGN, SWEEP, run_sweep
+
+
+def args(out, cases, stop, *extra):
+    return [str(a) for a in ["--system", "tf_tracking", "--design", DESIGN, "--param",
+                             f"plant.motor_time_constant=0.02:0.04:{cases}", "--stop", stop, "--seeds", 2,
+                             "--out", out, *extra]]
+
+
+@pytest.fixture
+def cluster(tmp_path):
+    with LoopbackCluster(2, log_dir=str(tmp_path)) as c:
+        yield c
+
+
+def local_metrics(tmp_path, cases, stop):
+    proc = run_sweep(args("local", cases, stop, "--cosim", COSIM, "--jobs", 2), tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    return (tmp_path / "local" / "metrics.csv").read_bytes()
+
+
+def test_cluster_gives_the_local_metrics(built, tmp_path, cluster):
+    proc = run_sweep(args("dask", 3, 0.3, "--scheduler", cluster.address), tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    assert "6 cases (0 from earlier runs): 6 stable" in proc.stdout
+    assert (tmp_path / "dask" / "metrics.csv").read_bytes() == local_metrics(tmp_path, 3, 0.3)
+
+
+def test_sweep_completes_when_a_worker_is_killed(built, tmp_path, cluster):
+    runner = subprocess.Popen([sys.executable, str(SWEEP)] + args("dask", 8, 0.5, "--scheduler", cluster.address),
+                              cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.monotonic() + 120
+        while len(list((tmp_path / "dask" / "cases").glob("x*.json"))) < 2:
+            assert runner.poll() is None and time.monotonic() < deadline, runner.stderr.read()
+            time.sleep(0.02)
+        cluster.kill_worker(0)
+        out, err = runner.communicate(timeout=240)
+    finally:
+        if runner.poll() is None:
+            runner.kill()
+            runner.wait()
+    assert runner.returncode == 0, out + err
+    assert len(list((tmp_path / "dask" / "cases").glob("x*.json"))) == 16
+    assert (tmp_path / "dask" / "metrics.csv").read_bytes() == local_metrics(tmp_path, 8, 0.5)
