@@ -13,6 +13,9 @@ from .errors import SweepError
 
 # Keys of a study that only label the figures: changing them does not make another sweep.
 COSMETIC_KEYS = ("title",)
+# Marks a study.json written with case identities; a folder of the runner before them has no
+# case with an identity, so it is taken over without reusing any of its cases.
+FORMAT_KEY, FORMAT = "sweep_format", "aerowrench-sweep/2"
 _UMASK = os.umask(0o022)
 os.umask(_UMASK)
 
@@ -54,7 +57,7 @@ def replace_atomically(path, write):
 
 def specification(study):
     """What makes two sweeps the same sweep: the study without its labels."""
-    spec = {k: v for k, v in study.items() if k not in COSMETIC_KEYS}
+    spec = {k: v for k, v in study.items() if k not in COSMETIC_KEYS + (FORMAT_KEY,)}
     spec["axes"] = [{k: v for k, v in a.items() if k != "label"} for a in study["axes"]]
     return spec
 
@@ -83,7 +86,7 @@ class CaseStore:
                 except ValueError as e:
                     raise SweepError(f"{saved}: unreadable ({e}); remove the folder or choose another --out")
                 differ = _differences(specification(old), specification(study))
-                if differ:
+                if old.get(FORMAT_KEY) == FORMAT and differ:
                     raise SweepError(f"{self.folder} holds the cases of another sweep specification (it differs in: "
                                      f"{', '.join(differ)}); give this sweep its own folder with --out")
             elif any(p.name != ".lock" for p in self.folder.iterdir()):
@@ -94,7 +97,7 @@ class CaseStore:
                 tmp.unlink()
             shutil.rmtree(self.work, ignore_errors=True)
             self.work.mkdir()
-            write_atomically(saved, json.dumps(study, indent=1, sort_keys=True) + "\n")
+            write_atomically(saved, json.dumps(dict(study, **{FORMAT_KEY: FORMAT}), indent=1, sort_keys=True) + "\n")
         except OSError as e:
             raise SweepError(f"{self.folder}: {e.strerror or e}") from None
 

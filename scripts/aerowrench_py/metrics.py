@@ -7,7 +7,8 @@ Tracking (Tognon & Franchi technical report, eq. 1):
 Rotor inputs: peak thrust [N] and speed [Hz], the fraction of time the allocator reported
 saturation. Contact: mean and RMS of (f_c - f_c,d) along x_W over a window.
 Classification:
-  diverged    the run failed or stopped early, a value is not finite, or ||p_d - p|| > 1 m;
+  diverged    the plant or controller ended the run (case_runner keeps only such failed runs),
+              it stopped early, a value is not finite, or ||p_d - p|| > 1 m;
   oscillating not diverged, and over the last quarter of the run ||p_d - p|| exceeds 0.05 m or
               ||e_R|| exceeds 0.1 (about 5.7 degrees) at some sample without decaying: the peak
               over the last eighth is at least 0.7 of the peak over the eighth before it;

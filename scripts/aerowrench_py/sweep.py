@@ -124,7 +124,7 @@ def run_study(study, out_dir, cosim, jobs=1, scheduler=None, outputs=()):
                     backend.close()
                 if progress:
                     progress.close()
-        records = [store.load(s["case"], identities[s["case"]]) for s in specs]
+        records = [store.load(s["case"], identities.get(s["case"])) for s in specs]
         complete = all(records) and interrupted is None
         if complete:
             write_summary(records, store.folder / "metrics.csv")

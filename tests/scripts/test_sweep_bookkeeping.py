@@ -260,3 +260,16 @@ def test_progress_bar_with_eta_on_a_terminal(built, master, tmp_path):
     assert proc.returncode == 0, screen
     assert "3/3 [" in screen and "<00:00" in screen  # tqdm: done/total [elapsed<remaining
     assert "3 cases (0 from earlier runs): 3 stable, 0 oscillating, 0 diverged, 0 failed to run" in screen
+
+
+def test_folder_of_the_runner_before_identities_is_taken_over_without_reusing_its_cases(built, master, tmp_path):
+    out = tmp_path / "out"
+    (out / "cases").mkdir(parents=True)
+    (out / "study.json").write_text(json.dumps({"name": "sweep", "system": "tf_tracking", "axes": [], "set": {}}))
+    stale = {"case": "x000_s1", "x": 0.02, "y": None, "seed": 1, "class": "stable", "metrics_version": 2,
+             "e_p_mean_m2": 123.0}
+    (out / "cases" / "x000_s1.json").write_text(json.dumps(stale))
+    ok(run_sweep(adhoc(master, "--out", "out"), tmp_path))
+    assert len(master.runs()) == 2
+    assert "123.0" not in (out / "metrics.csv").read_text()
+    assert json.loads((out / "study.json").read_text())["sweep_format"] == "aerowrench-sweep/2"

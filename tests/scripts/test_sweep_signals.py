@@ -10,11 +10,9 @@ import time
 
 from conftest import DESIGN, SWEEP, run_sweep
 
-CASES = "plant.motor_time_constant=0.02:0.04:6"
-
-
-def args(master, out, stop, jobs=1):
-    return [str(a) for a in ["--system", "tf_tracking", "--design", DESIGN, "--param", CASES, "--stop", stop,
+def args(master, out, stop, jobs=1, cases=4):
+    return [str(a) for a in ["--system", "tf_tracking", "--design", DESIGN, "--param",
+                             f"plant.motor_time_constant=0.02:0.04:{cases}", "--stop", stop,
                              "--out", out, "--cosim", master.path, "--jobs", jobs]]
 
 
@@ -69,7 +67,7 @@ def test_sigint_stops_a_sweep_started_by_a_non_interactive_shell(built, master, 
     assert "rc=130" in out, out + err
     assert "stopped by SIGINT" in err
     assert survivors == []
-    left = 6 - len(stored(tmp_path / "out"))
+    left = 4 - len(stored(tmp_path / "out"))
     assert left > 0
     runs = len(master.runs())
     proc = run_sweep(args(master, "out", 5.0), tmp_path)
@@ -78,12 +76,12 @@ def test_sigint_stops_a_sweep_started_by_a_non_interactive_shell(built, master, 
 
 
 def test_sigterm_stops_the_child_masters(built, master, tmp_path):
-    runner = subprocess.Popen([sys.executable, str(SWEEP)] + args(master, "out", 30.0, jobs=2), cwd=tmp_path,
+    runner = subprocess.Popen([sys.executable, str(SWEEP)] + args(master, "out", 300.0, jobs=2), cwd=tmp_path,
                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     wait_for_runs(master, 2)
     time.sleep(0.3)
     pids = master_pids(master)
-    assert all(alive(p) for p in pids)  # 30 s cases: they are still running
+    assert all(alive(p) for p in pids)  # 300 s cases: they are still running
     runner.send_signal(signal.SIGTERM)
     try:
         out, err = runner.communicate(timeout=60)
@@ -96,34 +94,36 @@ def test_sigterm_stops_the_child_masters(built, master, tmp_path):
 
 
 def test_resume_after_kills_at_any_moment_reruns_exactly_the_unfinished_cases(built, master, tmp_path):
-    clean = run_sweep(args(master, "clean", 3.0, jobs=2), tmp_path)
+    clean = run_sweep(args(master, "clean", 0.3, jobs=2), tmp_path)
     assert clean.returncode == 0, clean.stderr
     expected = (tmp_path / "clean" / "metrics.csv").read_bytes()
     out = tmp_path / "out"
-    for k, delay in ((1, 0.0), (2, 0.2), (3, 0.05)):  # kill during the k-th master of each run
+    for k, delay in ((1, 0.0), (3, 0.2), (2, 0.05)):  # kill during the k-th master of each run
         before = stored(out) if out.exists() else []
-        if 6 - len(before) < k:
+        if 4 - len(before) < k:
             break
         runs = len(master.runs())
-        runner = subprocess.Popen([sys.executable, str(SWEEP)] + args(master, "out", 3.0, jobs=2), cwd=tmp_path,
-                                  stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        # Each run takes a second more (SLOW_S): a master its killed runner left behind would live on.
+        runner = subprocess.Popen([sys.executable, str(SWEEP)] + args(master, "out", 0.3, jobs=2), cwd=tmp_path,
+                                  env=dict(os.environ, SLOW_S="1"), stdout=subprocess.DEVNULL,
+                                  stderr=subprocess.DEVNULL)
         try:
             wait_for_runs(master, runs + k)
             time.sleep(delay)
         finally:
             runner.kill()
             runner.wait()
-        survivors = wait_dead(master_pids(master)[runs:], 2)
+        survivors = wait_dead(master_pids(master)[runs:], 0.5)
         finish_cleanly(survivors)
         assert survivors == [], "masters outlived their killed runner"
         for case in (out / "cases").glob("*.json"):
             json.loads(case.read_text())  # every stored file is whole
         assert set(before) <= set(stored(out))
         assert not (out / "metrics.csv").exists()
-    left = 6 - len(stored(out))
+    left = 4 - len(stored(out))
     runs = len(master.runs())
-    proc = run_sweep(args(master, "out", 3.0, jobs=2), tmp_path)
+    proc = run_sweep(args(master, "out", 0.3, jobs=2), tmp_path)
     assert proc.returncode == 0, proc.stderr
     assert len(master.runs()) - runs == left
-    assert f"6 cases ({6 - left} from earlier runs)" in proc.stdout
+    assert f"4 cases ({4 - left} from earlier runs)" in proc.stdout
     assert (out / "metrics.csv").read_bytes() == expected

@@ -11,7 +11,7 @@ SOURCE = Path(os.environ.get("AEROWRENCH_SOURCE_DIR", Path(__file__).resolve().p
 BUILD = Path(os.environ.get("AEROWRENCH_BUILD_DIR", SOURCE / "build"))
 
 STUDY = {
-    "name": "delay_check", "system": "tf_tracking", "design": "design/designs/tognon_n7_optimised.json",
+    "name": "delay_check", "system": "tf_tracking", "design": str(SOURCE / "design/designs/tognon_n7_optimised.json"),
     "stop": 4.0, "seeds": 2,
     "axes": [{"label": "plant motor command delay [s]", "values": [0.0, 0.1]}],
     "set": {"plant.motor_delay": "x"},
