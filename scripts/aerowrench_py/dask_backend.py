@@ -83,10 +83,13 @@ class DaskCluster:
 
     def results(self):
         from distributed import as_completed
-        for future in as_completed(list(self.pending)):
+        # Results are gathered in the background as tasks end; a lost or failed task yields its error.
+        for future, result in as_completed(list(self.pending), with_results=True, raise_errors=False):
             case = self.pending.pop(future)
             try:
-                finished, record, sha = future.result()
+                if future.status != "finished":
+                    raise future.exception()
+                finished, record, sha = result
                 if sha != self.master_sha256:
                     finished, record = False, {
                         "case": case["case"], "failure": "run by another master build",

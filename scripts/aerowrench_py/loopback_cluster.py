@@ -19,9 +19,13 @@ def free_port():
 
 
 class LoopbackCluster:
-    def __init__(self, workers, env=None, log_dir=None, timeout_s=60):
+    def __init__(self, workers, env=None, log_dir=None, timeout_s=60, worker_env=None):
+        """`worker_env`: {index: {VAR: value}} set for that worker only."""
+        self.worker_env = worker_env or {}
         self.env = dict(os.environ if env is None else env)
         self.env["PYTHONPATH"] = SCRIPTS + os.pathsep + self.env.get("PYTHONPATH", "")
+        # Workers get their share of the cases at once, instead of one at a time as each ends.
+        self.env.setdefault("DASK_DISTRIBUTED__SCHEDULER__WORKER_SATURATION", "inf")
         self.log_dir = log_dir
         self.address = f"tcp://127.0.0.1:{free_port()}"
         self.workers = []
@@ -34,15 +38,17 @@ class LoopbackCluster:
             self.stop()
             raise
 
-    def _start(self, args, name):
+    def _start(self, args, name, extra_env=None):
         log = open(os.path.join(self.log_dir, f"{name}.log"), "w") if self.log_dir else subprocess.DEVNULL
-        return subprocess.Popen([sys.executable, "-m", "dask"] + args, env=self.env, stdin=subprocess.DEVNULL,
+        return subprocess.Popen([sys.executable, "-m", "dask"] + args, env=dict(self.env, **(extra_env or {})),
+                                stdin=subprocess.DEVNULL,
                                 stdout=log, stderr=subprocess.STDOUT)
 
     def start_worker(self, index):
         return self._start([
             "worker", self.address, "--host", "127.0.0.1", "--no-nanny", "--nthreads", "1",
-            "--no-dashboard", "--name", f"w{index}", "--death-timeout", "30"], f"worker{index}")
+            "--no-dashboard", "--name", f"w{index}", "--death-timeout", "30"], f"worker{index}",
+            self.worker_env.get(index))
 
     def _wait_for(self, count, timeout_s):
         from distributed import Client

@@ -79,10 +79,10 @@ def _inputs(study):
     return system, design, components
 
 
-def _backend(scheduler, jobs, cosim, blobs, names, store, token):
+def _backend(scheduler, scheduler_timeout_s, jobs, cosim, blobs, names, store, token):
     if scheduler:
         from .dask_backend import DaskCluster
-        backend = DaskCluster(scheduler, blobs, names[0], names[1], token)
+        backend = DaskCluster(scheduler, blobs, names[0], names[1], token, scheduler_timeout_s)
         return backend, backend.master_sha256
     if not (Path(cosim).is_file() and os.access(cosim, os.X_OK)):
         raise SweepError(f"{cosim}: the master is not built (run scripts/build) or not executable")
@@ -91,9 +91,10 @@ def _backend(scheduler, jobs, cosim, blobs, names, store, token):
     return backend, case_identity.sha256_file(cosim)
 
 
-def run_study(study, out_dir, cosim, jobs=1, scheduler=None, outputs=()):
-    """Runs the cases of `study` not yet finished in `out_dir`. `outputs`: (file name, function
-    (records, path)) pairs written once every case has finished, besides metrics.csv."""
+def run_study(study, out_dir, cosim, jobs=1, scheduler=None, outputs=(), scheduler_timeout_s=60.0):
+    """Runs the cases of `study` not yet finished in `out_dir`, on `jobs` local masters or on the
+    Dask scheduler at `scheduler`. `outputs`: (file name, function (records, path)) pairs written
+    once every case has finished, besides metrics.csv."""
     system, design, components = _inputs(study)
     specs = studies.case_specifications(study, components)
     hashes = {"system": case_identity.sha256_bytes(system), "design": case_identity.sha256_bytes(design)}
@@ -106,7 +107,7 @@ def run_study(study, out_dir, cosim, jobs=1, scheduler=None, outputs=()):
     try:
         with interrupts_raise():
             try:
-                backend, master_sha = _backend(scheduler, jobs, cosim, blobs, names, store, token)
+                backend, master_sha = _backend(scheduler, scheduler_timeout_s, jobs, cosim, blobs, names, store, token)
                 identities = {s["case"]: case_identity.case_identity(s, hashes, master_sha) for s in specs}
                 todo = [s for s in specs if store.load(s["case"], identities[s["case"]]) is None]
                 if todo:

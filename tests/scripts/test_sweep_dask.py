@@ -53,3 +53,20 @@ def test_sweep_completes_when_a_worker_is_killed(built, tmp_path, cluster):
     assert runner.returncode == 0, out + err
     assert len(list((tmp_path / "dask" / "cases").glob("x*.json"))) == 16
     assert (tmp_path / "dask" / "metrics.csv").read_bytes() == local_metrics(tmp_path, 8, 0.5)
+
+
+def test_workers_with_another_master_build_are_refused(built, tmp_path, master):
+    with LoopbackCluster(2, log_dir=str(tmp_path), worker_env={1: {"AEROWRENCH_COSIM": str(master.path)}}) as c:
+        proc = run_sweep(args("dask", 2, 0.2, "--scheduler", c.address), tmp_path)
+    assert proc.returncode == 2
+    assert "the Dask workers run different aerowrench masters" in proc.stderr
+    assert str(master.path) in proc.stderr and str(COSIM) in proc.stderr
+    assert master.runs() == []
+
+
+def test_no_scheduler_is_a_message(built, tmp_path):
+    from aerowrench_py.loopback_cluster import free_port
+    proc = run_sweep(args("dask", 2, 0.2, "--scheduler", f"tcp://127.0.0.1:{free_port()}",
+                          "--scheduler-timeout", 2), tmp_path)
+    assert proc.returncode == 2 and "no Dask scheduler with workers there" in proc.stderr
+    assert "Traceback" not in proc.stderr
