@@ -1,9 +1,11 @@
 """scripts/sweep --scheduler: a real `dask scheduler` and two `dask worker` processes on
 127.0.0.1 give the local run's metrics.csv byte for byte, also when a worker is killed in the
 middle of the sweep. Every process the test starts is stopped."""
+import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import pytest
 
@@ -70,3 +72,38 @@ def test_no_scheduler_is_a_message(built, tmp_path):
                           "--scheduler-timeout", 2), tmp_path)
     assert proc.returncode == 2 and "no Dask scheduler with workers there" in proc.stderr
     assert "Traceback" not in proc.stderr
+
+
+def children(pid):
+    found = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[1]) == pid and fields[0] != "Z":
+            found.append(int(stat.parent.name))
+    return found
+
+
+def test_sigterm_stops_the_masters_on_the_workers(built, tmp_path, cluster):
+    runner = subprocess.Popen([sys.executable, str(SWEEP)] + args("dask", 2, 300.0, "--scheduler", cluster.address),
+                              cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    workers = [w.pid for w in cluster.workers]
+    try:
+        deadline = time.monotonic() + 120
+        while len([c for w in workers for c in children(w)]) < 2:  # 300 s cases: one on each worker
+            assert runner.poll() is None and time.monotonic() < deadline, runner.stderr.read()
+            time.sleep(0.05)
+        runner.send_signal(signal.SIGTERM)
+        out, err = runner.communicate(timeout=60)
+    finally:
+        if runner.poll() is None:
+            runner.kill()
+            runner.wait()
+    assert runner.returncode == 128 + signal.SIGTERM, err
+    deadline = time.monotonic() + 10
+    while any(children(w) for w in workers) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert [c for w in workers for c in children(w)] == []
+    assert list((tmp_path / "dask" / "cases").glob("x*.json")) == []
