@@ -1,7 +1,7 @@
 """Sweep cases on an existing Dask distributed cluster (`--scheduler tcp://HOST:PORT`).
 
 The system archive and the design travel to the workers as data (scattered once to every
-worker, content-addressed), each task carries its case specification, and each result comes
+worker, content-addressed), each task carries the specifications of a few cases, and each result comes
 back to the submitting machine, which alone writes the sweep's folder: nothing needs a shared
 file system. A worker runs the master of the aerowrench install it imports this module from
 (case_runner.default_master); the SHA-256 of that master is part of every case's identity, so every
@@ -19,6 +19,7 @@ from .errors import SweepError
 _folder_lock = threading.Lock()
 _folder = []
 _master = {}
+MAX_CASES_PER_TASK = 8
 
 
 def worker_master():
@@ -40,14 +41,21 @@ def _worker_folder():
         return _folder[0]
 
 
-def run_on_worker(case, system_name, design_name, blobs, token):
-    """A task: stages the system and design (once per worker), runs the case, returns
-    (finished, record, the worker's master SHA-256)."""
+def run_on_worker(cases, system_name, design_name, blobs, token):
+    """A task of a few cases: stages the system and design (once per worker), runs the cases,
+    returns ([(finished, record)], the worker's master SHA-256)."""
     cosim, sha = worker_master()
     folder = _worker_folder()
     paths = case_runner.stage(blobs, folder)
-    finished, record = case_runner.run_case(case, cosim, paths[system_name], paths[design_name], folder, token)
-    return finished, record, sha
+    return [case_runner.run_case(case, cosim, paths[system_name], paths[design_name], folder, token)
+            for case in cases], sha
+
+
+def chunks(items, threads):
+    """Cases grouped so that each thread gets about four tasks: Dask's cost per task is then
+    shared by several short cases, and a lost worker costs at most one group per thread."""
+    size = max(1, min(MAX_CASES_PER_TASK, len(items) // (4 * max(threads, 1))))
+    return [items[i:i + size] for i in range(0, len(items), size)]
 
 
 class DaskCluster:
@@ -76,27 +84,30 @@ class DaskCluster:
         self.pending = {}
 
     def submit(self, cases):
-        for case, identity in cases:
-            future = self.client.submit(run_on_worker, case, self.system_name, self.design_name, self.blobs,
-                                        self.token, key=f"aerowrench-case-{identity}", pure=False)
-            self.pending[future] = case
+        threads = sum(self.client.nthreads().values())
+        for group in chunks(list(cases), threads):
+            key = "aerowrench-cases-" + case_identity.sha256_bytes("".join(i for _, i in group).encode())
+            future = self.client.submit(run_on_worker, [c for c, _ in group], self.system_name, self.design_name,
+                                        self.blobs, self.token, key=key, pure=False)
+            self.pending[future] = [c for c, _ in group]
 
     def results(self):
         from distributed import as_completed
         # Results are gathered in the background as tasks end; a lost or failed task yields its error.
         for future, result in as_completed(list(self.pending), with_results=True, raise_errors=False):
-            case = self.pending.pop(future)
+            group = self.pending.pop(future)
             try:
                 if future.status != "finished":
                     raise future.exception()
-                finished, record, sha = result
+                outcomes, sha = result
                 if sha != self.master_sha256:
-                    finished, record = False, {
-                        "case": case["case"], "failure": "run by another master build",
-                        "message": f"a worker ran master {sha[:12]}, the sweep's cases are of {self.master_sha256[:12]}"}
-            except Exception as e:  # noqa: BLE001 - a lost or failed task is the case's failure
-                finished, record = False, case_runner.runner_failure(case, e)
-            yield case, finished, record
+                    message = f"a worker ran master {sha[:12]}, the sweep's cases are of {self.master_sha256[:12]}"
+                    outcomes = [(False, {"case": c["case"], "failure": "run by another master build",
+                                         "message": message}) for c in group]
+            except Exception as e:  # noqa: BLE001 - a lost or failed task is its cases' failure
+                outcomes = [(False, case_runner.runner_failure(c, e)) for c in group]
+            for case, (finished, record) in zip(group, outcomes):
+                yield case, finished, record
 
     def stop(self):
         self.client.run(case_runner.stop_masters, self.token, on_error="ignore")

@@ -10,6 +10,13 @@ import time
 from pathlib import Path
 
 SCRIPTS = str(Path(__file__).resolve().parents[1])
+# Settings for cases of a fraction of a second (README): each worker gets its share of the cases
+# at once instead of one as each ends, and spends no CPU on sampling its own stacks.
+CLUSTER_SETTINGS = {
+    "DASK_DISTRIBUTED__SCHEDULER__WORKER_SATURATION": "inf",
+    "DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED": "False",
+    "DASK_DISTRIBUTED__ADMIN__SYSTEM_MONITOR__INTERVAL": "2s",
+}
 
 
 def free_port():
@@ -24,8 +31,7 @@ class LoopbackCluster:
         self.worker_env = worker_env or {}
         self.env = dict(os.environ if env is None else env)
         self.env["PYTHONPATH"] = SCRIPTS + os.pathsep + self.env.get("PYTHONPATH", "")
-        # Workers get their share of the cases at once, instead of one at a time as each ends.
-        self.env.setdefault("DASK_DISTRIBUTED__SCHEDULER__WORKER_SATURATION", "inf")
+        self.env.update(CLUSTER_SETTINGS)
         self.log_dir = log_dir
         self.address = f"tcp://127.0.0.1:{free_port()}"
         self.workers = []

@@ -148,3 +148,11 @@ def test_study_paths_resolve_against_the_study_folder(tmp_path):
     s = study.load_study_file("sub/s.json", tmp_path, SYSTEMS)
     assert s["design"] == str(tmp_path / "sub" / "d.json")
     assert s["system"] == str((SYSTEMS / "tf_tracking.ssp").resolve())
+
+
+def test_dask_tasks_group_a_few_cases():
+    from aerowrench_py.dask_backend import chunks
+    assert [len(g) for g in chunks(list(range(40)), 2)] == [5] * 8  # 40 // (4 tasks x 2 threads)
+    assert [len(g) for g in chunks(list(range(3)), 2)] == [1, 1, 1]
+    assert [len(g) for g in chunks(list(range(100)), 2)] == [8] * 12 + [4]  # at most 8 a task
+    assert sum(chunks(list(range(17)), 1), []) == list(range(17))  # every case once, in order
