@@ -8,6 +8,8 @@ import subprocess
 import sys
 import time
 
+import pytest
+
 from conftest import DESIGN, SWEEP, run_sweep
 
 def args(master, out, stop, jobs=1, cases=4):
@@ -75,20 +77,22 @@ def test_sigint_stops_a_sweep_started_by_a_non_interactive_shell(built, master, 
     assert len(master.runs()) - runs == left
 
 
-def test_sigterm_stops_the_child_masters(built, master, tmp_path):
+@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGHUP])
+def test_sigterm_and_sighup_stop_the_child_masters(built, master, tmp_path, signum):
     runner = subprocess.Popen([sys.executable, str(SWEEP)] + args(master, "out", 300.0, jobs=2), cwd=tmp_path,
                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     wait_for_runs(master, 2)
     time.sleep(0.3)
     pids = master_pids(master)
     assert all(alive(p) for p in pids)  # 300 s cases: they are still running
-    runner.send_signal(signal.SIGTERM)
+    runner.send_signal(signum)
     try:
         out, err = runner.communicate(timeout=60)
     finally:
         survivors = wait_dead(pids, 5)
         finish_cleanly(survivors)
-    assert runner.returncode == 128 + signal.SIGTERM, err
+    assert runner.returncode == 128 + signum, err
+    assert f"stopped by {signum.name}" in err
     assert survivors == []
     assert stored(tmp_path / "out") == []  # nothing of the interrupted runs is stored
 
