@@ -4,6 +4,7 @@ add_library(aerowrench_design_model
   src/design_validation.cpp
   src/allocation_matrix.cpp
   src/positive_null_vector.cpp
+  src/output_file.cpp
 )
 add_library(aerowrench::design_model ALIAS aerowrench_design_model)
 set_target_properties(aerowrench_design_model PROPERTIES EXPORT_NAME design_model OUTPUT_NAME aerowrench_design_model)

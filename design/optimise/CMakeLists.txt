@@ -11,11 +11,12 @@ add_library(aerowrench_optimise
   ipopt_runner.cpp
   started_nlp.cpp
   park_kim_nlp.cpp
-  park_kim_replay.cpp
   restart_table.cpp
+  parallel_restarts.cpp
   forked_workers.cpp
   park_kim.cpp
   tognon_nlp.cpp
+  tognon_eigen_nlp.cpp
   tognon.cpp
   analysis.cpp
   config.cpp

@@ -1,18 +1,27 @@
 // aerowrench-design: the design optimisers of Park & Kim and Tognon & Franchi, and design analysis.
-//   aerowrench-design park-kim CONFIG [--seed N] [--restarts N] [--workers N] [--out FILE]
+//   aerowrench-design park-kim CONFIG [--seed N] [--restarts N] [--workers N] [--out FILE] [--restart-log CSV]
 //   aerowrench-design park-kim-isotropic CONFIG [--out FILE]
-//   aerowrench-design tognon CONFIG [--seed N] [--restarts N] [--out FILE] [--nonoptimised-out FILE]
-//   aerowrench-design analyze DESIGN.json
+//   aerowrench-design tognon CONFIG [--seed N] [--restarts N] [--workers N] [--out FILE] [--nonoptimised-out FILE]
+//                            [--restart-log CSV]
+//   aerowrench-design analyze DESIGN.json [--task CONFIG]
 // The analysis goes to stdout as JSON, a readable table to stderr. Exit 0 on success, 1 when no
-// design is found (nothing written), 2 on bad usage, config or design. --workers sets how many
-// processes share the Park & Kim restarts (default 0: one per core); the design does not depend on it.
+// design is found or an output cannot be written (a message names the file; no temporary file
+// remains), 2 on bad usage, config or design. --workers sets how many processes share the
+// restarts (default 0: one per core); the design does not depend on it. --restart-log writes one
+// CSV row per restart: when it ended, its Ipopt status, objective and whether it was accepted.
+// Outputs that are an input, a device, a FIFO or a folder are refused before anything is computed.
+#include "aerowrench/design/output_file.hpp"
 #include "aerowrench/optimise/analysis.hpp"
 #include "aerowrench/optimise/config.hpp"
 #include "aerowrench/optimise/forked_workers.hpp"
 
+#include <iomanip>
 #include <iostream>
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -30,10 +39,10 @@ struct Args {
 
 [[noreturn]] void usage(const std::string& why) {
   std::cerr << "aerowrench-design: " << why << "\n"
-            << "usage: aerowrench-design park-kim CONFIG [--seed N] [--restarts N] [--workers N] [--out FILE]\n"
+            << "usage: aerowrench-design park-kim CONFIG [--seed N] [--restarts N] [--workers N] [--out FILE] [--restart-log CSV]\n"
             << "       aerowrench-design park-kim-isotropic CONFIG [--out FILE]\n"
-            << "       aerowrench-design tognon CONFIG [--seed N] [--restarts N] [--out FILE] [--nonoptimised-out FILE]\n"
-            << "       aerowrench-design analyze DESIGN.json\n";
+            << "       aerowrench-design tognon CONFIG [--seed N] [--restarts N] [--workers N] [--out FILE] [--nonoptimised-out FILE] [--restart-log CSV]\n"
+            << "       aerowrench-design analyze DESIGN.json [--task CONFIG]\n";
   std::exit(2);
 }
 
@@ -42,7 +51,8 @@ Args parse_args(int argc, char** argv) {
   Args args{argv[1], argv[2], {}};
   for (int i = 3; i < argc; ++i) {
     const std::string key = argv[i];
-    if (key != "--seed" && key != "--restarts" && key != "--workers" && key != "--out" && key != "--nonoptimised-out")
+    if (key != "--seed" && key != "--restarts" && key != "--workers" && key != "--out" && key != "--nonoptimised-out" &&
+        key != "--restart-log" && key != "--task")
       usage("unknown option " + key);
     if (i + 1 >= argc) usage(key + " needs a value");
     args.options[key] = argv[++i];
@@ -71,24 +81,54 @@ nlohmann::json restart_log(const std::vector<RestartRecord>& records) {
   return log;
 }
 
+std::string option(const Args& args, const std::string& key) {
+  const auto it = args.options.find(key);
+  return it == args.options.end() ? std::string() : it->second;
+}
+
+// Only the options `allowed` for this command; every output path checked before any work.
+void check_options(const Args& args, const std::vector<std::string>& allowed, const std::vector<std::string>& outputs) {
+  for (const auto& [key, value] : args.options)
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) usage(args.command + " takes no " + key);
+  std::vector<std::string> taken{args.input};
+  for (const std::string& key : outputs) {
+    const std::string path = option(args, key);
+    if (path.empty()) continue;
+    check_output_path(path, taken);
+    taken.push_back(path);
+  }
+}
+
+std::string restart_csv(const std::vector<RestartRecord>& records) {
+  std::ostringstream csv;
+  csv << std::setprecision(17) << "restart,finished_s,status,objective,accepted\n";
+  for (const auto& r : records)
+    csv << r.index << "," << r.finished_s << "," << r.status << "," << r.objective << "," << (r.verified ? 1 : 0) << "\n";
+  return csv.str();
+}
+
 void finish(Design design, nlohmann::json provenance, const std::optional<RequiredWrenchSet>& task,
-            const VerificationOptions& options, const std::string& out, const std::string& default_out) {
+            const VerificationOptions& options, const std::string& out, const std::string& default_out,
+            const std::vector<std::string>& inputs) {
   if (task) provenance["task"] = task_to_json(*task);
   design.provenance_json = provenance.dump();
   const nlohmann::json analysis = analyse_design(design, task, options);
   design.analysis_json = analysis.dump();
   const std::string path = out.empty() ? default_out : out;
-  write_design(design, path);
-  std::cout << analysis.dump(2) << "\n";
+  std::cout << analysis.dump(2) << "\n" << std::flush;
+  write_design(design, path, inputs);
   std::cerr << "design written to " << path << "\n" << analysis_table(analysis);
 }
 
 int run_park_kim(const Args& args, bool isotropic) {
+  if (isotropic) check_options(args, {"--out"}, {"--out"});
+  else check_options(args, {"--seed", "--restarts", "--workers", "--out", "--restart-log"}, {"--out", "--restart-log"});
   ParkKimConfig config = parse_park_kim_config(read_config_file(args.input), args.input);
   config.settings.seed = static_cast<std::uint64_t>(integer_option(args, "--seed", static_cast<int>(config.settings.seed), 0, std::numeric_limits<int>::max()));
   config.settings.restarts = integer_option(args, "--restarts", config.settings.restarts, 1, kMaxRestarts);
   config.settings.workers = integer_option(args, "--workers", config.settings.workers, 0, kMaxWorkers);
-  const auto out = args.options.count("--out") ? args.options.at("--out") : std::string();
+  const std::string out = option(args, "--out");
+  const std::vector<std::string> inputs{args.input};
   nlohmann::json provenance{{"config", config.json}, {"config_file", args.input}, {"solver", kSolver}};
   if (isotropic) {
     const IsotropicResult r = optimise_isotropic(config.base, config.task, config.settings.verification);
@@ -103,7 +143,7 @@ int run_park_kim(const Args& args, bool isotropic) {
                        {"method", "common tilt alpha about every arm, alternating with the spin: v_i = R_z(psi_i) R_x(s sigma_i alpha) e_3; smallest alpha with RW_total inside AW (scan + bisection)"},
                        {"tilt_deg", r.alpha_rad * 180.0 / M_PI}, {"tilt_sign", r.tilt_sign}, {"notes", r.notes},
                        {"objective_sum_u_1_5", r.objective}, {"time_s", r.seconds}, {"status", "verified"}});
-    finish(design, provenance, config.task, config.settings.verification, out, "park_kim_isotropic.json");
+    finish(design, provenance, config.task, config.settings.verification, out, "park_kim_isotropic.json", inputs);
     return 0;
   }
   const OptimisationResult r = optimise_park_kim(config.base, config.task, config.settings);
@@ -115,15 +155,20 @@ int run_park_kim(const Args& args, bool isotropic) {
                      {"seed", config.settings.seed}, {"restarts", config.settings.restarts}, {"best_restart", r.best_restart},
                      {"status", r.solver_status}, {"objective_sum_u_1_5", r.objective}, {"time_s", r.seconds},
                      {"restart_log", restart_log(r.restarts)}});
+  if (!option(args, "--restart-log").empty()) write_output_file(option(args, "--restart-log"), restart_csv(r.restarts), inputs);
   Design design = r.design;
-  finish(design, provenance, config.task, config.settings.verification, out, "park_kim_optimised.json");
+  finish(design, provenance, config.task, config.settings.verification, out, "park_kim_optimised.json", inputs);
   return 0;
 }
 
 int run_tognon(const Args& args) {
+  check_options(args, {"--seed", "--restarts", "--workers", "--out", "--nonoptimised-out", "--restart-log"},
+                {"--out", "--nonoptimised-out", "--restart-log"});
   TognonConfig config = parse_tognon_config(read_config_file(args.input), args.input);
   config.settings.seed = static_cast<std::uint64_t>(integer_option(args, "--seed", static_cast<int>(config.settings.seed), 0, std::numeric_limits<int>::max()));
   config.settings.restarts = integer_option(args, "--restarts", config.settings.restarts, 1, kMaxRestarts);
+  config.settings.workers = integer_option(args, "--workers", config.settings.workers, 0, kMaxWorkers);
+  const std::vector<std::string> inputs{args.input};
   const TognonResult r = optimise_tognon(config.base, config.settings);
   if (!r.optimised.found) {
     std::cerr << "aerowrench-design: " << r.optimised.message << "; no design written\n";
@@ -136,12 +181,14 @@ int run_tognon(const Args& args) {
   nlohmann::json optimised = provenance;
   optimised.update({{"problem", "tognon-omniplus-min-cond"}, {"method", "Tognon & Franchi Algorithm 1 (Problem 3)"},
                     {"best_restart", r.optimised.best_restart}, {"status", r.optimised.solver_status},
-                    {"kept_point", "the least-cond(F) near-feasible iterate of the kept Ipopt run (cond(F) is not smooth, "
-                                   "so runs may stop at max_iter), projected onto F 1 = 0, |v_i| = 1 by Gauss-Newton"},
+                    {"kept_point", "per restart: the least-cond(F) near-feasible iterate of a short Ipopt run on cond(F), then "
+                                   "the epigraph problem min log a - log b s.t. b <= lambda_k(F F^T) <= a from it; the better "
+                                   "point, projected onto F 1 = 0, |v_i| = 1 by Gauss-Newton"},
                     {"objective_cond_F", r.optimised.objective}, {"restart_log", restart_log(r.optimised.restarts)}});
-  const auto out = args.options.count("--out") ? args.options.at("--out") : std::string();
+  if (!option(args, "--restart-log").empty())
+    write_output_file(option(args, "--restart-log"), restart_csv(r.optimised.restarts), inputs);
   Design design = r.optimised.design;
-  finish(design, optimised, std::nullopt, {}, out, "tognon_optimised.json");
+  finish(design, optimised, std::nullopt, {}, option(args, "--out"), "tognon_optimised.json", inputs);
   if (args.options.count("--nonoptimised-out")) {
     nlohmann::json plain = provenance;
     plain.update({{"problem", "tognon-omniplus-nonoptimised"},
@@ -152,15 +199,31 @@ int run_tognon(const Args& args) {
     nonopt.name = at == std::string::npos ? config.base.name + "-nonoptimised"
                                           : config.base.name.substr(0, at) + "-nonoptimised";
     std::cerr << "non-optimised (Newton-Raphson) design: cond(F) = " << r.nonoptimised_cond << ", |F 1| = " << r.nonoptimised_balance << "\n";
-    finish(nonopt, plain, std::nullopt, {}, args.options.at("--nonoptimised-out"), "");
+    finish(nonopt, plain, std::nullopt, {}, args.options.at("--nonoptimised-out"), "", inputs);
   }
   return 0;
 }
 
+// The task of `--task CONFIG` (a park-kim config) for `design`; its hover wrench must be the design's.
+std::optional<RequiredWrenchSet> task_option(const Args& args, const Design& design) {
+  const std::string path = option(args, "--task");
+  if (path.empty()) return task_from_provenance(design);
+  const ParkKimConfig config = parse_park_kim_config(read_config_file(path), path);
+  const double config_weight = config.base.mass_kg * config.base.gravity_mps2;
+  const double design_weight = design.mass_kg * design.gravity_mps2;
+  if (std::abs(config_weight - design_weight) > 1e-9 * design_weight) {
+    std::ostringstream why;
+    why << path << ": the task's weight m g = " << config_weight << " N differs from the design's " << design_weight
+        << " N (" << args.input << ")";
+    throw ConfigError(why.str());
+  }
+  return config.task;
+}
+
 int run_analyze(const Args& args) {
-  if (!args.options.empty()) usage("analyze takes no options");
+  check_options(args, {"--task"}, {});
   const Design design = read_design(args.input);
-  const nlohmann::json analysis = analyse_design(design, task_from_provenance(design));
+  const nlohmann::json analysis = analyse_design(design, task_option(args, design));
   std::cout << analysis.dump(2) << "\n";
   std::cerr << design.name << " (" << args.input << ")\n" << analysis_table(analysis);
   return 0;
@@ -173,11 +236,12 @@ int main(int argc, char** argv) {
   try {
     if (args.command == "park-kim") return run_park_kim(args, false);
     if (args.command == "park-kim-isotropic") return run_park_kim(args, true);
-    if (args.command == "tognon") {
-      return run_tognon(args);
-    }
+    if (args.command == "tognon") return run_tognon(args);
     if (args.command == "analyze") return run_analyze(args);
     usage("unknown command " + args.command);
+  } catch (const OutputError& e) {
+    std::cerr << "aerowrench-design: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "aerowrench-design: " << e.what() << "\n";
     return 2;

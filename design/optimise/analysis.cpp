@@ -83,7 +83,8 @@ nlohmann::json analyse_design(const Design& design, const std::optional<Required
     a["contact"] = contacts;
     const VerificationReport v = verify_design(design, *task, options);
     a["verification"] = {{"passed", v.passed}, {"rank", v.rank}, {"points", v.points}, {"failed_points", v.failed_points},
-                         {"min_lp_thrust_margin_N", v.min_thrust_margin_N}, {"reason", v.reason}};
+                         {"min_lp_thrust_margin_N", v.min_thrust_margin_N},
+                         {"exact_containment_margin_N", v.containment_margin_N}, {"reason", v.reason}};
     a["task"] = task_to_json(*task);
   }
   return a;

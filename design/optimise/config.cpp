@@ -133,9 +133,8 @@ ParkKimConfig parse_park_kim_config(const nlohmann::json& j, const std::string& 
   c.task = park_kim_required_set(c.base.mass_kg, c.base.gravity_mps2, r.number("hover_force_radius_N", 0.0, 1e6),
                                  r.number("contact_force_N", 0.0, 1e6), dir);
   c.settings.epsilon = r.positive("smoothing_epsilon");
-  const Reader prune = r.object("pruning");
-  c.settings.prune_ratio = prune.number("objective_ratio", 1.0, 1e300);
-  c.settings.prune_iteration = prune.integer("from_iteration", 0, 1000000);
+  c.settings.final_epsilon = r.positive("final_smoothing_epsilon");
+  if (c.settings.final_epsilon > c.settings.epsilon) r.fail("final_smoothing_epsilon", "must not exceed smoothing_epsilon");
   c.settings.restarts = r.integer("restarts", 1, kMaxRestarts);
   c.settings.seed = seed_of(r);
   c.settings.ipopt = ipopt_settings(r.object("ipopt"), c.settings.ipopt);
@@ -154,12 +153,18 @@ TognonConfig parse_tognon_config(const nlohmann::json& j, const std::string& sou
   if (!(f_min < f_max)) r.fail("rotor_speed_max_Hz", "must exceed rotor_speed_min_Hz");
   c.base = common_base(r, lift * f_min * f_min, lift * f_max * f_max, r.number("drag_ratio_m", 0.0, 1.0),
                        lift / (4.0 * M_PI * M_PI));
+  const std::string refusal = tognon_refusal(c.base);
+  if (!refusal.empty()) r.fail("rotor_count", refusal);
   c.settings.restarts = r.integer("restarts", 1, kMaxRestarts);
   c.settings.newton_iterations = r.integer("newton_iterations", 0, 100000);
   c.settings.seed = seed_of(r);
   c.settings.balance_tolerance = r.positive("balance_tolerance");
   c.settings.stall_iterations = r.integer("stall_iterations", 1, 1000000);
   c.settings.ipopt = ipopt_settings(r.object("ipopt"), c.settings.ipopt);
+  c.settings.epigraph_ipopt = ipopt_settings(r.object("epigraph_ipopt"), c.settings.epigraph_ipopt);
+  const Reader polish = r.object("polish");
+  c.settings.polish_count = polish.integer("restarts", 0, kMaxRestarts);
+  c.settings.polish_ipopt = ipopt_settings(polish.object("ipopt"), c.settings.polish_ipopt);
   return c;
 }
 

@@ -3,10 +3,8 @@
 #include "aerowrench/design/allocation_matrix.hpp"
 #include "aerowrench/design/box_lp.hpp"
 #include "aerowrench/design/wrench_set.hpp"
-#include "aerowrench/optimise/forked_workers.hpp"
 #include "aerowrench/optimise/park_kim_nlp.hpp"
-#include "aerowrench/optimise/park_kim_replay.hpp"
-#include "aerowrench/optimise/restart_table.hpp"
+#include "aerowrench/optimise/parallel_restarts.hpp"
 #include "aerowrench/optimise/rotor_geometry.hpp"
 
 #include <Eigen/Geometry>
@@ -36,33 +34,27 @@ Eigen::VectorXd hover_allocation(const Design& design, const RequiredWrenchSet& 
   return lp.u;
 }
 
-// Restart k under the serial pruning rule, its bound re-read from the runs published so far (an
-// upper bound of the serial one), verified when the serial multi-start might verify it.
+// Restart k from park_kim_start(seed, k), to Ipopt's end; a converged run is solved again from
+// its solution with the final (smaller) smoothing epsilon, which replaces it when that converges.
 RestartRun run_restart(const Design& base, const RotorGeometry& geometry, const RequiredWrenchSet& rw,
-                       const ParkKimSettings& settings, const RestartTable& table, int k) {
-  const int n = base.rotor_count();
-  ParkKimReplay replay(settings.prune_ratio);
-  const auto catch_up = [&] {
-    for (std::optional<RestartRun> earlier; replay.next() < k && (earlier = table.published(replay.next()));)
-      replay.add(*earlier);
-  };
+                       const ParkKimSettings& settings, int k, std::chrono::steady_clock::time_point start) {
   Ipopt::SmartPtr<ParkKimNlp> nlp = new ParkKimNlp(geometry, rw, settings.epsilon, park_kim_start(base, rw, settings.seed, k));
-  nlp->set_pruning(
-      [&] {
-        catch_up();
-        return replay.prune_bound();
-      },
-      settings.prune_iteration);
   const IpoptOutcome outcome = run_ipopt(nlp, settings.ipopt);
   RestartRun run;
   run.status = outcome.status;
-  run.converged = outcome.converged && nlp->solution().size() == 4 * n;
+  run.converged = outcome.converged && nlp->solution().size() == 4 * base.rotor_count();
   run.objective = nlp->solution_objective();
-  run.late_objective_max = nlp->late_objective_max();
   run.solution = nlp->solution();
-  catch_up();
-  if (replay.needs_verification(run))
-    run.verification = verify_design(with_directions(base, run.solution.head(3 * n)), rw, settings.verification);
+  if (run.converged && settings.final_epsilon < settings.epsilon) {
+    Ipopt::SmartPtr<ParkKimNlp> fine = new ParkKimNlp(geometry, rw, settings.final_epsilon, run.solution);
+    const IpoptOutcome refined = run_ipopt(fine, settings.ipopt);
+    if (refined.converged && fine->solution().size() == run.solution.size()) {
+      run.status = refined.status;
+      run.objective = fine->solution_objective();
+      run.solution = fine->solution();
+    }
+  }
+  run.finished_s = elapsed(start);
   return run;
 }
 
@@ -105,26 +97,43 @@ OptimisationResult optimise_park_kim(const Design& base, const RequiredWrenchSet
   if (!result.message.empty()) return result;
   const RotorGeometry geometry = rotor_geometry(base);
   const int n = base.rotor_count();
-  RestartTable table(settings.restarts);
-  const auto run = [&](int k) { return run_restart(base, geometry, rw, settings, table, k); };
-  const int workers =
-      std::min(settings.workers > 0 ? settings.workers : std::min(default_worker_count(), kMaxWorkers), settings.restarts);
-  run_in_forked_workers(workers, [&] {
-    for (int k = table.claim(); k >= 0; k = table.claim()) table.publish(k, run(k));
+  const std::vector<RestartRun> runs = map_restarts(settings.restarts, settings.workers, [&](int k, auto clock) {
+    return run_restart(base, geometry, rw, settings, k, clock);
   });
-  ParkKimReplay replay(settings.prune_ratio);
+  std::vector<int> order;
   for (int k = 0; k < settings.restarts; ++k) {
-    if (!table.published(k)) table.publish(k, run(k));  // its worker died
-    const RestartRun restart = *table.published(k);
-    result.restarts.push_back(replay.add(restart));
-    if (replay.kept() != k) continue;
+    const RestartRun& run = runs[static_cast<std::size_t>(k)];
+    RestartRecord record;
+    record.index = k;
+    record.status = ipopt_status_name(run.status);
+    record.finished_s = run.finished_s;
+    if (run.converged) {
+      record.objective = run.objective;
+      order.push_back(k);
+    }
+    result.restarts.push_back(record);
+  }
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return runs[static_cast<std::size_t>(a)].objective < runs[static_cast<std::size_t>(b)].objective;
+  });
+  for (const int k : order) {
+    RestartRecord& record = result.restarts[static_cast<std::size_t>(k)];
+    if (result.found) {
+      record.reason = "not verified: worse than the kept design";
+      continue;
+    }
+    const RestartRun& run = runs[static_cast<std::size_t>(k)];
+    const VerificationReport report = verify_design(with_directions(base, run.solution.head(3 * n)), rw, settings.verification);
+    record.verified = report.passed;
+    record.reason = report.reason;
+    if (!report.passed) continue;
     result.found = true;
-    result.objective = restart.objective;
+    result.objective = run.objective;
     result.best_restart = k;
-    result.solver_status = ipopt_status_name(restart.status);
-    result.verification = *restart.verification;
-    result.design = with_directions(base, restart.solution.head(3 * n));
-    result.design.hover_thrust_N = restart.solution.tail(n);
+    result.solver_status = record.status;
+    result.verification = report;
+    result.design = with_directions(base, run.solution.head(3 * n));
+    result.design.hover_thrust_N = run.solution.tail(n);
   }
   if (!result.found) {
     std::ostringstream why;

@@ -41,11 +41,6 @@ ParkKimNlp::ParkKimNlp(RotorGeometry geometry, RequiredWrenchSet rw, double epsi
   x_ = Eigen::VectorXd::Constant(4 * n_, std::nan(""));
 }
 
-void ParkKimNlp::set_pruning(std::function<double()> bound, int after) {
-  prune_bound_ = std::move(bound);
-  prune_after_ = after;
-}
-
 int ParkKimNlp::constraint_count() const {
   return 2 * static_cast<int>(subsets_.size()) * rows_per_facet() + n_ + 6;
 }
@@ -217,15 +212,6 @@ bool ParkKimNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::I
     for (int i = 0; i < n_; ++i) values[e++] = F_(k, i);
   }
   return true;
-}
-
-bool ParkKimNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number obj_value, Ipopt::Number,
-                                       Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
-                                       Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
-                                       Ipopt::IpoptCalculatedQuantities*) {
-  if (iter < prune_after_) return true;
-  late_objective_max_ = std::isnan(obj_value) ? INFINITY : std::max(late_objective_max_, obj_value);
-  return !prune_bound_ || obj_value <= prune_bound_();
 }
 
 }  // namespace aerowrench::optimise

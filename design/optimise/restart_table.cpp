@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
-#include <cstring>
 #include <new>
 #include <stdexcept>
 #include <system_error>
@@ -19,30 +18,15 @@ static_assert(std::atomic<int>::is_always_lock_free, "process-shared atomics mus
 namespace {
 
 constexpr int kSolutionValues = 4 * kMaxRotors;
-constexpr std::size_t kReasonBytes = 256;
 
 // Plain values only: nothing in shared memory may point into one process's heap.
 struct Slot {
   std::atomic<int> ready{0};  // 1 once the fields below hold a published run
   int status = 0, solution_size = 0;
-  bool converged = false, verified = false, passed = false;
-  double objective = 0.0, late_objective_max = 0.0;
+  bool converged = false;
+  double objective = 0.0, finished_s = 0.0;
   double solution[kSolutionValues] = {};
-  int rank = 0, points = 0, failed_points = 0;
-  double cond_F = 0.0, min_thrust_margin_N = 0.0;
-  char reason[kReasonBytes] = {};
 };
-
-// Between a VerificationReport and a slot, which name the numbers alike.
-template <class From, class To>
-void copy_report_numbers(const From& from, To& to) {
-  to.passed = from.passed;
-  to.rank = from.rank;
-  to.cond_F = from.cond_F;
-  to.points = from.points;
-  to.failed_points = from.failed_points;
-  to.min_thrust_margin_N = from.min_thrust_margin_N;
-}
 
 }  // namespace
 
@@ -74,20 +58,13 @@ int RestartTable::claim() {
 void RestartTable::publish(int restart, const RestartRun& run) {
   if (restart < 0 || restart >= restarts_) throw std::out_of_range("RestartTable::publish: no such restart");
   if (run.solution.size() > kSolutionValues) throw std::length_error("RestartTable::publish: solution too long");
-  if (run.verification && run.verification->reason.size() >= kReasonBytes)
-    throw std::length_error("RestartTable::publish: verification reason too long");
   Slot& s = *static_cast<Slot*>(slot(restart));
   s.status = run.status;
   s.converged = run.converged;
   s.objective = run.objective;
-  s.late_objective_max = run.late_objective_max;
+  s.finished_s = run.finished_s;
   s.solution_size = static_cast<int>(run.solution.size());
   std::copy_n(run.solution.data(), s.solution_size, s.solution);  // an empty solution has no data()
-  s.verified = run.verification.has_value();
-  if (s.verified) {
-    copy_report_numbers(*run.verification, s);
-    std::memcpy(s.reason, run.verification->reason.c_str(), run.verification->reason.size() + 1);
-  }
   s.ready.store(1, std::memory_order_release);
 }
 
@@ -99,14 +76,8 @@ std::optional<RestartRun> RestartTable::published(int restart) const {
   run.status = s.status;
   run.converged = s.converged;
   run.objective = s.objective;
-  run.late_objective_max = s.late_objective_max;
+  run.finished_s = s.finished_s;
   run.solution = Eigen::Map<const Eigen::VectorXd>(s.solution, s.solution_size);
-  if (s.verified) {
-    VerificationReport v;
-    copy_report_numbers(s, v);
-    v.reason = s.reason;
-    run.verification = v;
-  }
   return run;
 }
 

@@ -1,10 +1,13 @@
 #include "aerowrench/optimise/tognon.hpp"
 
 #include "aerowrench/design/allocation_matrix.hpp"
+#include "aerowrench/optimise/parallel_restarts.hpp"
 #include "aerowrench/optimise/rotor_geometry.hpp"
+#include "aerowrench/optimise/tognon_eigen_nlp.hpp"
 #include "aerowrench/optimise/tognon_nlp.hpp"
 
 #include <Eigen/QR>
+#include <algorithm>
 #include <chrono>
 #include <random>
 #include <sstream>
@@ -43,6 +46,53 @@ Eigen::VectorXd polish(const Design& base, Eigen::VectorXd v, double tolerance) 
   return v;
 }
 
+double cond_of(const RotorGeometry& geometry, const Eigen::VectorXd& v) {
+  return condition_number(allocation_from(geometry, v));
+}
+
+double since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The epigraph problem (TognonEigenNlp) from `run`'s solution. Its final point and its best
+// near-feasible point, each landed exactly on the constraints by Gauss-Newton, replace the
+// solution when they have a lower cond(F) (the iterates need not descend monotonically).
+void improve_by_epigraph(const Design& base, const RotorGeometry& geometry, const TognonSettings& settings,
+                         const IpoptSettings& ipopt, RestartRun& run) {
+  const int n = base.rotor_count();
+  Ipopt::SmartPtr<TognonEigenNlp> epigraph = new TognonEigenNlp(geometry, run.solution);
+  const IpoptOutcome outcome = run_ipopt(epigraph, ipopt);
+  for (const Eigen::VectorXd& w : {Eigen::VectorXd(epigraph->solution().head(std::min<Eigen::Index>(3 * n, epigraph->solution().size()))),
+                                   epigraph->best()}) {
+    if (w.size() != 3 * n || !w.allFinite()) continue;
+    const Eigen::VectorXd landed = polish(base, w, settings.balance_tolerance);
+    const double cond = cond_of(geometry, landed);
+    if (!(cond < run.objective)) continue;
+    run.solution = landed;
+    run.objective = cond;
+    run.status = outcome.status;
+    run.converged = true;
+  }
+}
+
+// Restart k: a short Ipopt run on cond(F) itself (TognonNlp) from tognon_start, its best point
+// landed on the constraints, then a short epigraph run from there.
+RestartRun run_restart(const Design& base, const RotorGeometry& geometry, const TognonSettings& settings, int k,
+                       std::chrono::steady_clock::time_point start) {
+  const int n = base.rotor_count();
+  const Eigen::VectorXd v0 = tognon_start(base, settings, k);
+  Ipopt::SmartPtr<TognonNlp> nlp = new TognonNlp(geometry, v0, settings.stall_iterations);
+  const IpoptOutcome rough = run_ipopt(nlp, settings.ipopt);
+  RestartRun run;
+  run.status = rough.status;
+  run.converged = nlp->best().size() == 3 * n;
+  run.solution = polish(base, run.converged ? nlp->best() : v0, settings.balance_tolerance);
+  run.objective = cond_of(geometry, run.solution);
+  improve_by_epigraph(base, geometry, settings, settings.epigraph_ipopt, run);
+  run.finished_s = since(start);
+  return run;
+}
+
 }  // namespace
 
 std::string tognon_refusal(const Design& base) {
@@ -78,6 +128,11 @@ Eigen::VectorXd tognon_hover_thrust(const Design& design, bool& feasible) {
   return u;
 }
 
+Eigen::VectorXd tognon_start(const Design& base, const TognonSettings& settings, int restart) {
+  std::mt19937_64 rng(settings.seed * 1000003ULL + static_cast<std::uint64_t>(restart));
+  return newton_raphson_projection(base, random_directions(base.rotor_count(), rng), settings.newton_iterations);
+}
+
 TognonResult optimise_tognon(const Design& base, const TognonSettings& settings) {
   const auto start = std::chrono::steady_clock::now();
   TognonResult result;
@@ -86,19 +141,31 @@ TognonResult optimise_tognon(const Design& base, const TognonSettings& settings)
   if (!best.message.empty()) return result;
   const RotorGeometry geometry = rotor_geometry(base);
   const int n = base.rotor_count();
-  Eigen::VectorXd best_start;
+  std::vector<RestartRun> runs = map_restarts(settings.restarts, settings.workers, [&](int k, auto clock) {
+    return run_restart(base, geometry, settings, k, clock);
+  });
+  // The polish: the best `polish_count` restarts (ties: lower index) run the epigraph problem again, longer.
+  std::vector<int> order(static_cast<std::size_t>(settings.restarts));
+  for (int k = 0; k < settings.restarts; ++k) order[static_cast<std::size_t>(k)] = k;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return runs[static_cast<std::size_t>(a)].objective < runs[static_cast<std::size_t>(b)].objective;
+  });
+  order.resize(static_cast<std::size_t>(std::min(settings.polish_count, settings.restarts)));
+  const std::vector<RestartRun> polished = map_restarts(static_cast<int>(order.size()), settings.workers, [&](int j, auto) {
+    RestartRun run = runs[static_cast<std::size_t>(order[static_cast<std::size_t>(j)])];
+    if (run.converged) improve_by_epigraph(base, geometry, settings, settings.polish_ipopt, run);
+    run.finished_s = since(start);
+    return run;
+  });
+  for (std::size_t j = 0; j < order.size(); ++j) runs[static_cast<std::size_t>(order[j])] = polished[j];
   for (int k = 0; k < settings.restarts; ++k) {
-    std::mt19937_64 rng(settings.seed * 1000003ULL + static_cast<std::uint64_t>(k));
-    const Eigen::VectorXd v0 = newton_raphson_projection(base, random_directions(n, rng), settings.newton_iterations);
-    Ipopt::SmartPtr<TognonNlp> nlp = new TognonNlp(geometry, v0, settings.stall_iterations);
-    const IpoptOutcome outcome = run_ipopt(nlp, settings.ipopt);
+    const RestartRun& run = runs[static_cast<std::size_t>(k)];
     RestartRecord record;
     record.index = k;
-    record.status = outcome.status_text;
-    const bool usable = outcome.converged || outcome.status_text == "Maximum_Iterations_Exceeded" ||
-                        outcome.status_text == "User_Requested_Stop";
-    if (usable && nlp->best().size() == 3 * n) {
-      const Design candidate = with_directions(base, polish(base, nlp->best(), settings.balance_tolerance));
+    record.status = ipopt_status_name(run.status);
+    record.finished_s = run.finished_s;
+    if (run.converged) {
+      const Design candidate = with_directions(base, run.solution);
       const Eigen::MatrixXd F = allocation_matrix(candidate);
       const OmniplusReport omni = check_omniplus(F);
       const double balance = (F * Eigen::VectorXd::Ones(n)).norm();
@@ -114,9 +181,8 @@ TognonResult optimise_tognon(const Design& base, const TognonSettings& settings)
         best.found = true;
         best.objective = record.objective;
         best.best_restart = k;
-        best.solver_status = outcome.status_text;
+        best.solver_status = record.status;
         best.design = candidate;
-        best_start = v0;
       }
     }
     best.restarts.push_back(record);
@@ -127,7 +193,7 @@ TognonResult optimise_tognon(const Design& base, const TognonSettings& settings)
     bool hover_ok = false;
     best.design.hover_thrust_N = tognon_hover_thrust(best.design, hover_ok);
     if (!hover_ok) best.design.hover_thrust_N.resize(0);
-    result.nonoptimised = with_directions(base, best_start);
+    result.nonoptimised = with_directions(base, tognon_start(base, settings, best.best_restart));
     const Eigen::MatrixXd F0 = allocation_matrix(result.nonoptimised);
     result.nonoptimised_cond = condition_number(F0);
     result.nonoptimised_balance = (F0 * Eigen::VectorXd::Ones(n)).norm();

@@ -1,6 +1,7 @@
 #include "aerowrench/optimise/verification.hpp"
 
 #include "aerowrench/design/allocation_matrix.hpp"
+#include "aerowrench/design/wrench_set.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -70,13 +71,18 @@ VerificationReport verify_design(const Design& design, const RequiredWrenchSet& 
     if (t < -options.thrust_tolerance_N) ++report.failed_points;
     report.min_thrust_margin_N = std::min(report.min_thrust_margin_N, t);
   }
-  report.passed = report.failed_points == 0;
-  if (!report.passed) {
-    std::ostringstream why;
+  const HyperplaneSet aw = hyperplane_shifting(F, design.thrust_min_N(), design.thrust_max_N());
+  report.containment_margin_N = containment_margin(aw, rw);
+  std::ostringstream why;
+  if (aw.dependent_subsets > 0)
+    why << "exact containment check impossible: " << aw.dependent_subsets << " column subsets are linearly dependent";
+  else if (!(report.containment_margin_N >= -options.margin_tolerance_N))
+    why << "RW_total is not inside AW: exact containment margin " << report.containment_margin_N << " N";
+  else if (report.failed_points > 0)
     why << report.failed_points << " of " << report.points << " required wrenches are outside AW (LP thrust margin "
         << report.min_thrust_margin_N << " N)";
-    report.reason = why.str();
-  }
+  report.reason = why.str();
+  report.passed = report.reason.empty();
   return report;
 }
 

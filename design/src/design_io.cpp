@@ -1,5 +1,7 @@
 // Reading and writing the design file (ARCHITECTURE.md "The design file").
 #include "aerowrench/design/design.hpp"
+
+#include "aerowrench/design/output_file.hpp"
 #include "aerowrench/design/json_text.hpp"
 
 #include <nlohmann/json.hpp>
@@ -187,21 +189,9 @@ std::string design_to_json(const Design& design) {
   return root.dump(2) + "\n";
 }
 
-void write_design(const Design& design, const std::string& path) {
+void write_design(const Design& design, const std::string& path, const std::vector<std::string>& inputs) {
   validate_design(design, path);
-  const std::string text = design_to_json(design);
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw DesignError(path + ": cannot open for writing");
-    out << text;
-    out.flush();
-    if (!out) throw DesignError(path + ": write error");
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw DesignError(path + ": cannot rename the temporary file into place");
-  }
+  write_output_file(path, design_to_json(design), inputs);
 }
 
 }  // namespace aerowrench

@@ -1,6 +1,8 @@
 #include "aerowrench/design/box_lp.hpp"
 
 #include <Eigen/LU>
+#include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -17,6 +19,21 @@ BoxLpResult solve_box_lp(const Eigen::MatrixXd& M, const Eigen::VectorXd& w, con
   if (!M.allFinite() || !w.allFinite() || !g.allFinite() || !lo.allFinite() || !hi.allFinite())
     throw std::invalid_argument("solve_box_lp: non-finite input");
   if ((lo.array() > hi.array()).any()) throw std::invalid_argument("solve_box_lp: lower bound above upper bound");
+
+  // rank(M) = r < m: M u = w is U_r^T M u = U_r^T w when w is in range(M), else infeasible.
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeThinU);
+  const Eigen::VectorXd s = svd.singularValues();
+  const int rank = static_cast<int>((s.array() > 1e-10 * std::max(s(0), 1e-300)).count());
+  if (rank < m) {
+    const Eigen::MatrixXd U = svd.matrixU().leftCols(rank);
+    if ((w - U * (U.transpose() * w)).norm() > 1e-9 * std::max(1.0, w.norm())) return BoxLpResult{};
+    if (rank > 0) return solve_box_lp(U.transpose() * M, U.transpose() * w, g, lo, hi, feasibility_tolerance);
+    BoxLpResult any;  // M = 0, w = 0: each u_i at its cheaper bound
+    any.feasible = true;
+    any.u = (g.array() >= 0.0).select(lo, hi);
+    any.cost = g.dot(any.u);
+    return any;
+  }
 
   BoxLpResult best;
   best.cost = std::numeric_limits<double>::infinity();

@@ -1,7 +1,10 @@
 #include "aerowrench/design/design.hpp"
+#include "aerowrench/design/output_file.hpp"
 #include "test_paths.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -93,6 +96,34 @@ TEST(DesignIo, WriteThenReadGivesTheSameDesign) {
   EXPECT_EQ(back.rotors[6].direction_B, d.rotors[6].direction_B);
   EXPECT_EQ(back.name, "tognon-n7-paper");
   std::remove(path.c_str());
+}
+
+// Through a symlink to a regular file the target is replaced and the link stays; the temporary
+// file is gone; a dangling symlink is refused.
+TEST(OutputFile, WritesThroughASymlinkToARegularFileAndLeavesNoTemporary) {
+  const std::string dir = testing::TempDir() + "aerowrench_output_file/";
+  std::system(("rm -rf " + dir + " && mkdir -p " + dir).c_str());
+  std::ofstream(dir + "target.json") << "old";
+  ASSERT_EQ(symlink((dir + "target.json").c_str(), (dir + "link.json").c_str()), 0);
+  write_output_file(dir + "link.json", "new");
+  std::ifstream in(dir + "target.json");
+  std::string text;
+  std::getline(in, text);
+  EXPECT_EQ(text, "new");
+  struct stat st {};
+  ASSERT_EQ(lstat((dir + "link.json").c_str(), &st), 0);
+  EXPECT_TRUE(S_ISLNK(st.st_mode));
+  EXPECT_NE(std::system(("ls " + dir + " | grep -q -v -e '^target.json$' -e '^link.json$'").c_str()), 0);
+  ASSERT_EQ(symlink((dir + "nowhere").c_str(), (dir + "dangling.json").c_str()), 0);
+  EXPECT_THROW(write_output_file(dir + "dangling.json", "x"), OutputError);
+  EXPECT_THROW(write_output_file("/dev/full", "x"), OutputError);
+  try {
+    write_output_file(dir + "target.json", "x", {dir + "link.json"});
+    FAIL() << "the input was overwritten";
+  } catch (const OutputError& e) {
+    EXPECT_EQ(std::string(e.what()), dir + "target.json: is the input " + dir + "link.json; refusing to overwrite it");
+  }
+  std::system(("rm -rf " + dir).c_str());
 }
 
 TEST(DesignIo, MissingFileNamesThePath) {

@@ -16,12 +16,12 @@
 #include <gtest/gtest.h>
 #include <cmath>
 #include <cstdio>
-#include <functional>
 #include <fstream>
 #include <random>
 #include <sstream>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <unistd.h>
 #include <utility>
 
 using namespace aerowrench;
@@ -140,25 +140,6 @@ TEST(ParkKimNlp, IpoptDerivativeCheckerFindsNoErrors) {
   EXPECT_NE(text.find("Starting derivative checker"), std::string::npos);
   EXPECT_NE(text.find("No errors detected by derivative checker"), std::string::npos) << text.substr(0, 4000);
   std::remove(journal.c_str());
-}
-
-TEST(ParkKimNlp, PruningStopsExactlyWhenALateObjectiveExceedsTheBound) {
-  const ParkKimConfig c = table1_config();
-  const Eigen::VectorXd x0 = park_kim_start(c.base, c.task, 1, 9);
-  const auto run = [&](std::function<double()> bound) {
-    Ipopt::SmartPtr<ParkKimNlp> nlp = new ParkKimNlp(rotor_geometry(c.base), c.task, c.settings.epsilon, x0);
-    nlp->set_pruning(std::move(bound), 40);
-    const IpoptOutcome outcome = run_ipopt(nlp, c.settings.ipopt);
-    return std::make_pair(outcome.status_text, nlp->late_objective_max());
-  };
-  const auto [free_status, late_max] = run([] { return INFINITY; });
-  EXPECT_NE(free_status, "User_Requested_Stop");
-  ASSERT_TRUE(std::isfinite(late_max));
-  EXPECT_EQ(run([bound = late_max] { return bound; }).first, free_status);
-  EXPECT_EQ(run([bound = std::nextafter(late_max, 0.0)] { return bound; }).first, "User_Requested_Stop");
-  int reads = 0;  // a bound that drops while the run goes on is read at every late iteration
-  EXPECT_EQ(run([&reads] { return ++reads < 5 ? INFINITY : 0.0; }).first, "User_Requested_Stop");
-  EXPECT_EQ(reads, 5);
 }
 
 TEST(IpoptRunner, StatusNamesAreIpoptsEnumerators) {
@@ -302,4 +283,148 @@ TEST(Tool, ParkKimDesignIsTheSameForEveryWorkerCount) {
   }
   EXPECT_EQ(designs[0].dump(), designs[1].dump());
   EXPECT_EQ(designs[0].dump(), designs[2].dump());
+}
+
+namespace {
+
+struct ToolRun {
+  int exit_code = -1;
+  std::string err;
+};
+
+ToolRun run_tool(const std::string& arguments) {
+  const std::string err = testing::TempDir() + "tool.err";
+  const int status = std::system((std::string(AEROWRENCH_DESIGN_TOOL) + " " + arguments + " > /dev/null 2> " + err).c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err)};
+}
+
+bool leftover_temporary(const std::string& folder, const std::string& stem) {
+  const std::string cmd = "ls -a " + folder + " | grep -q '^" + stem + "\\.'";
+  return std::system(cmd.c_str()) == 0;
+}
+
+}  // namespace
+
+// /dev/full, a symlink to a device, a FIFO, a folder and the input itself are refused before
+// anything is computed: exit 1, the message names the file, nothing is replaced.
+TEST(Tool, OutputsThatAreNotRegularFilesOrAreTheInputAreRefused) {
+  const std::string dir = testing::TempDir() + "aerowrench_outputs/";
+  std::system(("rm -rf " + dir + " && mkdir -p " + dir).c_str());
+  const std::string fifo = dir + "fifo", link = dir + "link_to_null", config = dir + "config.json";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  ASSERT_EQ(symlink("/dev/null", link.c_str()), 0);
+  std::system(("cp " + source_path("design/configs/tognon_n7.json") + " " + config).c_str());
+  const std::string config_text = slurp(config);
+  for (const auto& [path, why] : {std::pair<std::string, std::string>{"/dev/full", "is a device"},
+                                  {link, "is a device"},
+                                  {fifo, "is a FIFO"},
+                                  {dir, "is a folder"},
+                                  {config, "is the input " + config}}) {
+    for (const char* option : {"--out", "--nonoptimised-out", "--restart-log"}) {
+      const ToolRun r = run_tool("tognon " + config + " --restarts 1 " + std::string(option) + " " + path);
+      EXPECT_EQ(r.exit_code, 1) << option << " " << path;
+      EXPECT_NE(r.err.find("aerowrench-design: " + path + ": " + why), std::string::npos) << r.err;
+    }
+  }
+  struct stat st {};
+  ASSERT_EQ(lstat(link.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISLNK(st.st_mode));
+  ASSERT_EQ(stat("/dev/full", &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode));
+  EXPECT_EQ(slurp(config), config_text);
+  std::system(("rm -rf " + dir).c_str());
+}
+
+// A full file system: exit 1 naming the file, no temporary file left, an existing file unchanged.
+// Needs root for the small tmpfs; otherwise skipped.
+TEST(Tool, AFullFileSystemGivesExit1AndLeavesNoTemporaryFile) {
+  const std::string mount = testing::TempDir() + "aerowrench_full_fs";
+  std::system(("mkdir -p " + mount).c_str());
+  if (geteuid() != 0 || std::system(("mount -t tmpfs -o size=8k tmpfs " + mount + " 2> /dev/null").c_str()) != 0)
+    GTEST_SKIP() << "cannot mount a small tmpfs (needs root)";
+  std::system(("head -c 4096 /dev/zero > " + mount + "/filler 2> /dev/null").c_str());
+  std::system(("echo old > " + mount + "/design.json").c_str());
+  const ToolRun r = run_tool("tognon " + source_path("design/configs/tognon_n7.json") + " --restarts 1 --out " + mount +
+                             "/design.json");
+  const std::string kept = slurp(mount + "/design.json");
+  const bool temporary = leftover_temporary(mount, "design.json");
+  std::system(("umount " + mount).c_str());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(mount + "/design.json: write failed"), std::string::npos) << r.err;
+  EXPECT_EQ(kept, "old\n");
+  EXPECT_FALSE(temporary);
+}
+
+TEST(Tool, RestartLogHasOneRowPerRestart) {
+  const std::string csv = testing::TempDir() + "restarts.csv", out = testing::TempDir() + "restarts_design.json";
+  const ToolRun r = run_tool("tognon " + source_path("design/configs/tognon_n7.json") + " --restarts 3 --out " + out +
+                             " --restart-log " + csv);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json design = nlohmann::json::parse(slurp(out));
+  std::istringstream lines(slurp(csv));
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line, "restart,finished_s,status,objective,accepted");
+  int rows = 0;
+  double best = INFINITY;
+  while (std::getline(lines, line)) {
+    std::istringstream fields(line);
+    std::string restart, finished, status, objective, accepted;
+    std::getline(fields, restart, ',');
+    std::getline(fields, finished, ',');
+    std::getline(fields, status, ',');
+    std::getline(fields, objective, ',');
+    std::getline(fields, accepted, ',');
+    EXPECT_EQ(std::stoi(restart), rows);
+    EXPECT_GT(std::stod(finished), 0.0);
+    if (accepted == "1") best = std::min(best, std::stod(objective));
+    ++rows;
+  }
+  EXPECT_EQ(rows, 3);
+  EXPECT_EQ(best, design.at("provenance").at("objective_cond_F").get<double>());
+}
+
+TEST(Tool, AnalyzeTaskChecksContainmentOfADesignWithoutATask) {
+  const std::string out = testing::TempDir() + "analysis_task.json";
+  const std::string cmd = std::string(AEROWRENCH_DESIGN_TOOL) + " analyze " + source_path("design/designs/park_kim_table1.json") +
+                          " --task " + source_path("design/configs/park_kim_table1.json") + " > " + out + " 2> /dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const nlohmann::json a = nlohmann::json::parse(slurp(out));
+  const Design d = read_design(source_path("design/designs/park_kim_table1.json"));
+  const ParkKimConfig c = table1_config();
+  const double exact = containment_margin(hyperplane_shifting(allocation_matrix(d), d.thrust_min_N(), d.thrust_max_N()), c.task);
+  EXPECT_NEAR(a.at("containment_margin_N").get<double>(), exact, 1e-12);
+  EXPECT_EQ(a.at("task").at("hover_force_radius_N").get<double>(), 10.0);
+  const ToolRun wrong = run_tool("analyze " + source_path("design/designs/tognon_n7_optimised.json") + " --task " +
+                                 source_path("design/configs/park_kim_table1.json"));
+  EXPECT_EQ(wrong.exit_code, 2);
+  EXPECT_NE(wrong.err.find("the task's weight m g = 34.335 N differs from the design's 12.753 N"), std::string::npos) << wrong.err;
+}
+
+TEST(Tool, ATognonConfigWithThreeRotorsExits2) {
+  const std::string config = testing::TempDir() + "tognon_n3.json";
+  nlohmann::json j = nlohmann::json::parse(slurp(source_path("design/configs/tognon_n7.json")));
+  j["rotor_count"] = 3;
+  j["spin"] = {-1, 1, -1};
+  std::ofstream(config) << j.dump();
+  const ToolRun r = run_tool("tognon " + config + " --out " + testing::TempDir() + "never.json");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("key 'rotor_count': Tognon & Franchi's omniplus design needs n >= 7"), std::string::npos) << r.err;
+}
+
+// The exact facet test is the pass criterion; its margin is the smoothing's (n - 5) sqrt(eps) / 2.
+TEST(ParkKim, VerificationIsExactAndTheMarginIsBelow1e4N) {
+  const ParkKimConfig c = table1_config();
+  const Design d = read_design(source_path("design/designs/park_kim_optimised.json"));
+  const VerificationReport v = verify_design(d, c.task, c.settings.verification);
+  EXPECT_TRUE(v.passed) << v.reason;
+  const double exact = containment_margin(hyperplane_shifting(allocation_matrix(d), d.thrust_min_N(), d.thrust_max_N()), c.task);
+  EXPECT_EQ(v.containment_margin_N, exact);
+  EXPECT_GE(exact, 0.0);
+  EXPECT_LE(exact, 1e-4);
+  RequiredWrenchSet tighter = c.task;
+  tighter.ball_radius_N += 0.01;  // the ball-facing facets are active: now short of the ball
+  const VerificationReport failed = verify_design(d, tighter, c.settings.verification);
+  EXPECT_FALSE(failed.passed);
+  EXPECT_NE(failed.reason.find("RW_total is not inside AW: exact containment margin"), std::string::npos) << failed.reason;
 }

@@ -1,11 +1,13 @@
-// The Park & Kim multi-start over forked workers: the replayed decisions, the shared restart
-// table, the workers, and the result against a plain one-restart-after-the-other loop.
+// The one parallel map over restarts (Park & Kim and omniplus multi-starts): the shared restart
+// table, the forked workers, the map, and both optimisers against a plain serial loop.
+#include "aerowrench/design/allocation_matrix.hpp"
 #include "aerowrench/optimise/config.hpp"
 #include "aerowrench/optimise/forked_workers.hpp"
+#include "aerowrench/optimise/parallel_restarts.hpp"
 #include "aerowrench/optimise/park_kim.hpp"
 #include "aerowrench/optimise/park_kim_nlp.hpp"
-#include "aerowrench/optimise/park_kim_replay.hpp"
 #include "aerowrench/optimise/restart_table.hpp"
+#include "aerowrench/optimise/tognon.hpp"
 #include "park_kim_test_config.hpp"
 #include "test_paths.hpp"
 
@@ -15,6 +17,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <fstream>
@@ -27,62 +30,55 @@ using namespace aerowrench::optimise;
 
 namespace {
 
-RestartRun converged_run(double objective, bool passes) {
-  RestartRun run;
-  run.status = Ipopt::Solve_Succeeded;
-  run.converged = true;
-  run.objective = objective;
-  run.late_objective_max = objective;
-  run.solution = Eigen::VectorXd::Constant(24, objective);
-  VerificationReport report;
-  report.passed = passes;
-  report.reason = passes ? "" : "1 of 2002 required wrenches are outside AW";
-  run.verification = report;
-  return run;
-}
-
-RestartRun stopped_run(int status, double late_objective_max) {
-  RestartRun run;
-  run.status = status;
-  run.late_objective_max = late_objective_max;
-  return run;
-}
-
-// The multi-start as it ran before it had workers: restart after restart, each under a fixed
-// bound from the design kept so far, verifying only a converged restart that beats it.
+// Park & Kim's multi-start one restart after the other: every restart to Ipopt's end (a converged
+// one again at the final epsilon), then the converged ones verified from the least objective up
+// until one passes.
 OptimisationResult plain_serial_multistart(const Design& base, const RequiredWrenchSet& rw, const ParkKimSettings& s) {
   OptimisationResult result;
   const RotorGeometry geometry = rotor_geometry(base);
   const int n = base.rotor_count();
+  std::vector<std::pair<double, int>> converged;
+  std::vector<Eigen::VectorXd> solutions;
   for (int k = 0; k < s.restarts; ++k) {
     Ipopt::SmartPtr<ParkKimNlp> nlp = new ParkKimNlp(geometry, rw, s.epsilon, park_kim_start(base, rw, s.seed, k));
-    if (result.found) {
-      const double bound = s.prune_ratio * result.objective;
-      nlp->set_pruning([bound] { return bound; }, s.prune_iteration);
+    IpoptOutcome outcome = run_ipopt(nlp, s.ipopt);
+    if (outcome.converged && nlp->solution().size() == 4 * n) {
+      Ipopt::SmartPtr<ParkKimNlp> fine = new ParkKimNlp(geometry, rw, s.final_epsilon, nlp->solution());
+      const IpoptOutcome refined = run_ipopt(fine, s.ipopt);
+      if (refined.converged) {
+        nlp = fine;
+        outcome = refined;
+      }
     }
-    const IpoptOutcome outcome = run_ipopt(nlp, s.ipopt);
     RestartRecord record;
     record.index = k;
     record.status = outcome.status_text;
-    if (outcome.status_text == "User_Requested_Stop") record.reason = "pruned: objective above the pruning bound";
     if (outcome.converged && nlp->solution().size() == 4 * n) {
       record.objective = nlp->solution_objective();
-      const bool better = !result.found || record.objective < result.objective;
-      const Design candidate = with_directions(base, nlp->solution().head(3 * n));
-      const VerificationReport report = better ? verify_design(candidate, rw, s.verification) : VerificationReport{};
-      record.verified = report.passed;
-      record.reason = better ? report.reason : "not verified: worse than the kept design";
-      if (report.passed) {
-        result.found = true;
-        result.objective = record.objective;
-        result.best_restart = k;
-        result.solver_status = outcome.status_text;
-        result.verification = report;
-        result.design = candidate;
-        result.design.hover_thrust_N = nlp->solution().tail(n);
-      }
+      converged.emplace_back(record.objective, k);
     }
+    solutions.push_back(nlp->solution());
     result.restarts.push_back(record);
+  }
+  std::sort(converged.begin(), converged.end());
+  for (const auto& [objective, k] : converged) {
+    RestartRecord& record = result.restarts[static_cast<std::size_t>(k)];
+    if (result.found) {
+      record.reason = "not verified: worse than the kept design";
+      continue;
+    }
+    const Design candidate = with_directions(base, solutions[static_cast<std::size_t>(k)].head(3 * n));
+    const VerificationReport report = verify_design(candidate, rw, s.verification);
+    record.verified = report.passed;
+    record.reason = report.reason;
+    if (!report.passed) continue;
+    result.found = true;
+    result.objective = objective;
+    result.best_restart = k;
+    result.solver_status = record.status;
+    result.verification = report;
+    result.design = candidate;
+    result.design.hover_thrust_N = solutions[static_cast<std::size_t>(k)].tail(n);
   }
   return result;
 }
@@ -93,7 +89,7 @@ void expect_identical(const OptimisationResult& a, const OptimisationResult& b) 
   EXPECT_EQ(a.best_restart, b.best_restart);
   EXPECT_EQ(a.solver_status, b.solver_status);
   EXPECT_EQ(a.verification.min_thrust_margin_N, b.verification.min_thrust_margin_N);
-  EXPECT_EQ(a.verification.points, b.verification.points);
+  EXPECT_EQ(a.verification.containment_margin_N, b.verification.containment_margin_N);
   EXPECT_EQ(a.design.hover_thrust_N, b.design.hover_thrust_N);
   ASSERT_EQ(a.design.rotors.size(), b.design.rotors.size());
   for (std::size_t i = 0; i < a.design.rotors.size(); ++i)
@@ -110,55 +106,16 @@ void expect_identical(const OptimisationResult& a, const OptimisationResult& b) 
 
 }  // namespace
 
-TEST(ParkKimReplay, KeepsTheBestVerifiedRunAndPrunesAboveRatioTimesIt) {
-  ParkKimReplay replay(1.05);
-  EXPECT_EQ(replay.prune_bound(), INFINITY);
-  EXPECT_EQ(replay.add(stopped_run(Ipopt::Maximum_Iterations_Exceeded, 900.0)).status, "Maximum_Iterations_Exceeded");
-  EXPECT_FALSE(replay.found());
-  const RestartRecord failed = replay.add(converged_run(120.0, false));
-  EXPECT_FALSE(failed.verified);
-  EXPECT_EQ(failed.reason, "1 of 2002 required wrenches are outside AW");
-  EXPECT_TRUE(replay.add(converged_run(130.0, true)).verified);
-  EXPECT_EQ(replay.kept(), 2);
-  EXPECT_DOUBLE_EQ(replay.prune_bound(), 1.05 * 130.0);
-  // Late objective exactly at the bound: the serial run's `objective <= bound` keeps it going.
-  const RestartRecord at_bound = replay.add(stopped_run(Ipopt::Maximum_Iterations_Exceeded, 1.05 * 130.0));
-  EXPECT_EQ(at_bound.status, "Maximum_Iterations_Exceeded");
-  RestartRun above_bound = converged_run(125.0, true);
-  above_bound.late_objective_max = 140.0;  // it passed above 136.5 before converging
-  const RestartRecord above = replay.add(above_bound);
-  EXPECT_EQ(above.status, "User_Requested_Stop");
-  EXPECT_EQ(above.reason, "pruned: objective above the pruning bound");
-  EXPECT_EQ(above.objective, 0.0);
-  const RestartRecord worse = replay.add(converged_run(131.0, true));
-  EXPECT_EQ(worse.reason, "not verified: worse than the kept design");
-  EXPECT_FALSE(worse.verified);
-  EXPECT_EQ(replay.add(stopped_run(Ipopt::User_Requested_Stop, 100.0)).status, "User_Requested_Stop");
-  EXPECT_TRUE(replay.add(converged_run(126.0, true)).verified);
-  EXPECT_EQ(replay.kept(), 7);
-  EXPECT_EQ(replay.next(), 8);
-}
-
-TEST(ParkKimReplay, VerificationIsAskedForWheneverTheFullReplayNeedsIt) {
-  ParkKimReplay early(1.05), late(1.05);
-  late.add(converged_run(130.0, true));
-  RestartRun better = converged_run(128.0, true);
-  better.verification.reset();
-  EXPECT_TRUE(early.needs_verification(better));  // nothing kept yet
-  EXPECT_TRUE(late.needs_verification(better));
-  EXPECT_FALSE(late.needs_verification(converged_run(130.0, true)));  // ties keep the earlier restart
-  EXPECT_THROW(late.add(better), std::logic_error);
-}
-
 TEST(RestartTable, PublishedRunsComeBackBitForBitInEveryProcess) {
   RestartTable table(3);
   EXPECT_EQ(table.claim(), 0);
   EXPECT_FALSE(table.published(0).has_value());
-  RestartRun run = converged_run(std::nextafter(126.0, 127.0), false);
-  run.verification->cond_F = M_PI;
-  run.verification->min_thrust_margin_N = -1e-300;
-  run.verification->points = 2002;
-  run.late_objective_max = INFINITY;
+  RestartRun run;
+  run.status = Ipopt::Solve_Succeeded;
+  run.converged = true;
+  run.objective = std::nextafter(126.0, 127.0);
+  run.finished_s = M_PI;
+  run.solution = Eigen::VectorXd::LinSpaced(24, -1e-300, 1e300);
   const pid_t child = fork();
   if (child == 0) {
     table.publish(1, run);
@@ -170,20 +127,14 @@ TEST(RestartTable, PublishedRunsComeBackBitForBitInEveryProcess) {
   ASSERT_EQ(status, 0);
   const std::optional<RestartRun> back = table.published(1);
   ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->status, run.status);
+  EXPECT_TRUE(back->converged);
   EXPECT_EQ(back->objective, run.objective);
-  EXPECT_EQ(back->late_objective_max, INFINITY);
+  EXPECT_EQ(back->finished_s, M_PI);
   EXPECT_EQ(back->solution, run.solution);
-  ASSERT_TRUE(back->verification.has_value());
-  EXPECT_EQ(back->verification->cond_F, M_PI);
-  EXPECT_EQ(back->verification->min_thrust_margin_N, -1e-300);
-  EXPECT_EQ(back->verification->points, 2002);
-  EXPECT_EQ(back->verification->reason, run.verification->reason);
   EXPECT_EQ(table.claim(), 1);
   EXPECT_EQ(table.claim(), 2);
   EXPECT_EQ(table.claim(), -1);
-  run.verification->reason = std::string(300, 'x');
-  EXPECT_THROW(table.publish(2, run), std::length_error);
-  run.verification.reset();
   run.solution = Eigen::VectorXd::Zero(4 * kMaxRotors + 1);
   EXPECT_THROW(table.publish(2, run), std::length_error);
 }
@@ -270,15 +221,55 @@ TEST(ForkedWorkers, DefaultCountFollowsTheCpuAffinity) {
   EXPECT_EQ(status, 0);
 }
 
+TEST(MapRestarts, RunsEveryRestartOnceInIndexOrderAndRerunsTheOnesWhoseWorkerDied) {
+  const pid_t parent = getpid();
+  for (const int workers : {1, 2, 3}) {
+    const std::vector<RestartRun> runs = map_restarts(12, workers, [&](int k, auto) {
+      if (k == 5 && getpid() != parent) _exit(1);  // this worker dies; its restart is lost
+      RestartRun run;
+      run.status = k;
+      run.objective = std::sqrt(static_cast<double>(k));
+      return run;
+    });
+    ASSERT_EQ(runs.size(), 12u);
+    for (int k = 0; k < 12; ++k) {
+      EXPECT_EQ(runs[static_cast<std::size_t>(k)].status, k) << "workers " << workers;
+      EXPECT_EQ(runs[static_cast<std::size_t>(k)].objective, std::sqrt(static_cast<double>(k)));
+    }
+  }
+  EXPECT_EQ(restart_worker_count(0, 1), 1);
+  EXPECT_EQ(restart_worker_count(3, 40), 3);
+  EXPECT_EQ(restart_worker_count(8, 2), 2);
+  EXPECT_EQ(restart_worker_count(0, 1000), std::min(default_worker_count(), kMaxWorkers));
+}
+
 TEST(ParkKimMultiStart, WorkersReachTheResultOfThePlainSerialLoop) {
   ParkKimConfig c = table1_config();
-  c.settings.restarts = 14;  // kept designs at 8 and 12, pruned, unpruned and unverified restarts
+  c.settings.restarts = 8;
   const OptimisationResult plain = plain_serial_multistart(c.base, c.task, c.settings);
   ASSERT_TRUE(plain.found);
-  EXPECT_EQ(plain.best_restart, 12);
   for (const int workers : {1, 2, 3}) {
     c.settings.workers = workers;
     SCOPED_TRACE("workers " + std::to_string(workers));
     expect_identical(optimise_park_kim(c.base, c.task, c.settings), plain);
+  }
+}
+
+TEST(TognonMultiStart, TheDesignDoesNotDependOnTheWorkerCount) {
+  const std::string path = source_path("design/configs/tognon_n7.json");
+  TognonConfig c = parse_tognon_config(read_config_file(path), path);
+  c.settings.restarts = 6;
+  std::vector<TognonResult> results;
+  for (const int workers : {1, 2, 3}) {
+    c.settings.workers = workers;
+    results.push_back(optimise_tognon(c.base, c.settings));
+    ASSERT_TRUE(results.back().optimised.found);
+  }
+  for (const TognonResult& r : results) {
+    EXPECT_EQ(r.optimised.best_restart, results[0].optimised.best_restart);
+    EXPECT_EQ(r.optimised.objective, results[0].optimised.objective);
+    EXPECT_EQ(allocation_matrix(r.optimised.design), allocation_matrix(results[0].optimised.design));
+    for (std::size_t k = 0; k < r.optimised.restarts.size(); ++k)
+      EXPECT_EQ(r.optimised.restarts[k].objective, results[0].optimised.restarts[k].objective) << k;
   }
 }

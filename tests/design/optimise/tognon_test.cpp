@@ -2,10 +2,13 @@
 #include "aerowrench/design/allocation_matrix.hpp"
 #include "aerowrench/optimise/config.hpp"
 #include "aerowrench/optimise/tognon.hpp"
+#include "aerowrench/optimise/tognon_eigen_nlp.hpp"
 #include "aerowrench/optimise/tognon_nlp.hpp"
 #include "test_paths.hpp"
 
+#include <Eigen/SVD>
 #include <gtest/gtest.h>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <random>
@@ -40,6 +43,40 @@ TEST(Tognon, IpoptDerivativeCheckerFindsNoErrors) {
   std::remove(journal.c_str());
 }
 
+TEST(TognonEigenNlp, IpoptDerivativeCheckerFindsNoErrors) {
+  const TognonConfig c = config("tognon_n7.json");
+  std::mt19937_64 rng(5);
+  const std::string journal = testing::TempDir() + "tognon_eigen_derivative_check.txt";
+  Ipopt::SmartPtr<TognonEigenNlp> nlp = new TognonEigenNlp(rotor_geometry(c.base), random_directions(7, rng));
+  IpoptSettings s;
+  s.derivative_test = "first-order";
+  s.max_iter = 1;
+  s.output_file = journal;
+  run_ipopt(nlp, s);
+  std::ifstream in(journal);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_NE(text.str().find("Starting derivative checker"), std::string::npos);
+  EXPECT_NE(text.str().find("No errors detected by derivative checker"), std::string::npos) << text.str().substr(0, 4000);
+  std::remove(journal.c_str());
+}
+
+// best() is a near-feasible point of lower cond(F) than the start (recomputed here by SVD).
+TEST(TognonEigenNlp, BestPointIsNearFeasibleAndBetterThanTheStart) {
+  const TognonConfig c = config("tognon_n7.json");
+  const RotorGeometry geometry = rotor_geometry(c.base);
+  const Eigen::VectorXd v0 = tognon_start(c.base, c.settings, 0);
+  Ipopt::SmartPtr<TognonEigenNlp> nlp = new TognonEigenNlp(geometry, v0);
+  run_ipopt(nlp, c.settings.polish_ipopt);
+  const Eigen::VectorXd v = nlp->best();
+  ASSERT_EQ(v.size(), 21);
+  const Eigen::MatrixXd F = allocation_from(geometry, v);
+  EXPECT_LT(F.rowwise().sum().cwiseAbs().maxCoeff(), TognonEigenNlp::kNearFeasible);
+  for (int i = 0; i < 7; ++i) EXPECT_NEAR(v.segment<3>(3 * i).squaredNorm(), 1.0, TognonEigenNlp::kNearFeasible);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(F);
+  EXPECT_LT(svd.singularValues()(0) / svd.singularValues()(5), 0.9 * condition_number(allocation_from(geometry, v0)));
+}
+
 TEST(Tognon, NewtonRaphsonReachesTheBalanceConstraint) {
   const TognonConfig c = config("tognon_n7.json");
   std::mt19937_64 rng(8);
@@ -50,12 +87,14 @@ TEST(Tognon, NewtonRaphsonReachesTheBalanceConstraint) {
   for (int i = 0; i < 7; ++i) EXPECT_NEAR(v.segment<3>(3 * i).norm(), 1.0, 1e-12);
 }
 
-TEST(Tognon, SevenRotorsBeatThePapersConditionNumber) {
+// 3.42171 is the best known optimum for this etero part (SLSQP from many starts agrees).
+TEST(Tognon, SevenRotorsReachTheBestKnownConditionNumber) {
   const TognonConfig c = config("tognon_n7.json");
   const TognonResult r = optimise_tognon(c.base, c.settings);
   ASSERT_TRUE(r.optimised.found) << r.optimised.message;
   const Eigen::MatrixXd F = allocation_matrix(r.optimised.design);
-  EXPECT_LE(condition_number(F), 3.59);
+  EXPECT_LE(condition_number(F), 3.4218);
+  EXPECT_GE(condition_number(F), 3.4217);
   EXPECT_NEAR(condition_number(F), r.optimised.objective, 1e-12);
   EXPECT_LE((F * Eigen::VectorXd::Ones(7)).norm(), 1e-9);
   EXPECT_TRUE(check_omniplus(F).omniplus);
@@ -64,14 +103,27 @@ TEST(Tognon, SevenRotorsBeatThePapersConditionNumber) {
   for (const Rotor& rotor : r.optimised.design.rotors) EXPECT_NEAR(rotor.direction_B.norm(), 1.0, 1e-12);
 }
 
-TEST(Tognon, EightRotorsWork) {
-  TognonConfig c = config("tognon_n8.json");
-  c.settings.restarts = 10;
+TEST(Tognon, EightRotorsReachNearTheBestKnownConditionNumber) {
+  const TognonConfig c = config("tognon_n8.json");
   const TognonResult r = optimise_tognon(c.base, c.settings);
   ASSERT_TRUE(r.optimised.found);
   const Eigen::MatrixXd F = allocation_matrix(r.optimised.design);
-  EXPECT_LE(condition_number(F), 3.59);
+  EXPECT_LE(condition_number(F), 3.3109);
   EXPECT_TRUE(check_omniplus(F).omniplus);
+}
+
+TEST(Tognon, AConfigWithFewerThanSevenRotorsIsABadConfig) {
+  const std::string path = source_path("design/configs/tognon_n7.json");
+  nlohmann::json j = read_config_file(path);
+  j["rotor_count"] = 3;
+  j["spin"] = {-1, 1, -1};
+  try {
+    parse_tognon_config(j, "n3.json");
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("n3.json: key 'rotor_count': Tognon & Franchi's omniplus design needs n >= 7"),
+              std::string::npos) << e.what();
+  }
 }
 
 TEST(Tognon, FewerThanSevenRotorsAreRefusedCitingCorollary2) {

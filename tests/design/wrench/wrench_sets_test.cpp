@@ -127,6 +127,28 @@ TEST(BoxLp, SquareSystemGivesTheInverse) {
   EXPECT_FALSE(solve_box_lp(F, too_much, Eigen::VectorXd::Ones(6), d.thrust_min_N(), d.thrust_max_N()).feasible);
 }
 
+// A flat hexarotor (every v_i = e_3, rank F = 4) hovers with u_i = m g / 6: the LP works on the
+// row space of F; a wrench outside range(F) (any horizontal force) stays infeasible.
+TEST(BoxLp, RankDeficientFlatHexarotorHovers) {
+  Design d = table1();
+  for (auto& r : d.rotors) r.direction_B = Eigen::Vector3d::UnitZ();
+  const Eigen::MatrixXd F = allocation_matrix(d);
+  const double mg = d.mass_kg * d.gravity_mps2;
+  const BoxLpResult lp = solve_box_lp(F, d.hover_wrench_B(), Eigen::VectorXd::Ones(6), d.thrust_min_N(), d.thrust_max_N());
+  ASSERT_TRUE(lp.feasible);
+  EXPECT_NEAR(lp.cost, mg, 1e-9);  // sum u_i = f_z for every allocation
+  EXPECT_LT((F * lp.u - d.hover_wrench_B()).norm(), 1e-9);
+  const ForceEfficiency eff = force_efficiency(d, {0, 0, mg});
+  ASSERT_TRUE(eff.feasible);
+  EXPECT_NEAR(eff.efficiency, 1.0, 1e-12);
+  EXPECT_FALSE(force_efficiency(d, {1.0, 0, mg}).feasible);
+  Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(2, 3);  // rank 0: feasible only for w = 0, each u at its cheaper bound
+  const BoxLpResult none = solve_box_lp(zero, Eigen::Vector2d::Zero(), Eigen::Vector3d(1, -1, 2), Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones());
+  ASSERT_TRUE(none.feasible);
+  EXPECT_EQ(none.u, Eigen::Vector3d(0, 1, 0));
+  EXPECT_FALSE(solve_box_lp(zero, Eigen::Vector2d(1, 0), Eigen::Vector3d::Ones(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones()).feasible);
+}
+
 TEST(BoxLp, HandDerivedTwoVariableCase) {
   // min u1 + 2 u2 s.t. u1 + u2 = 1.5, 0 <= u <= 1: u = (1, 0.5), cost 2.
   Eigen::MatrixXd M(1, 2);

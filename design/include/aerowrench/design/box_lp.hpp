@@ -1,5 +1,6 @@
 // Small linear programs over the rotor box, solved exactly by basis enumeration (no LP library):
-// min g^T u  s.t.  M u = w,  lo <= u <= hi, with M m x n of rank m and n <= 12.
+// min g^T u  s.t.  M u = w,  lo <= u <= hi, with M m x n and n <= 12. A rank-deficient M is
+// reduced to its row space first (a flat multirotor's F has rank 4).
 // An optimum is attained at a vertex: n - m entries at a bound and the m basic entries solving
 // M_B u_B = w - M_N u_N. Cost: C(n, m) bases x 2^(n-m) bound patterns (n = 12, m = 6: 59136).
 #pragma once

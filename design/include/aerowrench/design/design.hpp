@@ -56,8 +56,9 @@ std::string read_design_text(const std::string& path);
 Design read_design(const std::string& path);
 // Serialises to the schema "aerowrench-design/1" (pretty-printed, unknown keys included).
 std::string design_to_json(const Design& design);
-// Writes atomically (temporary file, then rename).
-void write_design(const Design& design, const std::string& path);
+// Writes by write_output_file (output_file.hpp): temporary file, then rename; refuses a device, a
+// FIFO, a folder or one of `inputs` as `path`. Throws OutputError naming `path`.
+void write_design(const Design& design, const std::string& path, const std::vector<std::string>& inputs = {});
 // Throws DesignError naming `source` and the offending key when the design breaks a rule
 // of ARCHITECTURE.md: 1..12 rotors, unit-normalisable directions, spin +-1, 0 <= thrust_min <
 // thrust_max, symmetric positive definite inertia, finite numbers, positive mass and gravity.

@@ -14,9 +14,9 @@
 namespace aerowrench::optimise {
 
 struct ParkKimSettings {
-  double epsilon = 1e-6;  // eq. 23, N^2
-  double prune_ratio = 1e300;  // stop a restart whose objective exceeds prune_ratio x best verified ...
-  int prune_iteration = 0;     // ... from this iteration on
+  double epsilon = 1e-6;        // eq. 23, N^2, of every restart's first solve ...
+  double final_epsilon = 1e-8;  // ... and of the second solve from a converged one: the containment
+                                // margin the smoothing costs is (n - 5) sqrt(eps) / 2 (5e-5 N for n = 6)
   int restarts = 20;
   std::uint64_t seed = 1;
   int workers = 0;  // processes sharing the restarts (0: one per core); the result does not depend on it
@@ -30,6 +30,7 @@ struct RestartRecord {
   bool verified = false;
   double objective = 0.0;
   std::string reason;  // why a converged restart was rejected
+  double finished_s = 0.0;  // when its run ended, seconds from the start of the multi-start
 };
 
 struct OptimisationResult {
@@ -49,12 +50,10 @@ struct OptimisationResult {
 std::string park_kim_task_infeasibility(const Design& base, const RequiredWrenchSet& rw);
 
 // `base` carries mass, inertia and the etero part (positions, spin, drag, limits); its directions are ignored.
-// Restart k starts from park_kim_start(seed, k); once a design is verified, later restarts are
-// pruned when their objective exceeds prune_ratio x the best after prune_iteration iterations.
-// Only a converged restart that beats the kept design is verified (verify_design); it replaces the
-// kept design only when the verification passes. These are the decisions of restarts run one
-// after the other; `workers` processes take the restarts in index order and reach the same
-// result by replaying them (park_kim_replay.hpp). Forks: call it from a single-threaded process.
+// Restart k starts from park_kim_start(seed, k) and runs to Ipopt's end (parallel_restarts.hpp),
+// at epsilon and then, once converged, again at final_epsilon.
+// Then the converged restarts are verified (verify_design) in order of objective (ties: lower
+// index) until one passes; that one is kept. Forks: call it from a single-threaded process.
 OptimisationResult optimise_park_kim(const Design& base, const RequiredWrenchSet& rw, const ParkKimSettings& settings);
 
 // Start point for one restart: directions from the seeded generator, u_h = clamp(F^+ w_hover).

@@ -12,8 +12,6 @@
 #include "aerowrench/optimise/started_nlp.hpp"
 
 #include <array>
-#include <functional>
-#include <limits>
 #include <vector>
 
 namespace aerowrench::optimise {
@@ -25,13 +23,6 @@ class ParkKimNlp : public StartedNlp {
   int constraint_count() const;
   // Constraint values g(x) in the order of the TNLP (facet rows, norms, hover).
   Eigen::VectorXd constraints(const Eigen::VectorXd& x);
-  // Stop the run (User_Requested_Stop) when, from iteration `after` on, the objective exceeds
-  // bound(), read at every such iteration: the multi-start passes a multiple of the best verified
-  // objective so far, which may drop while the run goes on.
-  void set_pruning(std::function<double()> bound, int after);
-  // Largest objective of the iterations from `after` on (-inf until then, +inf once one is NaN):
-  // the same run under any bound b would have stopped exactly when this exceeds b.
-  double late_objective_max() const { return late_objective_max_; }
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override;
@@ -42,11 +33,6 @@ class ParkKimNlp : public StartedNlp {
   bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m, Ipopt::Number* g) override;
   bool eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m, Ipopt::Index nele_jac,
                   Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) override;
-  bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter, Ipopt::Number obj_value,
-                             Ipopt::Number inf_pr, Ipopt::Number inf_du, Ipopt::Number mu, Ipopt::Number d_norm,
-                             Ipopt::Number regularization_size, Ipopt::Number alpha_du, Ipopt::Number alpha_pr,
-                             Ipopt::Index ls_trials, const Ipopt::IpoptData* ip_data,
-                             Ipopt::IpoptCalculatedQuantities* ip_cq) override;
 
  private:
   using RotorValues = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRotors, 1>;
@@ -69,9 +55,6 @@ class ParkKimNlp : public StartedNlp {
   double epsilon_;
   Eigen::VectorXd x_;
   bool jacobian_current_ = false;
-  std::function<double()> prune_bound_;
-  int prune_after_ = 0;
-  double late_objective_max_ = -std::numeric_limits<double>::infinity();
   std::vector<Subset> subsets_;
   Eigen::MatrixXd F_;
   Eigen::VectorXd g_;    // facet rows

@@ -3,12 +3,20 @@
 // and every process reads what the others published.
 #pragma once
 
-#include "aerowrench/optimise/park_kim_replay.hpp"
-
+#include <Eigen/Core>
 #include <cstddef>
 #include <optional>
 
 namespace aerowrench::optimise {
+
+// What one restart's local solve produced, in plain values.
+struct RestartRun {
+  int status = 0;           // Ipopt::ApplicationReturnStatus of the run
+  bool converged = false;   // the run produced a usable solution
+  double objective = 0.0;   // of the solution
+  Eigen::VectorXd solution; // at most 4 kMaxRotors values
+  double finished_s = 0.0;  // when the run ended, seconds from the start of the multi-start
+};
 
 class RestartTable {
  public:
@@ -21,8 +29,7 @@ class RestartTable {
   int restarts() const { return restarts_; }
   // The lowest restart no process has claimed yet (then it is claimed), -1 when none is left.
   int claim();
-  // Throws std::length_error for a solution of more than 4 kMaxRotors values or a verification
-  // reason of 256 characters or more.
+  // Throws std::length_error for a solution of more than 4 kMaxRotors values.
   void publish(int restart, const RestartRun& run);
   std::optional<RestartRun> published(int restart) const;
 

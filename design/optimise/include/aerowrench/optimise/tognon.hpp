@@ -1,6 +1,8 @@
 // Tognon & Franchi Problem 3 / Algorithm 1: random vectoring, Newton-Raphson projection onto
 // A(c,k,d,1) v = 0 with renormalisation, then Ipopt on min cond(F) s.t. |v_i| = 1, F 1 = 0
-// (rank 6 through a finite cond(F)); N seeded restarts, best kept.
+// (rank 6 through a finite cond(F)) and on its epigraph form (tognon_eigen_nlp.hpp); N seeded
+// restarts over forked workers (parallel_restarts.hpp), then the best few polished by a longer
+// epigraph run; the least cond(F) of a balanced omniplus design is kept (ties: lower restart).
 #pragma once
 
 #include "aerowrench/design/design.hpp"
@@ -18,7 +20,11 @@ struct TognonSettings {
   std::uint64_t seed = 1;
   double balance_tolerance = 1e-9;  // |F 1| of an accepted design
   int stall_iterations = 1000000;   // stop a run once its best cond(F) has not improved this long
-  IpoptSettings ipopt;
+  int workers = 0;                  // processes sharing the restarts (0: one per core); the result does not depend on it
+  IpoptSettings ipopt;              // the run on cond(F)
+  IpoptSettings epigraph_ipopt;     // the short epigraph run after it
+  int polish_count = 2;             // restarts of least cond(F) whose epigraph run is repeated ...
+  IpoptSettings polish_ipopt;       // ... with these settings
 };
 
 // Empty when Problem 3 may be posed for this etero part, else the reason (n < 7: Corollary 2).
@@ -26,6 +32,9 @@ std::string tognon_refusal(const Design& base);
 
 // Lines 3-6 of Algorithm 1: v <- v - A^+ A v, then every v_i renormalised, `iterations` times.
 Eigen::VectorXd newton_raphson_projection(const Design& base, const Eigen::VectorXd& v, int iterations);
+
+// Algorithm 1 lines 2-6 for restart k: seeded random directions, then Newton-Raphson.
+Eigen::VectorXd tognon_start(const Design& base, const TognonSettings& settings, int restart);
 
 struct TognonResult {
   OptimisationResult optimised;  // objective = cond(F)

@@ -1,5 +1,7 @@
-// Independent verification of a returned design (issue 3): rank check and RW_total inside AW
-// by a linear program at the contact points and a dense sample of the F_h ball.
+// Verification of a returned design: rank check; RW_total inside AW exactly, facet by facet
+// (hyperplane shifting: d_j >= max_{w in RW_total} c_j^T w, the F_h ball's maximum in closed form
+// c_j^T w_hover + F_h |c_j,force|, required_wrench.hpp); and, as an independent cross-check, a
+// linear program at hover, every contact and a sample of the F_h sphere.
 #pragma once
 
 #include "aerowrench/design/design.hpp"
@@ -14,6 +16,7 @@ struct VerificationOptions {
   int ball_samples = 2000;          // points on the F_h sphere (plus hover and contacts)
   double thrust_tolerance_N = 1e-6; // allowed LP thrust-margin deficit
   double max_condition = 1e6;       // rank check: cond(F) above this counts as rank loss
+  double margin_tolerance_N = 1e-9; // allowed exact containment-margin deficit
 };
 
 struct VerificationReport {
@@ -23,6 +26,7 @@ struct VerificationReport {
   int points = 0;
   int failed_points = 0;
   double min_thrust_margin_N = 0.0;  // min over points of max_t {F u = w, lo + t <= u <= hi - t}
+  double containment_margin_N = 0.0; // exact: min_j d_j - max_{w in RW_total} c_j^T w
   std::string reason;                // empty when passed
 };
 

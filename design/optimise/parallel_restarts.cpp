@@ -1,0 +1,30 @@
+#include "aerowrench/optimise/parallel_restarts.hpp"
+
+#include "aerowrench/optimise/forked_workers.hpp"
+
+#include <algorithm>
+
+namespace aerowrench::optimise {
+
+int restart_worker_count(int requested, int restarts) {
+  const int workers = requested > 0 ? requested : std::min(default_worker_count(), kMaxWorkers);
+  return std::max(1, std::min(workers, restarts));
+}
+
+std::vector<RestartRun> map_restarts(
+    int restarts, int workers,
+    const std::function<RestartRun(int, std::chrono::steady_clock::time_point)>& run) {
+  const auto start = std::chrono::steady_clock::now();
+  RestartTable table(restarts);
+  run_in_forked_workers(restart_worker_count(workers, restarts), [&] {
+    for (int k = table.claim(); k >= 0; k = table.claim()) table.publish(k, run(k, start));
+  });
+  std::vector<RestartRun> runs;
+  for (int k = 0; k < restarts; ++k) {
+    if (!table.published(k)) table.publish(k, run(k, start));  // its worker died
+    runs.push_back(*table.published(k));
+  }
+  return runs;
+}
+
+}  // namespace aerowrench::optimise

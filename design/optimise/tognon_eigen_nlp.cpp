@@ -1,0 +1,135 @@
+#include "aerowrench/optimise/tognon_eigen_nlp.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace aerowrench::optimise {
+
+namespace {
+
+Eigen::VectorXd epigraph_start(const RotorGeometry& geometry, const Eigen::VectorXd& v) {
+  const Eigen::MatrixXd F = allocation_from(geometry, v);
+  const Eigen::VectorXd lambda = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(F * F.transpose()).eigenvalues();
+  Eigen::VectorXd x(v.size() + 2);
+  x << v, lambda(5) * (1.0 + 1e-6), lambda(0) * (1.0 - 1e-6);
+  return x;
+}
+
+}  // namespace
+
+TognonEigenNlp::TognonEigenNlp(RotorGeometry geometry, const Eigen::VectorXd& directions)
+    : StartedNlp(epigraph_start(geometry, directions)), n_(geometry.rotor_count()), geometry_(std::move(geometry)) {
+  if (directions.size() != 3 * n_) throw std::invalid_argument("Tognon epigraph problem: start must hold 3 n values");
+}
+
+
+bool TognonEigenNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
+                                  IndexStyleEnum& index_style) {
+  n = 3 * n_ + 2;
+  m = n_ + 6 + 12;
+  nnz_jac_g = 3 * n_ + 6 * 3 * n_ + 12 * (3 * n_ + 1);
+  nnz_h_lag = 0;
+  index_style = C_STYLE;
+  return true;
+}
+
+bool TognonEigenNlp::get_bounds_info(Ipopt::Index, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index,
+                                     Ipopt::Number* g_l, Ipopt::Number* g_u) {
+  for (int i = 0; i < 3 * n_; ++i) {
+    x_l[i] = -1.0;
+    x_u[i] = 1.0;
+  }
+  for (int i = 3 * n_; i < 3 * n_ + 2; ++i) {
+    x_l[i] = 1e-9;
+    x_u[i] = 2e19;
+  }
+  for (int i = 0; i < n_; ++i) g_l[i] = g_u[i] = 1.0;
+  for (int k = 0; k < 6; ++k) g_l[n_ + k] = g_u[n_ + k] = 0.0;
+  for (int r = 0; r < 12; ++r) {  // a - lambda_k >= 0, then lambda_k - b >= 0
+    g_l[n_ + 6 + r] = 0.0;
+    g_u[n_ + 6 + r] = 2e19;
+  }
+  return true;
+}
+
+bool TognonEigenNlp::eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& obj_value) {
+  obj_value = std::log(x[3 * n_]) - std::log(x[3 * n_ + 1]);
+  return std::isfinite(obj_value);
+}
+
+bool TognonEigenNlp::eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number* grad_f) {
+  for (int i = 0; i < 3 * n_; ++i) grad_f[i] = 0.0;
+  grad_f[3 * n_] = 1.0 / x[3 * n_];
+  grad_f[3 * n_ + 1] = -1.0 / x[3 * n_ + 1];
+  return true;
+}
+
+bool TognonEigenNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Number* g) {
+  const Eigen::Map<const Eigen::VectorXd> v(x, 3 * n_);
+  const Eigen::MatrixXd F = allocation_from(geometry_, v);
+  for (int i = 0; i < n_; ++i) g[i] = v.segment<3>(3 * i).squaredNorm();
+  const Eigen::VectorXd balance = F.rowwise().sum();
+  for (int k = 0; k < 6; ++k) g[n_ + k] = balance(k);
+  const Eigen::VectorXd lambda = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(F * F.transpose(), Eigen::EigenvaluesOnly).eigenvalues();
+  for (int k = 0; k < 6; ++k) {
+    g[n_ + 6 + k] = x[3 * n_] - lambda(k);
+    g[n_ + 12 + k] = lambda(k) - x[3 * n_ + 1];
+  }
+  double violation = balance.cwiseAbs().maxCoeff();
+  for (int i = 0; i < n_; ++i) violation = std::max(violation, std::abs(g[i] - 1.0));
+  const double cond = lambda(0) > 0.0 ? std::sqrt(lambda(5) / lambda(0)) : INFINITY;
+  if (violation < kNearFeasible && (best_.size() == 0 || cond < best_cond_)) {
+    best_ = v;
+    best_cond_ = cond;
+  }
+  return true;
+}
+
+bool TognonEigenNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Index,
+                                Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) {
+  int e = 0;
+  if (values == nullptr) {
+    for (int i = 0; i < n_; ++i)
+      for (int a = 0; a < 3; ++a, ++e) {
+        iRow[e] = i;
+        jCol[e] = 3 * i + a;
+      }
+    for (int k = 0; k < 6; ++k)
+      for (int j = 0; j < 3 * n_; ++j, ++e) {
+        iRow[e] = n_ + k;
+        jCol[e] = j;
+      }
+    for (int r = 0; r < 12; ++r) {
+      for (int j = 0; j < 3 * n_; ++j, ++e) {
+        iRow[e] = n_ + 6 + r;
+        jCol[e] = j;
+      }
+      iRow[e] = n_ + 6 + r;
+      jCol[e++] = r < 6 ? 3 * n_ : 3 * n_ + 1;
+    }
+    return true;
+  }
+  const Eigen::Map<const Eigen::VectorXd> v(x, 3 * n_);
+  const Eigen::MatrixXd F = allocation_from(geometry_, v);
+  for (int i = 0; i < 3 * n_; ++i) values[e++] = 2.0 * x[i];
+  for (int k = 0; k < 6; ++k)
+    for (int i = 0; i < n_; ++i)
+      for (int a = 0; a < 3; ++a) values[e++] = geometry_.M[static_cast<std::size_t>(i)](k, a);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(F * F.transpose());
+  for (int r = 0; r < 12; ++r) {
+    const int k = r % 6;
+    const double sign = r < 6 ? -1.0 : 1.0;
+    const Eigen::VectorXd q = eig.eigenvectors().col(k);
+    const Eigen::VectorXd Ftq = F.transpose() * q;
+    for (int i = 0; i < n_; ++i) {
+      const Eigen::Vector3d d = 2.0 * Ftq(i) * (geometry_.M[static_cast<std::size_t>(i)].transpose() * q);
+      for (int a = 0; a < 3; ++a) values[e++] = sign * d(a);
+    }
+    values[e++] = r < 6 ? 1.0 : -1.0;
+  }
+  return true;
+}
+
+}  // namespace aerowrench::optimise
