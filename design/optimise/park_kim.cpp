@@ -60,6 +60,15 @@ RestartRun run_restart(const Design& base, const RotorGeometry& geometry, const 
 
 }  // namespace
 
+RestartRecord restart_record(int k, const RestartRun& run) {
+  RestartRecord record;
+  record.index = k;
+  record.status = ipopt_status_name(run.status);
+  record.finished_s = run.finished_s;
+  if (run.converged) record.objective = run.objective;
+  return record;
+}
+
 std::string park_kim_task_infeasibility(const Design& base, const RequiredWrenchSet& rw) {
   const double total = base.thrust_max_N().sum();
   const Eigen::Vector3d f_hover = rw.hover.head<3>();
@@ -102,16 +111,8 @@ OptimisationResult optimise_park_kim(const Design& base, const RequiredWrenchSet
   });
   std::vector<int> order;
   for (int k = 0; k < settings.restarts; ++k) {
-    const RestartRun& run = runs[static_cast<std::size_t>(k)];
-    RestartRecord record;
-    record.index = k;
-    record.status = ipopt_status_name(run.status);
-    record.finished_s = run.finished_s;
-    if (run.converged) {
-      record.objective = run.objective;
-      order.push_back(k);
-    }
-    result.restarts.push_back(record);
+    result.restarts.push_back(restart_record(k, runs[static_cast<std::size_t>(k)]));
+    if (runs[static_cast<std::size_t>(k)].converged) order.push_back(k);
   }
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
     return runs[static_cast<std::size_t>(a)].objective < runs[static_cast<std::size_t>(b)].objective;

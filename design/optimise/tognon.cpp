@@ -160,10 +160,7 @@ TognonResult optimise_tognon(const Design& base, const TognonSettings& settings)
   for (std::size_t j = 0; j < order.size(); ++j) runs[static_cast<std::size_t>(order[j])] = polished[j];
   for (int k = 0; k < settings.restarts; ++k) {
     const RestartRun& run = runs[static_cast<std::size_t>(k)];
-    RestartRecord record;
-    record.index = k;
-    record.status = ipopt_status_name(run.status);
-    record.finished_s = run.finished_s;
+    RestartRecord record = restart_record(k, run);
     if (run.converged) {
       const Design candidate = with_directions(base, run.solution);
       const Eigen::MatrixXd F = allocation_matrix(candidate);

@@ -293,7 +293,7 @@ struct ToolRun {
 };
 
 ToolRun run_tool(const std::string& arguments) {
-  const std::string err = testing::TempDir() + "tool.err";
+  const std::string err = testing::TempDir() + "tool_" + std::to_string(getpid()) + ".err";
   const int status = std::system((std::string(AEROWRENCH_DESIGN_TOOL) + " " + arguments + " > /dev/null 2> " + err).c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err)};
 }

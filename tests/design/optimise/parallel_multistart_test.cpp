@@ -245,7 +245,7 @@ TEST(MapRestarts, RunsEveryRestartOnceInIndexOrderAndRerunsTheOnesWhoseWorkerDie
 
 TEST(ParkKimMultiStart, WorkersReachTheResultOfThePlainSerialLoop) {
   ParkKimConfig c = table1_config();
-  c.settings.restarts = 8;
+  c.settings.restarts = 13;  // restarts 8 and 12 converge at seed 1
   const OptimisationResult plain = plain_serial_multistart(c.base, c.task, c.settings);
   ASSERT_TRUE(plain.found);
   for (const int workers : {1, 2, 3}) {

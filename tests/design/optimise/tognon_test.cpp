@@ -13,6 +13,7 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <unistd.h>
 
 using namespace aerowrench;
 using namespace aerowrench::optimise;
@@ -24,41 +25,36 @@ TognonConfig config(const std::string& name) {
   return parse_tognon_config(read_config_file(path), path);
 }
 
+// The journal of one Ipopt iteration with the first-order derivative checker on.
+std::string derivative_check_journal(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp) {
+  const std::string journal = testing::TempDir() + "tognon_derivative_check_" + std::to_string(getpid()) + ".txt";
+  IpoptSettings s;
+  s.derivative_test = "first-order";
+  s.max_iter = 1;
+  s.output_file = journal;
+  run_ipopt(nlp, s);
+  std::ifstream in(journal);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::remove(journal.c_str());
+  return text.str();
+}
+
 }  // namespace
 
 TEST(Tognon, IpoptDerivativeCheckerFindsNoErrors) {
   const TognonConfig c = config("tognon_n7.json");
   std::mt19937_64 rng(4);
-  const std::string journal = testing::TempDir() + "tognon_derivative_check.txt";
-  Ipopt::SmartPtr<TognonNlp> nlp = new TognonNlp(rotor_geometry(c.base), random_directions(7, rng));
-  IpoptSettings s;
-  s.derivative_test = "first-order";
-  s.max_iter = 1;
-  s.output_file = journal;
-  run_ipopt(nlp, s);
-  std::ifstream in(journal);
-  std::stringstream text;
-  text << in.rdbuf();
-  EXPECT_NE(text.str().find("No errors detected by derivative checker"), std::string::npos);
-  std::remove(journal.c_str());
+  const std::string text = derivative_check_journal(new TognonNlp(rotor_geometry(c.base), random_directions(7, rng)));
+  EXPECT_NE(text.find("No errors detected by derivative checker"), std::string::npos);
 }
 
 TEST(TognonEigenNlp, IpoptDerivativeCheckerFindsNoErrors) {
   const TognonConfig c = config("tognon_n7.json");
   std::mt19937_64 rng(5);
-  const std::string journal = testing::TempDir() + "tognon_eigen_derivative_check.txt";
-  Ipopt::SmartPtr<TognonEigenNlp> nlp = new TognonEigenNlp(rotor_geometry(c.base), random_directions(7, rng));
-  IpoptSettings s;
-  s.derivative_test = "first-order";
-  s.max_iter = 1;
-  s.output_file = journal;
-  run_ipopt(nlp, s);
-  std::ifstream in(journal);
-  std::stringstream text;
-  text << in.rdbuf();
-  EXPECT_NE(text.str().find("Starting derivative checker"), std::string::npos);
-  EXPECT_NE(text.str().find("No errors detected by derivative checker"), std::string::npos) << text.str().substr(0, 4000);
-  std::remove(journal.c_str());
+  const std::string text = derivative_check_journal(new TognonEigenNlp(rotor_geometry(c.base), random_directions(7, rng)));
+  EXPECT_NE(text.find("Starting derivative checker"), std::string::npos);
+  EXPECT_NE(text.find("No errors detected by derivative checker"), std::string::npos) << text.substr(0, 4000);
 }
 
 // best() is a near-feasible point of lower cond(F) than the start (recomputed here by SVD).

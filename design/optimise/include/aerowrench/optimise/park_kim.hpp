@@ -5,6 +5,7 @@
 #include "aerowrench/design/design.hpp"
 #include "aerowrench/design/required_wrench.hpp"
 #include "aerowrench/optimise/ipopt_runner.hpp"
+#include "aerowrench/optimise/restart_table.hpp"
 #include "aerowrench/optimise/verification.hpp"
 
 #include <cstdint>
@@ -32,6 +33,9 @@ struct RestartRecord {
   std::string reason;  // why a converged restart was rejected
   double finished_s = 0.0;  // when its run ended, seconds from the start of the multi-start
 };
+
+// The record of restart k from its run (index, status name, end time; objective when converged).
+RestartRecord restart_record(int k, const RestartRun& run);
 
 struct OptimisationResult {
   bool found = false;
