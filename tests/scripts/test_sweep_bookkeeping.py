@@ -168,7 +168,7 @@ def test_exploding_expression_is_refused_quickly(built, master, tmp_path):
     ("hup", "killed by SIGHUP", ""),
     ("usage", "usage error (exit 2)", "--set: component 'plant' has no variable 'motor_time_constnt'"),
     ("initfail", "failed (exit 1)",
-     "plant: fmi2EnterInitializationMode returned fmi2Error: /nonexistent/design.json: cannot open the design file"),
+     "plant: fmi2GetReal returned fmi2Error: /nonexistent/design.json: cannot open the design file"),
 ])
 def test_failed_run_is_reported_never_stored_and_rerun(built, tmp_path, mode, reason, message):
     master = LoggingMaster(tmp_path)
