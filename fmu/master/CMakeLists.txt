@@ -34,7 +34,11 @@ add_library(aerowrench_cosim STATIC
   src/model_description.cpp
   src/fmu.cpp
   src/ssp_system.cpp
+  src/output_path.cpp
   src/csv_writer.cpp
+  src/lcm_log_file.cpp
+  src/elf_check.cpp
+  src/interrupt_signals.cpp
   src/progress_bar.cpp
   src/lcm_telemetry.cpp
   src/drone_state_telemetry.cpp

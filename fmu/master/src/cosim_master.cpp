@@ -4,6 +4,7 @@
 #include "drone_state_telemetry.hpp"
 #include "lcm_telemetry.hpp"
 #include "number_format.hpp"
+#include "output_path.hpp"
 #include "progress_bar.hpp"
 #include "ssp_system.hpp"
 #include "start_value.hpp"
@@ -16,6 +17,8 @@
 
 namespace aerowrench::cosim {
 namespace {
+
+constexpr double kMaxSteps = 9007199254740992.0;  // 2^53
 
 struct Column {
   size_t component;
@@ -218,8 +221,18 @@ struct CoSimulation::Impl {
     }
     step = options.step_size.value_or(*system.step_size);
     if (!(step > 0.0) || !std::isfinite(step)) throw std::invalid_argument("the step must be > 0");
+    if (!std::isfinite(start) || !std::isfinite(stop)) {
+      throw std::invalid_argument("the start and stop times must be finite");
+    }
     if (!(stop >= start)) throw std::invalid_argument("the stop time is before the start time");
     const double n = (stop - start) / step;
+    if (!(n <= kMaxSteps)) {
+      std::string message = "stop - start = ";
+      append_number(message, stop - start);
+      message += " s is ";
+      append_number(message, n);
+      throw std::invalid_argument(message + " steps, more than the 2^53 the master counts exactly");
+    }
     steps = std::lround(n);
     if (std::fabs(n - steps) > 1e-9 * std::max(1.0, n)) {
       throw std::invalid_argument("stop - start = " + std::to_string(stop - start) +
@@ -260,6 +273,39 @@ struct CoSimulation::Impl {
     }
   }
 
+  // Refuses outputs that would destroy an input or another output, or that are no regular file.
+  void check_outputs(const SspSystem& system) {
+    std::vector<std::filesystem::path> inputs{options.system_file};
+    for (const SspComponent& c : system.components) inputs.push_back(c.source);
+    check_output_path(options.csv_file, "CSV file", inputs);
+    const auto log = options.lcm_url ? lcm_log_path(*options.lcm_url) : std::nullopt;
+    if (!log) return;
+    check_output_path(*log, "LCM log", inputs);
+    std::error_code no_file;
+    if (std::filesystem::equivalent(*log, options.csv_file, no_file) ||
+        std::filesystem::absolute(*log).lexically_normal() ==
+            std::filesystem::absolute(options.csv_file).lexically_normal()) {
+      throw std::invalid_argument("CSV file " + options.csv_file.string() + " is also the LCM log");
+    }
+  }
+
+  // Messages every lcm_every steps; a rate outside [one per run, one per step] is clamped
+  // with a warning that says so.
+  void resolve_lcm_rate() {
+    const double period_steps = 1.0 / (options.lcm_rate_hz * step);
+    std::string rate;
+    append_number(rate, options.lcm_rate_hz);
+    if (!(period_steps <= static_cast<double>(steps))) {
+      lcm_every = steps + 1;
+      if (steps > 0) warn("--lcm-rate " + rate + " Hz is less than one message per run; only t = start is published");
+    } else if (period_steps < 0.5) {
+      lcm_every = 1;
+      warn("--lcm-rate " + rate + " Hz is above the step rate; publishing every step");
+    } else {
+      lcm_every = std::max(1L, std::lround(period_steps));
+    }
+  }
+
   void make_outputs() {
     csv = std::make_unique<CsvWriter>(options.csv_file, column_names);
     if (!options.lcm_url) return;
@@ -274,7 +320,7 @@ struct CoSimulation::Impl {
                                 [](const TelemetryGroup& g) { return g.columns.empty(); }),
                  groups.end());
     lcm = std::make_unique<LcmTelemetry>(*options.lcm_url, options.lcm_prefix, std::move(groups));
-    lcm_every = std::max(1L, std::lround(1.0 / (options.lcm_rate_hz * step)));
+    resolve_lcm_rate();
     if (!options.lcm_drone.empty()) {
       drone = std::make_unique<DroneStateTelemetry>(lcm->handle(), options.lcm_prefix + "DRONE_STATE",
                                                     drone_state_sources(drone_state_lookup(true)));
@@ -304,7 +350,10 @@ struct CoSimulation::Impl {
     csv->write_row(t, row.data());
     if (lcm && k % lcm_every == 0) {
       lcm->publish(t, row.data());
-      if (drone) drone->publish(t);
+      if (drone) {
+        drone->publish(t);
+        lcm->published_other();
+      }
     }
     summary.last_time = t;
   }
@@ -327,21 +376,47 @@ struct CoSimulation::Impl {
   }
 
   void run(const volatile std::sig_atomic_t* interrupt) {
-    ProgressBar progress(start, stop, options.progress);
-    initialise();
-    emit_row(0);
-    for (long k = 0; k < steps; ++k) {
-      if (interrupt && *interrupt) {
-        summary.interrupted = true;
-        break;
+    try {
+      ProgressBar progress(start, stop, options.progress);
+      initialise();
+      emit_row(0);
+      for (long k = 0; k < steps; ++k) {
+        if (interrupt && *interrupt) {
+          summary.interrupted = true;
+          break;
+        }
+        scheme->step(coupled, k, start + static_cast<double>(k) * step, step);
+        summary.steps_done = k + 1;
+        emit_row(k + 1);
+        progress.update(start + static_cast<double>(k + 1) * step);
       }
-      scheme->step(coupled, k, start + static_cast<double>(k) * step, step);
-      summary.steps_done = k + 1;
-      emit_row(k + 1);
-      progress.update(start + static_cast<double>(k + 1) * step);
+      for (Component& c : coupled.components) c.instance->terminate();
+      close_outputs();
+    } catch (...) {
+      close_outputs_after_failure();
+      throw;
     }
-    for (Component& c : coupled.components) c.instance->terminate();
-    csv->flush();
+  }
+
+  // Throws when an output did not reach its file whole.
+  void close_outputs() {
+    csv->close();
+    summary.last_time = csv->last_time_on_disk().value_or(start);
+    if (lcm) lcm->close();
+  }
+
+  // While another error propagates: an output that fails too is a warning.
+  void close_outputs_after_failure() {
+    const auto closing = [this](auto& output) {
+      try {
+        output.close();
+      } catch (const std::exception& e) {
+        warn(e.what());
+      }
+    };
+    closing(*csv);
+    summary.last_time = csv->last_time_on_disk().value_or(start);
+    if (lcm) closing(*lcm);
   }
 };
 
@@ -360,6 +435,7 @@ CoSimulation::CoSimulation(const MasterOptions& options, std::function<void(cons
   s.observe_drone_state();
   s.scheme = make_stepping_scheme(s.algorithm);
   s.seal_system();
+  s.check_outputs(loaded.system);
   s.make_outputs();
 }
 

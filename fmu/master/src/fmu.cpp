@@ -1,5 +1,6 @@
 #include "fmu.hpp"
 
+#include "elf_check.hpp"
 #include "zip_archive.hpp"
 
 #include <dlfcn.h>
@@ -93,6 +94,7 @@ Fmu::Fmu(const std::filesystem::path& fmu_file) : file_(fmu_file), unzipped_("ae
     throw std::runtime_error("FMU " + fmu_file.string() + " has no binaries/linux64/" +
                              model_.co_simulation.model_identifier + ".so");
   }
+  check_shared_library(binary);
   library_ = dlopen(binary.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (library_ == nullptr) {
     throw std::runtime_error("cannot load " + binary.string() + ": " + dlerror());

@@ -1,5 +1,7 @@
 #include "lcm_log_reader.hpp"
 
+#include "csv_writer.hpp"
+
 #include "aerowrench_signals_t.h"
 #include "number_format.hpp"
 
@@ -188,7 +190,10 @@ void read_signals_log(const std::filesystem::path& log, const std::string& prefi
 
 std::string signals_csv(const SignalTable& table) {
   std::string text = "time";
-  for (const auto& name : table.columns) text += "," + name;
+  for (const auto& name : table.columns) {
+    text += ',';
+    append_csv_field(text, name);
+  }
   text += '\n';
   for (const SignalRow& row : table.rows) {
     append_number(text, row.time_s);

@@ -1,6 +1,7 @@
 #include "lcm_telemetry.hpp"
 
 #include "aerowrench_signals_t.h"
+#include "lcm_log_reader.hpp"
 
 #include <stdexcept>
 
@@ -9,8 +10,16 @@ namespace aerowrench::cosim {
 LcmTelemetry::LcmTelemetry(const std::string& url, std::string channel_prefix,
                            std::vector<TelemetryGroup> groups)
     : groups_(std::move(groups)) {
+  for (const auto& g : groups_) {
+    if (channel_prefix.size() + g.component.size() > static_cast<size_t>(kMaxLcmChannelLength)) {
+      throw std::invalid_argument("LCM channel " + channel_prefix + g.component + " is longer than " +
+                                  std::to_string(kMaxLcmChannelLength) + " characters");
+    }
+  }
   lcm_ = lcm_create(url.c_str());
   if (lcm_ == nullptr) throw std::runtime_error("LCM cannot open provider URL '" + url + "'");
+  // Watched from here: LCM has emptied the file (mode=w) or kept what it holds (mode=a).
+  if (const auto path = lcm_log_path(url)) log_.emplace(*path);
   channels_.resize(groups_.size());
   for (size_t g = 0; g < groups_.size(); ++g) {
     Channel& ch = channels_[g];
@@ -26,7 +35,20 @@ LcmTelemetry::LcmTelemetry(const std::string& url, std::string channel_prefix,
   }
 }
 
-LcmTelemetry::~LcmTelemetry() { lcm_destroy(lcm_); }
+LcmTelemetry::~LcmTelemetry() {
+  if (lcm_ != nullptr) lcm_destroy(lcm_);
+}
+
+void LcmTelemetry::published_other() {
+  if (log_) log_->published_other();
+}
+
+void LcmTelemetry::close() {
+  if (lcm_ == nullptr) return;
+  lcm_destroy(lcm_);
+  lcm_ = nullptr;
+  if (log_) log_->check_closed();
+}
 
 void LcmTelemetry::publish(double sim_time_s, const double* row) {
   for (size_t g = 0; g < groups_.size(); ++g) {
@@ -44,7 +66,9 @@ void LcmTelemetry::publish(double sim_time_s, const double* row) {
                                 static_cast<unsigned int>(size)) != 0) {
       throw std::runtime_error("LCM publish on channel " + ch.name + " failed");
     }
+    if (log_) log_->published(ch.name.size(), static_cast<size_t>(size));
   }
+  if (log_) log_->check_growth();
 }
 
 }  // namespace aerowrench::cosim

@@ -1,18 +1,15 @@
 // aerowrench-cosim: runs an SSP system of FMI 2.0 co-simulation FMUs (see cosim_master.hpp).
-// Exit status: 0 done, 1 an FMU call failed (rows so far kept), 2 bad input,
-// 130 interrupted by SIGINT/SIGTERM (rows so far kept, FMUs terminated, temporary files removed).
+// Exit status: 0 done, 1 an FMU call or an output failed (the complete rows so far kept),
+// 2 bad input, 130 interrupted by SIGINT, SIGTERM, SIGHUP or SIGPIPE (rows so far kept, FMUs
+// terminated, temporary files removed).
 #include "cosim_master.hpp"
+#include "interrupt_signals.hpp"
 
-#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <optional>
 #include <string>
-
-namespace {
-volatile std::sig_atomic_t interrupted = 0;
-void on_signal(int) { interrupted = 1; }
-}  // namespace
 
 int main(int argc, char** argv) {
   using namespace aerowrench::cosim;
@@ -27,22 +24,21 @@ int main(int argc, char** argv) {
   const auto warn = [](const std::string& w) {
     std::fprintf(stderr, "aerowrench-cosim: warning: %s\n", w.c_str());
   };
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  const volatile std::sig_atomic_t* interrupt = install_interrupt_handlers();
   double last_time = 0.0;
   bool started = false;
   try {
     CoSimulation simulation(*options, warn);
     started = true;
     try {
-      simulation.run(&interrupted);
+      simulation.run(interrupt);
     } catch (...) {
       last_time = simulation.summary().last_time;
       throw;
     }
     if (simulation.summary().interrupted) {
-      std::fprintf(stderr, "aerowrench-cosim: interrupted; rows up to t = %.9g s are in %s\n",
-                   simulation.summary().last_time, options->csv_file.c_str());
+      std::fprintf(stderr, "aerowrench-cosim: interrupted (SIG%s); rows up to t = %.9g s are in %s\n",
+                   sigabbrev_np(*interrupt), simulation.summary().last_time, options->csv_file.c_str());
       return 130;
     }
     std::fprintf(stderr, "aerowrench-cosim: %ld steps of %g s (%s), %zu columns -> %s\n",

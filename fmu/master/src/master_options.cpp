@@ -1,5 +1,6 @@
 #include "master_options.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -52,7 +53,8 @@ const char* usage() {
          "  --output comp.var|comp.* CSV column(s) (repeatable, comma lists allowed;\n"
          "                           default: every output of every component)\n"
          "  --lcm URL                publish telemetry to an LCM URL (udpm://..., file:///x.lcmlog?mode=w)\n"
-         "  --lcm-rate HZ            telemetry rate (default 50; period rounded to a multiple of the step)\n"
+         "  --lcm-rate HZ            telemetry rate (default 50; period rounded to a multiple of the step,\n"
+         "                           at least one step, at most the run: only t = start)\n"
          "  --lcm-prefix P           channel prefix (default AEROWRENCH_), channel = P<component>\n"
          "  --lcm-drone PLANT[,CTRL] also publish aerowrench.drone_state_t on P DRONE_STATE from\n"
          "                           these components (plant and controller variable names)\n"
@@ -102,7 +104,9 @@ std::optional<MasterOptions> parse_command_line(int argc, const char* const* arg
       o.lcm_url = value();
     } else if (arg == "--lcm-rate") {
       o.lcm_rate_hz = number(value(), arg);
-      if (!(o.lcm_rate_hz > 0.0)) throw std::invalid_argument("--lcm-rate must be positive");
+      if (!(o.lcm_rate_hz > 0.0) || !std::isfinite(o.lcm_rate_hz)) {
+        throw std::invalid_argument("--lcm-rate must be positive and finite");
+      }
     } else if (arg == "--lcm-prefix") {
       o.lcm_prefix = value();
     } else if (arg == "--lcm-drone") {

@@ -33,3 +33,29 @@ TEST(CsvWriter, WritesHeaderAndShortestRoundTripNumbers) {
   EXPECT_DOUBLE_EQ(std::stod("0.3333333333333333"), 1.0 / 3.0);
   EXPECT_THROW(CsvWriter(dir.path() / "no/such/dir.csv", {}), std::runtime_error);
 }
+
+TEST(CsvWriter, QuotesHeaderNamesPerRfc4180) {
+  std::string line;
+  append_csv_field(line, "A[1,2]");
+  line += ',';
+  append_csv_field(line, "say \"hi\"");
+  line += ',';
+  append_csv_field(line, "plain.y");
+  EXPECT_EQ(line, "\"A[1,2]\",\"say \"\"hi\"\"\",plain.y");
+  TempDir dir;
+  const auto file = dir.path() / "q.csv";
+  {
+    CsvWriter csv(file, {"c,1.A[1,2]", "b\nc.y"});
+    csv.close();
+  }
+  EXPECT_EQ(slurp(file), "time,\"c,1.A[1,2]\",\"b\nc.y\"\n");
+}
+
+TEST(CsvWriter, ADeviceIsNoCsvFile) {
+  try {
+    CsvWriter csv("/dev/full", {"a.x"});
+    ADD_FAILURE() << "opened /dev/full";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot write CSV file /dev/full: not a regular file");
+  }
+}

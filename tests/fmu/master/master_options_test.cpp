@@ -55,5 +55,6 @@ TEST(MasterOptions, DefaultsAndErrors) {
   EXPECT_THROW(parse({"a.ssp", "--set", "novalue"}), std::invalid_argument);
   EXPECT_THROW(parse({"a.ssp", "--set", "nodot=1"}), std::invalid_argument);
   EXPECT_THROW(parse({"a.ssp", "--lcm-rate", "0"}), std::invalid_argument);
+  EXPECT_THROW(parse({"a.ssp", "--lcm-rate", "inf"}), std::invalid_argument);
   EXPECT_THROW(parse({"a.ssp", "--bogus"}), std::invalid_argument);
 }

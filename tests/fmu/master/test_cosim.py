@@ -252,7 +252,7 @@ def test_sigint_stops_cleanly(tmp_path):
     p.send_signal(signal.SIGINT)
     _, err = p.communicate(timeout=60)
     assert p.returncode == 130, err
-    assert "interrupted; rows up to t = " in err
+    assert "interrupted (SIGINT); rows up to t = " in err
     r, _ = load(csv)
     last = float(re.search(r"rows up to t = (\S+) s", err).group(1))
     assert r["time"][-1] == pytest.approx(last, abs=1e-9) and len(r["time"]) > 100
@@ -378,3 +378,193 @@ def test_bad_system_is_rejected_with_the_cause(tmp_path, elements, connections, 
 </ssd:SystemStructureDescription>""")
     _, proc = run(tmp_path, "--stop", "0.1", "--step", "0.01", system=ssd, expect=2)
     assert message in proc.stderr
+
+
+# --- Output and the disk -------------------------------------------------------------------
+
+def one_lag_ssd(tmp_path, name="A", stop=1.0):
+    """A system of one AwTestLag component (no connections) named `name`."""
+    fmu = os.path.join(os.path.dirname(SSD), "resources", "AwTestLag.fmu")
+    ssd = tmp_path / "one.ssd"
+    ssd.write_text(f"""<?xml version="1.0"?>
+<ssd:SystemStructureDescription version="1.0" name="one"
+    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription">
+  <ssd:System name="one"><ssd:Elements><ssd:Component name="{name}" source="{fmu}"/></ssd:Elements>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime="{stop}"/>
+</ssd:SystemStructureDescription>""")
+    return ssd
+
+
+def in_small_tmpfs(tmp_path, command, size="256k"):
+    """Runs `command` (a shell string using $FS, a fresh tmpfs of `size`) in a private mount
+    namespace; copies $FS to tmp_path/fs before unmounting. Returns the CompletedProcess."""
+    if subprocess.run(["unshare", "-m", "true"]).returncode != 0:
+        pytest.skip("needs permission for unshare -m (mount namespaces)")
+    saved = tmp_path / "fs"
+    mount = tmp_path / "mnt"
+    mount.mkdir()
+    script = (f"mount --make-rprivate / && mount -t tmpfs -o size={size} tmpfs {mount} || exit 99; "
+              f"FS={mount}; {command}; rc=$?; cp -a {mount} {saved}; umount {mount}; exit $rc")
+    proc = subprocess.run(["unshare", "-m", "sh", "-c", script], capture_output=True, text=True, timeout=120)
+    assert proc.returncode != 99, proc.stderr
+    return proc
+
+
+def assert_whole_rows(csv):
+    text = csv.read_text()
+    assert text.endswith("\n"), "torn last row"
+    lines = text.splitlines()
+    width = len(lines[0].split(","))
+    assert len(lines) > 10 and all(len(line.split(",")) == width for line in lines)
+    r, _ = load(csv)
+    return r
+
+
+def test_full_disk_keeps_the_whole_rows_and_removes_the_temporary_folders(tmp_path):
+    scratch = tmp_path / "tmp"
+    scratch.mkdir()
+    proc = in_small_tmpfs(tmp_path, f"TMPDIR={scratch} {COSIM} {SSP} -o $FS/full.csv --stop 100 --step 1e-4 "
+                                    f"--output A.y --no-progress")
+    assert proc.returncode == 1, proc.stderr
+    assert "cannot write CSV file " in proc.stderr and "full.csv: No space left on device" in proc.stderr
+    r = assert_whole_rows(tmp_path / "fs" / "full.csv")
+    last = float(re.search(r"it holds the rows up to t = (\S+) s", proc.stderr).group(1))
+    assert r["time"][-1] == last
+    np.testing.assert_allclose(r["time"], 1e-4 * np.arange(len(r["time"])), rtol=1e-12)
+    np.testing.assert_allclose(r["A.y"], lag_a(r["time"]), rtol=1e-9)
+    assert list(scratch.iterdir()) == []
+
+
+def test_full_disk_under_the_lcm_log_is_an_error_and_keeps_whole_events(tmp_path):
+    scratch = tmp_path / "tmp"
+    scratch.mkdir()
+    csv = tmp_path / "rows.csv"
+    proc = in_small_tmpfs(tmp_path, f"TMPDIR={scratch} {COSIM} {SSP} -o {csv} --stop 100 --step 1e-3 "
+                                    f'--lcm "file://$FS/run.lcmlog?mode=w" --lcm-rate 1000 --no-progress')
+    assert proc.returncode == 1, proc.stderr
+    assert "cannot write LCM log " in proc.stderr and "run.lcmlog" in proc.stderr
+    back = tmp_path / "back.csv"
+    convert = subprocess.run([LCM2CSV, str(tmp_path / "fs" / "run.lcmlog"), "-o", str(back)],
+                             capture_output=True, text=True, timeout=60)
+    assert convert.returncode == 0, convert.stderr  # no torn event
+    received = back.read_text().splitlines()
+    sent = csv.read_text().splitlines()
+    assert len(received) > 100 and received == sent[:len(received)]
+    assert list(scratch.iterdir()) == []
+
+
+def test_outputs_that_are_an_input_a_device_or_a_fifo_are_refused(tmp_path):
+    ssp = tmp_path / "copy.ssp"
+    ssp.write_bytes(open(SSP, "rb").read())
+    before = ssp.read_bytes()
+    _, proc = run(tmp_path, system=ssp, name="copy.ssp", expect=2)
+    assert f"CSV file {ssp} is the input {ssp}" in proc.stderr
+    assert ssp.read_bytes() == before
+    link = tmp_path / "full-link.csv"
+    link.symlink_to("/dev/full")
+    fifo = tmp_path / "fifo.csv"
+    os.mkfifo(fifo)
+    for path, kind in [("/dev/full", "a device"), (link, "a device"), (fifo, "a FIFO"), (tmp_path, "a directory")]:
+        proc = subprocess.run([COSIM, SSP, "-o", str(path)], capture_output=True, text=True, timeout=20)
+        assert proc.returncode == 2 and f"CSV file {path} is {kind}" in proc.stderr, proc.stderr
+        proc = subprocess.run([COSIM, SSP, "-o", str(tmp_path / "x.csv"), "--lcm", f"file://{path}?mode=w"],
+                              capture_output=True, text=True, timeout=20)
+        assert proc.returncode == 2 and f"LCM log {path} is {kind}" in proc.stderr, proc.stderr
+    _, proc = run(tmp_path, "--lcm", f"file://{tmp_path / 'same.csv'}?mode=w", name="same.csv", expect=2)
+    assert "is the input" in proc.stderr or "is also the LCM log" in proc.stderr
+
+
+def test_header_names_with_commas_are_quoted_in_the_csv_and_in_lcm2csv(tmp_path):
+    import csv as csv_module
+    ssd = one_lag_ssd(tmp_path, name="A,1")
+    log = tmp_path / "q.lcmlog"
+    out, _ = run(tmp_path, "--step", "0.01", "--set", "A,1.u=1", "--lcm", f"file://{log}?mode=w", "--lcm-rate", "100",
+                 system=ssd, name="q.csv")
+    with open(out, newline="") as f:
+        rows = list(csv_module.reader(f))
+    assert rows[0] == ["time", "A,1.y", "A,1.steps", "A,1.above_half"]
+    assert all(len(row) == 4 for row in rows) and len(rows) == 102
+    np.testing.assert_allclose([float(row[1]) for row in rows[1:]], lag_a(np.arange(101) * H, k=1.0, tau=1.0),
+                               rtol=1e-13)
+    back = tmp_path / "back.csv"
+    subprocess.run([LCM2CSV, str(log), "-o", str(back)], check=True, capture_output=True, timeout=60)
+    assert back.read_text() == out.read_text()
+
+
+# --- Signals and blocking ------------------------------------------------------------------
+
+@pytest.mark.parametrize("signal_number", [signal.SIGTERM, signal.SIGHUP, signal.SIGPIPE])
+def test_hangup_pipe_and_term_stop_like_sigint(tmp_path, signal_number):
+    scratch = tmp_path / "tmp"
+    scratch.mkdir()
+    csv = tmp_path / "long.csv"
+    p = subprocess.Popen([COSIM, SSP, "-o", str(csv), "--stop", "1000", "--step", "1e-5", "--output", "A.y"],
+                         stderr=subprocess.PIPE, text=True, env=dict(os.environ, TMPDIR=str(scratch)))
+    while not csv.exists() or csv.stat().st_size < 10000:
+        assert p.poll() is None
+        time.sleep(0.01)
+    p.send_signal(signal_number)
+    _, err = p.communicate(timeout=60)
+    assert p.returncode == 130, err
+    assert f"interrupted ({signal.Signals(signal_number).name}); rows up to t = " in err
+    assert_whole_rows(csv)
+    assert list(scratch.iterdir()) == []
+
+
+def truncated_fmu_ssd(tmp_path, keep_fraction):
+    """A copy of AwTestLag.fmu whose shared library is cut to keep_fraction of its size."""
+    import zipfile
+    fmu = os.path.join(os.path.dirname(SSD), "resources", "AwTestLag.fmu")
+    cut = tmp_path / "Cut.fmu"
+    with zipfile.ZipFile(fmu) as src, zipfile.ZipFile(cut, "w") as dst:
+        for item in src.infolist():
+            data = src.read(item)
+            if item.filename.endswith(".so"):
+                data = data[:int(len(data) * keep_fraction)]
+            dst.writestr(item, data)
+    ssd = tmp_path / "cut.ssd"
+    ssd.write_text(one_lag_ssd(tmp_path).read_text().replace(fmu, str(cut)))
+    return ssd
+
+
+@pytest.mark.parametrize("keep_fraction", [0.02, 0.5, 0.97])
+def test_truncated_shared_library_is_an_error_not_sigbus(tmp_path, keep_fraction):
+    scratch = tmp_path / "tmp"
+    scratch.mkdir()
+    ssd = truncated_fmu_ssd(tmp_path, keep_fraction)
+    _, proc = run(tmp_path, "--step", "0.01", system=ssd, expect=2, env=dict(os.environ, TMPDIR=str(scratch)))
+    assert "cannot load " in proc.stderr and "AwTestLag.so" in proc.stderr
+    assert "beyond the end of the file" in proc.stderr or "program header" in proc.stderr
+    assert list(scratch.iterdir()) == []
+
+
+# --- Time arithmetic -----------------------------------------------------------------------
+
+@pytest.mark.parametrize("args,message", [
+    (["--stop", "inf"], "the start and stop times must be finite"),
+    (["--stop", "1e308"], "more than the 2^53 the master counts exactly"),
+    (["--start", "-inf"], "the start and stop times must be finite"),
+    (["--lcm", "memq://", "--lcm-rate", "inf"], "--lcm-rate must be positive and finite"),
+])
+def test_unbounded_times_are_refused(tmp_path, args, message):
+    _, proc = run(tmp_path, *args, "--step", "0.01", system=one_lag_ssd(tmp_path), expect=2)
+    assert message in proc.stderr
+
+
+def test_lcm_rate_below_one_message_per_run_is_clamped_and_said(tmp_path):
+    log = tmp_path / "slow.lcmlog"
+    csv, proc = run(tmp_path, "--lcm", f"file://{log}?mode=w", "--lcm-rate", "1e-30")
+    assert "--lcm-rate 1e-30 Hz is less than one message per run; only t = start is published" in proc.stderr
+    back = tmp_path / "back.csv"
+    subprocess.run([LCM2CSV, str(log), "-o", str(back)], check=True, capture_output=True, timeout=60)
+    assert back.read_text().splitlines() == csv.read_text().splitlines()[:2]
+
+
+def test_large_start_time_keeps_every_step(tmp_path):
+    start = 1.7e9
+    r, _ = load(run(tmp_path, "--start", str(start), "--stop", str(start + 1), "--step", "1e-3",
+                    "--output", "A.steps,A.y")[0])
+    assert len(r["time"]) == 1001
+    np.testing.assert_array_equal(r["A.steps"], np.arange(1001))
+    np.testing.assert_allclose(r["time"] - start, np.arange(1001) * 1e-3, rtol=0, atol=3e-7)
