@@ -134,7 +134,7 @@
     </ScalarVariable>
     <!-- 20 -->
     <ScalarVariable name="physics_step" valueReference="19" causality="parameter" variability="fixed"
-      description="ODE physics step; a communication step is split into whole physics steps">
+      description="ODE physics step; a communication step is split into physics steps on the grid k physics_step from the start, with a shorter part where it ends between two grid points">
       <Real unit="s" start="0.001" min="1e-6" max="1"/>
     </ScalarVariable>
     <!-- 21 -->

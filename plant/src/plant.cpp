@@ -5,6 +5,7 @@
 #include "checks.hpp"
 #include "ode_library.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <optional>
@@ -13,6 +14,8 @@
 
 namespace aerowrench {
 namespace {
+
+constexpr double kMaxPhysicsSteps = 9007199254740992.0;  // 2^53: time() stays exact
 
 RotorVector initial_thrust(const Design& design, const InitialState& initial) {
   if (initial.thrust_N.size() > 0) {
@@ -51,7 +54,8 @@ struct Plant::Impl {
 
   RotorVector command_N;
   DisturbanceParams disturbance;
-  std::int64_t step_index = 0;
+  std::int64_t step_index = 0;      // whole physics steps taken
+  double open_step_s = 0.0;         // time taken of the step under way, in [0, step_s)
   PlantStatus status = PlantStatus::ok;
   std::string error_message;
   ToolWrench last_tool;             // the last physics step's contact, for the outputs
@@ -190,13 +194,14 @@ struct Plant::Impl {
     }
   }
 
-  // One physics step: rotors, rotor wrench, disturbance, contact, dWorldStep, F/T sensor.
-  void step_once() {
-    const RotorVector& applied_N = rotors.step(command_N);
+  // dt_s of a physics step (all of it, or a part): rotors, rotor wrench, disturbance,
+  // contact, dWorldStep, F/T sensor. ends_step: the part reaches the next grid point.
+  void step_part(double dt_s, bool ends_step) {
+    const RotorVector& applied_N = rotors.step(command_N, dt_s, ends_step);
     const Wrench w = allocation * applied_N;
     dBodyAddRelForce(body, w[0], w[1], w[2]);
     dBodyAddRelTorque(body, w[3], w[4], w[5]);
-    const double t_s = step_index * step_s;
+    const double t_s = static_cast<double>(step_index) * step_s + open_step_s;
     if (t_s >= disturbance.start_s && t_s < disturbance.end_s) {
       const Eigen::Vector3d& f = disturbance.force_W_N;
       const Eigen::Vector3d& r = disturbance.point_B_m;
@@ -216,7 +221,7 @@ struct Plant::Impl {
       dJointAttach(joint, body, nullptr);
       dJointSetFeedback(joint, &feedback);
     }
-    dWorldStep(world, step_s);
+    dWorldStep(world, dt_s);
     ToolWrench tool;
     double contact_force_N = 0.0;
     if (contacts > 0) {
@@ -225,8 +230,13 @@ struct Plant::Impl {
       tool = tool_wrench_B(before.q_WB, before.p_W, to_eigen(contact_geom.pos), force_on_drone_W);
       dJointGroupEmpty(contact_group);
     }
-    ft_sensor.update(tool.force_B_N, tool.torque_B_Nm, random);
-    ++step_index;
+    ft_sensor.update(tool.force_B_N, tool.torque_B_Nm, random, dt_s);
+    if (ends_step) {
+      ++step_index;
+      open_step_s = 0.0;
+    } else {
+      open_step_s += dt_s;
+    }
     last_tool = tool;
     last_in_contact = contacts > 0;
     last_penetration_m = contacts > 0 ? contact_geom.depth : 0.0;
@@ -265,28 +275,52 @@ void Plant::set_disturbance(const DisturbanceParams& disturbance) {
   impl_->disturbance = disturbance;
 }
 
-PlantStatus Plant::advance_to(double t_s) {
-  if (!std::isfinite(t_s)) {
-    throw PlantError("advance_to: time " + number_text(t_s) + " is not finite");
-  }
+PlantStatus Plant::advance_by(double h_s) {
   Impl& p = *impl_;
-  if (p.status != PlantStatus::ok) {
-    return p.status;
+  if (!(h_s >= 0.0) || !std::isfinite(h_s)) {
+    throw PlantError("advance_by: step " + number_text(h_s) + " s is not finite and >= 0");
   }
-  const auto target = static_cast<std::int64_t>(std::floor(t_s / p.step_s + 1e-6));
-  if (target <= p.step_index) {
+  const double steps = h_s / p.step_s;
+  if (!(steps + 1.0 <= kMaxPhysicsSteps - static_cast<double>(p.step_index))) {
+    throw PlantError("a step of " + number_text(h_s) + " s is " + number_text(steps) +
+                     " physics steps of " + number_text(p.step_s) + " s, more than the " +
+                     number_text(kMaxPhysicsSteps) + " the plant counts");
+  }
+  const double tolerance_s = 1e-6 * p.step_s;
+  if (p.status != PlantStatus::ok || h_s <= tolerance_s) {
     return p.status;
   }
   OdeLibrary::prepare_thread();
-  while (p.step_index < target && p.status == PlantStatus::ok) {
-    p.step_once();
+  double remaining_s = h_s;
+  if (p.open_step_s > 0.0) {  // finish the step under way, or take a further part of it
+    const double room_s = p.step_s - p.open_step_s;
+    const bool ends_step = remaining_s >= room_s - tolerance_s;
+    p.step_part(ends_step ? room_s : remaining_s, ends_step);
+    remaining_s = ends_step ? std::max(0.0, remaining_s - room_s) : 0.0;
+  }
+  const auto whole = static_cast<std::int64_t>(std::floor(remaining_s / p.step_s + 1e-6));
+  const double rest_s = remaining_s - static_cast<double>(whole) * p.step_s;
+  for (std::int64_t k = 0; k < whole && p.status == PlantStatus::ok; ++k) {
+    p.step_part(p.step_s, true);
+  }
+  if (rest_s > tolerance_s && p.status == PlantStatus::ok) {
+    p.step_part(rest_s, false);
   }
   p.update_outputs(p.rotors.applied_thrust_N(), p.last_in_contact, p.last_penetration_m,
                    p.last_tool);
   return p.status;
 }
 
-double Plant::time() const { return impl_->step_index * impl_->step_s; }
+PlantStatus Plant::advance_to(double t_s) {
+  if (!std::isfinite(t_s)) {
+    throw PlantError("advance_to: time " + number_text(t_s) + " is not finite");
+  }
+  return advance_by(std::max(0.0, t_s - time()));
+}
+
+double Plant::time() const {
+  return static_cast<double>(impl_->step_index) * impl_->step_s + impl_->open_step_s;
+}
 PlantStatus Plant::status() const { return impl_->status; }
 const std::string& Plant::error_message() const { return impl_->error_message; }
 const PlantOutputs& Plant::outputs() const { return impl_->outputs; }
@@ -299,6 +333,7 @@ PlantState Plant::save_state() const {
   const Impl& p = *impl_;
   PlantState s;
   s.step_index = p.step_index;
+  s.open_step_s = p.open_step_s;
   std::memcpy(s.body_p_W, dBodyGetPosition(p.body), sizeof(s.body_p_W));
   std::memcpy(s.body_q_WB, dBodyGetQuaternion(p.body), sizeof(s.body_q_WB));
   std::memcpy(s.body_v_W, dBodyGetLinearVel(p.body), sizeof(s.body_v_W));
@@ -320,8 +355,13 @@ void Plant::restore_state(const PlantState& s) {
     throw PlantError("restore_state: the snapshot has " + std::to_string(s.command_N.size()) +
                      " rotors, this plant " + std::to_string(rotor_count()));
   }
+  if (!(s.open_step_s >= 0.0 && s.open_step_s < p.step_s) || s.step_index < 0) {
+    throw PlantError("restore_state: the snapshot's time (step " + std::to_string(s.step_index) +
+                     " + " + number_text(s.open_step_s) + " s) is not a time of this plant");
+  }
   p.rotors.set_state(s.rotors);
   p.step_index = s.step_index;
+  p.open_step_s = s.open_step_s;
   dBodySetPosition(p.body, s.body_p_W[0], s.body_p_W[1], s.body_p_W[2]);
   dBodySetQuaternion(p.body, s.body_q_WB);  // normalises and marks the tip geometry moved
   // Put back the exact quaternion and its rotation matrix: renormalising could change the last

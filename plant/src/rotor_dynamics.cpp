@@ -9,7 +9,7 @@ namespace aerowrench {
 
 RotorDynamics::RotorDynamics(const Design& design, double physics_step_s, double time_constant_s,
                              double delay_s, const RotorVector& initial_thrust_N)
-    : step_s_(physics_step_s) {
+    : step_s_(physics_step_s), time_constant_s_(time_constant_s) {
   require_positive(physics_step_s, "physics_step_s");
   require_non_negative(time_constant_s, "motor_time_constant_s");
   require_non_negative(delay_s, "motor_delay_s");
@@ -49,22 +49,27 @@ RotorDynamics::RotorDynamics(const Design& design, double physics_step_s, double
   applied_N_ = state_.thrust_N;
 }
 
-const RotorVector& RotorDynamics::step(const RotorVector& command_N) {
+const RotorVector& RotorDynamics::step(const RotorVector& command_N, double dt_s, bool ends_step) {
+  double alpha = alpha_, beta = beta_;
+  if (dt_s != step_s_ && time_constant_s_ > 0.0) {
+    alpha = -std::expm1(-dt_s / time_constant_s_);
+    beta = time_constant_s_ / dt_s * alpha;
+  }
   const int n = rotor_count();
   for (int i = 0; i < n; ++i) {
     double target = command_N[i];
     if (delay_steps_ > 0) {
       double& slot = state_.delay_line[static_cast<std::size_t>(state_.delay_head) * n + i];
       target = slot;
-      slot = command_N[i];
+      if (ends_step) slot = command_N[i];
     }
     const double start = state_.thrust_N[i];
-    const double mean = target - beta_ * (target - start);
-    const double end = start + alpha_ * (target - start);
+    const double mean = target - beta * (target - start);
+    const double end = start + alpha * (target - start);
     applied_N_[i] = std::fmin(std::fmax(mean, thrust_min_N_[i]), thrust_max_N_[i]);
     state_.thrust_N[i] = std::fmin(std::fmax(end, thrust_min_N_[i]), thrust_max_N_[i]);
   }
-  if (delay_steps_ > 0) {
+  if (delay_steps_ > 0 && ends_step) {
     state_.delay_head = (state_.delay_head + 1) % delay_steps_;
   }
   return applied_N_;

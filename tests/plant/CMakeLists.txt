@@ -7,6 +7,7 @@ add_executable(plant_tests
   determinism_test.cpp
   plant_params_test.cpp
   no_allocation_test.cpp
+  time_stepping_test.cpp
 )
 target_link_libraries(plant_tests PRIVATE aerowrench::plant aerowrench_allocation_counter GTest::gtest_main
   Threads::Threads)

@@ -121,14 +121,14 @@ TEST(PlantParams, BadCommandsAndTimes) {
   EXPECT_EQ(plant.time(), 0.0);
 }
 
-TEST(PlantParams, StepsAreWholeAndTimeIsExact) {
+TEST(PlantParams, TimeEndsExactlyAtTheTarget) {
   const Design design = test::reference_design("park_kim_table1");
   PlantParams params;
   params.wall.enabled = false;
   params.physics_step_s = 2e-3;
   Plant plant(design, params);
-  plant.advance_to(0.0109);
-  EXPECT_DOUBLE_EQ(plant.time(), 0.010);
+  plant.advance_to(0.0109);  // five physics steps and 0.9 ms of the sixth
+  EXPECT_DOUBLE_EQ(plant.time(), 0.0109);
   plant.advance_to(0.012 - 1e-12);  // within 1e-6 step of the boundary
   EXPECT_DOUBLE_EQ(plant.time(), 0.012);
   plant.advance_to(1.0);

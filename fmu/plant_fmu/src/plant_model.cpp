@@ -89,7 +89,6 @@ class PlantModel final : public Model {
     plant_->set_thrust_commands(command_N_);
     // The disturbance inputs hold over the step and act inside [disturbance_start,
     // disturbance_end), in plant time.
-    const double t_plant = t - start_time_;
     DisturbanceParams d;
     for (int i = 0; i < 3; ++i) {
       d.force_W_N[i] = values.real(vr::disturbance_force_W[i]);
@@ -101,7 +100,8 @@ class PlantModel final : public Model {
       plant_->set_disturbance(d);
       disturbance_ = d;
     }
-    if (plant_->advance_to(t_plant + h) != PlantStatus::ok) {
+    // By h, not to t + h - start: plant time counts from 0 exactly even for a large start.
+    if (plant_->advance_by(h) != PlantStatus::ok) {
       throw std::runtime_error("DronePlant: the simulation diverged at t = " +
                                std::to_string(t + h) +
                                " s: " + with_fmu_names(plant_->error_message()));

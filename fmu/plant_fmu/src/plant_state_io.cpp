@@ -40,6 +40,7 @@ void get_body(StateReader& in, RigidBodyState& b) {
 
 void write_plant_state(const PlantState& s, StateWriter& out) {
   out.put(s.step_index);
+  out.put(s.open_step_s);
   for (double x : s.body_p_W) out.put(x);
   for (double x : s.body_q_WB) out.put(x);
   for (double x : s.body_v_W) out.put(x);
@@ -76,6 +77,7 @@ void write_plant_state(const PlantState& s, StateWriter& out) {
 PlantState read_plant_state(StateReader& in) {
   PlantState s;
   s.step_index = in.get<std::int64_t>();
+  s.open_step_s = in.get<double>();
   for (double& x : s.body_p_W) x = in.get<double>();
   for (double& x : s.body_q_WB) x = in.get<double>();
   for (double& x : s.body_v_W) x = in.get<double>();

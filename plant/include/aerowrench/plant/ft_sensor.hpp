@@ -18,7 +18,12 @@ class FtSensor {
  public:
   FtSensor(const FtSensorParams& params, double physics_step_s);  // throws PlantError
   void update(const Eigen::Vector3d& true_force_B_N, const Eigen::Vector3d& true_torque_B_Nm,
-              GaussianRandom& random);
+              GaussianRandom& random) {
+    update(true_force_B_N, true_torque_B_Nm, random, step_s_);
+  }
+  // The same over a part dt_s of a physics step (the filter gain is that of dt_s).
+  void update(const Eigen::Vector3d& true_force_B_N, const Eigen::Vector3d& true_torque_B_Nm,
+              GaussianRandom& random, double dt_s);
   const Eigen::Vector3d& force_B_N() const { return state_.force_B_N; }
   const Eigen::Vector3d& torque_B_Nm() const { return state_.torque_B_Nm; }
   const FtSensorState& state() const { return state_; }
@@ -26,6 +31,7 @@ class FtSensor {
 
  private:
   FtSensorParams params_;
+  double step_s_;
   double gain_;
   FtSensorState state_;
 };

@@ -40,7 +40,8 @@ struct PlantOutputs {
 
 // Everything needed to resume bit for bit (for fmi2GetFMUstate / fmi2SetFMUstate).
 struct PlantState {
-  std::int64_t step_index = 0;
+  std::int64_t step_index = 0;         // whole physics steps taken
+  double open_step_s = 0.0;            // time taken of the physics step under way
   double body_p_W[3] = {0, 0, 0};
   double body_q_WB[4] = {1, 0, 0, 0};  // ODE order w, x, y, z
   double body_v_W[3] = {0, 0, 0};
@@ -71,13 +72,18 @@ class Plant {
   // Replaces the disturbance (times are absolute plant times). Throws PlantError if not finite.
   void set_disturbance(const DisturbanceParams& disturbance);
 
-  // Takes whole physics steps up to t_s (a t_s within 1e-6 step of a step boundary counts as
-  // that boundary), then updates outputs(). Returns diverged (and stays there, see
-  // error_message()) when the state becomes non-finite, leaves DivergenceLimits, or the contact
-  // explodes. Throws PlantError for a non-finite t_s.
+  // Advances by h_s and updates outputs(): physics steps on the grid k physics_step_s, counted
+  // with integers, and a shorter part of a step where h_s ends between two grid points (a
+  // point within 1e-6 step counts as that point), so that time() grows by exactly h_s.
+  // Returns diverged (and stays there, see error_message()) when the state becomes
+  // non-finite, leaves DivergenceLimits, or the contact explodes. Throws PlantError for a
+  // negative or non-finite h_s, or one whose physics steps would take time() past 2^53 steps.
+  PlantStatus advance_by(double h_s);
+  // advance_by(t_s - time()); a t_s in the past does nothing. Throws PlantError for a
+  // non-finite t_s.
   PlantStatus advance_to(double t_s);
 
-  double time() const;                 // step_index * physics_step_s
+  double time() const;                 // step_index * physics_step_s + the open step's part
   PlantStatus status() const;
   const std::string& error_message() const;
   const PlantOutputs& outputs() const;

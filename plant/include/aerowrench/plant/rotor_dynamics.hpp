@@ -26,7 +26,12 @@ class RotorDynamics {
   // One physics step with the command held over it. Returns the mean thrust over the step (the
   // exact integral of the lag response, clipped), which is what the plant applies; thrust_N()
   // is then the thrust at the end of the step.
-  const RotorVector& step(const RotorVector& command_N);
+  const RotorVector& step(const RotorVector& command_N) { return step(command_N, step_s_, true); }
+  // A part of dt_s <= physics_step_s of a physics step (the plant ends a communication step
+  // that is not a multiple of the physics step with one). The delay line moves once per
+  // physics step: every part applies the command delayed by the whole step, and the command
+  // of the part that ends the step (ends_step) enters the line.
+  const RotorVector& step(const RotorVector& command_N, double dt_s, bool ends_step);
 
   const RotorVector& thrust_N() const { return state_.thrust_N; }
   const RotorVector& applied_thrust_N() const { return applied_N_; }
@@ -42,6 +47,7 @@ class RotorDynamics {
  private:
   double step_s_;
   int delay_steps_;
+  double time_constant_s_;
   double alpha_;  // 1 - exp(-h / tau): end-of-step gain
   double beta_;   // tau / h * (1 - exp(-h / tau)): weight of the start value in the step mean
   RotorVector thrust_min_N_, thrust_max_N_, thrust_coefficient_;
