@@ -297,7 +297,9 @@ struct CoSimulation::Impl {
     append_number(rate, options.lcm_rate_hz);
     if (!(period_steps <= static_cast<double>(steps))) {
       lcm_every = steps + 1;
-      if (steps > 0) warn("--lcm-rate " + rate + " Hz is less than one message per run; only t = start is published");
+      if (steps > 0) {
+        warn("--lcm-rate " + rate + " Hz is less than one message per run; only t = start is published");
+      }
     } else if (period_steps < 0.5) {
       lcm_every = 1;
       warn("--lcm-rate " + rate + " Hz is above the step rate; publishing every step");
