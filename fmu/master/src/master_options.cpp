@@ -1,6 +1,7 @@
 #include "master_options.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -54,7 +55,8 @@ std::string usage(const std::vector<TelemetryPlugin>& plugins) {
          "  --output comp.var|comp.* CSV column(s) (repeatable, comma lists allowed;\n"
          "                           default: every output of every component)\n"
          "  --lcm URL                publish telemetry to an LCM URL (udpm://..., file:///x.lcmlog?mode=w)\n"
-         "  --lcm-rate HZ            telemetry rate (default 50; period rounded to a multiple of the step)\n"
+         "  --lcm-rate HZ            telemetry rate (default 50; period rounded to a multiple of the step,\n"
+         "                           at least one step, at most the run: only t = start)\n"
          "  --lcm-prefix P           channel prefix (default AEROWRENCH_), channel = P<component>\n"
          "  --no-progress            no progress bar (it is drawn only on a terminal anyway)\n"
          "  -v, --verbose            print every FMU log message (warnings and errors always print)\n";
@@ -119,7 +121,9 @@ std::optional<MasterOptions> parse_command_line(int argc, const char* const* arg
       o.lcm_url = value();
     } else if (arg == "--lcm-rate") {
       o.lcm_rate_hz = number(value(), arg);
-      if (!(o.lcm_rate_hz > 0.0)) throw std::invalid_argument("--lcm-rate must be positive");
+      if (!(o.lcm_rate_hz > 0.0) || !std::isfinite(o.lcm_rate_hz)) {
+        throw std::invalid_argument("--lcm-rate must be positive and finite");
+      }
     } else if (arg == "--lcm-prefix") {
       o.lcm_prefix = value();
     } else if (const TelemetryPlugin* plugin = plugin_of(arg)) {

@@ -54,7 +54,8 @@ class PlantModel final : public Model {
     inputs().read(values, inputs_);
     plant_->set_thrust_commands(inputs_.thrust_cmd_N);
     if (!same(inputs_.disturbance, before)) plant_->set_disturbance(inputs_.disturbance);
-    if (plant_->advance_to(t - start_time_ + h) != PlantStatus::ok) throw diverged();
+    // By h, not to t + h - start: plant time counts from 0 exactly even for a large start.
+    if (plant_->advance_by(h) != PlantStatus::ok) throw diverged();
     outputs().write(plant_->outputs(), values);
   }
 
