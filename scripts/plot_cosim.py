@@ -4,6 +4,7 @@
 contact  : Park & Kim Fig. 8 - body force, body torque, rotor inputs with their bounds.
 tracking : Tognon & Franchi Fig. 5 - position, attitude error, rotor speeds with limits.
 """
+
 import argparse
 import json
 import sys
@@ -34,7 +35,7 @@ def live_rotors(design):
 
 
 def shade_phases(ax):
-    for (a, b, colour) in [(0, 5, "#fff3b0"), (5, 15, "#d8f3dc"), (15, 25, "#dddddd")]:
+    for a, b, colour in [(0, 5, "#fff3b0"), (5, 15, "#d8f3dc"), (15, 25, "#dddddd")]:
         ax.axvspan(a, b, color=colour, alpha=0.5, lw=0)
 
 
@@ -88,7 +89,9 @@ def plot_tracking(cols, design, out):
         axes[2].plot(t, np.sqrt(np.maximum(u, 0) / c_f) / (2 * np.pi), label=f"w_{i + 1}")
     for r in design["rotors"][:1]:
         for thrust in (r["thrust_min"], r["thrust_max"]):
-            axes[2].axhline(np.sqrt(thrust / r["thrust_coefficient"]) / (2 * np.pi), color="k", ls="--", lw=1)
+            axes[2].axhline(
+                np.sqrt(thrust / r["thrust_coefficient"]) / (2 * np.pi), color="k", ls="--", lw=1
+            )
     axes[2].set_ylabel("rotor speed [Hz]")
     axes[2].set_xlabel("time [s]")
     for ax in axes:
@@ -100,7 +103,9 @@ def plot_tracking(cols, design, out):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     parser.add_argument("kind", choices=["contact", "tracking"])
     parser.add_argument("csv")
     parser.add_argument("design")

@@ -5,17 +5,22 @@ usage: plot_design_arrangement.py [DESIGN.json ...] [--out results/design/arrang
 Default designs: the optimised and isotropic Park & Kim hexarotors and the optimised and
 non-optimised n = 7 omniplus designs from design/designs/.
 """
+
 import os
 
 import matplotlib
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 from matplotlib.lines import Line2D
-
 from plot_design_common import DESIGNS, directions, ensure_dir, load, parser, positions
 
-DEFAULT = ["park_kim_isotropic.json", "park_kim_optimised.json",
-           "tognon_n7_nonoptimised.json", "tognon_n7_optimised.json"]
+DEFAULT = [
+    "park_kim_isotropic.json",
+    "park_kim_optimised.json",
+    "tognon_n7_nonoptimised.json",
+    "tognon_n7_optimised.json",
+]
 
 
 def draw(ax, design):
@@ -24,7 +29,13 @@ def draw(ax, design):
     for i, (p, d, rotor) in enumerate(zip(r, v, design["rotors"])):
         ax.plot([0, p[0]], [0, p[1]], [0, p[2]], color="firebrick", lw=2.5)
         ccw = rotor["spin"] == -1  # angular velocity along v_i: counter-clockwise seen from the top
-        ax.scatter(*p, s=60, color="purple" if ccw else "green", marker="o" if ccw else "s", depthshade=False)
+        ax.scatter(
+            *p,
+            s=60,
+            color="purple" if ccw else "green",
+            marker="o" if ccw else "s",
+            depthshade=False,
+        )
         tip = p + arm * d
         ax.plot([p[0], tip[0]], [p[1], tip[1]], [p[2], tip[2]], color="hotpink", lw=2)
         ax.scatter(*tip, s=8, color="hotpink")
@@ -55,11 +66,16 @@ def main():
     for k, path in enumerate(paths):
         ax = fig.add_subplot(1, len(paths), k + 1, projection="3d")
         draw(ax, load(path))
-    fig.legend(handles=[Line2D([], [], color="purple", marker="o", ls="", label="CCW (spin -1)"),
-                        Line2D([], [], color="green", marker="s", ls="", label="CW (spin +1)"),
-                        Line2D([], [], color="hotpink", label="thrust direction v_i"),
-                        Line2D([], [], color="firebrick", lw=2.5, label="arm r_i")],
-               loc="lower center", ncol=4)
+    fig.legend(
+        handles=[
+            Line2D([], [], color="purple", marker="o", ls="", label="CCW (spin -1)"),
+            Line2D([], [], color="green", marker="s", ls="", label="CW (spin +1)"),
+            Line2D([], [], color="hotpink", label="thrust direction v_i"),
+            Line2D([], [], color="firebrick", lw=2.5, label="arm r_i"),
+        ],
+        loc="lower center",
+        ncol=4,
+    )
     ensure_dir(args.out)
     fig.savefig(args.out, dpi=110, bbox_inches="tight")
     print(args.out)

@@ -1,4 +1,5 @@
 """Shared helpers of the plot_design_* scripts: read a design file, build F, parse arguments."""
+
 import argparse
 import json
 import os
@@ -24,14 +25,19 @@ def positions(design):
 
 
 def limits(design):
-    return (np.array([r["thrust_min"] for r in design["rotors"]], float),
-            np.array([r["thrust_max"] for r in design["rotors"]], float))
+    return (
+        np.array([r["thrust_min"] for r in design["rotors"]], float),
+        np.array([r["thrust_max"] for r in design["rotors"]], float),
+    )
 
 
 def parser(description, default_name):
     p = argparse.ArgumentParser(description=description)
-    p.add_argument("--out", default=os.path.join("results", "design", default_name),
-                   help="output PNG (default results/design/%s)" % default_name)
+    p.add_argument(
+        "--out",
+        default=os.path.join("results", "design", default_name),
+        help="output PNG (default results/design/%s)" % default_name,
+    )
     return p
 
 

@@ -5,12 +5,13 @@ usage: plot_design_convergence.py CSV [--out results/design/convergence.png]
 CSV is the restart log of `aerowrench-design tognon CONFIG --restart-log CSV`
 (columns restart, finished_s, status, objective, accepted).
 """
+
 import csv
 
 import matplotlib
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
-
 from plot_design_common import ensure_dir, parser
 
 PAPER_COND = 3.59  # Tognon & Franchi Sec. VII, MATLAB, 40 restarts in 15 s

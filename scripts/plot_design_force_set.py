@@ -5,16 +5,17 @@ usage: plot_design_force_set.py [--optimised D.json] [--isotropic D.json] [--out
 AW_f (the force projection of AW) is the zonotope sum_i [u_min,i, u_max,i] v_i; its top view is the
 2D zonotope of the (v_x, v_y) parts. RW_total's top view is the hull of the F_h disc and the contact point.
 """
+
 import itertools
 import os
 
 import matplotlib
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
-from scipy.spatial import ConvexHull
-
 from plot_design_common import DESIGNS, directions, ensure_dir, limits, load, parser
+from scipy.spatial import ConvexHull
 
 PAPER = {"optimised": (-27.60, 46.87), "isotropic": (-47.05, 47.05)}
 
@@ -22,8 +23,12 @@ PAPER = {"optimised": (-27.60, 46.87), "isotropic": (-47.05, 47.05)}
 def top_view(design):
     v = directions(design)[:, :2]
     lo, hi = limits(design)
-    corners = np.array([sum((hi[i] if b else lo[i]) * v[i] for i, b in enumerate(bits))
-                        for bits in itertools.product([0, 1], repeat=len(v))])
+    corners = np.array(
+        [
+            sum((hi[i] if b else lo[i]) * v[i] for i, b in enumerate(bits))
+            for bits in itertools.product([0, 1], repeat=len(v))
+        ]
+    )
     hull = ConvexHull(corners)
     return corners[hull.vertices]
 
@@ -45,7 +50,10 @@ def main():
     p.add_argument("--isotropic", default=os.path.join(DESIGNS, "park_kim_isotropic.json"))
     args = p.parse_args()
     fig, ax = plt.subplots(figsize=(7, 7))
-    styles = {"optimised": ("tab:brown", "AW_f (ours, non-isotropic)"), "isotropic": ("tab:purple", "AW_f (typical, isotropic)")}
+    styles = {
+        "optimised": ("tab:brown", "AW_f (ours, non-isotropic)"),
+        "isotropic": ("tab:purple", "AW_f (typical, isotropic)"),
+    }
     for key, path in (("isotropic", args.isotropic), ("optimised", args.optimised)):
         design = load(path)
         poly = top_view(design)
@@ -56,9 +64,21 @@ def main():
         lo_x, hi_x = -ext["-x"], ext["+x"]
         y0 = -8 if key == "optimised" else 8
         for x, paper in zip((lo_x, hi_x), PAPER[key]):
-            ax.annotate("", xy=(x, y0), xytext=(0, y0), arrowprops=dict(arrowstyle="->", color=color, lw=1.8))
-            ax.text(x + (1.5 if x > 0 else -1.5), y0, "%.2f N\n(paper %.2f)" % (x, paper),
-                    color=color, ha="left" if x > 0 else "right", va="center", fontsize=8)
+            ax.annotate(
+                "",
+                xy=(x, y0),
+                xytext=(0, y0),
+                arrowprops=dict(arrowstyle="->", color=color, lw=1.8),
+            )
+            ax.text(
+                x + (1.5 if x > 0 else -1.5),
+                y0,
+                "%.2f N\n(paper %.2f)" % (x, paper),
+                color=color,
+                ha="left" if x > 0 else "right",
+                va="center",
+                fontsize=8,
+            )
     rw = required_top(load(args.optimised))
     ax.fill(rw[:, 0], rw[:, 1], color="tab:blue", alpha=0.35, label="RW_total (top view)")
     ax.annotate("", xy=(45, 0), xytext=(0, 0), arrowprops=dict(arrowstyle="->", color="red", lw=2))

@@ -5,6 +5,7 @@ not stable (the threshold the technical report quotes).
 
   summarise_studies.py RESULTS/studies
 """
+
 import csv
 import json
 import sys
@@ -42,9 +43,15 @@ def summarise(folder):
         cls = min((r["class"] for r in rs), key=ORDER.index)
         if cls != "stable" and threshold is None:
             threshold = (x, cls)
-        line = [fmt(x), cls, fmt(mean(rs, "e_p_mean_m2")), fmt(mean(rs, "e_R_mean")),
-                fmt(mean(rs, "peak_rotor_speed_Hz"), ".1f"), fmt(mean(rs, "peak_thrust_N"), ".2f"),
-                fmt(mean(rs, "saturated_time_fraction"), ".3f")]
+        line = [
+            fmt(x),
+            cls,
+            fmt(mean(rs, "e_p_mean_m2")),
+            fmt(mean(rs, "e_R_mean")),
+            fmt(mean(rs, "peak_rotor_speed_Hz"), ".1f"),
+            fmt(mean(rs, "peak_thrust_N"), ".2f"),
+            fmt(mean(rs, "saturated_time_fraction"), ".3f"),
+        ]
         if contact:
             line.append(fmt(mean(rs, "contact_force_error_rms_N")))
         print("| " + " | ".join(line) + " |")

@@ -12,7 +12,8 @@ namespace {
 Design design_for(int n) {
   if (n == 6) return test::park_kim();
   if (n == 7) return test::tognon_n7();
-  return test::random_omniplus(n, 3);  // seed 3: cond(F) = 8.3, hover inside AW (seed 1: 12.8, it cannot hover)
+  return test::random_omniplus(
+      n, 3);  // seed 3: cond(F) = 8.3, hover inside AW (seed 1: 12.8, it cannot hover)
 }
 
 // 256 wrenches F u with u uniform in the thrust box (inside AW), or 3x beyond all-rotors force.
@@ -49,8 +50,12 @@ void allocate(benchmark::State& state, AllocatorKind kind, bool inside) {
 void BM_PseudoInverse(benchmark::State& s) { allocate(s, AllocatorKind::kPseudoInverse, true); }
 void BM_NullSpaceShift(benchmark::State& s) { allocate(s, AllocatorKind::kNullSpaceShift, true); }
 void BM_BoundedMinNorm(benchmark::State& s) { allocate(s, AllocatorKind::kBoundedMinNorm, true); }
-void BM_BoundedMinNormOutsideAW(benchmark::State& s) { allocate(s, AllocatorKind::kBoundedMinNorm, false); }
-void BM_WeightedLeastSquares(benchmark::State& s) { allocate(s, AllocatorKind::kWeightedLeastSquares, true); }
+void BM_BoundedMinNormOutsideAW(benchmark::State& s) {
+  allocate(s, AllocatorKind::kBoundedMinNorm, false);
+}
+void BM_WeightedLeastSquares(benchmark::State& s) {
+  allocate(s, AllocatorKind::kWeightedLeastSquares, true);
+}
 BENCHMARK(BM_PseudoInverse)->Arg(6)->Arg(7)->Arg(8);
 BENCHMARK(BM_NullSpaceShift)->Arg(7)->Arg(8);  // n = 6 is not omniplus
 BENCHMARK(BM_BoundedMinNorm)->Arg(6)->Arg(7)->Arg(8);

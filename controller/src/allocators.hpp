@@ -50,7 +50,7 @@ class WeightedLeastSquaresAllocator final : public Allocator {
 
  private:
   const AllocationData data_;
-  BoxQp::Matrix H_;                      // F^T W^2 F + eps I
+  BoxQp::Matrix H_;                                                  // F^T W^2 F + eps I
   Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxRotors, 6> FtW2_;  // F^T W^2
   BoxQp qp_;
 };

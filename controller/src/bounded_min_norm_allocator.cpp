@@ -2,7 +2,8 @@
 
 namespace aerowrench::controller {
 
-BoundedMinNormAllocator::BoundedMinNormAllocator(const Design& design, const AllocatorParams& params)
+BoundedMinNormAllocator::BoundedMinNormAllocator(const Design& design,
+                                                 const AllocatorParams& params)
     : data_(make_allocation_data(design)),
       N_(null_basis_rank6(data_, "bounded_min_norm")),
       qp_(N_),

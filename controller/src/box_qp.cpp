@@ -18,8 +18,14 @@ bool BoxQp::solve(const Matrix& H, const RotorVector& g, const RotorVector& lo,
                   const RotorVector& hi, RotorVector& x) {
   for (int i = 0; i < n_; ++i) {
     bound_[i] = 0;
-    if (x[i] <= lo[i]) { x[i] = lo[i]; bound_[i] = -1; }
-    if (x[i] >= hi[i]) { x[i] = hi[i]; bound_[i] = 1; }
+    if (x[i] <= lo[i]) {
+      x[i] = lo[i];
+      bound_[i] = -1;
+    }
+    if (x[i] >= hi[i]) {
+      x[i] = hi[i];
+      bound_[i] = 1;
+    }
   }
   const double scale = 1.0 + H.diagonal().cwiseAbs().maxCoeff();
   const int max_iterations = 6 * n_ + 20;
@@ -46,8 +52,14 @@ bool BoxQp::solve(const Matrix& H, const RotorVector& g, const RotorVector& lo,
     int blocking = -1;
     for (int i = 0; i < n_; ++i) {
       if (bound_[i] != 0) continue;
-      if (step_[i] < 0.0 && lo[i] - x[i] > alpha * step_[i]) { alpha = (lo[i] - x[i]) / step_[i]; blocking = i; }
-      if (step_[i] > 0.0 && hi[i] - x[i] < alpha * step_[i]) { alpha = (hi[i] - x[i]) / step_[i]; blocking = i; }
+      if (step_[i] < 0.0 && lo[i] - x[i] > alpha * step_[i]) {
+        alpha = (lo[i] - x[i]) / step_[i];
+        blocking = i;
+      }
+      if (step_[i] > 0.0 && hi[i] - x[i] < alpha * step_[i]) {
+        alpha = (hi[i] - x[i]) / step_[i];
+        blocking = i;
+      }
     }
     x += alpha * step_;
     for (int i = 0; i < n_; ++i) x[i] = std::min(std::max(x[i], lo[i]), hi[i]);
@@ -65,7 +77,10 @@ bool BoxQp::solve(const Matrix& H, const RotorVector& g, const RotorVector& lo,
     double most_negative = -1e-12 * scale * (1.0 + x.cwiseAbs().maxCoeff());
     for (int i = 0; i < n_; ++i) {
       const double multiplier = bound_[i] == -1 ? gradient_[i] : -gradient_[i];
-      if (bound_[i] != 0 && multiplier < most_negative) { most_negative = multiplier; release = i; }
+      if (bound_[i] != 0 && multiplier < most_negative) {
+        most_negative = multiplier;
+        release = i;
+      }
     }
     if (release < 0) return true;
     bound_[release] = 0;

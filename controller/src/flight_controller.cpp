@@ -15,7 +15,8 @@ const Design& validated(const Design& design) {
 
 template <typename Derived>
 void require_finite_input(const Eigen::MatrixBase<Derived>& value, const char* name) {
-  if (!value.allFinite()) throw ControllerError(std::string("sensor input ") + name + " is not finite");
+  if (!value.allFinite())
+    throw ControllerError(std::string("sensor input ") + name + " is not finite");
 }
 
 VehicleState to_state(const ControllerSensors& s) {
@@ -50,10 +51,10 @@ void check_external(const Reference& r) {
   require_finite_input(r.alpha_B, "reference.alpha_B");
   require_finite_input(r.contact_wrench_d, "reference.contact_wrench_d");
   if (!(r.q_WB.norm() >= 0.5 && r.q_WB.norm() <= 2.0)) {
-    throw ControllerError("reference.q_WB",
-                          " has norm " + std::to_string(r.q_WB.norm()) +
-                              ", expected a unit quaternion",
-                          r.q_WB.coeffs().data(), 4);
+    throw ControllerError(
+        "reference.q_WB",
+        " has norm " + std::to_string(r.q_WB.norm()) + ", expected a unit quaternion",
+        r.q_WB.coeffs().data(), 4);
   }
 }
 

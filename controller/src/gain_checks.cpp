@@ -21,7 +21,8 @@ void require_in_range(const Eigen::Ref<const Eigen::VectorXd>& value, const std:
   }
 }
 
-void require_finite_vector(const Eigen::Ref<const Eigen::VectorXd>& value, const std::string& name) {
+void require_finite_vector(const Eigen::Ref<const Eigen::VectorXd>& value,
+                           const std::string& name) {
   require_in_range(value, name, -std::numeric_limits<double>::max(),
                    std::numeric_limits<double>::max());
 }

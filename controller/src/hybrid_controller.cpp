@@ -69,17 +69,18 @@ Wrench HybridController::update(const Reference& ref, const VehicleState& x, dou
   const Eigen::Vector3d de_t = x.v_W - ref.v_W;
   const Eigen::Vector3d e_r = rotation_error(ff.R_d, R);
   const Eigen::Vector3d e_omega = x.omega_B - ff.omega_d_B;
-  const Eigen::Vector3d f_p = ff.force_W - gains_.kp_position.cwiseProduct(e_t) -
-                              gains_.kd_position.cwiseProduct(de_t);
-  const Eigen::Vector3d tau_p = ff.torque_B - gains_.kp_attitude.cwiseProduct(e_r) -
-                                gains_.kd_attitude.cwiseProduct(e_omega);
+  const Eigen::Vector3d f_p =
+      ff.force_W - gains_.kp_position.cwiseProduct(e_t) - gains_.kd_position.cwiseProduct(de_t);
+  const Eigen::Vector3d tau_p =
+      ff.torque_B - gains_.kp_attitude.cwiseProduct(e_r) - gains_.kd_attitude.cwiseProduct(e_omega);
 
   // Selection, eq. 25, and the tool-offset compensation, eq. 29.
   const Eigen::Vector3d f_W = gains_.selection_wrench.head<3>().cwiseProduct(f_w) +
                               gains_.selection_pose.head<3>().cwiseProduct(f_p);
   const Eigen::Vector3d tau_B = gains_.selection_wrench.tail<3>().cwiseProduct(tau_w) +
                                 gains_.selection_pose.tail<3>().cwiseProduct(tau_p) +
-                                gains_.tool_offset_B_m.cross(x.contact_force_B) + x.contact_torque_B;
+                                gains_.tool_offset_B_m.cross(x.contact_force_B) +
+                                x.contact_torque_B;
   Wrench w;
   w << R.transpose() * f_W, tau_B;
   return w;

@@ -34,7 +34,8 @@ double MinNormQp::project(const double* n, double* d, double* t) const {
   return dd;
 }
 
-void MinNormQp::append(int constraint, double lambda, const double* d, const double* t, double d_norm) {
+void MinNormQp::append(int constraint, double lambda, const double* d, const double* t,
+                       double d_norm) {
   for (int c = 0; c < k_; ++c) Q_[q_][c] = d[c] / d_norm;
   for (int a = 0; a < q_; ++a) R_[a][q_] = t[a];
   R_[q_][q_] = d_norm;
@@ -61,11 +62,13 @@ void MinNormQp::drop(int position) {
   }
 }
 
-bool MinNormQp::solve_1d(const RotorVector& lo, const RotorVector& hi, double tol, Vector& z_out) const {
+bool MinNormQp::solve_1d(const RotorVector& lo, const RotorVector& hi, double tol,
+                         Vector& z_out) const {
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  constexpr double kTiny = 1e-14;  // |N_i| below this (N is orthonormal) bounds nothing, as in solve()
-  double z_lo = -kInf, z_hi = kInf;      // the bounds as given
-  double r_lo = -kInf, r_hi = kInf;      // relaxed by tol
+  constexpr double kTiny =
+      1e-14;  // |N_i| below this (N is orthonormal) bounds nothing, as in solve()
+  double z_lo = -kInf, z_hi = kInf;  // the bounds as given
+  double r_lo = -kInf, r_hi = kInf;  // relaxed by tol
   for (int i = 0; i < m_; ++i) {
     const double n = N_[i][0];
     if (std::abs(n) <= kTiny) continue;
@@ -110,8 +113,14 @@ bool MinNormQp::solve(const RotorVector& lo, const RotorVector& hi, double tol, 
     for (int i = 0; i < m_; ++i) {
       double Nz = 0.0;
       for (int c = 0; c < k_; ++c) Nz += N_[i][c] * z[c];
-      if (Nz - lo[i] < worst) { worst = Nz - lo[i]; p = 2 * i; }
-      if (hi[i] - Nz < worst) { worst = hi[i] - Nz; p = 2 * i + 1; }
+      if (Nz - lo[i] < worst) {
+        worst = Nz - lo[i];
+        p = 2 * i;
+      }
+      if (hi[i] - Nz < worst) {
+        worst = hi[i] - Nz;
+        p = 2 * i + 1;
+      }
     }
     if (p < 0) {
       solved = true;
@@ -133,7 +142,10 @@ bool MinNormQp::solve(const RotorVector& lo, const RotorVector& hi, double tol, 
       double t1 = kInf;
       int l = -1;
       for (int a = 0; a < q_; ++a)
-        if (r[a] > 0.0 && lambda_[a] / r[a] < t1) { t1 = lambda_[a] / r[a]; l = a; }
+        if (r[a] > 0.0 && lambda_[a] / r[a] < t1) {
+          t1 = lambda_[a] / r[a];
+          l = a;
+        }
       const int i = p / 2;
       double Nz = 0.0;
       for (int c = 0; c < k_; ++c) Nz += N_[i][c] * z[c];

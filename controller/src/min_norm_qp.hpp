@@ -35,11 +35,11 @@ class MinNormQp {
   int m_ = 0;
   int k_ = 0;
   double N_[kMaxRotors][kMaxDim] = {};
-  int q_ = 0;                                // number of active bounds
+  int q_ = 0;  // number of active bounds
   int active_[kMaxDim] = {};
   double lambda_[kMaxDim] = {};
-  double Q_[kMaxDim][kMaxDim] = {};          // Q_[c] is the c-th orthonormal column
-  double R_[kMaxDim][kMaxDim] = {};          // upper triangular, R_[row][col]
+  double Q_[kMaxDim][kMaxDim] = {};  // Q_[c] is the c-th orthonormal column
+  double R_[kMaxDim][kMaxDim] = {};  // upper triangular, R_[row][col]
 };
 
 }  // namespace aerowrench::controller

@@ -2,8 +2,9 @@
 
 namespace aerowrench::controller {
 
-ModelFeedforward model_feedforward(double mass_kg, double gravity_mps2, const Eigen::Matrix3d& inertia_B,
-                                   const Reference& ref, const VehicleState& x) {
+ModelFeedforward model_feedforward(double mass_kg, double gravity_mps2,
+                                   const Eigen::Matrix3d& inertia_B, const Reference& ref,
+                                   const VehicleState& x) {
   ModelFeedforward ff;
   ff.R_d = ref.q_WB.toRotationMatrix();
   const Eigen::Matrix3d R_rel = x.R_WB.transpose() * ff.R_d;

@@ -20,7 +20,8 @@ struct ModelFeedforward {
   Eigen::Vector3d torque_B;
 };
 
-ModelFeedforward model_feedforward(double mass_kg, double gravity_mps2, const Eigen::Matrix3d& inertia_B,
-                                   const Reference& ref, const VehicleState& x);
+ModelFeedforward model_feedforward(double mass_kg, double gravity_mps2,
+                                   const Eigen::Matrix3d& inertia_B, const Reference& ref,
+                                   const VehicleState& x);
 
 }  // namespace aerowrench::controller

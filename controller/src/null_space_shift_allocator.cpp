@@ -25,10 +25,11 @@ void NullSpaceShiftAllocator::allocate(const Wrench& w_B, AllocationResult& out)
   double lambda = 0.0;                          // eq. 12, kept >= 0 (Problem 2)
   for (int i = 0; i < data_.n; ++i)
     lambda = std::max(lambda, (data_.u_min_N[i] - out.thrust_N[i]) / b_[i]);
-  out.thrust_N += lambda * b_;                  // eq. 13
+  out.thrust_N += lambda * b_;  // eq. 13
   const bool inside = clamp_to_bounds(data_, out.thrust_N, kBoundToleranceN);
   out.wrench_B.noalias() = data_.F * out.thrust_N;
-  const bool reached = (out.wrench_B - w_B).cwiseAbs().maxCoeff() <= 1e-9 * (1.0 + w_B.cwiseAbs().maxCoeff());
+  const bool reached =
+      (out.wrench_B - w_B).cwiseAbs().maxCoeff() <= 1e-9 * (1.0 + w_B.cwiseAbs().maxCoeff());
   out.status = inside && reached ? AllocationStatus::kExact : AllocationStatus::kSaturated;
 }
 

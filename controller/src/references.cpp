@@ -48,12 +48,11 @@ class ContactProfileReference final : public ReferenceGenerator {
     require_finite(p.t_ramp_start_s, "reference.contact.t_ramp_start_s");
     require_finite(p.t_ramp_end_s, "reference.contact.t_ramp_end_s");
     if (!(p.t_ramp_end_s > p.t_ramp_start_s)) {
-      throw ControllerError("reference.contact.t_ramp_end_s",
-                            " = " + std::to_string(p.t_ramp_end_s) +
-                                " s must be after the ramp start " +
-                                std::to_string(p.t_ramp_start_s) + " s",
-                            &p.t_ramp_end_s, 1, &p.t_ramp_start_s,
-                            "reference.contact.t_ramp_start_s");
+      throw ControllerError(
+          "reference.contact.t_ramp_end_s",
+          " = " + std::to_string(p.t_ramp_end_s) + " s must be after the ramp start " +
+              std::to_string(p.t_ramp_start_s) + " s",
+          &p.t_ramp_end_s, 1, &p.t_ramp_start_s, "reference.contact.t_ramp_start_s");
     }
     require_finite(p.final_contact_wrench, "reference.contact.final_contact_wrench");
     require_finite(p.p_W, "reference.contact.p_W");

@@ -10,8 +10,8 @@ namespace {
 const AllocatorParams& checked(const AllocatorParams& params) {
   auto positive = [](double value, const char* name) {
     if (!(std::isfinite(value) && value > 0.0))
-      throw ControllerError(std::string("allocator_params.") + name + " must be finite and > 0, got " +
-                            std::to_string(value));
+      throw ControllerError(std::string("allocator_params.") + name +
+                            " must be finite and > 0, got " + std::to_string(value));
   };
   positive(params.force_weight, "force_weight");
   positive(params.torque_weight, "torque_weight");
@@ -45,7 +45,8 @@ void WeightedLeastSquaresAllocator::solve(const Wrench& w_B, AllocationResult& o
 void WeightedLeastSquaresAllocator::allocate(const Wrench& w_B, AllocationResult& out) {
   if (!w_B.allFinite()) return reject_non_finite(data_, out);
   solve(w_B, out);
-  if ((out.wrench_B - w_B).cwiseAbs().maxCoeff() <= kExactTolerance * (1.0 + w_B.cwiseAbs().maxCoeff()))
+  if ((out.wrench_B - w_B).cwiseAbs().maxCoeff() <=
+      kExactTolerance * (1.0 + w_B.cwiseAbs().maxCoeff()))
     out.status = AllocationStatus::kExact;
 }
 

@@ -15,10 +15,10 @@
 #include "aerowrench/optimise/config.hpp"
 #include "aerowrench/optimise/forked_workers.hpp"
 
-#include <iomanip>
-#include <iostream>
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <iostream>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -39,9 +39,11 @@ struct Args {
 
 [[noreturn]] void usage(const std::string& why) {
   std::cerr << "aerowrench-design: " << why << "\n"
-            << "usage: aerowrench-design park-kim CONFIG [--seed N] [--restarts N] [--workers N] [--out FILE] [--restart-log CSV]\n"
+            << "usage: aerowrench-design park-kim CONFIG [--seed N] [--restarts N] [--workers N] "
+               "[--out FILE] [--restart-log CSV]\n"
             << "       aerowrench-design park-kim-isotropic CONFIG [--out FILE]\n"
-            << "       aerowrench-design tognon CONFIG [--seed N] [--restarts N] [--workers N] [--out FILE] [--nonoptimised-out FILE] [--restart-log CSV]\n"
+            << "       aerowrench-design tognon CONFIG [--seed N] [--restarts N] [--workers N] "
+               "[--out FILE] [--nonoptimised-out FILE] [--restart-log CSV]\n"
             << "       aerowrench-design analyze DESIGN.json [--task CONFIG]\n";
   std::exit(2);
 }
@@ -51,8 +53,8 @@ Args parse_args(int argc, char** argv) {
   Args args{argv[1], argv[2], {}};
   for (int i = 3; i < argc; ++i) {
     const std::string key = argv[i];
-    if (key != "--seed" && key != "--restarts" && key != "--workers" && key != "--out" && key != "--nonoptimised-out" &&
-        key != "--restart-log" && key != "--task")
+    if (key != "--seed" && key != "--restarts" && key != "--workers" && key != "--out" &&
+        key != "--nonoptimised-out" && key != "--restart-log" && key != "--task")
       usage("unknown option " + key);
     if (i + 1 >= argc) usage(key + " needs a value");
     args.options[key] = argv[++i];
@@ -69,15 +71,19 @@ int integer_option(const Args& args, const std::string& key, int fallback, int l
     if (used != it->second.size() || value < lo || value > hi) throw std::invalid_argument("range");
     return value;
   } catch (const std::exception&) {
-    usage(key + " needs an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" +
-          it->second + "'");
+    usage(key + " needs an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+          "], got '" + it->second + "'");
   }
 }
 
 nlohmann::json restart_log(const std::vector<RestartRecord>& records) {
   nlohmann::json log = nlohmann::json::array();
   for (const auto& r : records)
-    log.push_back({{"restart", r.index}, {"status", r.status}, {"verified", r.verified}, {"objective", r.objective}, {"reason", r.reason}});
+    log.push_back({{"restart", r.index},
+                   {"status", r.status},
+                   {"verified", r.verified},
+                   {"objective", r.objective},
+                   {"reason", r.reason}});
   return log;
 }
 
@@ -87,9 +93,11 @@ std::string option(const Args& args, const std::string& key) {
 }
 
 // Only the options `allowed` for this command; every output path checked before any work.
-void check_options(const Args& args, const std::vector<std::string>& allowed, const std::vector<std::string>& outputs) {
+void check_options(const Args& args, const std::vector<std::string>& allowed,
+                   const std::vector<std::string>& outputs) {
   for (const auto& [key, value] : args.options)
-    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) usage(args.command + " takes no " + key);
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+      usage(args.command + " takes no " + key);
   std::vector<std::string> taken{args.input};
   for (const std::string& key : outputs) {
     const std::string path = option(args, key);
@@ -103,13 +111,14 @@ std::string restart_csv(const std::vector<RestartRecord>& records) {
   std::ostringstream csv;
   csv << std::setprecision(17) << "restart,finished_s,status,objective,accepted\n";
   for (const auto& r : records)
-    csv << r.index << "," << r.finished_s << "," << r.status << "," << r.objective << "," << (r.verified ? 1 : 0) << "\n";
+    csv << r.index << "," << r.finished_s << "," << r.status << "," << r.objective << ","
+        << (r.verified ? 1 : 0) << "\n";
   return csv.str();
 }
 
 void finish(Design design, nlohmann::json provenance, const std::optional<RequiredWrenchSet>& task,
-            const VerificationOptions& options, const std::string& out, const std::string& default_out,
-            const std::vector<std::string>& inputs) {
+            const VerificationOptions& options, const std::string& out,
+            const std::string& default_out, const std::vector<std::string>& inputs) {
   if (task) provenance["task"] = task_to_json(*task);
   design.provenance_json = provenance.dump();
   const nlohmann::json analysis = analyse_design(design, task, options);
@@ -121,17 +130,25 @@ void finish(Design design, nlohmann::json provenance, const std::optional<Requir
 }
 
 int run_park_kim(const Args& args, bool isotropic) {
-  if (isotropic) check_options(args, {"--out"}, {"--out"});
-  else check_options(args, {"--seed", "--restarts", "--workers", "--out", "--restart-log"}, {"--out", "--restart-log"});
+  if (isotropic)
+    check_options(args, {"--out"}, {"--out"});
+  else
+    check_options(args, {"--seed", "--restarts", "--workers", "--out", "--restart-log"},
+                  {"--out", "--restart-log"});
   ParkKimConfig config = parse_park_kim_config(read_config_file(args.input), args.input);
-  config.settings.seed = static_cast<std::uint64_t>(integer_option(args, "--seed", static_cast<int>(config.settings.seed), 0, std::numeric_limits<int>::max()));
-  config.settings.restarts = integer_option(args, "--restarts", config.settings.restarts, 1, kMaxRestarts);
-  config.settings.workers = integer_option(args, "--workers", config.settings.workers, 0, kMaxWorkers);
+  config.settings.seed = static_cast<std::uint64_t>(integer_option(
+      args, "--seed", static_cast<int>(config.settings.seed), 0, std::numeric_limits<int>::max()));
+  config.settings.restarts =
+      integer_option(args, "--restarts", config.settings.restarts, 1, kMaxRestarts);
+  config.settings.workers =
+      integer_option(args, "--workers", config.settings.workers, 0, kMaxWorkers);
   const std::string out = option(args, "--out");
   const std::vector<std::string> inputs{args.input};
-  nlohmann::json provenance{{"config", config.json}, {"config_file", args.input}, {"solver", kSolver}};
+  nlohmann::json provenance{
+      {"config", config.json}, {"config_file", args.input}, {"solver", kSolver}};
   if (isotropic) {
-    const IsotropicResult r = optimise_isotropic(config.base, config.task, config.settings.verification);
+    const IsotropicResult r =
+        optimise_isotropic(config.base, config.task, config.settings.verification);
     for (const auto& note : r.notes) std::cerr << note << "\n";
     if (!r.found) {
       std::cerr << "aerowrench-design: " << r.message << "; no design written\n";
@@ -139,11 +156,19 @@ int run_park_kim(const Args& args, bool isotropic) {
     }
     Design design = r.design;
     design.name = "park-kim-isotropic-baseline";
-    provenance.update({{"problem", "park-kim-isotropic-baseline"},
-                       {"method", "common tilt alpha about every arm, alternating with the spin: v_i = R_z(psi_i) R_x(s sigma_i alpha) e_3; smallest alpha with RW_total inside AW (scan + bisection)"},
-                       {"tilt_deg", r.alpha_rad * 180.0 / M_PI}, {"tilt_sign", r.tilt_sign}, {"notes", r.notes},
-                       {"objective_sum_u_1_5", r.objective}, {"time_s", r.seconds}, {"status", "verified"}});
-    finish(design, provenance, config.task, config.settings.verification, out, "park_kim_isotropic.json", inputs);
+    provenance.update(
+        {{"problem", "park-kim-isotropic-baseline"},
+         {"method",
+          "common tilt alpha about every arm, alternating with the spin: v_i = R_z(psi_i) R_x(s "
+          "sigma_i alpha) e_3; smallest alpha with RW_total inside AW (scan + bisection)"},
+         {"tilt_deg", r.alpha_rad * 180.0 / M_PI},
+         {"tilt_sign", r.tilt_sign},
+         {"notes", r.notes},
+         {"objective_sum_u_1_5", r.objective},
+         {"time_s", r.seconds},
+         {"status", "verified"}});
+    finish(design, provenance, config.task, config.settings.verification, out,
+           "park_kim_isotropic.json", inputs);
     return 0;
   }
   const OptimisationResult r = optimise_park_kim(config.base, config.task, config.settings);
@@ -151,54 +176,80 @@ int run_park_kim(const Args& args, bool isotropic) {
     std::cerr << "aerowrench-design: " << r.message << "; no design written\n";
     return 1;
   }
-  provenance.update({{"problem", "park-kim-nonisotropic"}, {"method", "Park & Kim eqs. 21a-e, multi-start interior point"},
-                     {"seed", config.settings.seed}, {"restarts", config.settings.restarts}, {"best_restart", r.best_restart},
-                     {"status", r.solver_status}, {"objective_sum_u_1_5", r.objective}, {"time_s", r.seconds},
+  provenance.update({{"problem", "park-kim-nonisotropic"},
+                     {"method", "Park & Kim eqs. 21a-e, multi-start interior point"},
+                     {"seed", config.settings.seed},
+                     {"restarts", config.settings.restarts},
+                     {"best_restart", r.best_restart},
+                     {"status", r.solver_status},
+                     {"objective_sum_u_1_5", r.objective},
+                     {"time_s", r.seconds},
                      {"restart_log", restart_log(r.restarts)}});
-  if (!option(args, "--restart-log").empty()) write_output_file(option(args, "--restart-log"), restart_csv(r.restarts), inputs);
+  if (!option(args, "--restart-log").empty())
+    write_output_file(option(args, "--restart-log"), restart_csv(r.restarts), inputs);
   Design design = r.design;
-  finish(design, provenance, config.task, config.settings.verification, out, "park_kim_optimised.json", inputs);
+  finish(design, provenance, config.task, config.settings.verification, out,
+         "park_kim_optimised.json", inputs);
   return 0;
 }
 
 int run_tognon(const Args& args) {
-  check_options(args, {"--seed", "--restarts", "--workers", "--out", "--nonoptimised-out", "--restart-log"},
-                {"--out", "--nonoptimised-out", "--restart-log"});
+  check_options(
+      args, {"--seed", "--restarts", "--workers", "--out", "--nonoptimised-out", "--restart-log"},
+      {"--out", "--nonoptimised-out", "--restart-log"});
   TognonConfig config = parse_tognon_config(read_config_file(args.input), args.input);
-  config.settings.seed = static_cast<std::uint64_t>(integer_option(args, "--seed", static_cast<int>(config.settings.seed), 0, std::numeric_limits<int>::max()));
-  config.settings.restarts = integer_option(args, "--restarts", config.settings.restarts, 1, kMaxRestarts);
-  config.settings.workers = integer_option(args, "--workers", config.settings.workers, 0, kMaxWorkers);
+  config.settings.seed = static_cast<std::uint64_t>(integer_option(
+      args, "--seed", static_cast<int>(config.settings.seed), 0, std::numeric_limits<int>::max()));
+  config.settings.restarts =
+      integer_option(args, "--restarts", config.settings.restarts, 1, kMaxRestarts);
+  config.settings.workers =
+      integer_option(args, "--workers", config.settings.workers, 0, kMaxWorkers);
   const std::vector<std::string> inputs{args.input};
   const TognonResult r = optimise_tognon(config.base, config.settings);
   if (!r.optimised.found) {
     std::cerr << "aerowrench-design: " << r.optimised.message << "; no design written\n";
     return 1;
   }
-  nlohmann::json provenance{{"config", config.json}, {"config_file", args.input}, {"solver", kSolver},
-                            {"seed", config.settings.seed}, {"restarts", config.settings.restarts},
-                            {"newton_iterations", config.settings.newton_iterations}, {"time_s", r.optimised.seconds},
+  nlohmann::json provenance{{"config", config.json},
+                            {"config_file", args.input},
+                            {"solver", kSolver},
+                            {"seed", config.settings.seed},
+                            {"restarts", config.settings.restarts},
+                            {"newton_iterations", config.settings.newton_iterations},
+                            {"time_s", r.optimised.seconds},
                             {"hover_allocation", "Tognon eqs. 12-13 with b = 1"}};
   nlohmann::json optimised = provenance;
-  optimised.update({{"problem", "tognon-omniplus-min-cond"}, {"method", "Tognon & Franchi Algorithm 1 (Problem 3)"},
-                    {"best_restart", r.optimised.best_restart}, {"status", r.optimised.solver_status},
-                    {"kept_point", "per restart: the least-cond(F) near-feasible iterate of a short Ipopt run on cond(F), then "
-                                   "the epigraph problem min log a - log b s.t. b <= lambda_k(F F^T) <= a from it; the better "
-                                   "point, projected onto F 1 = 0, |v_i| = 1 by Gauss-Newton"},
-                    {"objective_cond_F", r.optimised.objective}, {"restart_log", restart_log(r.optimised.restarts)}});
+  optimised.update(
+      {{"problem", "tognon-omniplus-min-cond"},
+       {"method", "Tognon & Franchi Algorithm 1 (Problem 3)"},
+       {"best_restart", r.optimised.best_restart},
+       {"status", r.optimised.solver_status},
+       {"kept_point",
+        "per restart: the least-cond(F) near-feasible iterate of a short Ipopt run on cond(F), "
+        "then "
+        "the epigraph problem min log a - log b s.t. b <= lambda_k(F F^T) <= a from it; the better "
+        "point, projected onto F 1 = 0, |v_i| = 1 by Gauss-Newton"},
+       {"objective_cond_F", r.optimised.objective},
+       {"restart_log", restart_log(r.optimised.restarts)}});
   if (!option(args, "--restart-log").empty())
     write_output_file(option(args, "--restart-log"), restart_csv(r.optimised.restarts), inputs);
   Design design = r.optimised.design;
-  finish(design, optimised, std::nullopt, {}, option(args, "--out"), "tognon_optimised.json", inputs);
+  finish(design, optimised, std::nullopt, {}, option(args, "--out"), "tognon_optimised.json",
+         inputs);
   if (args.options.count("--nonoptimised-out")) {
     nlohmann::json plain = provenance;
     plain.update({{"problem", "tognon-omniplus-nonoptimised"},
-                  {"method", "Algorithm 1 lines 3-6 only (random vectoring + Newton-Raphson projection), the start of the kept optimum"},
-                  {"restart", r.optimised.best_restart}, {"status", "not optimised"}});
+                  {"method",
+                   "Algorithm 1 lines 3-6 only (random vectoring + Newton-Raphson projection), the "
+                   "start of the kept optimum"},
+                  {"restart", r.optimised.best_restart},
+                  {"status", "not optimised"}});
     Design nonopt = r.nonoptimised;
     const std::size_t at = config.base.name.rfind("-optimised");
     nonopt.name = at == std::string::npos ? config.base.name + "-nonoptimised"
                                           : config.base.name.substr(0, at) + "-nonoptimised";
-    std::cerr << "non-optimised (Newton-Raphson) design: cond(F) = " << r.nonoptimised_cond << ", |F 1| = " << r.nonoptimised_balance << "\n";
+    std::cerr << "non-optimised (Newton-Raphson) design: cond(F) = " << r.nonoptimised_cond
+              << ", |F 1| = " << r.nonoptimised_balance << "\n";
     finish(nonopt, plain, std::nullopt, {}, args.options.at("--nonoptimised-out"), "", inputs);
   }
   return 0;
@@ -213,8 +264,8 @@ std::optional<RequiredWrenchSet> task_option(const Args& args, const Design& des
   const double design_weight = design.mass_kg * design.gravity_mps2;
   if (std::abs(config_weight - design_weight) > 1e-9 * design_weight) {
     std::ostringstream why;
-    why << path << ": the task's weight m g = " << config_weight << " N differs from the design's " << design_weight
-        << " N (" << args.input << ")";
+    why << path << ": the task's weight m g = " << config_weight << " N differs from the design's "
+        << design_weight << " N (" << args.input << ")";
     throw ConfigError(why.str());
   }
   return config.task;

@@ -11,7 +11,9 @@ namespace aerowrench::optimise {
 
 namespace {
 
-nlohmann::json vec(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+nlohmann::json vec(const Eigen::VectorXd& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
 
 nlohmann::json efficiency_json(const Design& design, const Eigen::Vector3d& f) {
   const ForceEfficiency eff = force_efficiency(design, f);
@@ -28,7 +30,9 @@ nlohmann::json efficiency_json(const Design& design, const Eigen::Vector3d& f) {
 nlohmann::json task_to_json(const RequiredWrenchSet& rw) {
   nlohmann::json contacts = nlohmann::json::array();
   for (const auto& w : rw.contacts) contacts.push_back(vec(w));
-  return {{"hover_wrench", vec(rw.hover)}, {"hover_force_radius_N", rw.ball_radius_N}, {"contact_wrenches", contacts}};
+  return {{"hover_wrench", vec(rw.hover)},
+          {"hover_force_radius_N", rw.ball_radius_N},
+          {"contact_wrenches", contacts}};
 }
 
 std::optional<RequiredWrenchSet> task_from_provenance(const Design& design) {
@@ -42,7 +46,8 @@ std::optional<RequiredWrenchSet> task_from_provenance(const Design& design) {
   rw.ball_radius_N = task.at("hover_force_radius_N").get<double>();
   for (const auto& c : task.at("contact_wrenches")) {
     const std::vector<double> w = c.get<std::vector<double>>();
-    if (w.size() != 6) throw DesignError("provenance.task.contact_wrenches entries must hold 6 numbers");
+    if (w.size() != 6)
+      throw DesignError("provenance.task.contact_wrenches entries must hold 6 numbers");
     rw.contacts.emplace_back(Eigen::Map<const Eigen::Matrix<double, 6, 1>>(w.data()));
   }
   return rw;
@@ -62,9 +67,10 @@ nlohmann::json analyse_design(const Design& design, const std::optional<Required
   const Eigen::Vector3d hover = design.hover_wrench_B().head<3>();
   a["hover"] = efficiency_json(design, hover);
   nlohmann::json extent, reach;
-  const std::pair<const char*, Eigen::Vector3d> axes[] = {{"+x", Eigen::Vector3d::UnitX()}, {"-x", -Eigen::Vector3d::UnitX()},
-                                                          {"+y", Eigen::Vector3d::UnitY()}, {"-y", -Eigen::Vector3d::UnitY()},
-                                                          {"+z", Eigen::Vector3d::UnitZ()}, {"-z", -Eigen::Vector3d::UnitZ()}};
+  const std::pair<const char*, Eigen::Vector3d> axes[] = {
+      {"+x", Eigen::Vector3d::UnitX()}, {"-x", -Eigen::Vector3d::UnitX()},
+      {"+y", Eigen::Vector3d::UnitY()}, {"-y", -Eigen::Vector3d::UnitY()},
+      {"+z", Eigen::Vector3d::UnitZ()}, {"-z", -Eigen::Vector3d::UnitZ()}};
   for (const auto& [name, e] : axes) {
     extent[name] = force_extent(design, e);
     const std::optional<double> s = max_force_along(design, e, true);
@@ -75,16 +81,21 @@ nlohmann::json analyse_design(const Design& design, const std::optional<Required
   if (task) {
     const HyperplaneSet aw = hyperplane_shifting(F, design.thrust_min_N(), design.thrust_max_N());
     const double margin = containment_margin(aw, *task);
-    a["containment_margin_N"] = std::isfinite(margin) ? nlohmann::json(margin) : nlohmann::json("-inf");
+    a["containment_margin_N"] =
+        std::isfinite(margin) ? nlohmann::json(margin) : nlohmann::json("-inf");
     a["facets"] = aw.C.rows();
     a["dependent_subsets"] = aw.dependent_subsets;
     nlohmann::json contacts = nlohmann::json::array();
     for (const auto& w : task->contacts) contacts.push_back(efficiency_json(design, w.head<3>()));
     a["contact"] = contacts;
     const VerificationReport v = verify_design(design, *task, options);
-    a["verification"] = {{"passed", v.passed}, {"rank", v.rank}, {"points", v.points}, {"failed_points", v.failed_points},
+    a["verification"] = {{"passed", v.passed},
+                         {"rank", v.rank},
+                         {"points", v.points},
+                         {"failed_points", v.failed_points},
                          {"min_lp_thrust_margin_N", v.min_thrust_margin_N},
-                         {"exact_containment_margin_N", v.containment_margin_N}, {"reason", v.reason}};
+                         {"exact_containment_margin_N", v.containment_margin_N},
+                         {"reason", v.reason}};
     a["task"] = task_to_json(*task);
   }
   return a;
@@ -101,13 +112,18 @@ std::string analysis_table(const nlohmann::json& a) {
   row("cond F", a.at("cond_F"));
   row("|F 1|", a.at("balance_norm_F1"));
   row("omniplus", a.at("omniplus"));
-  if (a.at("hover").value("feasible", false)) row("hover efficiency (eq. 24)", a.at("hover").at("efficiency"));
-  else row("hover efficiency (eq. 24)", "infeasible");
+  if (a.at("hover").value("feasible", false))
+    row("hover efficiency (eq. 24)", a.at("hover").at("efficiency"));
+  else
+    row("hover efficiency (eq. 24)", "infeasible");
   if (a.contains("contact"))
     for (const auto& c : a.at("contact"))
-      row("contact efficiency at " + c.at("force_N").dump(), c.value("feasible", false) ? c.at("efficiency") : nlohmann::json("infeasible"));
-  for (const auto& [k, v] : a.at("force_extent_AW_f_N").items()) row("AW_f extent " + k + " [N]", v);
-  for (const auto& [k, v] : a.at("max_force_zero_torque_N").items()) row("zero-torque reach " + k + " [N]", v);
+      row("contact efficiency at " + c.at("force_N").dump(),
+          c.value("feasible", false) ? c.at("efficiency") : nlohmann::json("infeasible"));
+  for (const auto& [k, v] : a.at("force_extent_AW_f_N").items())
+    row("AW_f extent " + k + " [N]", v);
+  for (const auto& [k, v] : a.at("max_force_zero_torque_N").items())
+    row("zero-torque reach " + k + " [N]", v);
   if (a.contains("containment_margin_N")) {
     row("containment margin [N]", a.at("containment_margin_N"));
     row("LP verification", a.at("verification").at("passed"));

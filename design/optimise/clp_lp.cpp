@@ -28,13 +28,15 @@ constexpr int kKeepFactorisation = 1, kReuseFactorisation = 2;
 }  // namespace
 
 ClpLp::ClpLp(const Eigen::MatrixXd& A, const Eigen::VectorXd& row_lo, const Eigen::VectorXd& row_hi,
-             const Eigen::VectorXd& cost, const Eigen::VectorXd& col_lo, const Eigen::VectorXd& col_hi)
+             const Eigen::VectorXd& cost, const Eigen::VectorXd& col_lo,
+             const Eigen::VectorXd& col_hi)
     : model_(std::make_unique<ClpSimplex>()) {
   const int rows = static_cast<int>(A.rows()), cols = static_cast<int>(A.cols());
-  if (row_lo.size() != rows || row_hi.size() != rows || cost.size() != cols || col_lo.size() != cols ||
-      col_hi.size() != cols)
+  if (row_lo.size() != rows || row_hi.size() != rows || cost.size() != cols ||
+      col_lo.size() != cols || col_hi.size() != cols)
     throw std::invalid_argument("clp_minimise: size mismatch");
-  if (!A.allFinite() || !cost.allFinite()) throw std::invalid_argument("clp_minimise: non-finite matrix or cost");
+  if (!A.allFinite() || !cost.allFinite())
+    throw std::invalid_argument("clp_minimise: non-finite matrix or cost");
   std::vector<CoinBigIndex> start(static_cast<std::size_t>(cols) + 1);
   std::vector<int> index;
   std::vector<double> value;
@@ -48,17 +50,19 @@ ClpLp::ClpLp(const Eigen::MatrixXd& A, const Eigen::VectorXd& row_lo, const Eige
     }
   }
   start[static_cast<std::size_t>(cols)] = static_cast<CoinBigIndex>(index.size());
-  const std::vector<double> clo = to_clp(col_lo), chi = to_clp(col_hi), rlo = to_clp(row_lo), rhi = to_clp(row_hi);
+  const std::vector<double> clo = to_clp(col_lo), chi = to_clp(col_hi), rlo = to_clp(row_lo),
+                            rhi = to_clp(row_hi);
   const std::vector<double> obj(cost.data(), cost.data() + cols);
   model_->setLogLevel(0);
-  model_->loadProblem(cols, rows, start.data(), index.data(), value.data(), clo.data(), chi.data(), obj.data(),
-                      rlo.data(), rhi.data());
+  model_->loadProblem(cols, rows, start.data(), index.data(), value.data(), clo.data(), chi.data(),
+                      obj.data(), rlo.data(), rhi.data());
 }
 
 ClpLp::~ClpLp() = default;
 
 void ClpLp::set_row_bounds(int row, double lo, double hi) {
-  if (row < 0 || row >= model_->numberRows()) throw std::out_of_range("ClpLp::set_row_bounds: no such row");
+  if (row < 0 || row >= model_->numberRows())
+    throw std::out_of_range("ClpLp::set_row_bounds: no such row");
   model_->setRowLower(row, to_clp(lo));
   model_->setRowUpper(row, to_clp(hi));
 }
@@ -70,12 +74,14 @@ LpResult ClpLp::solve() {
   if (!model_->isProvenOptimal()) return result;
   result.optimal = true;
   result.objective = model_->objectiveValue();
-  result.x = Eigen::Map<const Eigen::VectorXd>(model_->primalColumnSolution(), model_->numberColumns());
+  result.x =
+      Eigen::Map<const Eigen::VectorXd>(model_->primalColumnSolution(), model_->numberColumns());
   return result;
 }
 
-LpResult clp_minimise(const Eigen::MatrixXd& A, const Eigen::VectorXd& row_lo, const Eigen::VectorXd& row_hi,
-                      const Eigen::VectorXd& cost, const Eigen::VectorXd& col_lo, const Eigen::VectorXd& col_hi) {
+LpResult clp_minimise(const Eigen::MatrixXd& A, const Eigen::VectorXd& row_lo,
+                      const Eigen::VectorXd& row_hi, const Eigen::VectorXd& cost,
+                      const Eigen::VectorXd& col_lo, const Eigen::VectorXd& col_hi) {
   return ClpLp(A, row_lo, row_hi, cost, col_lo, col_hi).solve();
 }
 

@@ -41,12 +41,15 @@ class Reader {
     const nlohmann::json& v = at(key);
     if (!v.is_number_integer()) fail(key, "must be an integer");
     const long long x = v.get<long long>();
-    if (x < min || x > max) fail(key, "value " + std::to_string(x) + " outside [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+    if (x < min || x > max)
+      fail(key, "value " + std::to_string(x) + " outside [" + std::to_string(min) + ", " +
+                    std::to_string(max) + "]");
     return static_cast<int>(x);
   }
   std::vector<double> numbers(const std::string& key, std::size_t size) const {
     const nlohmann::json& v = at(key);
-    if (!v.is_array() || v.size() != size) fail(key, "must be an array of " + std::to_string(size) + " numbers");
+    if (!v.is_array() || v.size() != size)
+      fail(key, "must be an array of " + std::to_string(size) + " numbers");
     std::vector<double> out;
     for (const auto& x : v) {
       if (!x.is_number() || !std::isfinite(x.get<double>())) fail(key, "must hold finite numbers");
@@ -65,15 +68,18 @@ class Reader {
   std::string source_;
 };
 
-Design common_base(const Reader& r, double thrust_min, double thrust_max, double drag_ratio, double c_f) {
+Design common_base(const Reader& r, double thrust_min, double thrust_max, double drag_ratio,
+                   double c_f) {
   Design base;
-  base.name = r.at("name").is_string() ? r.at("name").get<std::string>() : (r.fail("name", "must be a string"), "");
+  base.name = r.at("name").is_string() ? r.at("name").get<std::string>()
+                                       : (r.fail("name", "must be a string"), "");
   base.mass_kg = r.positive("mass_kg");
   base.gravity_mps2 = r.positive("gravity_mps2");
   const nlohmann::json& inertia = r.at("inertia_kgm2");
   if (!inertia.is_array() || inertia.size() != 3) r.fail("inertia_kgm2", "must be a 3 x 3 array");
   for (int i = 0; i < 3; ++i) {
-    if (!inertia[i].is_array() || inertia[i].size() != 3) r.fail("inertia_kgm2", "must be a 3 x 3 array");
+    if (!inertia[i].is_array() || inertia[i].size() != 3)
+      r.fail("inertia_kgm2", "must be a 3 x 3 array");
     for (int k = 0; k < 3; ++k) {
       if (!inertia[i][k].is_number()) r.fail("inertia_kgm2", "must hold numbers");
       base.inertia_B_kgm2(i, k) = inertia[i][k].get<double>();
@@ -84,7 +90,8 @@ Design common_base(const Reader& r, double thrust_min, double thrust_max, double
   const double phase = r.number("arm_phase_rad", -10.0, 10.0);
   const std::vector<double> spin = r.numbers("spin", static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
-    if (spin[static_cast<std::size_t>(i)] != 1.0 && spin[static_cast<std::size_t>(i)] != -1.0) r.fail("spin", "entries must be +1 or -1");
+    if (spin[static_cast<std::size_t>(i)] != 1.0 && spin[static_cast<std::size_t>(i)] != -1.0)
+      r.fail("spin", "entries must be +1 or -1");
     Rotor rotor;
     const double psi = phase + 2.0 * M_PI * i / n;
     rotor.position_B_m = radius * Eigen::Vector3d(std::cos(psi), std::sin(psi), 0.0);
@@ -95,7 +102,8 @@ Design common_base(const Reader& r, double thrust_min, double thrust_max, double
     rotor.thrust_coefficient = c_f;
     base.rotors.push_back(rotor);
   }
-  if (!(thrust_min >= 0.0 && thrust_min < thrust_max)) r.fail("thrust limits", "need 0 <= thrust_min < thrust_max");
+  if (!(thrust_min >= 0.0 && thrust_min < thrust_max))
+    r.fail("thrust limits", "need 0 <= thrust_min < thrust_max");
   try {
     validate_design(base, "the design this config describes");
   } catch (const DesignError& e) {
@@ -111,7 +119,9 @@ IpoptSettings ipopt_settings(const Reader& r, IpoptSettings s) {
   return s;
 }
 
-std::uint64_t seed_of(const Reader& r) { return static_cast<std::uint64_t>(r.integer("seed", 0, 2147483647)); }
+std::uint64_t seed_of(const Reader& r) {
+  return static_cast<std::uint64_t>(r.integer("seed", 0, 2147483647));
+}
 
 }  // namespace
 
@@ -125,16 +135,20 @@ ParkKimConfig parse_park_kim_config(const nlohmann::json& j, const std::string& 
   c.json = j;
   const double c_f = r.positive("thrust_coefficient");
   const double c_d = r.positive("drag_coefficient");
-  c.base = common_base(r, r.number("thrust_min_N", 0.0, 1e6), r.positive("thrust_max_N"), c_d / c_f, c_f);
-  if (c.base.rotor_count() < 6) r.fail("rotor_count", "Park & Kim's hyperplane shifting needs n >= 6");
+  c.base = common_base(r, r.number("thrust_min_N", 0.0, 1e6), r.positive("thrust_max_N"), c_d / c_f,
+                       c_f);
+  if (c.base.rotor_count() < 6)
+    r.fail("rotor_count", "Park & Kim's hyperplane shifting needs n >= 6");
   const std::vector<double> e = r.numbers("contact_direction", 3);
   const Eigen::Vector3d dir(e[0], e[1], e[2]);
   if (!(dir.norm() > 0.0)) r.fail("contact_direction", "must be non-zero");
-  c.task = park_kim_required_set(c.base.mass_kg, c.base.gravity_mps2, r.number("hover_force_radius_N", 0.0, 1e6),
+  c.task = park_kim_required_set(c.base.mass_kg, c.base.gravity_mps2,
+                                 r.number("hover_force_radius_N", 0.0, 1e6),
                                  r.number("contact_force_N", 0.0, 1e6), dir);
   c.settings.epsilon = r.positive("smoothing_epsilon");
   c.settings.final_epsilon = r.positive("final_smoothing_epsilon");
-  if (c.settings.final_epsilon > c.settings.epsilon) r.fail("final_smoothing_epsilon", "must not exceed smoothing_epsilon");
+  if (c.settings.final_epsilon > c.settings.epsilon)
+    r.fail("final_smoothing_epsilon", "must not exceed smoothing_epsilon");
   c.settings.restarts = r.integer("restarts", 1, kMaxRestarts);
   c.settings.seed = seed_of(r);
   c.settings.ipopt = ipopt_settings(r.object("ipopt"), c.settings.ipopt);
@@ -149,10 +163,11 @@ TognonConfig parse_tognon_config(const nlohmann::json& j, const std::string& sou
   TognonConfig c;
   c.json = j;
   const double lift = r.positive("lift_factor_N_per_Hz2");
-  const double f_min = r.number("rotor_speed_min_Hz", 0.0, 1e5), f_max = r.positive("rotor_speed_max_Hz");
+  const double f_min = r.number("rotor_speed_min_Hz", 0.0, 1e5),
+               f_max = r.positive("rotor_speed_max_Hz");
   if (!(f_min < f_max)) r.fail("rotor_speed_max_Hz", "must exceed rotor_speed_min_Hz");
-  c.base = common_base(r, lift * f_min * f_min, lift * f_max * f_max, r.number("drag_ratio_m", 0.0, 1.0),
-                       lift / (4.0 * M_PI * M_PI));
+  c.base = common_base(r, lift * f_min * f_min, lift * f_max * f_max,
+                       r.number("drag_ratio_m", 0.0, 1.0), lift / (4.0 * M_PI * M_PI));
   const std::string refusal = tognon_refusal(c.base);
   if (!refusal.empty()) r.fail("rotor_count", refusal);
   c.settings.restarts = r.integer("restarts", 1, kMaxRestarts);

@@ -18,15 +18,16 @@ namespace aerowrench::optimise {
 
 int default_worker_count() {
   cpu_set_t allowed;
-  if (sched_getaffinity(0, sizeof(allowed), &allowed) == 0 && CPU_COUNT(&allowed) > 0) return CPU_COUNT(&allowed);
+  if (sched_getaffinity(0, sizeof(allowed), &allowed) == 0 && CPU_COUNT(&allowed) > 0)
+    return CPU_COUNT(&allowed);
   const unsigned cores = std::thread::hardware_concurrency();
   return cores > 0 ? static_cast<int>(cores) : 1;
 }
 
 int run_in_forked_workers(int workers, const std::function<void()>& job) {
   if (workers < 1 || workers > kMaxWorkers) {
-    throw std::invalid_argument("run_in_forked_workers: " + std::to_string(workers) + " workers, not in [1, " +
-                                std::to_string(kMaxWorkers) + "]");
+    throw std::invalid_argument("run_in_forked_workers: " + std::to_string(workers) +
+                                " workers, not in [1, " + std::to_string(kMaxWorkers) + "]");
   }
   std::fflush(nullptr);  // so that no child, should it leave through exit(), writes it again
   std::vector<pid_t> children;

@@ -50,7 +50,8 @@ IpoptOutcome run_ipopt(const Ipopt::SmartPtr<Ipopt::TNLP>& problem, const IpoptS
   if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(problem);
   outcome.status = static_cast<int>(status);
   outcome.status_text = ipopt_status_name(outcome.status);
-  outcome.converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  outcome.converged =
+      status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   return outcome;
 }
 

@@ -12,7 +12,9 @@ namespace aerowrench::optimise {
 
 namespace {
 
-double smooth_max0_slope(double x, double epsilon) { return 0.5 * (1.0 + x / std::sqrt(x * x + epsilon)); }
+double smooth_max0_slope(double x, double epsilon) {
+  return 0.5 * (1.0 + x / std::sqrt(x * x + epsilon));
+}
 
 template <class S>
 bool in_subset(const S& s, int i) {
@@ -23,20 +25,28 @@ bool in_subset(const S& s, int i) {
 
 }  // namespace
 
-ParkKimNlp::ParkKimNlp(RotorGeometry geometry, RequiredWrenchSet rw, double epsilon, Eigen::VectorXd start)
-    : StartedNlp(std::move(start)), n_(geometry.rotor_count()), geometry_(std::move(geometry)), rw_(std::move(rw)),
+ParkKimNlp::ParkKimNlp(RotorGeometry geometry, RequiredWrenchSet rw, double epsilon,
+                       Eigen::VectorXd start)
+    : StartedNlp(std::move(start)),
+      n_(geometry.rotor_count()),
+      geometry_(std::move(geometry)),
+      rw_(std::move(rw)),
       epsilon_(epsilon) {
   if (n_ < 6 || n_ > 12) throw std::invalid_argument("Park & Kim problem: needs 6..12 rotors");
-  if (!(epsilon_ > 0.0)) throw std::invalid_argument("Park & Kim problem: smoothing epsilon must be > 0 (eq. 23)");
-  if (start_point().size() != 4 * n_) throw std::invalid_argument("Park & Kim problem: start must hold 4 n values");
+  if (!(epsilon_ > 0.0))
+    throw std::invalid_argument("Park & Kim problem: smoothing epsilon must be > 0 (eq. 23)");
+  if (start_point().size() != 4 * n_)
+    throw std::invalid_argument("Park & Kim problem: start must hold 4 n values");
   std::vector<int> index{0, 1, 2, 3, 4};
   while (true) {
-    subsets_.push_back(Subset{index, Eigen::Matrix<double, 6, 1>::Zero(), Eigen::Matrix<double, 6, 5>::Zero(), {}, {}});
+    subsets_.push_back(Subset{
+        index, Eigen::Matrix<double, 6, 1>::Zero(), Eigen::Matrix<double, 6, 5>::Zero(), {}, {}});
     int i = 4;
     while (i >= 0 && index[static_cast<std::size_t>(i)] == n_ - 5 + i) --i;
     if (i < 0) break;
     ++index[static_cast<std::size_t>(i)];
-    for (int j = i + 1; j < 5; ++j) index[static_cast<std::size_t>(j)] = index[static_cast<std::size_t>(j - 1)] + 1;
+    for (int j = i + 1; j < 5; ++j)
+      index[static_cast<std::size_t>(j)] = index[static_cast<std::size_t>(j - 1)] + 1;
   }
   x_ = Eigen::VectorXd::Constant(4 * n_, std::nan(""));
 }
@@ -96,7 +106,8 @@ void ParkKimNlp::evaluate_jacobian() {
     for (int side = 0; side < 2; ++side) {
       const Eigen::Matrix<double, 6, 1> c = (side == 0 ? 1.0 : -1.0) * s.c;
       Eigen::Matrix<double, 3, kMaxRotors> Mc;  // column k: M_k^T c, d(c^T a_k)/dv_k
-      for (int k = 0; k < n_; ++k) Mc.col(k) = geometry_.M[static_cast<std::size_t>(k)].transpose() * c;
+      for (int k = 0; k < n_; ++k)
+        Mc.col(k) = geometry_.M[static_cast<std::size_t>(k)].transpose() * c;
       for (int part = 0; part < rows_per_facet(); ++part, ++row) {
         Eigen::Matrix<double, 6, 1> w_eff;
         if (part == 0) {
@@ -124,8 +135,8 @@ Eigen::VectorXd ParkKimNlp::constraints(const Eigen::VectorXd& x) {
   return g;
 }
 
-bool ParkKimNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
-                              IndexStyleEnum& index_style) {
+bool ParkKimNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
+                              Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) {
   n = 4 * n_;
   m = constraint_count();
   const int facet_rows = 2 * static_cast<int>(subsets_.size()) * rows_per_facet();
@@ -135,8 +146,8 @@ bool ParkKimNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nn
   return true;
 }
 
-bool ParkKimNlp::get_bounds_info(Ipopt::Index, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m,
-                                 Ipopt::Number* g_l, Ipopt::Number* g_u) {
+bool ParkKimNlp::get_bounds_info(Ipopt::Index, Ipopt::Number* x_l, Ipopt::Number* x_u,
+                                 Ipopt::Index m, Ipopt::Number* g_l, Ipopt::Number* g_u) {
   for (int i = 0; i < 3 * n_; ++i) {
     x_l[i] = -1.0;
     x_u[i] = 1.0;
@@ -167,7 +178,8 @@ bool ParkKimNlp::eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::
   return true;
 }
 
-bool ParkKimNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Number* g) {
+bool ParkKimNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index,
+                        Ipopt::Number* g) {
   evaluate(x);
   const int facet_rows = static_cast<int>(g_.size());
   for (int r = 0; r < facet_rows; ++r) g[r] = g_(r);
@@ -208,7 +220,8 @@ bool ParkKimNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::I
     for (int a = 0; a < 3; ++a) values[e++] = 2.0 * x[3 * i + a];
   for (int k = 0; k < 6; ++k) {
     for (int i = 0; i < n_; ++i)
-      for (int a = 0; a < 3; ++a) values[e++] = x[3 * n_ + i] * geometry_.M[static_cast<std::size_t>(i)](k, a);
+      for (int a = 0; a < 3; ++a)
+        values[e++] = x[3 * n_ + i] * geometry_.M[static_cast<std::size_t>(i)](k, a);
     for (int i = 0; i < n_; ++i) values[e++] = F_(k, i);
   }
   return true;

@@ -36,10 +36,13 @@ struct alignas(Slot) RestartTable::Shared {
 };
 
 RestartTable::RestartTable(int restarts)
-    : restarts_(restarts), bytes_(sizeof(Shared) + sizeof(Slot) * static_cast<std::size_t>(restarts > 0 ? restarts : 0)) {
+    : restarts_(restarts),
+      bytes_(sizeof(Shared) +
+             sizeof(Slot) * static_cast<std::size_t>(restarts > 0 ? restarts : 0)) {
   if (restarts < 0) throw std::invalid_argument("RestartTable: negative restart count");
   void* memory = mmap(nullptr, bytes_, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
-  if (memory == MAP_FAILED) throw std::system_error(errno, std::generic_category(), "RestartTable: mmap");
+  if (memory == MAP_FAILED)
+    throw std::system_error(errno, std::generic_category(), "RestartTable: mmap");
   shared_ = new (memory) Shared();
   for (int k = 0; k < restarts; ++k) new (slot(k)) Slot();
 }
@@ -47,7 +50,8 @@ RestartTable::RestartTable(int restarts)
 RestartTable::~RestartTable() { munmap(shared_, bytes_); }
 
 void* RestartTable::slot(int restart) const {
-  return reinterpret_cast<char*>(shared_) + sizeof(Shared) + sizeof(Slot) * static_cast<std::size_t>(restart);
+  return reinterpret_cast<char*>(shared_) + sizeof(Shared) +
+         sizeof(Slot) * static_cast<std::size_t>(restart);
 }
 
 int RestartTable::claim() {
@@ -56,8 +60,10 @@ int RestartTable::claim() {
 }
 
 void RestartTable::publish(int restart, const RestartRun& run) {
-  if (restart < 0 || restart >= restarts_) throw std::out_of_range("RestartTable::publish: no such restart");
-  if (run.solution.size() > kSolutionValues) throw std::length_error("RestartTable::publish: solution too long");
+  if (restart < 0 || restart >= restarts_)
+    throw std::out_of_range("RestartTable::publish: no such restart");
+  if (run.solution.size() > kSolutionValues)
+    throw std::length_error("RestartTable::publish: solution too long");
   Slot& s = *static_cast<Slot*>(slot(restart));
   s.status = run.status;
   s.converged = run.converged;
@@ -69,7 +75,8 @@ void RestartTable::publish(int restart, const RestartRun& run) {
 }
 
 std::optional<RestartRun> RestartTable::published(int restart) const {
-  if (restart < 0 || restart >= restarts_) throw std::out_of_range("RestartTable::published: no such restart");
+  if (restart < 0 || restart >= restarts_)
+    throw std::out_of_range("RestartTable::published: no such restart");
   const Slot& s = *static_cast<const Slot*>(slot(restart));
   if (s.ready.load(std::memory_order_acquire) == 0) return std::nullopt;
   RestartRun run;

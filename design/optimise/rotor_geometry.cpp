@@ -26,12 +26,14 @@ Eigen::MatrixXd allocation_from(const RotorGeometry& geometry, const Eigen::Vect
   const int n = geometry.rotor_count();
   if (v.size() != 3 * n) throw std::invalid_argument("allocation_from: need 3 n direction entries");
   Eigen::MatrixXd F(6, n);
-  for (int i = 0; i < n; ++i) F.col(i) = geometry.M[static_cast<std::size_t>(i)] * v.segment<3>(3 * i);
+  for (int i = 0; i < n; ++i)
+    F.col(i) = geometry.M[static_cast<std::size_t>(i)] * v.segment<3>(3 * i);
   return F;
 }
 
 Design with_directions(const Design& base, const Eigen::VectorXd& v) {
-  if (v.size() != 3 * base.rotor_count()) throw std::invalid_argument("with_directions: need 3 n direction entries");
+  if (v.size() != 3 * base.rotor_count())
+    throw std::invalid_argument("with_directions: need 3 n direction entries");
   Design design = base;
   for (int i = 0; i < base.rotor_count(); ++i)
     design.rotors[static_cast<std::size_t>(i)].direction_B = v.segment<3>(3 * i).normalized();

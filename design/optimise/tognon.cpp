@@ -57,12 +57,14 @@ double since(std::chrono::steady_clock::time_point start) {
 // The epigraph problem (TognonEigenNlp) from `run`'s solution. Its final point and its best
 // near-feasible point, each landed exactly on the constraints by Gauss-Newton, replace the
 // solution when they have a lower cond(F) (the iterates need not descend monotonically).
-void improve_by_epigraph(const Design& base, const RotorGeometry& geometry, const TognonSettings& settings,
-                         const IpoptSettings& ipopt, RestartRun& run) {
+void improve_by_epigraph(const Design& base, const RotorGeometry& geometry,
+                         const TognonSettings& settings, const IpoptSettings& ipopt,
+                         RestartRun& run) {
   const int n = base.rotor_count();
   Ipopt::SmartPtr<TognonEigenNlp> epigraph = new TognonEigenNlp(geometry, run.solution);
   const IpoptOutcome outcome = run_ipopt(epigraph, ipopt);
-  for (const Eigen::VectorXd& w : {Eigen::VectorXd(epigraph->solution().head(std::min<Eigen::Index>(3 * n, epigraph->solution().size()))),
+  for (const Eigen::VectorXd& w : {Eigen::VectorXd(epigraph->solution().head(
+                                       std::min<Eigen::Index>(3 * n, epigraph->solution().size()))),
                                    epigraph->best()}) {
     if (w.size() != 3 * n || !w.allFinite()) continue;
     const Eigen::VectorXd landed = polish(base, w, settings.balance_tolerance);
@@ -77,7 +79,8 @@ void improve_by_epigraph(const Design& base, const RotorGeometry& geometry, cons
 
 // Restart k: a short Ipopt run on cond(F) itself (TognonNlp) from tognon_start, its best point
 // landed on the constraints, then a short epigraph run from there.
-RestartRun run_restart(const Design& base, const RotorGeometry& geometry, const TognonSettings& settings, int k,
+RestartRun run_restart(const Design& base, const RotorGeometry& geometry,
+                       const TognonSettings& settings, int k,
                        std::chrono::steady_clock::time_point start) {
   const int n = base.rotor_count();
   const Eigen::VectorXd v0 = tognon_start(base, settings, k);
@@ -99,13 +102,15 @@ std::string tognon_refusal(const Design& base) {
   if (base.rotor_count() < 7) {
     std::ostringstream why;
     why << "Tognon & Franchi's omniplus design needs n >= 7 rotors (Corollary 2: rank(F) = 6 and a "
-        << "positive null vector b > 0 need n >= 7); this etero-vectoring part has n = " << base.rotor_count();
+        << "positive null vector b > 0 need n >= 7); this etero-vectoring part has n = "
+        << base.rotor_count();
     return why.str();
   }
   return {};
 }
 
-Eigen::VectorXd newton_raphson_projection(const Design& base, const Eigen::VectorXd& v, int iterations) {
+Eigen::VectorXd newton_raphson_projection(const Design& base, const Eigen::VectorXd& v,
+                                          int iterations) {
   const RotorGeometry geometry = rotor_geometry(base);
   const Eigen::MatrixXd A = balance_matrix(geometry);
   const Eigen::MatrixXd pinv = A.completeOrthogonalDecomposition().pseudoInverse();
@@ -120,7 +125,8 @@ Eigen::VectorXd newton_raphson_projection(const Design& base, const Eigen::Vecto
 
 Eigen::VectorXd tognon_hover_thrust(const Design& design, bool& feasible) {
   const Eigen::MatrixXd F = allocation_matrix(design);
-  const Eigen::VectorXd u_star = F.completeOrthogonalDecomposition().pseudoInverse() * design.hover_wrench_B();
+  const Eigen::VectorXd u_star =
+      F.completeOrthogonalDecomposition().pseudoInverse() * design.hover_wrench_B();
   const Eigen::VectorXd lo = design.thrust_min_N(), hi = design.thrust_max_N();
   const double lambda = (lo - u_star).maxCoeff();
   const Eigen::VectorXd u = u_star + Eigen::VectorXd::Constant(u_star.size(), lambda);
@@ -130,7 +136,8 @@ Eigen::VectorXd tognon_hover_thrust(const Design& design, bool& feasible) {
 
 Eigen::VectorXd tognon_start(const Design& base, const TognonSettings& settings, int restart) {
   std::mt19937_64 rng(settings.seed * 1000003ULL + static_cast<std::uint64_t>(restart));
-  return newton_raphson_projection(base, random_directions(base.rotor_count(), rng), settings.newton_iterations);
+  return newton_raphson_projection(base, random_directions(base.rotor_count(), rng),
+                                   settings.newton_iterations);
 }
 
 TognonResult optimise_tognon(const Design& base, const TognonSettings& settings) {
@@ -141,23 +148,27 @@ TognonResult optimise_tognon(const Design& base, const TognonSettings& settings)
   if (!best.message.empty()) return result;
   const RotorGeometry geometry = rotor_geometry(base);
   const int n = base.rotor_count();
-  std::vector<RestartRun> runs = map_restarts(settings.restarts, settings.workers, [&](int k, auto clock) {
-    return run_restart(base, geometry, settings, k, clock);
-  });
+  std::vector<RestartRun> runs = map_restarts(
+      settings.restarts, settings.workers,
+      [&](int k, auto clock) { return run_restart(base, geometry, settings, k, clock); });
   // The polish: the best `polish_count` restarts (ties: lower index) run the epigraph problem again, longer.
   std::vector<int> order(static_cast<std::size_t>(settings.restarts));
   for (int k = 0; k < settings.restarts; ++k) order[static_cast<std::size_t>(k)] = k;
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return runs[static_cast<std::size_t>(a)].objective < runs[static_cast<std::size_t>(b)].objective;
+    return runs[static_cast<std::size_t>(a)].objective <
+           runs[static_cast<std::size_t>(b)].objective;
   });
   order.resize(static_cast<std::size_t>(std::min(settings.polish_count, settings.restarts)));
-  const std::vector<RestartRun> polished = map_restarts(static_cast<int>(order.size()), settings.workers, [&](int j, auto) {
-    RestartRun run = runs[static_cast<std::size_t>(order[static_cast<std::size_t>(j)])];
-    if (run.converged) improve_by_epigraph(base, geometry, settings, settings.polish_ipopt, run);
-    run.finished_s = since(start);
-    return run;
-  });
-  for (std::size_t j = 0; j < order.size(); ++j) runs[static_cast<std::size_t>(order[j])] = polished[j];
+  const std::vector<RestartRun> polished =
+      map_restarts(static_cast<int>(order.size()), settings.workers, [&](int j, auto) {
+        RestartRun run = runs[static_cast<std::size_t>(order[static_cast<std::size_t>(j)])];
+        if (run.converged)
+          improve_by_epigraph(base, geometry, settings, settings.polish_ipopt, run);
+        run.finished_s = since(start);
+        return run;
+      });
+  for (std::size_t j = 0; j < order.size(); ++j)
+    runs[static_cast<std::size_t>(order[j])] = polished[j];
   for (int k = 0; k < settings.restarts; ++k) {
     const RestartRun& run = runs[static_cast<std::size_t>(k)];
     RestartRecord record = restart_record(k, run);
@@ -167,7 +178,8 @@ TognonResult optimise_tognon(const Design& base, const TognonSettings& settings)
       const OmniplusReport omni = check_omniplus(F);
       const double balance = (F * Eigen::VectorXd::Ones(n)).norm();
       record.objective = condition_number(F);
-      record.verified = omni.omniplus && balance <= settings.balance_tolerance && matrix_rank(F) == 6;
+      record.verified =
+          omni.omniplus && balance <= settings.balance_tolerance && matrix_rank(F) == 6;
       if (!record.verified) {
         std::ostringstream why;
         why << "rejected: rank " << matrix_rank(F) << ", |F 1| = " << balance << ", omniplus "

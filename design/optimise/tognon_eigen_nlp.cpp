@@ -11,7 +11,8 @@ namespace {
 
 Eigen::VectorXd epigraph_start(const RotorGeometry& geometry, const Eigen::VectorXd& v) {
   const Eigen::MatrixXd F = allocation_from(geometry, v);
-  const Eigen::VectorXd lambda = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(F * F.transpose()).eigenvalues();
+  const Eigen::VectorXd lambda =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(F * F.transpose()).eigenvalues();
   Eigen::VectorXd x(v.size() + 2);
   x << v, lambda(5) * (1.0 + 1e-6), lambda(0) * (1.0 - 1e-6);
   return x;
@@ -20,13 +21,15 @@ Eigen::VectorXd epigraph_start(const RotorGeometry& geometry, const Eigen::Vecto
 }  // namespace
 
 TognonEigenNlp::TognonEigenNlp(RotorGeometry geometry, const Eigen::VectorXd& directions)
-    : StartedNlp(epigraph_start(geometry, directions)), n_(geometry.rotor_count()), geometry_(std::move(geometry)) {
-  if (directions.size() != 3 * n_) throw std::invalid_argument("Tognon epigraph problem: start must hold 3 n values");
+    : StartedNlp(epigraph_start(geometry, directions)),
+      n_(geometry.rotor_count()),
+      geometry_(std::move(geometry)) {
+  if (directions.size() != 3 * n_)
+    throw std::invalid_argument("Tognon epigraph problem: start must hold 3 n values");
 }
 
-
-bool TognonEigenNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
-                                  IndexStyleEnum& index_style) {
+bool TognonEigenNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
+                                  Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) {
   n = 3 * n_ + 2;
   m = n_ + 6 + 12;
   nnz_jac_g = 3 * n_ + 6 * 3 * n_ + 12 * (3 * n_ + 1);
@@ -35,8 +38,8 @@ bool TognonEigenNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index
   return true;
 }
 
-bool TognonEigenNlp::get_bounds_info(Ipopt::Index, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index,
-                                     Ipopt::Number* g_l, Ipopt::Number* g_u) {
+bool TognonEigenNlp::get_bounds_info(Ipopt::Index, Ipopt::Number* x_l, Ipopt::Number* x_u,
+                                     Ipopt::Index, Ipopt::Number* g_l, Ipopt::Number* g_u) {
   for (int i = 0; i < 3 * n_; ++i) {
     x_l[i] = -1.0;
     x_u[i] = 1.0;
@@ -59,20 +62,24 @@ bool TognonEigenNlp::eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::N
   return std::isfinite(obj_value);
 }
 
-bool TognonEigenNlp::eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number* grad_f) {
+bool TognonEigenNlp::eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool,
+                                 Ipopt::Number* grad_f) {
   for (int i = 0; i < 3 * n_; ++i) grad_f[i] = 0.0;
   grad_f[3 * n_] = 1.0 / x[3 * n_];
   grad_f[3 * n_ + 1] = -1.0 / x[3 * n_ + 1];
   return true;
 }
 
-bool TognonEigenNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Number* g) {
+bool TognonEigenNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index,
+                            Ipopt::Number* g) {
   const Eigen::Map<const Eigen::VectorXd> v(x, 3 * n_);
   const Eigen::MatrixXd F = allocation_from(geometry_, v);
   for (int i = 0; i < n_; ++i) g[i] = v.segment<3>(3 * i).squaredNorm();
   const Eigen::VectorXd balance = F.rowwise().sum();
   for (int k = 0; k < 6; ++k) g[n_ + k] = balance(k);
-  const Eigen::VectorXd lambda = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(F * F.transpose(), Eigen::EigenvaluesOnly).eigenvalues();
+  const Eigen::VectorXd lambda =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(F * F.transpose(), Eigen::EigenvaluesOnly)
+          .eigenvalues();
   for (int k = 0; k < 6; ++k) {
     g[n_ + 6 + k] = x[3 * n_] - lambda(k);
     g[n_ + 12 + k] = lambda(k) - x[3 * n_ + 1];
@@ -87,8 +94,9 @@ bool TognonEigenNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::I
   return true;
 }
 
-bool TognonEigenNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Index,
-                                Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) {
+bool TognonEigenNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index,
+                                Ipopt::Index, Ipopt::Index* iRow, Ipopt::Index* jCol,
+                                Ipopt::Number* values) {
   int e = 0;
   if (values == nullptr) {
     for (int i = 0; i < n_; ++i)
@@ -124,7 +132,8 @@ bool TognonEigenNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipop
     const Eigen::VectorXd q = eig.eigenvectors().col(k);
     const Eigen::VectorXd Ftq = F.transpose() * q;
     for (int i = 0; i < n_; ++i) {
-      const Eigen::Vector3d d = 2.0 * Ftq(i) * (geometry_.M[static_cast<std::size_t>(i)].transpose() * q);
+      const Eigen::Vector3d d =
+          2.0 * Ftq(i) * (geometry_.M[static_cast<std::size_t>(i)].transpose() * q);
       for (int a = 0; a < 3; ++a) values[e++] = sign * d(a);
     }
     values[e++] = r < 6 ? 1.0 : -1.0;

@@ -8,13 +8,16 @@
 namespace aerowrench::optimise {
 
 TognonNlp::TognonNlp(RotorGeometry geometry, Eigen::VectorXd start, int stall_iterations)
-    : StartedNlp(std::move(start)), n_(geometry.rotor_count()), geometry_(std::move(geometry)),
+    : StartedNlp(std::move(start)),
+      n_(geometry.rotor_count()),
+      geometry_(std::move(geometry)),
       stall_iterations_(stall_iterations) {
-  if (start_point().size() != 3 * n_) throw std::invalid_argument("Tognon problem: start must hold 3 n values");
+  if (start_point().size() != 3 * n_)
+    throw std::invalid_argument("Tognon problem: start must hold 3 n values");
 }
 
-bool TognonNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
-                             IndexStyleEnum& index_style) {
+bool TognonNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
+                             Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) {
   n = 3 * n_;
   m = n_ + 6;
   nnz_jac_g = 3 * n_ + 6 * 3 * n_;
@@ -23,8 +26,8 @@ bool TognonNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz
   return true;
 }
 
-bool TognonNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index, Ipopt::Number* g_l,
-                                Ipopt::Number* g_u) {
+bool TognonNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u,
+                                Ipopt::Index, Ipopt::Number* g_l, Ipopt::Number* g_u) {
   for (int i = 0; i < n; ++i) {
     x_l[i] = -1.0;
     x_u[i] = 1.0;
@@ -41,9 +44,11 @@ bool TognonNlp::eval_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Numb
   obj_value = s(0) / s(5);
   const Eigen::Map<const Eigen::VectorXd> v(x, n);
   double violation = F.rowwise().sum().cwiseAbs().maxCoeff();
-  for (int i = 0; i < n_; ++i) violation = std::max(violation, std::abs(v.segment<3>(3 * i).squaredNorm() - 1.0));
+  for (int i = 0; i < n_; ++i)
+    violation = std::max(violation, std::abs(v.segment<3>(3 * i).squaredNorm() - 1.0));
   if (violation < 1e-5 && (best_.size() == 0 || obj_value < best_objective_)) {
-    if (best_.size() == 0 || obj_value < best_objective_ * (1.0 - 1e-6)) best_iteration_ = iteration_;
+    if (best_.size() == 0 || obj_value < best_objective_ * (1.0 - 1e-6))
+      best_iteration_ = iteration_;
     best_ = v;
     best_objective_ = obj_value;
   }
@@ -66,7 +71,8 @@ bool TognonNlp::eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt:
   return true;
 }
 
-bool TognonNlp::eval_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Number* g) {
+bool TognonNlp::eval_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Index,
+                       Ipopt::Number* g) {
   const Eigen::Map<const Eigen::VectorXd> v(x, n);
   const Eigen::MatrixXd F = allocation_from(geometry_, v);
   for (int i = 0; i < n_; ++i) g[i] = v.segment<3>(3 * i).squaredNorm();
@@ -75,8 +81,8 @@ bool TognonNlp::eval_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Inde
   return true;
 }
 
-bool TognonNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Index, Ipopt::Index* iRow,
-                           Ipopt::Index* jCol, Ipopt::Number* values) {
+bool TognonNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Index,
+                           Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) {
   int e = 0;
   for (int i = 0; i < n_; ++i)
     for (int a = 0; a < 3; ++a, ++e) {
@@ -100,10 +106,10 @@ bool TognonNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::In
   return true;
 }
 
-bool TognonNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number, Ipopt::Number,
-                                      Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
-                                      Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
-                                      Ipopt::IpoptCalculatedQuantities*) {
+bool TognonNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number,
+                                      Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                                      Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Index,
+                                      const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
   iteration_ = iter;
   return best_.size() == 0 || iter - best_iteration_ <= stall_iterations_;
 }

@@ -18,7 +18,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 ClpLp margin_lp(const Eigen::MatrixXd& F, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
   const Eigen::Index n = F.cols();
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(6 + 2 * n, n + 1);
-  Eigen::VectorXd row_lo = Eigen::VectorXd::Zero(6 + 2 * n), row_hi = Eigen::VectorXd::Zero(6 + 2 * n);
+  Eigen::VectorXd row_lo = Eigen::VectorXd::Zero(6 + 2 * n),
+                  row_hi = Eigen::VectorXd::Zero(6 + 2 * n);
   A.topLeftCorner(6, n) = F;
   for (Eigen::Index i = 0; i < n; ++i) {
     A(6 + i, i) = 1.0;
@@ -32,13 +33,15 @@ ClpLp margin_lp(const Eigen::MatrixXd& F, const Eigen::VectorXd& lo, const Eigen
   }
   Eigen::VectorXd cost = Eigen::VectorXd::Zero(n + 1);
   cost(n) = -1.0;
-  const Eigen::VectorXd col_lo = Eigen::VectorXd::Constant(n + 1, -kInf), col_hi = Eigen::VectorXd::Constant(n + 1, kInf);
+  const Eigen::VectorXd col_lo = Eigen::VectorXd::Constant(n + 1, -kInf),
+                        col_hi = Eigen::VectorXd::Constant(n + 1, kInf);
   return ClpLp(A, row_lo, row_hi, cost, col_lo, col_hi);
 }
 
 }  // namespace
 
-ThrustMarginLp::ThrustMarginLp(const Eigen::MatrixXd& F, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi)
+ThrustMarginLp::ThrustMarginLp(const Eigen::MatrixXd& F, const Eigen::VectorXd& lo,
+                               const Eigen::VectorXd& hi)
     : lp_(margin_lp(F, lo, hi)), rotors_(F.cols()) {}
 
 double ThrustMarginLp::margin(const Eigen::Matrix<double, 6, 1>& w) {
@@ -52,7 +55,8 @@ double thrust_margin(const Eigen::MatrixXd& F, const Eigen::VectorXd& lo, const 
   return ThrustMarginLp(F, lo, hi).margin(w);
 }
 
-VerificationReport verify_design(const Design& design, const RequiredWrenchSet& rw, const VerificationOptions& options) {
+VerificationReport verify_design(const Design& design, const RequiredWrenchSet& rw,
+                                 const VerificationOptions& options) {
   VerificationReport report;
   const Eigen::MatrixXd F = allocation_matrix(design);
   report.rank = matrix_rank(F);
@@ -75,12 +79,15 @@ VerificationReport verify_design(const Design& design, const RequiredWrenchSet& 
   report.containment_margin_N = containment_margin(aw, rw);
   std::ostringstream why;
   if (aw.dependent_subsets > 0)
-    why << "exact containment check impossible: " << aw.dependent_subsets << " column subsets are linearly dependent";
+    why << "exact containment check impossible: " << aw.dependent_subsets
+        << " column subsets are linearly dependent";
   else if (!(report.containment_margin_N >= -options.margin_tolerance_N))
-    why << "RW_total is not inside AW: exact containment margin " << report.containment_margin_N << " N";
+    why << "RW_total is not inside AW: exact containment margin " << report.containment_margin_N
+        << " N";
   else if (report.failed_points > 0)
-    why << report.failed_points << " of " << report.points << " required wrenches are outside AW (LP thrust margin "
-        << report.min_thrust_margin_N << " N)";
+    why << report.failed_points << " of " << report.points
+        << " required wrenches are outside AW (LP thrust margin " << report.min_thrust_margin_N
+        << " N)";
   report.reason = why.str();
   report.passed = report.reason.empty();
   return report;

@@ -1,8 +1,8 @@
 // Reading and writing the design file (ARCHITECTURE.md "The design file").
 #include "aerowrench/design/design.hpp"
 
-#include "aerowrench/design/output_file.hpp"
 #include "aerowrench/design/json_text.hpp"
+#include "aerowrench/design/output_file.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -44,7 +44,8 @@ Eigen::Vector3d vector3(const json& value, const std::string& source, const std:
 Eigen::Matrix3d matrix3(const json& value, const std::string& source, const std::string& key) {
   if (!value.is_array() || value.size() != 3) fail(source, key, "must be a 3x3 array of numbers");
   Eigen::Matrix3d m;
-  for (int r = 0; r < 3; ++r) m.row(r) = vector3(value[r], source, key + "[" + std::to_string(r) + "]");
+  for (int r = 0; r < 3; ++r)
+    m.row(r) = vector3(value[r], source, key + "[" + std::to_string(r) + "]");
   return m;
 }
 
@@ -59,23 +60,28 @@ std::string unknown_keys(const json& object, const std::set<std::string>& known)
 Rotor parse_rotor(const json& value, const std::string& source, const std::string& path) {
   if (!value.is_object()) fail(source, path, "must be an object");
   Rotor rotor;
-  rotor.position_B_m = vector3(require(value, "position", source, path + "."), source, path + ".position");
+  rotor.position_B_m =
+      vector3(require(value, "position", source, path + "."), source, path + ".position");
   const Eigen::Vector3d direction =
       vector3(require(value, "direction", source, path + "."), source, path + ".direction");
   if (!(direction.norm() > 1e-12)) fail(source, path + ".direction", "has zero length");
   // Printed directions are normalised; a vector already unit to rounding is kept bit for bit.
   const double length = direction.norm();
-  rotor.direction_B = std::abs(length - 1.0) <= 1e-14 ? direction : Eigen::Vector3d(direction / length);
+  rotor.direction_B =
+      std::abs(length - 1.0) <= 1e-14 ? direction : Eigen::Vector3d(direction / length);
   const json& spin = require(value, "spin", source, path + ".");
   if (!spin.is_number_integer()) fail(source, path + ".spin", "must be the integer -1 or +1");
   rotor.spin = spin.get<int>();
-  rotor.drag_ratio_m = number(require(value, "drag_ratio", source, path + "."), source, path + ".drag_ratio");
-  rotor.thrust_min_N = number(require(value, "thrust_min", source, path + "."), source, path + ".thrust_min");
-  rotor.thrust_max_N = number(require(value, "thrust_max", source, path + "."), source, path + ".thrust_max");
-  rotor.thrust_coefficient = number(require(value, "thrust_coefficient", source, path + "."), source,
-                                    path + ".thrust_coefficient");
-  rotor.extra_json = unknown_keys(value, {"position", "direction", "spin", "drag_ratio", "thrust_min",
-                                          "thrust_max", "thrust_coefficient"});
+  rotor.drag_ratio_m =
+      number(require(value, "drag_ratio", source, path + "."), source, path + ".drag_ratio");
+  rotor.thrust_min_N =
+      number(require(value, "thrust_min", source, path + "."), source, path + ".thrust_min");
+  rotor.thrust_max_N =
+      number(require(value, "thrust_max", source, path + "."), source, path + ".thrust_max");
+  rotor.thrust_coefficient = number(require(value, "thrust_coefficient", source, path + "."),
+                                    source, path + ".thrust_coefficient");
+  rotor.extra_json = unknown_keys(value, {"position", "direction", "spin", "drag_ratio",
+                                          "thrust_min", "thrust_max", "thrust_coefficient"});
   return rotor;
 }
 
@@ -124,8 +130,9 @@ Design parse_design(const std::string& json_text, const std::string& source) {
   const json& rotors = require(root, "rotors", source, "");
   if (!rotors.is_array()) fail(source, "rotors", "must be an array");
   if (rotors.empty() || rotors.size() > static_cast<size_t>(kMaxRotors))
-    fail(source, "rotors", "has " + std::to_string(rotors.size()) + " rotors, expected 1.." +
-                               std::to_string(kMaxRotors));
+    fail(source, "rotors",
+         "has " + std::to_string(rotors.size()) + " rotors, expected 1.." +
+             std::to_string(kMaxRotors));
   for (size_t i = 0; i < rotors.size(); ++i)
     design.rotors.push_back(parse_rotor(rotors[i], source, "rotors[" + std::to_string(i) + "]"));
 
@@ -179,7 +186,8 @@ std::string design_to_json(const Design& design) {
   root["rotors"] = rotors;
   if (design.hover_thrust_N.size() > 0) {
     json hover = json::array();
-    for (Eigen::Index i = 0; i < design.hover_thrust_N.size(); ++i) hover.push_back(design.hover_thrust_N[i]);
+    for (Eigen::Index i = 0; i < design.hover_thrust_N.size(); ++i)
+      hover.push_back(design.hover_thrust_N[i]);
     root["hover_thrust"] = hover;
   }
   root["provenance"] = object_or_empty(design.provenance_json);
@@ -189,7 +197,8 @@ std::string design_to_json(const Design& design) {
   return root.dump(2) + "\n";
 }
 
-void write_design(const Design& design, const std::string& path, const std::vector<std::string>& inputs) {
+void write_design(const Design& design, const std::string& path,
+                  const std::vector<std::string>& inputs) {
   validate_design(design, path);
   write_output_file(path, design_to_json(design), inputs);
 }

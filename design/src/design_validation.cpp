@@ -36,7 +36,8 @@ void validate_design(const Design& design, const std::string& source) {
 
   const int n = design.rotor_count();
   if (n < 1 || n > kMaxRotors)
-    fail(source, "rotors", "has " + std::to_string(n) + " rotors, expected 1.." + std::to_string(kMaxRotors));
+    fail(source, "rotors",
+         "has " + std::to_string(n) + " rotors, expected 1.." + std::to_string(kMaxRotors));
   for (int i = 0; i < n; ++i) {
     const Rotor& r = design.rotors[i];
     const std::string key = "rotors[" + std::to_string(i) + "]";
@@ -51,18 +52,23 @@ void validate_design(const Design& design, const std::string& source) {
     require_finite(r.thrust_min_N, source, key + ".thrust_min");
     require_finite(r.thrust_max_N, source, key + ".thrust_max");
     if (!(r.thrust_min_N >= 0.0)) fail(source, key + ".thrust_min", "must not be negative");
-    if (!(r.thrust_min_N < r.thrust_max_N)) fail(source, key + ".thrust_min", "must be below thrust_max");
+    if (!(r.thrust_min_N < r.thrust_max_N))
+      fail(source, key + ".thrust_min", "must be below thrust_max");
     require_finite(r.thrust_coefficient, source, key + ".thrust_coefficient");
-    if (!(r.thrust_coefficient > 0.0)) fail(source, key + ".thrust_coefficient", "must be positive");
+    if (!(r.thrust_coefficient > 0.0))
+      fail(source, key + ".thrust_coefficient", "must be positive");
   }
   if (design.hover_thrust_N.size() != 0) {
-    if (design.hover_thrust_N.size() != n) fail(source, "hover_thrust", "must have one entry per rotor");
+    if (design.hover_thrust_N.size() != n)
+      fail(source, "hover_thrust", "must have one entry per rotor");
     if (!design.hover_thrust_N.allFinite()) fail(source, "hover_thrust", "must be finite");
     for (int i = 0; i < n; ++i) {
       const Rotor& r = design.rotors[i];
       const double slack = 1e-9 * r.thrust_max_N;
-      if (design.hover_thrust_N[i] < r.thrust_min_N - slack || design.hover_thrust_N[i] > r.thrust_max_N + slack)
-        fail(source, "hover_thrust[" + std::to_string(i) + "]", "lies outside [thrust_min, thrust_max]");
+      if (design.hover_thrust_N[i] < r.thrust_min_N - slack ||
+          design.hover_thrust_N[i] > r.thrust_max_N + slack)
+        fail(source, "hover_thrust[" + std::to_string(i) + "]",
+             "lies outside [thrust_min, thrust_max]");
     }
   }
 }

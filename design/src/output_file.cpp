@@ -14,7 +14,9 @@ namespace aerowrench {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& path, const std::string& why) { throw OutputError(path + ": " + why); }
+[[noreturn]] void fail(const std::string& path, const std::string& why) {
+  throw OutputError(path + ": " + why);
+}
 
 std::string errno_text(int error) { return std::strerror(error); }
 
@@ -31,7 +33,9 @@ std::string resolved_target(const std::string& path) {
   struct stat link {};
   if (lstat(path.c_str(), &link) != 0 || !S_ISLNK(link.st_mode)) return path;
   char* real = realpath(path.c_str(), nullptr);
-  if (real == nullptr) fail(path, "a symlink whose target cannot be resolved (" + errno_text(errno) + "); refusing to write");
+  if (real == nullptr)
+    fail(path, "a symlink whose target cannot be resolved (" + errno_text(errno) +
+                   "); refusing to write");
   const std::string target = real;
   std::free(real);
   return target;
@@ -57,10 +61,13 @@ void check_output_path(const std::string& path, const std::vector<std::string>& 
   if (stat(path.c_str(), &target) != 0) {
     if (errno != ENOENT) fail(path, "cannot be examined: " + errno_text(errno));
     struct stat link {};
-    if (lstat(path.c_str(), &link) == 0) fail(path, "a dangling symlink; refusing to write through it");
+    if (lstat(path.c_str(), &link) == 0)
+      fail(path, "a dangling symlink; refusing to write through it");
     return;
   }
-  if (!S_ISREG(target.st_mode)) fail(path, std::string("is ") + kind_of(target.st_mode) + ", not a regular file; refusing to write it");
+  if (!S_ISREG(target.st_mode))
+    fail(path, std::string("is ") + kind_of(target.st_mode) +
+                   ", not a regular file; refusing to write it");
   for (const std::string& input : inputs) {
     struct stat in {};
     if (stat(input.c_str(), &in) == 0 && in.st_dev == target.st_dev && in.st_ino == target.st_ino)
@@ -68,7 +75,8 @@ void check_output_path(const std::string& path, const std::vector<std::string>& 
   }
 }
 
-void write_output_file(const std::string& path, const std::string& text, const std::vector<std::string>& inputs) {
+void write_output_file(const std::string& path, const std::string& text,
+                       const std::vector<std::string>& inputs) {
   check_output_path(path, inputs);
   const std::string target = resolved_target(path);
   std::string temporary = target + ".XXXXXX";

@@ -25,14 +25,18 @@ Eigen::VectorXd simplex_origin_feasible(const Eigen::MatrixXd& A, const Eigen::V
   for (int iteration = 0; iteration < 10000; ++iteration) {
     Eigen::Index entering = -1;
     for (Eigen::Index j = 0; j < nv + m; ++j)
-      if (T(m, j) < -eps) { entering = j; break; }
+      if (T(m, j) < -eps) {
+        entering = j;
+        break;
+      }
     if (entering < 0) break;
     Eigen::Index leaving = -1;
     double best = 0.0;
     for (Eigen::Index i = 0; i < m; ++i) {
       if (T(i, entering) <= eps) continue;
       const double ratio = T(i, nv + m) / T(i, entering);
-      if (leaving < 0 || ratio < best - eps || (std::abs(ratio - best) <= eps && basis[i] < basis[leaving])) {
+      if (leaving < 0 || ratio < best - eps ||
+          (std::abs(ratio - best) <= eps && basis[i] < basis[leaving])) {
         leaving = i;
         best = ratio;
       }

@@ -10,15 +10,18 @@
 
 namespace aerowrench {
 
-BoxLpResult solve_box_lp(const Eigen::MatrixXd& M, const Eigen::VectorXd& w, const Eigen::VectorXd& g,
-                         const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, double feasibility_tolerance) {
+BoxLpResult solve_box_lp(const Eigen::MatrixXd& M, const Eigen::VectorXd& w,
+                         const Eigen::VectorXd& g, const Eigen::VectorXd& lo,
+                         const Eigen::VectorXd& hi, double feasibility_tolerance) {
   const int m = static_cast<int>(M.rows()), n = static_cast<int>(M.cols());
-  if (m < 1 || n < m || n > 12) throw std::invalid_argument("solve_box_lp: need 1 <= rows <= columns <= 12");
+  if (m < 1 || n < m || n > 12)
+    throw std::invalid_argument("solve_box_lp: need 1 <= rows <= columns <= 12");
   if (w.size() != m || g.size() != n || lo.size() != n || hi.size() != n)
     throw std::invalid_argument("solve_box_lp: size mismatch");
   if (!M.allFinite() || !w.allFinite() || !g.allFinite() || !lo.allFinite() || !hi.allFinite())
     throw std::invalid_argument("solve_box_lp: non-finite input");
-  if ((lo.array() > hi.array()).any()) throw std::invalid_argument("solve_box_lp: lower bound above upper bound");
+  if ((lo.array() > hi.array()).any())
+    throw std::invalid_argument("solve_box_lp: lower bound above upper bound");
 
   // rank(M) = r < m: M u = w is U_r^T M u = U_r^T w when w is in range(M), else infeasible.
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeThinU);
@@ -27,7 +30,8 @@ BoxLpResult solve_box_lp(const Eigen::MatrixXd& M, const Eigen::VectorXd& w, con
   if (rank < m) {
     const Eigen::MatrixXd U = svd.matrixU().leftCols(rank);
     if ((w - U * (U.transpose() * w)).norm() > 1e-9 * std::max(1.0, w.norm())) return BoxLpResult{};
-    if (rank > 0) return solve_box_lp(U.transpose() * M, U.transpose() * w, g, lo, hi, feasibility_tolerance);
+    if (rank > 0)
+      return solve_box_lp(U.transpose() * M, U.transpose() * w, g, lo, hi, feasibility_tolerance);
     BoxLpResult any;  // M = 0, w = 0: each u_i at its cheaper bound
     any.feasible = true;
     any.u = (g.array() >= 0.0).select(lo, hi);
@@ -45,8 +49,10 @@ BoxLpResult solve_box_lp(const Eigen::MatrixXd& M, const Eigen::VectorXd& w, con
   while (true) {
     nonbasic.clear();
     for (int i = 0, b = 0; i < n; ++i) {
-      if (b < m && basis[b] == i) ++b;
-      else nonbasic.push_back(i);
+      if (b < m && basis[b] == i)
+        ++b;
+      else
+        nonbasic.push_back(i);
     }
     for (int r = 0; r < m; ++r) MB.col(r) = M.col(basis[r]);
     Eigen::PartialPivLU<Eigen::MatrixXd> lu(MB);

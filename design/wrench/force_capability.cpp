@@ -14,7 +14,8 @@ namespace aerowrench {
 namespace {
 
 Eigen::Vector3d unit(const Eigen::Vector3d& e, const char* who) {
-  if (!e.allFinite() || !(e.norm() > 0.0)) throw std::invalid_argument(std::string(who) + ": direction must be non-zero and finite");
+  if (!e.allFinite() || !(e.norm() > 0.0))
+    throw std::invalid_argument(std::string(who) + ": direction must be non-zero and finite");
   return e.normalized();
 }
 
@@ -25,7 +26,8 @@ ForceEfficiency force_efficiency(const Design& design, const Eigen::Vector3d& f_
   const Eigen::MatrixXd F = allocation_matrix(design);
   Wrench w = Wrench::Zero();
   w.head<3>() = f_d_N;
-  const BoxLpResult lp = solve_box_lp(F, w, Eigen::VectorXd::Ones(F.cols()), design.thrust_min_N(), design.thrust_max_N());
+  const BoxLpResult lp = solve_box_lp(F, w, Eigen::VectorXd::Ones(F.cols()), design.thrust_min_N(),
+                                      design.thrust_max_N());
   ForceEfficiency result;
   if (!lp.feasible || !(lp.cost > 0.0)) return result;
   result.feasible = true;
@@ -44,7 +46,8 @@ double force_extent(const Design& design, const Eigen::Vector3d& e) {
   return extent;
 }
 
-std::optional<double> max_force_along(const Design& design, const Eigen::Vector3d& e, bool zero_torque) {
+std::optional<double> max_force_along(const Design& design, const Eigen::Vector3d& e,
+                                      bool zero_torque) {
   const Eigen::Vector3d n = unit(e, "max_force_along");
   const Eigen::MatrixXd F = allocation_matrix(design);
   const Eigen::MatrixXd M = zero_torque ? F : Eigen::MatrixXd(F.topRows(3));
@@ -55,9 +58,12 @@ std::optional<double> max_force_along(const Design& design, const Eigen::Vector3
   const double tol = 1e-12;
   for (Eigen::Index j = 0; j < set.C.rows(); ++j) {
     const double a = set.C.row(j).dot(ray);
-    if (a > tol) upper = std::min(upper, set.d(j) / a);
-    else if (a < -tol) lower = std::max(lower, set.d(j) / a);
-    else if (set.d(j) < -1e-9) return std::nullopt;
+    if (a > tol)
+      upper = std::min(upper, set.d(j) / a);
+    else if (a < -tol)
+      lower = std::max(lower, set.d(j) / a);
+    else if (set.d(j) < -1e-9)
+      return std::nullopt;
   }
   if (set.C.rows() == 0 || lower > upper + 1e-9 || !std::isfinite(upper)) return std::nullopt;
   return upper;

@@ -18,12 +18,18 @@ namespace {
 void check_inputs(const Eigen::MatrixXd& M, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
                   double epsilon) {
   const Eigen::Index m = M.rows(), n = M.cols();
-  if (m < 2 || m > 6) throw std::invalid_argument("hyperplane_shifting: M needs 2..6 rows, has " + std::to_string(m));
-  if (n < m || n > 12) throw std::invalid_argument("hyperplane_shifting: M needs rows..12 columns, has " + std::to_string(n));
-  if (lo.size() != n || hi.size() != n) throw std::invalid_argument("hyperplane_shifting: bounds must have one entry per column");
-  if (!M.allFinite() || !lo.allFinite() || !hi.allFinite() || !std::isfinite(epsilon) || epsilon < 0.0)
+  if (m < 2 || m > 6)
+    throw std::invalid_argument("hyperplane_shifting: M needs 2..6 rows, has " + std::to_string(m));
+  if (n < m || n > 12)
+    throw std::invalid_argument("hyperplane_shifting: M needs rows..12 columns, has " +
+                                std::to_string(n));
+  if (lo.size() != n || hi.size() != n)
+    throw std::invalid_argument("hyperplane_shifting: bounds must have one entry per column");
+  if (!M.allFinite() || !lo.allFinite() || !hi.allFinite() || !std::isfinite(epsilon) ||
+      epsilon < 0.0)
     throw std::invalid_argument("hyperplane_shifting: non-finite input or negative epsilon");
-  if ((lo.array() > hi.array()).any()) throw std::invalid_argument("hyperplane_shifting: lower bound above upper bound");
+  if ((lo.array() > hi.array()).any())
+    throw std::invalid_argument("hyperplane_shifting: lower bound above upper bound");
 }
 
 // Advances `index` (sorted, size k, values < n) to the next k-subset; false after the last.
@@ -37,16 +43,19 @@ bool next_subset(std::vector<int>& index, int n) {
   return true;
 }
 
-double facet_offset(const Eigen::VectorXd& p, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, double epsilon) {
+double facet_offset(const Eigen::VectorXd& p, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
+                    double epsilon) {
   double d = 0.0;
-  for (Eigen::Index i = 0; i < p.size(); ++i) d += lo(i) * p(i) + smooth_max0((hi(i) - lo(i)) * p(i), epsilon);
+  for (Eigen::Index i = 0; i < p.size(); ++i)
+    d += lo(i) * p(i) + smooth_max0((hi(i) - lo(i)) * p(i), epsilon);
   return d;
 }
 
 }  // namespace
 
-HyperplaneSet hyperplane_shifting(const Eigen::MatrixXd& M, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
-                                  double epsilon, double dependence_tolerance) {
+HyperplaneSet hyperplane_shifting(const Eigen::MatrixXd& M, const Eigen::VectorXd& lo,
+                                  const Eigen::VectorXd& hi, double epsilon,
+                                  double dependence_tolerance) {
   check_inputs(M, lo, hi, epsilon);
   const int m = static_cast<int>(M.rows()), n = static_cast<int>(M.cols()), k = m - 1;
   std::vector<Eigen::VectorXd> normals;
@@ -87,7 +96,8 @@ HyperplaneSet hyperplane_shifting(const Eigen::MatrixXd& M, const Eigen::VectorX
 }
 
 bool contains(const HyperplaneSet& set, const Eigen::VectorXd& w, double tolerance) {
-  if (w.size() != set.C.cols()) throw std::invalid_argument("contains: wrench size does not match the facet normals");
+  if (w.size() != set.C.cols())
+    throw std::invalid_argument("contains: wrench size does not match the facet normals");
   return set.rank == set.C.cols() && ((set.C * w - set.d).array() <= tolerance).all();
 }
 

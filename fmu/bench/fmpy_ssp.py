@@ -13,6 +13,7 @@ labels the outputs after the step [t_i, t_i+1] with t_i).
 gauss_seidel_loop(): a plain Python loop over fmpy's FMU2Slave in the master's Gauss-Seidel
 order (SSD component order), exchanging only the connected values and recording nothing.
 """
+
 import contextlib
 import os
 import tempfile
@@ -87,7 +88,10 @@ def _bridged_simulate_ssp():
                 target.value = fmpy_ssp.get_value(source.parent, source.name)
 
     fmpy_ssp.set_value, fmpy_ssp.get_connections, fmpy_ssp.instantiate_fmu = (
-        set_value, get_connections, instantiate_fmu)
+        set_value,
+        get_connections,
+        instantiate_fmu,
+    )
     try:
         yield
     finally:
@@ -97,8 +101,9 @@ def _bridged_simulate_ssp():
 def simulate(ssp, stop_time, step_size):
     """simulate_ssp on `ssp` with its bindings; a numpy record array (see the module docstring)."""
     with _bridged_simulate_ssp():
-        return fmpy_ssp.simulate_ssp(str(ssp), stop_time=stop_time, step_size=step_size,
-                                     parameter_set=parameter_set(ssp))
+        return fmpy_ssp.simulate_ssp(
+            str(ssp), stop_time=stop_time, step_size=step_size, parameter_set=parameter_set(ssp)
+        )
 
 
 class _Component:
@@ -106,8 +111,12 @@ class _Component:
         self.name = name
         self.model = read_model_description(fmu_file, validate=False)
         self.variables = {v.name: v for v in self.model.modelVariables}
-        self.fmu = FMU2Slave(guid=self.model.guid, unzipDirectory=extract(fmu_file, unzipdir=folder),
-                             modelIdentifier=self.model.coSimulation.modelIdentifier, instanceName=name)
+        self.fmu = FMU2Slave(
+            guid=self.model.guid,
+            unzipDirectory=extract(fmu_file, unzipdir=folder),
+            modelIdentifier=self.model.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
 
     def vr(self, name):
         return self.variables[name].valueReference
@@ -120,8 +129,10 @@ def gauss_seidel_loop(ssp, stop_time, step_size):
     values = bindings(ssp)
     with tempfile.TemporaryDirectory(prefix="aerowrench-fmpy-") as tmp:
         extract(str(ssp), unzipdir=os.path.join(tmp, "ssp"))
-        components = [_Component(e.name, os.path.join(tmp, "ssp", e.source), os.path.join(tmp, e.name))
-                      for e in ssd.system.elements]
+        components = [
+            _Component(e.name, os.path.join(tmp, "ssp", e.source), os.path.join(tmp, e.name))
+            for e in ssd.system.elements
+        ]
         index = {c.name: i for i, c in enumerate(components)}
         # Per target component: the connected (source component, source vrs, target vrs), Reals only.
         links = {c.name: {} for c in components}
@@ -135,7 +146,9 @@ def gauss_seidel_loop(ssp, stop_time, step_size):
 
         def send(target):
             for source_name, (source_vrs, target_vrs) in links[target.name].items():
-                target.fmu.setReal(target_vrs, components[index[source_name]].fmu.getReal(source_vrs))
+                target.fmu.setReal(
+                    target_vrs, components[index[source_name]].fmu.getReal(source_vrs)
+                )
 
         for c in components:
             c.fmu.instantiate()
@@ -160,7 +173,11 @@ def gauss_seidel_loop(ssp, stop_time, step_size):
         for target in components:
             for source_name, (source_vrs, _) in links[target.name].items():
                 source = components[index[source_name]]
-                names = {v.valueReference: v.name for v in source.model.modelVariables if v.type == "Real"}
+                names = {
+                    v.valueReference: v.name
+                    for v in source.model.modelVariables
+                    if v.type == "Real"
+                }
                 for vr, value in zip(source_vrs, source.fmu.getReal(source_vrs)):
                     final[f"{source.name}.{names[vr]}"] = value
         for c in components:

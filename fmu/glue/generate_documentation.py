@@ -6,6 +6,7 @@ usage: generate_documentation.py MODEL_DESCRIPTION.xml OUTPUT.html [NOTES.html]
 NOTES.html: an HTML fragment about this FMU (its resources, its parameters), placed before the
 generic part.
 """
+
 import html
 import sys
 import xml.etree.ElementTree as ET
@@ -18,10 +19,25 @@ def main(xml_path, out_path, notes_path=None):
     rows = []
     for sv in root.find("ModelVariables").findall("ScalarVariable"):
         kind = next(child for child in sv if child.tag in ("Real", "Integer", "Boolean", "String"))
-        rows.append("<tr>" + "".join(f"<td>{e(x or '')}</td>" for x in (
-            sv.get("name"), sv.get("valueReference"), sv.get("causality", "local"),
-            sv.get("variability", "continuous"), kind.tag, kind.get("unit"), kind.get("start"),
-            kind.get("min"), kind.get("max"), sv.get("description"))) + "</tr>")
+        rows.append(
+            "<tr>"
+            + "".join(
+                f"<td>{e(x or '')}</td>"
+                for x in (
+                    sv.get("name"),
+                    sv.get("valueReference"),
+                    sv.get("causality", "local"),
+                    sv.get("variability", "continuous"),
+                    kind.tag,
+                    kind.get("unit"),
+                    kind.get("start"),
+                    kind.get("min"),
+                    kind.get("max"),
+                    sv.get("description"),
+                )
+            )
+            + "</tr>"
+        )
     notes = ""
     if notes_path:
         with open(notes_path) as f:

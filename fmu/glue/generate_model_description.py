@@ -49,13 +49,17 @@ def complete(source_path):
     with open(source_path) as f:
         text = f.read()
     if "<!--" in text[text.find("<ModelVariables") :]:
-        sys.exit(f"generate_model_description.py: {source_path}: comments inside "
-                 "<ModelVariables> are generated; remove them")
+        sys.exit(
+            f"generate_model_description.py: {source_path}: comments inside "
+            "<ModelVariables> are generated; remove them"
+        )
     counter = iter(range(1, len(variables) + 1))
     text, count = SCALAR.subn(lambda m: f"{m.group(1)}<!-- {next(counter)} -->\n{m.group(0)}", text)
     if count != len(variables):
-        sys.exit(f"generate_model_description.py: {source_path}: {count} '<ScalarVariable' "
-                 f"openings at line starts, {len(variables)} variables")
+        sys.exit(
+            f"generate_model_description.py: {source_path}: {count} '<ScalarVariable' "
+            f"openings at line starts, {len(variables)} variables"
+        )
     end = text.rindex("</fmiModelDescription>")
     indent = re.search(r"^([ \t]*)</ModelVariables>", text, re.MULTILINE).group(1)
     return text[:end] + model_structure(variables, indent) + text[end:]

@@ -14,6 +14,7 @@ The enumerators it writes (VarType::Real, Causality::Output, Initial::Exact, ...
 FMI vocabulary of fmu/fmi2/include/aerowrench/fmi2/variable.hpp: the XML word with its first
 letter capitalised, so that a word the standard does not define fails to compile.
 """
+
 import re
 import sys
 import xml.etree.ElementTree as ET
@@ -83,10 +84,20 @@ def read_variables(root, source):
         kind = kinds[0]
         causality = sv.get("causality", "local")
         variability = sv.get("variability", "continuous")
-        v = dict(index=index, name=name, vr=int(sv.get("valueReference")), type=kind.tag,
-                 causality=causality, variability=variability, initial=sv.get("initial"),
-                 start=kind.get("start"), unit=kind.get("unit"),
-                 min=kind.get("min"), max=kind.get("max"), description=sv.get("description"))
+        v = dict(
+            index=index,
+            name=name,
+            vr=int(sv.get("valueReference")),
+            type=kind.tag,
+            causality=causality,
+            variability=variability,
+            initial=sv.get("initial"),
+            start=kind.get("start"),
+            unit=kind.get("unit"),
+            min=kind.get("min"),
+            max=kind.get("max"),
+            description=sv.get("description"),
+        )
         if not v["description"]:
             fail(f"{source}: variable '{name}' has no description")
         if v["type"] == "Real" and not v["unit"]:
@@ -123,7 +134,7 @@ def check_names(variables, source):
             fail(f"{source}: '{base}' is used both as a scalar and as an array")
         if None not in ks and sorted(ks) != list(range(1, len(ks) + 1)):
             fail(f"{source}: array '{base}' must have elements [1..{len(ks)}] without gaps")
-        if len({v['type'] for v in members}) != 1:
+        if len({v["type"] for v in members}) != 1:
             fail(f"{source}: array '{base}' mixes types")
     return arrays
 
@@ -156,8 +167,12 @@ def generate(xml_path, out_path):
 
     lines = [
         f"// Generated from {xml_path.split('/')[-1]} by fmu/glue/generate_variables.py. Do not edit.",
-        "#pragma once", "", '#include "aerowrench/fmu/variable_table.hpp"', "",
-        f"namespace aerowrench::fmu::{model_id} {{", "",
+        "#pragma once",
+        "",
+        '#include "aerowrench/fmu/variable_table.hpp"',
+        "",
+        f"namespace aerowrench::fmu::{model_id} {{",
+        "",
         "// Value references by variable name; arrays are 0-based views of name[1..N].",
         "namespace vr {",
     ]
@@ -166,7 +181,9 @@ def generate(xml_path, out_path):
             lines.append(f"inline constexpr fmi2ValueReference {base} = {members[0]['vr']};")
         else:
             refs = ", ".join(str(v["vr"]) for v in sorted(members, key=lambda v: v["k"]))
-            lines.append(f"inline constexpr fmi2ValueReference {base}[{len(members)}] = {{{refs}}};")
+            lines.append(
+                f"inline constexpr fmi2ValueReference {base}[{len(members)}] = {{{refs}}};"
+            )
     lines += ["}  // namespace vr", "", "inline constexpr VariableInfo kVariables[] = {"]
     for v in by_vr:
         start_string = c_string(v["start"] or "") if v["type"] == "String" else '""'
@@ -176,14 +193,20 @@ def generate(xml_path, out_path):
             f"Causality::{enumerator(v['causality'])}, "
             f"Variability::{enumerator(v['variability'])}, "
             f"Initial::{enumerator(v['initial'])}, {number}, {start_string}, "
-            f"{c_bound(v['min'], '-')}, {c_bound(v['max'], '')}}},")
+            f"{c_bound(v['min'], '-')}, {c_bound(v['max'], '')}}},"
+        )
     lines += ["};", "", "inline constexpr int kIndexOfVr[] = {"]
     for i in range(0, vr_count, 16):
-        lines.append("    " + ", ".join(str(x) for x in index_of_vr[i:i + 16]) + ",")
-    lines += ["};", "",
-              "inline constexpr ModelInfo kModelInfo = {",
-              f"    {c_string(model_id)}, {c_string(guid)}, kVariables, {len(by_vr)}, kIndexOfVr, {vr_count}}};",
-              "", f"}}  // namespace aerowrench::fmu::{model_id}", ""]
+        lines.append("    " + ", ".join(str(x) for x in index_of_vr[i : i + 16]) + ",")
+    lines += [
+        "};",
+        "",
+        "inline constexpr ModelInfo kModelInfo = {",
+        f"    {c_string(model_id)}, {c_string(guid)}, kVariables, {len(by_vr)}, kIndexOfVr, {vr_count}}};",
+        "",
+        f"}}  // namespace aerowrench::fmu::{model_id}",
+        "",
+    ]
     write_if_changed(out_path, "\n".join(lines))
 
 

@@ -7,6 +7,7 @@ of an FMU, the FMUs inside an SSP); everything else is deflated.
 usage: write_zip.py OUT.zip DIR [--store PREFIX]... ENTRY...
 An ENTRY is a file or a directory (taken with everything below it), relative to DIR.
 """
+
 import argparse
 import os
 import sys

@@ -2,8 +2,8 @@
 #include "aerowrench/design/design.hpp"
 #include "aerowrench/plant/plant.hpp"
 
-#include <Eigen/Dense>
 #include <benchmark/benchmark.h>
+#include <Eigen/Dense>
 #include <cstdint>
 
 namespace {
@@ -33,9 +33,9 @@ void run_steps(benchmark::State& state, aerowrench::Plant& plant) {
   }
   state.counters["steps_per_s"] = benchmark::Counter(
       static_cast<double>(state.iterations() * steps_per_call), benchmark::Counter::kIsRate);
-  state.counters["ns_per_step"] = benchmark::Counter(
-      static_cast<double>(state.iterations() * steps_per_call),
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_step"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * steps_per_call),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 aerowrench::RotorVector hover_plus_push(const aerowrench::Design& design, double push_N) {

@@ -34,7 +34,8 @@ inline void require_finite(const double& value, const std::string& name) {
 }
 
 // Points at the first entry that is not finite.
-inline void require_finite(const Eigen::Ref<const Eigen::VectorXd>& value, const std::string& name) {
+inline void require_finite(const Eigen::Ref<const Eigen::VectorXd>& value,
+                           const std::string& name) {
   for (Eigen::Index i = 0; i < value.size(); ++i) {
     if (!std::isfinite(value[i])) throw PlantError(name, " must be finite", value.data() + i);
   }

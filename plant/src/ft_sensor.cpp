@@ -12,16 +12,16 @@ FtSensor::FtSensor(const FtSensorParams& params, double physics_step_s)
   require_non_negative(params.filter_time_constant_s, "ft_sensor.filter_time_constant_s");
   require_positive(physics_step_s, "physics_step_s");
   gain_ = params.filter_time_constant_s == 0.0
-      ? 1.0
-      : -std::expm1(-physics_step_s / params.filter_time_constant_s);
+              ? 1.0
+              : -std::expm1(-physics_step_s / params.filter_time_constant_s);
 }
 
 void FtSensor::update(const Eigen::Vector3d& true_force_B_N,
                       const Eigen::Vector3d& true_torque_B_Nm, GaussianRandom& random,
                       double dt_s) {
   const double gain = dt_s == step_s_ || params_.filter_time_constant_s == 0.0
-      ? gain_
-      : -std::expm1(-dt_s / params_.filter_time_constant_s);
+                          ? gain_
+                          : -std::expm1(-dt_s / params_.filter_time_constant_s);
   Eigen::Vector3d force = true_force_B_N;
   Eigen::Vector3d torque = true_torque_B_Nm;
   for (int i = 0; i < 3; ++i) {

@@ -33,9 +33,9 @@ RigidBodyState MeasurementNoise::measure(const RigidBodyState& truth,
     Eigen::Vector3d delta_B = Eigen::Vector3d::Zero();
     add_noise(delta_B, params_.attitude_sigma_rad, random);
     const double angle = delta_B.norm();
-    const Eigen::Quaterniond dq = angle > 0.0
-        ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, delta_B / angle))
-        : Eigen::Quaterniond::Identity();
+    const Eigen::Quaterniond dq =
+        angle > 0.0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, delta_B / angle))
+                    : Eigen::Quaterniond::Identity();
     measured.q_WB = (truth.q_WB * dq).normalized();
   }
   add_noise(measured.omega_B, params_.angular_velocity_sigma_radps, random);

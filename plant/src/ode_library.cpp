@@ -2,8 +2,8 @@
 
 #include "aerowrench/plant/plant_params.hpp"
 
-#include <mutex>
 #include <ode/ode.h>
+#include <mutex>
 
 namespace aerowrench {
 namespace {

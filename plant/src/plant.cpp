@@ -5,11 +5,11 @@
 #include "checks.hpp"
 #include "ode_library.hpp"
 
+#include <ode/ode.h>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <optional>
-#include <ode/ode.h>
 #include <string>
 
 namespace aerowrench {
@@ -54,12 +54,12 @@ struct Plant::Impl {
 
   RotorVector command_N;
   DisturbanceParams disturbance;
-  std::int64_t step_index = 0;      // whole physics steps taken
-  double open_step_s = 0.0;         // time taken of the step under way, in [0, step_s)
+  std::int64_t step_index = 0;  // whole physics steps taken
+  double open_step_s = 0.0;     // time taken of the step under way, in [0, step_s)
   PlantStatus status = PlantStatus::ok;
   std::string error_message;
   Divergence divergence;
-  ToolWrench last_tool;             // the last physics step's contact, for the outputs
+  ToolWrench last_tool;  // the last physics step's contact, for the outputs
   bool last_in_contact = false;
   double last_penetration_m = 0.0;
   PlantOutputs outputs;
@@ -162,8 +162,7 @@ struct Plant::Impl {
     const Wrench w = allocation * applied_N;
     outputs.body_force_B_N = w.head<3>();
     outputs.body_torque_B_Nm = w.tail<3>();
-    outputs.tip_position_W_m =
-        outputs.truth.p_W + outputs.truth.q_WB * params.tool.tip_offset_B_m;
+    outputs.tip_position_W_m = outputs.truth.p_W + outputs.truth.q_WB * params.tool.tip_offset_B_m;
     outputs.in_contact = in_contact;
     outputs.penetration_m = penetration_m;
   }
@@ -193,8 +192,8 @@ struct Plant::Impl {
       fail("|v_W| = " + number_text(s.v_W.norm()) + " m/s >", &L::max_speed_mps,
            "limits.max_speed_mps");
     } else if (s.omega_B.norm() > limits.max_angular_speed_radps) {
-      fail("|omega| = " + number_text(s.omega_B.norm()) + " rad/s >",
-           &L::max_angular_speed_radps, "limits.max_angular_speed_radps");
+      fail("|omega| = " + number_text(s.omega_B.norm()) + " rad/s >", &L::max_angular_speed_radps,
+           "limits.max_angular_speed_radps");
     } else if (contact_force_N > limits.max_contact_force_N) {
       fail("contact explosion: contact force " + number_text(contact_force_N) + " N >",
            &L::max_contact_force_N, "limits.max_contact_force_N");
@@ -219,8 +218,8 @@ struct Plant::Impl {
     }
     dContactGeom contact_geom{};
     const int contacts = (tip_geom != nullptr && wall_geom != nullptr)
-        ? dCollide(tip_geom, wall_geom, 1, &contact_geom, sizeof(dContactGeom))
-        : 0;
+                             ? dCollide(tip_geom, wall_geom, 1, &contact_geom, sizeof(dContactGeom))
+                             : 0;
     RigidBodyState before;
     if (contacts > 0) {
       before = true_state();

@@ -18,7 +18,8 @@ void validate_plant_params(const Design& design, const PlantParams& params) {
   require_finite(initial.omega_B, "initial.omega_B");
   require_finite(initial.q_WB.coeffs(), "initial.q_WB");
   if (!(initial.q_WB.norm() > 1e-9)) {
-    throw PlantError("initial.q_WB", " must be a non-zero quaternion", initial.q_WB.coeffs().data(), 4);
+    throw PlantError("initial.q_WB", " must be a non-zero quaternion", initial.q_WB.coeffs().data(),
+                     4);
   }
   require_finite(initial.thrust_N, "initial.thrust_N");
   check_rotor_timing(params.physics_step_s, params.motor_time_constant_s, params.motor_delay_s);
@@ -51,11 +52,10 @@ void validate_plant_params(const Design& design, const PlantParams& params) {
           initial.p_W + initial.q_WB.normalized() * params.tool.tip_offset_B_m;
       const double gap_m = wall.signed_distance_m(tip_W) - params.tool.tip_radius_m;
       if (gap_m < 0.0) {
-        throw PlantError("tool.tip_offset_B_m",
-                         ": the tool tip starts inside the wall (penetration " +
-                             number_text(-gap_m) + " m)",
-                         params.tool.tip_offset_B_m.data(), 3, &params.wall.distance_m,
-                         "wall.distance_m");
+        throw PlantError(
+            "tool.tip_offset_B_m",
+            ": the tool tip starts inside the wall (penetration " + number_text(-gap_m) + " m)",
+            params.tool.tip_offset_B_m.data(), 3, &params.wall.distance_m, "wall.distance_m");
       }
     }
   }

@@ -13,8 +13,10 @@ void check_rotor_timing(const double& physics_step_s, const double& time_constan
   require_non_negative(time_constant_s, "motor_time_constant_s");
   require_non_negative(delay_s, "motor_delay_s");
   if (delay_s > RotorDynamics::kMaxMotorDelay_s) {
-    throw PlantError("motor_delay_s", " = " + number_text(delay_s) + " exceeds " +
-                     number_text(RotorDynamics::kMaxMotorDelay_s) + " s", &delay_s);
+    throw PlantError("motor_delay_s",
+                     " = " + number_text(delay_s) + " exceeds " +
+                         number_text(RotorDynamics::kMaxMotorDelay_s) + " s",
+                     &delay_s);
   }
 }
 

@@ -14,7 +14,8 @@ ContactSoftness contact_softness(double stiffness_Npm, double damping_Nspm, doub
 Wall::Wall(const WallParams& params, const Eigen::Vector3d& initial_p_W) {
   const double norm = params.normal_W.norm();
   if (!(std::isfinite(norm) && norm > 1e-9)) {
-    throw PlantError("wall.normal_W", " must be a finite non-zero vector", params.normal_W.data(), 3);
+    throw PlantError("wall.normal_W", " must be a finite non-zero vector", params.normal_W.data(),
+                     3);
   }
   if (!std::isfinite(params.distance_m)) {
     throw PlantError("wall.distance_m", " must be finite", &params.distance_m);

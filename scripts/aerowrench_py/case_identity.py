@@ -5,6 +5,7 @@ executable, the master's full argument list (every --set, --delay, seed, start/s
 metric settings and the metric definitions' version. Two cases with the same identity give the
 same record; a change to any of these gives another identity, so the case is run again.
 """
+
 import hashlib
 import json
 
@@ -31,6 +32,13 @@ def canonical_json(value):
 def case_identity(case, inputs, master_sha256):
     """`case`: the case specification a worker runs (see case_runner); `inputs`: {role: sha256}
     of the system and design bytes."""
-    return sha256_bytes(canonical_json({
-        "case": case, "inputs": inputs, "master": master_sha256, "metrics_version": metrics.VERSION,
-    }).encode())
+    return sha256_bytes(
+        canonical_json(
+            {
+                "case": case,
+                "inputs": inputs,
+                "master": master_sha256,
+                "metrics_version": metrics.VERSION,
+            }
+        ).encode()
+    )

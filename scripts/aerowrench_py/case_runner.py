@@ -9,6 +9,7 @@ case diverged). Everything else failed to run and is never stored: an interrupte
 2, e.g. a misspelt parameter name), a failure before the first step (exit 1 from
 instantiation or initialisation).
 """
+
 import json
 import os
 import re
@@ -57,8 +58,14 @@ def _launch(command, token):
             return None
         # The master dies with this process (also after SIGKILL) instead of running on.
         prefix = ["setpriv", "--pdeathsig", "TERM", "--"] if shutil.which("setpriv") else []
-        p = subprocess.Popen(prefix + command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
-                             stdin=subprocess.DEVNULL, text=True, errors="replace")
+        p = subprocess.Popen(
+            prefix + command,
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.PIPE,
+            stdin=subprocess.DEVNULL,
+            text=True,
+            errors="replace",
+        )
         _running.setdefault(token, set()).add(p)
     return p
 
@@ -107,11 +114,23 @@ def stage(blobs, folder):
 
 def runner_failure(case, error):
     """The unfinished record of a case whose runner itself failed (not the master)."""
-    return {"case": case["case"], "failure": "the runner failed", "message": f"{type(error).__name__}: {error}"}
+    return {
+        "case": case["case"],
+        "failure": "the runner failed",
+        "message": f"{type(error).__name__}: {error}",
+    }
 
 
 def master_command(cosim, system_path, design_path, case, csv_path):
-    command = [cosim, system_path, "-o", csv_path, "--no-progress", "--output", ",".join(case["columns"])]
+    command = [
+        cosim,
+        system_path,
+        "-o",
+        csv_path,
+        "--no-progress",
+        "--output",
+        ",".join(case["columns"]),
+    ]
     for component in case["design_components"]:
         command += ["--set", f"{component}.design={design_path}"]
     return command + case["master_arguments"]
@@ -119,15 +138,25 @@ def master_command(cosim, system_path, design_path, case, csv_path):
 
 def measure(case, cols, design, returncode, message):
     """The record of a finished run from its CSV columns."""
-    record = {"case": case["case"], "x": case["x"], "y": case["y"], "seed": case["seed"],
-              "exit_code": returncode, "message": message}
+    record = {
+        "case": case["case"],
+        "x": case["x"],
+        "y": case["y"],
+        "seed": case["seed"],
+        "exit_code": returncode,
+        "message": message,
+    }
     if len(cols["time"]) > 1:
         tracking = metrics.tracking_metrics(cols)
         record.update(metrics.public(tracking))
         record.update(metrics.rotor_metrics(cols, design))
         if case.get("contact_window"):
-            record.update(metrics.contact_metrics(cols, case["contact_window"], case.get("contact_target_N")))
-        record["class"], record["last_good_time_s"] = metrics.classify(returncode == 0, case["stop"], cols, tracking)
+            record.update(
+                metrics.contact_metrics(cols, case["contact_window"], case.get("contact_target_N"))
+            )
+        record["class"], record["last_good_time_s"] = metrics.classify(
+            returncode == 0, case["stop"], cols, tracking
+        )
     else:
         record["class"], record["last_good_time_s"] = "diverged", None
     return record
@@ -142,11 +171,19 @@ def run_case(case, cosim, system_path, design_path, work_dir, token):
     try:
         p = _launch(master_command(cosim, system_path, design_path, case, csv_path), token)
         if p is None:
-            return False, {"case": case["case"], "failure": "not started (the sweep was stopped)", "message": ""}
+            return False, {
+                "case": case["case"],
+                "failure": "not started (the sweep was stopped)",
+                "message": "",
+            }
         code, err = _finish(p, token)
         step_error = _STEP_ERROR.search(err) if code == 1 else None
         if code != 0 and not step_error:
-            return False, {"case": case["case"], "failure": failure_reason(code), "message": master_message(err)}
+            return False, {
+                "case": case["case"],
+                "failure": failure_reason(code),
+                "message": master_message(err),
+            }
         cols = metrics.load_csv(csv_path)
         with open(design_path) as f:
             design = json.load(f)

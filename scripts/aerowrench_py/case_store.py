@@ -1,6 +1,7 @@
 """A sweep's folder: one runner at a time (a lock), one sweep specification (study.json), and
 one file per finished case (cases/<case>.json, with its identity), every file written
 atomically so that a runner killed at any moment leaves only whole files behind."""
+
 import errno
 import fcntl
 import json
@@ -45,7 +46,9 @@ def write_atomically(path, data):
 def replace_atomically(path, write):
     """Calls write(temporary path) (same folder and suffix as `path`), then renames it to `path`."""
     path = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix="." + path.stem + ".", suffix=".tmp" + path.suffix)
+    fd, tmp = tempfile.mkstemp(
+        dir=path.parent, prefix="." + path.stem + ".", suffix=".tmp" + path.suffix
+    )
     os.close(fd)
     try:
         write(tmp)
@@ -84,20 +87,29 @@ class CaseStore:
                 try:
                     old = json.loads(saved.read_text())
                 except ValueError as e:
-                    raise SweepError(f"{saved}: unreadable ({e}); remove the folder or choose another --out")
+                    raise SweepError(
+                        f"{saved}: unreadable ({e}); remove the folder or choose another --out"
+                    )
                 differ = _differences(specification(old), specification(study))
                 if old.get(FORMAT_KEY) == FORMAT and differ:
-                    raise SweepError(f"{self.folder} holds the cases of another sweep specification (it differs in: "
-                                     f"{', '.join(differ)}); give this sweep its own folder with --out")
+                    raise SweepError(
+                        f"{self.folder} holds the cases of another sweep specification (it differs in: "
+                        f"{', '.join(differ)}); give this sweep its own folder with --out"
+                    )
             elif any(p.name != ".lock" for p in self.folder.iterdir()):
-                raise SweepError(f"{self.folder} is not empty and holds no sweep (no study.json); "
-                                 "give the sweep an empty or new folder with --out")
+                raise SweepError(
+                    f"{self.folder} is not empty and holds no sweep (no study.json); "
+                    "give the sweep an empty or new folder with --out"
+                )
             self.cases.mkdir(exist_ok=True)
             for tmp in list(self.folder.glob(".*.tmp*")) + list(self.cases.glob(".*.tmp*")):
                 tmp.unlink()
             shutil.rmtree(self.work, ignore_errors=True)
             self.work.mkdir()
-            write_atomically(saved, json.dumps(dict(study, **{FORMAT_KEY: FORMAT}), indent=1, sort_keys=True) + "\n")
+            write_atomically(
+                saved,
+                json.dumps(dict(study, **{FORMAT_KEY: FORMAT}), indent=1, sort_keys=True) + "\n",
+            )
         except OSError as e:
             raise SweepError(f"{self.folder}: {e.strerror or e}") from None
 
@@ -112,8 +124,10 @@ class CaseStore:
             holder = self._lock_file.read().strip() or "?"
             self._lock_file.close()
             self._lock_file = None
-            raise SweepError(f"{self.folder}: another sweep runs on this folder (pid {holder}); "
-                             "wait for it or choose another --out") from None
+            raise SweepError(
+                f"{self.folder}: another sweep runs on this folder (pid {holder}); "
+                "wait for it or choose another --out"
+            ) from None
         self._lock_file.truncate(0)
         self._lock_file.write(f"{os.getpid()}\n")
         self._lock_file.flush()
@@ -137,8 +151,10 @@ class CaseStore:
         csv_text = record.pop("_csv", None)
         if csv_text is not None:
             write_atomically(self.cases / f"{record['case']}.csv", csv_text)
-        write_atomically(self.cases / f"{record['case']}.json",
-                         json.dumps(dict(record, identity=identity), sort_keys=True, indent=1))
+        write_atomically(
+            self.cases / f"{record['case']}.json",
+            json.dumps(dict(record, identity=identity), sort_keys=True, indent=1),
+        )
 
     def remove_outputs(self, names):
         """Removes derived files (metrics.csv, figures) that describe other inputs."""

@@ -11,12 +11,15 @@ Names are the swept variables (x, y). Every intermediate value is a finite doubl
 a division by zero or a non-finite result is an error naming the expression. Expressions are at
 most MAX_LENGTH characters and MAX_DEPTH nested levels, so parsing is linear and bounded.
 """
+
 import math
 import re
 
 MAX_LENGTH = 200
 MAX_DEPTH = 20
-_TOKEN = re.compile(r"\s*(?:(\d+\.?\d*(?:[eE][+-]?\d+)?|\.\d+(?:[eE][+-]?\d+)?)|([A-Za-z_]\w*)|(\*\*|[-+*/()]))")
+_TOKEN = re.compile(
+    r"\s*(?:(\d+\.?\d*(?:[eE][+-]?\d+)?|\.\d+(?:[eE][+-]?\d+)?)|([A-Za-z_]\w*)|(\*\*|[-+*/()]))"
+)
 
 
 class ExpressionError(ValueError):
@@ -96,7 +99,9 @@ class _Parser:
             try:
                 return _finite(math.pow(base, exponent))
             except (OverflowError, ValueError):
-                raise ExpressionError(f"{base!r} ** {exponent!r} is not a finite real number") from None
+                raise ExpressionError(
+                    f"{base!r} ** {exponent!r} is not a finite real number"
+                ) from None
         return base
 
     def atom(self):
@@ -105,7 +110,9 @@ class _Parser:
             return value
         if kind == "name":
             if value not in self.variables or self.variables[value] is None:
-                raise ExpressionError(f"unknown name '{value}' (use {', '.join(sorted(self.variables))})")
+                raise ExpressionError(
+                    f"unknown name '{value}' (use {', '.join(sorted(self.variables))})"
+                )
             return float(self.variables[value])
         if (kind, value) == ("op", "("):
             inner = self.nested(self.expr)

@@ -1,4 +1,5 @@
 """The default backend: a pool of threads on this machine, each running one master at a time."""
+
 import concurrent.futures
 
 from . import case_runner

@@ -1,6 +1,7 @@
 """A Dask scheduler and workers as separate processes on 127.0.0.1 (`dask scheduler`, `dask
 worker`), for the tests and the bench: free ports, loopback only, no dashboard, each worker a
 single process with one thread; stop() ends exactly the processes it started."""
+
 import os
 import signal
 import socket
@@ -35,8 +36,17 @@ class LoopbackCluster:
         self.log_dir = log_dir
         self.address = f"tcp://127.0.0.1:{free_port()}"
         self.workers = []
-        self.scheduler = self._start(["scheduler", "--host", "127.0.0.1", "--port", self.address.rsplit(":", 1)[1],
-                                      "--no-dashboard"], "scheduler")
+        self.scheduler = self._start(
+            [
+                "scheduler",
+                "--host",
+                "127.0.0.1",
+                "--port",
+                self.address.rsplit(":", 1)[1],
+                "--no-dashboard",
+            ],
+            "scheduler",
+        )
         try:
             self.workers = [self.start_worker(i) for i in range(workers)]
             self._wait_for(workers, timeout_s)
@@ -45,19 +55,42 @@ class LoopbackCluster:
             raise
 
     def _start(self, args, name, extra_env=None):
-        log = open(os.path.join(self.log_dir, f"{name}.log"), "w") if self.log_dir else subprocess.DEVNULL
-        return subprocess.Popen([sys.executable, "-m", "dask"] + args, env=dict(self.env, **(extra_env or {})),
-                                stdin=subprocess.DEVNULL,
-                                stdout=log, stderr=subprocess.STDOUT)
+        log = (
+            open(os.path.join(self.log_dir, f"{name}.log"), "w")
+            if self.log_dir
+            else subprocess.DEVNULL
+        )
+        return subprocess.Popen(
+            [sys.executable, "-m", "dask"] + args,
+            env=dict(self.env, **(extra_env or {})),
+            stdin=subprocess.DEVNULL,
+            stdout=log,
+            stderr=subprocess.STDOUT,
+        )
 
     def start_worker(self, index):
-        return self._start([
-            "worker", self.address, "--host", "127.0.0.1", "--no-nanny", "--nthreads", "1",
-            "--no-dashboard", "--name", f"w{index}", "--death-timeout", "30"], f"worker{index}",
-            self.worker_env.get(index))
+        return self._start(
+            [
+                "worker",
+                self.address,
+                "--host",
+                "127.0.0.1",
+                "--no-nanny",
+                "--nthreads",
+                "1",
+                "--no-dashboard",
+                "--name",
+                f"w{index}",
+                "--death-timeout",
+                "30",
+            ],
+            f"worker{index}",
+            self.worker_env.get(index),
+        )
 
     def _wait_for(self, count, timeout_s):
         from distributed import Client
+
         with Client(self.address, timeout=f"{timeout_s}s") as client:
             client.wait_for_workers(count, timeout=timeout_s)
 

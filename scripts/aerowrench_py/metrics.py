@@ -14,6 +14,7 @@ Classification:
               over the last eighth is at least 0.7 of the peak over the eighth before it;
   stable      otherwise.
 """
+
 import math
 
 import numpy as np
@@ -51,11 +52,14 @@ def rotation_matrices(q):
     """q: (N, 4) quaternions w, x, y, z (normalised here) -> (N, 3, 3) R_WB."""
     q = q / np.linalg.norm(q, axis=1, keepdims=True)
     w, x, y, z = q.T
-    return np.stack([
-        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], axis=1),
-        np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], axis=1),
-        np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], axis=1),
-    ], axis=1)
+    return np.stack(
+        [
+            np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], axis=1),
+            np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], axis=1),
+            np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], axis=1),
+        ],
+        axis=1,
+    )
 
 
 def attitude_error(R_d, R):
@@ -87,14 +91,17 @@ def tracking_metrics(cols, plant="plant", controller="controller"):
     R_d = rotation_matrices(vector(cols, f"{controller}.ref_q_WB", 4))
     e_p_norm = np.linalg.norm(p_d - p, axis=1)
     e_R_norm = np.linalg.norm(attitude_error(R_d, R), axis=1)
-    ep_mean, ep_std = time_mean_std(t, e_p_norm ** 2)
-    eR_mean, eR_std = time_mean_std(t, e_R_norm ** 2)
+    ep_mean, ep_std = time_mean_std(t, e_p_norm**2)
+    eR_mean, eR_std = time_mean_std(t, e_R_norm**2)
     return {
-        "e_p_mean_m2": ep_mean, "e_p_std_m2": ep_std,
-        "e_R_mean": eR_mean, "e_R_std": eR_std,
+        "e_p_mean_m2": ep_mean,
+        "e_p_std_m2": ep_std,
+        "e_R_mean": eR_mean,
+        "e_R_std": eR_std,
         "max_position_error_m": float(e_p_norm.max()),
         "max_attitude_error": float(e_R_norm.max()),
-        "_e_p_norm": e_p_norm, "_e_R_norm": e_R_norm,
+        "_e_p_norm": e_p_norm,
+        "_e_R_norm": e_R_norm,
     }
 
 
@@ -103,8 +110,12 @@ def rotor_metrics(cols, design, plant="plant", controller="controller"):
     thrust = vector(cols, f"{plant}.thrust", n)
     c_f = np.array([r["thrust_coefficient"] for r in design["rotors"]])
     speed_hz = np.sqrt(np.maximum(thrust, 0.0) / c_f) / (2 * math.pi)
-    out = {"peak_thrust_N": float(thrust.max()), "min_thrust_N": float(thrust.min()),
-           "peak_rotor_speed_Hz": float(speed_hz.max()), "min_rotor_speed_Hz": float(speed_hz.min())}
+    out = {
+        "peak_thrust_N": float(thrust.max()),
+        "min_thrust_N": float(thrust.min()),
+        "peak_rotor_speed_Hz": float(speed_hz.max()),
+        "min_rotor_speed_Hz": float(speed_hz.min()),
+    }
     sat = cols.get(f"{controller}.saturated")
     t = cols["time"]
     if sat is not None and len(t) > 1:
@@ -123,9 +134,11 @@ def contact_metrics(cols, window, target_N=None, plant="plant", controller="cont
     else:
         target = np.full_like(f, target_N)
     err = f - target
-    return {"contact_force_mean_N": float(f.mean()),
-            "contact_force_error_mean_N": float(err.mean()),
-            "contact_force_error_rms_N": float(math.sqrt(np.mean(err ** 2)))}
+    return {
+        "contact_force_mean_N": float(f.mean()),
+        "contact_force_error_mean_N": float(err.mean()),
+        "contact_force_error_rms_N": float(math.sqrt(np.mean(err**2))),
+    }
 
 
 def classify(run_ok, stop_time, cols, tracking):
@@ -143,7 +156,10 @@ def classify(run_ok, stop_time, cols, tracking):
     tail = t >= t[0] + 0.75 * span
     last = t >= t[0] + 0.875 * span
     before = tail & ~last
-    for e, limit in ((e_p, OSCILLATING_POSITION_ERROR_M), (tracking["_e_R_norm"], OSCILLATING_ATTITUDE_ERROR)):
+    for e, limit in (
+        (e_p, OSCILLATING_POSITION_ERROR_M),
+        (tracking["_e_R_norm"], OSCILLATING_ATTITUDE_ERROR),
+    ):
         if e[tail].max() > limit and e[last].max() >= DECAY_RATIO * e[before].max():
             return "oscillating", last_good
     return "stable", last_good

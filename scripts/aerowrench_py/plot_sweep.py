@@ -1,9 +1,11 @@
 """The technical report's Figs. 3-5 style: mean +- std of e_p and e_R against the parameter."""
+
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
 import math  # noqa: E402
+
+import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from . import metrics  # noqa: E402
@@ -18,8 +20,11 @@ def aggregate(records, key):
     for x in xs:
         rs = [r for r in records if r["x"] == x]
         vals = [r[key] for r in rs if key in r and r["class"] != "diverged"]
-        stds = [r[key.replace("_mean", "_std")] for r in rs
-                if key.replace("_mean", "_std") in r and r["class"] != "diverged"]
+        stds = [
+            r[key.replace("_mean", "_std")]
+            for r in rs
+            if key.replace("_mean", "_std") in r and r["class"] != "diverged"
+        ]
         mean.append(float(np.mean(vals)) if vals else math.nan)
         std.append(float(np.mean(stds)) if stds else math.nan)
         order = ["diverged", "oscillating", "stable"]
@@ -36,7 +41,9 @@ def plot_time_series(study, records, cases_dir, path):
         if len(cols["time"]) < 2:
             continue
         m = metrics.tracking_metrics(cols)
-        label = f"{name} = {record['x']:g}" + (f", seed {record['seed']}" if study.get("seeds", 1) > 1 else "")
+        label = f"{name} = {record['x']:g}" + (
+            f", seed {record['seed']}" if study.get("seeds", 1) > 1 else ""
+        )
         axes[0].plot(cols["time"], m["_e_p_norm"], label=label)
         axes[1].plot(cols["time"], m["_e_R_norm"], label=label)
     axes[0].set_ylabel("‖p_d − p‖ [m]")
@@ -75,7 +82,15 @@ def plot_study(study, records, path):
         diverged = [i for i, c in enumerate(classes) if c == "diverged"]
         if diverged:  # drawn on the top edge: their errors are not meaningful
             top = ax.get_ylim()[1]
-            ax.plot(x[diverged], [top] * len(diverged), "x", color="C3", ls="none", label="diverged", clip_on=False)
+            ax.plot(
+                x[diverged],
+                [top] * len(diverged),
+                "x",
+                color="C3",
+                ls="none",
+                label="diverged",
+                clip_on=False,
+            )
         ax.set_ylabel(ylabel)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)

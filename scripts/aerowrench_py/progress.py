@@ -1,5 +1,6 @@
 """Progress of a sweep: a bar with an ETA on a terminal (tqdm), failures as they happen, and a
 one-line summary at the end."""
+
 import sys
 
 from tqdm import tqdm
@@ -10,8 +11,13 @@ CLASSES = ("stable", "oscillating", "diverged")
 class Progress:
     def __init__(self, total, cached):
         self.total, self.cached, self.failed = total, cached, 0
-        self.bar = tqdm(total=total - cached, unit="case", file=sys.stderr, dynamic_ncols=True,
-                        disable=not sys.stderr.isatty())
+        self.bar = tqdm(
+            total=total - cached,
+            unit="case",
+            file=sys.stderr,
+            dynamic_ncols=True,
+            disable=not sys.stderr.isatty(),
+        )
 
     def finished(self, record):
         self.bar.update(1)
@@ -19,7 +25,10 @@ class Progress:
     def failed_to_run(self, record):
         self.failed += 1
         self.bar.update(1)
-        self.bar.write(f"sweep: case {record['case']} {record['failure']}: {record['message']}", file=sys.stderr)
+        self.bar.write(
+            f"sweep: case {record['case']} {record['failure']}: {record['message']}",
+            file=sys.stderr,
+        )
 
     def close(self):
         self.bar.close()
@@ -27,5 +36,8 @@ class Progress:
     def summary(self, records):
         """'N cases (K from earlier runs): a stable, b oscillating, c diverged, d failed to run'."""
         counts = {c: sum(r["class"] == c for r in records) for c in CLASSES}
-        return (f"{self.total} cases ({self.cached} from earlier runs): "
-                + ", ".join(f"{counts[c]} {c}" for c in CLASSES) + f", {self.failed} failed to run")
+        return (
+            f"{self.total} cases ({self.cached} from earlier runs): "
+            + ", ".join(f"{counts[c]} {c}" for c in CLASSES)
+            + f", {self.failed} failed to run"
+        )

@@ -1,5 +1,6 @@
 """The components of an SSP system that load a design: those whose FMU's modelDescription.xml
 declares a String parameter named `design`."""
+
 import io
 import xml.etree.ElementTree as ET
 import zipfile
@@ -19,7 +20,11 @@ def _components(ssd_text):
 def _has_design_parameter(model_description_text):
     root = ET.fromstring(model_description_text)
     for v in root.iter("ScalarVariable"):
-        if v.get("name") == "design" and v.get("causality") == "parameter" and v.find("String") is not None:
+        if (
+            v.get("name") == "design"
+            and v.get("causality") == "parameter"
+            and v.find("String") is not None
+        ):
             return True
     return False
 

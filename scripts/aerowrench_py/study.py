@@ -5,6 +5,7 @@ Paths given on the command line resolve against the working folder, paths inside
 against the study file's folder. A system is a path to an .ssp archive or the name of a built
 system (build/systems/<name>.ssp).
 """
+
 import itertools
 import json
 import math
@@ -21,8 +22,13 @@ MAX_SEEDS = 1000
 MAX_CASES = 100000
 DEFAULT_STOP_S = 25.0
 METRIC_COLUMNS = [
-    "plant.true_p_W[1..3]", "plant.true_q_WB[1..4]", "plant.thrust[1..12]", "plant.ft_force_B[1..3]",
-    "controller.ref_p_W[1..3]", "controller.ref_q_WB[1..4]", "controller.saturated",
+    "plant.true_p_W[1..3]",
+    "plant.true_q_WB[1..4]",
+    "plant.thrust[1..12]",
+    "plant.ft_force_B[1..3]",
+    "controller.ref_p_W[1..3]",
+    "controller.ref_q_WB[1..4]",
+    "controller.saturated",
     "controller.ref_contact_force_W[1..3]",
 ]
 
@@ -53,7 +59,9 @@ def parse_values(spec):
         else:
             values = [float(v) for v in spec.split(",") if v]
     except ValueError:
-        raise SweepError(f"'{spec}' is neither start:stop:count nor a comma list of numbers") from None
+        raise SweepError(
+            f"'{spec}' is neither start:stop:count nor a comma list of numbers"
+        ) from None
     for v in values:
         _finite_number(v, f"'{spec}'")
     if not values:
@@ -75,11 +83,13 @@ def master_arguments(assignments):
         if key in ("@step", "@stop", "@start"):
             args += [f"--{key[1:]}", text]
         elif key.startswith("@delay:"):
-            for target in key[len("@delay:"):].split(","):
+            for target in key[len("@delay:") :].split(","):
                 for name in expand_range(target):
                     args += ["--delay", f"{name}={text}"]
         elif key.startswith("@"):
-            raise SweepError(f"unknown master option '{key}' (use @start, @step, @stop, @delay:comp.input)")
+            raise SweepError(
+                f"unknown master option '{key}' (use @start, @step, @stop, @delay:comp.input)"
+            )
         else:
             args += ["--set", f"{key}={text}"]
     return args
@@ -90,7 +100,9 @@ def resolve_system(value, base, systems_dir):
     path = (Path(base) / value).resolve()
     if path.is_file():
         if path.suffix != ".ssp":
-            raise SweepError(f"{value}: a sweep runs an .ssp archive (its bytes, FMUs included, identify the cases)")
+            raise SweepError(
+                f"{value}: a sweep runs an .ssp archive (its bytes, FMUs included, identify the cases)"
+            )
         return str(path)
     built = Path(systems_dir) / f"{value}.ssp"
     if "/" not in value and built.is_file():
@@ -117,7 +129,9 @@ def check(study, label):
     for i, axis in enumerate(axes):
         values = axis.get("values") if isinstance(axis, dict) else None
         if not isinstance(values, list) or not 1 <= len(values) <= MAX_VALUES:
-            raise SweepError(f"{label}: axes[{i}].values must be a list of 1 to {MAX_VALUES} numbers")
+            raise SweepError(
+                f"{label}: axes[{i}].values must be a list of 1 to {MAX_VALUES} numbers"
+            )
         for v in values:
             _finite_number(v, f"{label}: axes[{i}].values")
     seeds = study.get("seeds", 1)
@@ -160,9 +174,13 @@ def load_study_file(path, cwd, systems_dir):
 
 def adhoc_study(system, design, params, cwd, systems_dir):
     """The study of `--system S --design D --param NAME=SPEC [--param NAME=SPEC]`."""
-    study = {"name": "sweep_" + "_".join(re.sub(r"[^\w.-]+", "-", p.partition("=")[0]) for p in params),
-             "system": resolve_system(system, cwd, systems_dir), "design": resolve_file(design, cwd, "design"),
-             "axes": [], "set": {}}
+    study = {
+        "name": "sweep_" + "_".join(re.sub(r"[^\w.-]+", "-", p.partition("=")[0]) for p in params),
+        "system": resolve_system(system, cwd, systems_dir),
+        "design": resolve_file(design, cwd, "design"),
+        "axes": [],
+        "set": {},
+    }
     for p, var in zip(params, "xy"):
         name, sep, spec = p.partition("=")
         if not sep or not name:
@@ -178,8 +196,9 @@ def cases(study):
     axes = study["axes"]
     xs = axes[0]["values"]
     ys = axes[1]["values"] if len(axes) == 2 else [None]
-    for (ix, x), (iy, y), seed in itertools.product(enumerate(xs), enumerate(ys),
-                                                    range(1, int(study.get("seeds", 1)) + 1)):
+    for (ix, x), (iy, y), seed in itertools.product(
+        enumerate(xs), enumerate(ys), range(1, int(study.get("seeds", 1)) + 1)
+    ):
         name = f"x{ix:03d}" + (f"_y{iy:03d}" if y is not None else "") + f"_s{seed}"
         yield name, x, y, seed
 
@@ -194,14 +213,27 @@ def case_specifications(study, design_components):
         assignments = {}
         for key, value in study["set"].items():
             try:
-                assignments[key] = expressions.evaluate(value, variables) if isinstance(value, str) else value
+                assignments[key] = (
+                    expressions.evaluate(value, variables) if isinstance(value, str) else value
+                )
             except expressions.ExpressionError as e:
                 raise SweepError(f"case {name} (x = {x!r}, y = {y!r}): set '{key}': {e}") from None
         assignments.update(study.get("fixed", {}))
         assignments[study.get("seed_variable", "plant.seed")] = seed
         assignments["@stop"] = stop
-        specs.append({"case": name, "x": x, "y": y, "seed": seed, "stop": stop, "columns": columns,
-                      "design_components": design_components, "master_arguments": master_arguments(assignments),
-                      "contact_window": study.get("contact_window"), "contact_target_N": study.get("contact_target_N"),
-                      "keep_csv": bool(study.get("keep_csv", False))})
+        specs.append(
+            {
+                "case": name,
+                "x": x,
+                "y": y,
+                "seed": seed,
+                "stop": stop,
+                "columns": columns,
+                "design_components": design_components,
+                "master_arguments": master_arguments(assignments),
+                "contact_window": study.get("contact_window"),
+                "contact_target_N": study.get("contact_target_N"),
+                "keep_csv": bool(study.get("keep_csv", False)),
+            }
+        )
     return specs

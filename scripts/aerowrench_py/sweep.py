@@ -7,6 +7,7 @@ cases/<case>.json (finished cases), and, once every case has finished, metrics.c
 case, in case order) and the figures. SIGINT, SIGTERM and SIGHUP stop the running masters;
 the cases that finished are kept and a rerun runs exactly the others.
 """
+
 import contextlib
 import json
 import os
@@ -14,7 +15,8 @@ import signal
 import uuid
 from pathlib import Path
 
-from . import case_identity, case_runner, study as studies
+from . import case_identity, case_runner
+from . import study as studies
 from .case_store import CaseStore, replace_atomically, write_atomically
 from .errors import SweepError
 from .local_pool import LocalPool
@@ -53,7 +55,12 @@ def interrupts_raise():
 
 class Result:
     def __init__(self, records, summary, failures, interrupted):
-        self.records, self.summary, self.failures, self.interrupted = records, summary, failures, interrupted
+        self.records, self.summary, self.failures, self.interrupted = (
+            records,
+            summary,
+            failures,
+            interrupted,
+        )
 
 
 def _read(path, what):
@@ -75,13 +82,16 @@ def _inputs(study):
     except SystemFileError as e:
         raise SweepError(str(e)) from None
     if not components:
-        raise SweepError(f"{study['system']}: no component has a 'design' parameter to take {study['design']}")
+        raise SweepError(
+            f"{study['system']}: no component has a 'design' parameter to take {study['design']}"
+        )
     return system, design, components
 
 
 def _backend(scheduler, scheduler_timeout_s, jobs, cosim, blobs, names, store, token):
     if scheduler:
         from .dask_backend import DaskCluster
+
         backend = DaskCluster(scheduler, blobs, names[0], names[1], token, scheduler_timeout_s)
         return backend, backend.master_sha256
     if not (Path(cosim).is_file() and os.access(cosim, os.X_OK)):
@@ -97,7 +107,10 @@ def run_study(study, out_dir, cosim, jobs=1, scheduler=None, outputs=(), schedul
     once every case has finished, besides metrics.csv."""
     system, design, components = _inputs(study)
     specs = studies.case_specifications(study, components)
-    hashes = {"system": case_identity.sha256_bytes(system), "design": case_identity.sha256_bytes(design)}
+    hashes = {
+        "system": case_identity.sha256_bytes(system),
+        "design": case_identity.sha256_bytes(design),
+    }
     names = (f"{hashes['system']}.ssp", f"{hashes['design']}.json")
     blobs = {names[0]: system, names[1]: design}
     store = CaseStore(out_dir)
@@ -107,8 +120,12 @@ def run_study(study, out_dir, cosim, jobs=1, scheduler=None, outputs=(), schedul
     try:
         with interrupts_raise():
             try:
-                backend, master_sha = _backend(scheduler, scheduler_timeout_s, jobs, cosim, blobs, names, store, token)
-                identities = {s["case"]: case_identity.case_identity(s, hashes, master_sha) for s in specs}
+                backend, master_sha = _backend(
+                    scheduler, scheduler_timeout_s, jobs, cosim, blobs, names, store, token
+                )
+                identities = {
+                    s["case"]: case_identity.case_identity(s, hashes, master_sha) for s in specs
+                }
                 todo = [s for s in specs if store.load(s["case"], identities[s["case"]]) is None]
                 if todo:
                     store.remove_outputs(["metrics.csv"] + [name for name, _ in outputs])

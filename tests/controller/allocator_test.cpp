@@ -4,8 +4,8 @@
 #include "aerowrench/controller/error.hpp"
 #include "test_support.hpp"
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 #include <cmath>
 #include <limits>
 
@@ -24,8 +24,9 @@ Wrench to_wrench(const Eigen::VectorXd& v) { return Wrench(v); }
 // {free, at lower, at upper} with at least 6 free rotors, the minimum-norm u of the restricted
 // equality problem; the smallest feasible one is the optimum (a generic w has at most n - 6 active
 // bounds). Returns false when no assignment is feasible.
-bool brute_force_min_norm(const Eigen::MatrixXd& F, const Eigen::VectorXd& w, const Eigen::VectorXd& lo,
-                          const Eigen::VectorXd& hi, Eigen::VectorXd& best) {
+bool brute_force_min_norm(const Eigen::MatrixXd& F, const Eigen::VectorXd& w,
+                          const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
+                          Eigen::VectorXd& best) {
   const int n = static_cast<int>(F.cols());
   int combos = 1;
   for (int i = 0; i < n; ++i) combos *= 3;
@@ -67,8 +68,8 @@ bool brute_force_min_norm(const Eigen::MatrixXd& F, const Eigen::VectorXd& w, co
 
 // KKT certificate of min 1/2 ||u||^2 s.t. F u = w, lo <= u <= hi: nu from the free rows, then
 // u - F^T nu = 0 (free), >= 0 (at lower), <= 0 (at upper).
-void expect_kkt_min_norm(const Eigen::MatrixXd& F, const Eigen::VectorXd& u, const Eigen::VectorXd& lo,
-                         const Eigen::VectorXd& hi) {
+void expect_kkt_min_norm(const Eigen::MatrixXd& F, const Eigen::VectorXd& u,
+                         const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
   const int n = static_cast<int>(F.cols());
   std::vector<int> free_rows;
   for (int i = 0; i < n; ++i)
@@ -136,7 +137,8 @@ TEST(AllocatorFactory, RejectsDesignsTheKindCannotServe) {
   }
   AllocatorParams bad;
   bad.torque_weight = -1.0;
-  EXPECT_THROW(make_allocator(tognon_n7(), AllocatorKind::kWeightedLeastSquares, bad), ControllerError);
+  EXPECT_THROW(make_allocator(tognon_n7(), AllocatorKind::kWeightedLeastSquares, bad),
+               ControllerError);
   EXPECT_EQ(make_allocator(tognon_n7(), AllocatorKind::kBoundedMinNorm)->kind(),
             AllocatorKind::kBoundedMinNorm);
 }
@@ -177,7 +179,8 @@ TEST(BoundedMinNorm, MatchesBruteForceOverActiveSets) {
       ASSERT_TRUE(brute_force_min_norm(F, w, d.thrust_min_N(), d.thrust_max_N(), expected));
       alloc->allocate(to_wrench(w), r);
       ASSERT_EQ(r.status, AllocationStatus::kExact);
-      EXPECT_NEAR(Eigen::VectorXd(r.thrust_N).norm(), expected.norm(), 1e-9 * (1.0 + expected.norm()));
+      EXPECT_NEAR(Eigen::VectorXd(r.thrust_N).norm(), expected.norm(),
+                  1e-9 * (1.0 + expected.norm()));
       EXPECT_LE((Eigen::VectorXd(r.thrust_N) - expected).cwiseAbs().maxCoeff(), 1e-7);
       expect_kkt_min_norm(F, r.thrust_N, d.thrust_min_N(), d.thrust_max_N());
       for (int i = 0; i < d.rotor_count(); ++i)
@@ -247,7 +250,9 @@ TEST(PseudoInverse, Proposition4NegativeEntryForOmniplusDesigns) {
       alloc->allocate(w, r);
       EXPECT_EQ(r.status, AllocationStatus::kSaturated);  // the negative entry had to be clipped
       EXPECT_LE((Eigen::VectorXd(r.thrust_N) -
-                 u_star.cwiseMax(d.thrust_min_N()).cwiseMin(d.thrust_max_N())).cwiseAbs().maxCoeff(),
+                 u_star.cwiseMax(d.thrust_min_N()).cwiseMin(d.thrust_max_N()))
+                    .cwiseAbs()
+                    .maxCoeff(),
                 1e-9);
       EXPECT_LE((r.wrench_B - F * Eigen::VectorXd(r.thrust_N)).cwiseAbs().maxCoeff(), 1e-9);
     }
@@ -260,8 +265,8 @@ TEST(NullSpaceShift, FollowsEquations12And13) {
     SCOPED_TRACE(d.name);
     const Eigen::MatrixXd F = allocation_matrix(d);
     const Eigen::MatrixXd F_pinv = F.completeOrthogonalDecomposition().pseudoInverse();
-    const Eigen::VectorXd b = is_balanced(F) ? Eigen::VectorXd::Ones(d.rotor_count())
-                                             : check_omniplus(F).null_vector;
+    const Eigen::VectorXd b =
+        is_balanced(F) ? Eigen::VectorXd::Ones(d.rotor_count()) : check_omniplus(F).null_vector;
     if (d.name == "balanced-n12") {
       ASSERT_TRUE(is_balanced(F));
     }
@@ -280,8 +285,9 @@ TEST(NullSpaceShift, FollowsEquations12And13) {
       alloc->allocate(to_wrench(w), r);
       const bool within = (expected.array() <= d.thrust_max_N().array()).all();
       EXPECT_EQ(r.status, within ? AllocationStatus::kExact : AllocationStatus::kSaturated);
-      EXPECT_LE((Eigen::VectorXd(r.thrust_N) - expected.cwiseMin(d.thrust_max_N())).cwiseAbs().maxCoeff(),
-                1e-9);
+      EXPECT_LE(
+          (Eigen::VectorXd(r.thrust_N) - expected.cwiseMin(d.thrust_max_N())).cwiseAbs().maxCoeff(),
+          1e-9);
       EXPECT_NEAR(Eigen::VectorXd(r.thrust_N).minCoeff(), d.thrust_min_N().minCoeff(), 1e-9);
       if (within) {
         ++exact;
@@ -325,7 +331,8 @@ TEST(BoundedMinNorm, NormNeverAboveNullSpaceShift) {
 
 // KKT certificate of min 1/2 ||W (F u - w)||^2 + eps/2 ||u||^2 over the box: g = F^T W^2 (F u - w) + eps u
 // is 0 on free rotors, >= 0 at the lower bound, <= 0 at the upper bound.
-void expect_kkt_weighted(const Design& d, const AllocatorParams& p, const Wrench& w, const RotorVector& u) {
+void expect_kkt_weighted(const Design& d, const AllocatorParams& p, const Wrench& w,
+                         const RotorVector& u) {
   const Eigen::MatrixXd F = allocation_matrix(d);
   Eigen::VectorXd w2(6);
   w2 << Eigen::Vector3d::Constant(p.force_weight * p.force_weight),
@@ -359,14 +366,16 @@ TEST(OutsideAvailableSet, ClosestWrenchWithTorquePriorityNeverNaN) {
     for (int trial = 0; trial < 100; ++trial) {
       // Far more force than all rotors together can give, a small torque they can give.
       Wrench w;
-      w.head<3>() = Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized() * 2.0 * total_thrust;
+      w.head<3>() =
+          Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized() * 2.0 * total_thrust;
       w.tail<3>() = 0.05 * Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
       bounded->allocate(w, a);
       wls->allocate(w, b);
       EXPECT_EQ(a.status, AllocationStatus::kSaturated);
       EXPECT_EQ(b.status, AllocationStatus::kSaturated);
       expect_within_bounds(d, a.thrust_N);
-      EXPECT_LE((Eigen::VectorXd(a.thrust_N) - Eigen::VectorXd(b.thrust_N)).cwiseAbs().maxCoeff(), 1e-9);
+      EXPECT_LE((Eigen::VectorXd(a.thrust_N) - Eigen::VectorXd(b.thrust_N)).cwiseAbs().maxCoeff(),
+                1e-9);
       expect_kkt_weighted(d, params, w, a.thrust_N);
       // Torque first: its error stays far below the force error.
       const double torque_error = (a.wrench_B - w).tail<3>().norm();

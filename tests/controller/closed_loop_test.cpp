@@ -37,9 +37,10 @@ TrackingFigures fly_tognon(AllocatorKind allocator) {
   for (int k = 0; k < steps; ++k) {
     const double t = k * dt;
     const ControllerCommand cmd = fc.step(t, dt, test::sense(s));
-    fig.max_position_error_m = std::max(fig.max_position_error_m, (cmd.reference.p_W - s.p_W).norm());
-    fig.max_attitude_error_deg =
-        std::max(fig.max_attitude_error_deg, cmd.reference.q_WB.angularDistance(s.q_WB) * 180.0 / M_PI);
+    fig.max_position_error_m =
+        std::max(fig.max_position_error_m, (cmd.reference.p_W - s.p_W).norm());
+    fig.max_attitude_error_deg = std::max(
+        fig.max_attitude_error_deg, cmd.reference.q_WB.angularDistance(s.q_WB) * 180.0 / M_PI);
     for (int i = 0; i < d.rotor_count(); ++i) {
       const double f_hz = std::sqrt(cmd.thrust_cmd_N[i] / kTognonV);
       fig.peak_speed_hz = std::max(fig.peak_speed_hz, f_hz);
@@ -53,12 +54,14 @@ TrackingFigures fly_tognon(AllocatorKind allocator) {
 }
 
 void report(const char* name, const TrackingFigures& f) {
-  std::printf("[ figures  ] %s: max |p_d - p| = %.3g m, max attitude error = %.3g deg, rotor speed "
-              "%.1f .. %.1f Hz (limits 16 .. 130 Hz), saturated steps = %d\n",
-              name, f.max_position_error_m, f.max_attitude_error_deg, f.min_speed_hz, f.peak_speed_hz,
-              f.saturated_steps);
+  std::printf(
+      "[ figures  ] %s: max |p_d - p| = %.3g m, max attitude error = %.3g deg, rotor speed "
+      "%.1f .. %.1f Hz (limits 16 .. 130 Hz), saturated steps = %d\n",
+      name, f.max_position_error_m, f.max_attitude_error_deg, f.min_speed_hz, f.peak_speed_hz,
+      f.saturated_steps);
   ::testing::Test::RecordProperty("max_position_error_m", std::to_string(f.max_position_error_m));
-  ::testing::Test::RecordProperty("max_attitude_error_deg", std::to_string(f.max_attitude_error_deg));
+  ::testing::Test::RecordProperty("max_attitude_error_deg",
+                                  std::to_string(f.max_attitude_error_deg));
   ::testing::Test::RecordProperty("peak_rotor_speed_hz", std::to_string(f.peak_speed_hz));
   ::testing::Test::RecordProperty("min_rotor_speed_hz", std::to_string(f.min_speed_hz));
 }
@@ -93,7 +96,8 @@ double linear_axis_response(double m, double kp, double kd, double ki, double x0
   };
   const double h = 1e-4;
   for (int k = 0; k < static_cast<int>(std::lround(t_end / h)); ++k) {
-    const Eigen::Vector3d k1 = f(y), k2 = f(y + h / 2 * k1), k3 = f(y + h / 2 * k2), k4 = f(y + h * k3);
+    const Eigen::Vector3d k1 = f(y), k2 = f(y + h / 2 * k1), k3 = f(y + h / 2 * k2),
+                          k4 = f(y + h * k3);
     y += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
   }
   return y[1];
@@ -126,15 +130,17 @@ TEST(ClosedLoop, PoseControllerRecoversFromAnOffset) {
   }
   const PoseGains& g = p.pose_gains;
   for (int axis = 0; axis < 3; ++axis) {
-    const double expected = linear_axis_response(d.mass_kg, g.kp_position[axis], g.kd_position[axis],
-                                                 g.ki_position[axis], p0[axis], 8.0);
+    const double expected = linear_axis_response(
+        d.mass_kg, g.kp_position[axis], g.kd_position[axis], g.ki_position[axis], p0[axis], 8.0);
     // 1e-5 m: the controller samples at 1 kHz (zero-order hold), the reference is continuous.
     EXPECT_NEAR(p_at_8[axis], expected, 1e-5) << "axis " << axis;
   }
-  const double attitude_at_16 = s.q_WB.angularDistance(Eigen::Quaterniond::Identity()) * 180.0 / M_PI;
-  std::printf("[ figures  ] recovery from 0.2 m / 20 deg: |p| = %.3g m at 8 s, %.3g m at 16 s; attitude "
-              "%.3g deg at 8 s, %.3g deg at 16 s\n",
-              p_at_8.norm(), s.p_W.norm(), attitude_at_8, attitude_at_16);
+  const double attitude_at_16 =
+      s.q_WB.angularDistance(Eigen::Quaterniond::Identity()) * 180.0 / M_PI;
+  std::printf(
+      "[ figures  ] recovery from 0.2 m / 20 deg: |p| = %.3g m at 8 s, %.3g m at 16 s; attitude "
+      "%.3g deg at 8 s, %.3g deg at 16 s\n",
+      p_at_8.norm(), s.p_W.norm(), attitude_at_8, attitude_at_16);
   EXPECT_LT(s.p_W.norm(), 1e-3);
   EXPECT_LT(attitude_at_8, 1.0);
   EXPECT_LT(attitude_at_16, 0.2 * attitude_at_8);
@@ -167,8 +173,10 @@ TEST(ClosedLoop, PoseControllerRejectsTheReportDisturbance) {
     const Eigen::VectorXd u = cmd.thrust_cmd_N;
     s = body.step(s, Wrench(F * u), dt);
   }
-  std::printf("[ figures  ] tognon n7, [2, 2, 2] N at d_7 2..10 s: peak error %.3g m, at 10 s %.3g m, "
-              "max after 25 s %.3g m\n", peak, at_10, after_25);
+  std::printf(
+      "[ figures  ] tognon n7, [2, 2, 2] N at d_7 2..10 s: peak error %.3g m, at 10 s %.3g m, "
+      "max after 25 s %.3g m\n",
+      peak, at_10, after_25);
   // Without integral action the error would stay at |f| / kp = 3.46 N / 40 N/m = 0.087 m.
   EXPECT_LT(peak, 0.087);
   EXPECT_LT(at_10, 0.5 * peak);
@@ -220,11 +228,14 @@ ContactFigures push_wall(double contact_N) {
     c.ft_force_B = s.q_WB.toRotationMatrix().transpose() * Eigen::Vector3d(contact_now_N, 0, 0);
     const ControllerCommand cmd = fc.step(t, dt, c);
     if (t >= 17.0)
-      fig.max_force_error_hold_N = std::max(fig.max_force_error_hold_N, std::abs(contact_now_N - contact_N));
+      fig.max_force_error_hold_N =
+          std::max(fig.max_force_error_hold_N, std::abs(contact_now_N - contact_N));
     fig.force_at_25_N = contact_now_N;
-    fig.max_yz_error_m = std::max(fig.max_yz_error_m, (s.p_W - p.reference.contact.p_W).tail<2>().norm());
-    fig.max_attitude_error_deg = std::max(
-        fig.max_attitude_error_deg, s.q_WB.angularDistance(Eigen::Quaterniond::Identity()) * 180 / M_PI);
+    fig.max_yz_error_m =
+        std::max(fig.max_yz_error_m, (s.p_W - p.reference.contact.p_W).tail<2>().norm());
+    fig.max_attitude_error_deg =
+        std::max(fig.max_attitude_error_deg,
+                 s.q_WB.angularDistance(Eigen::Quaterniond::Identity()) * 180 / M_PI);
     fig.saturated_steps += cmd.saturated;
     for (int i = 0; i < d.rotor_count(); ++i)
       fig.within_bounds = fig.within_bounds && cmd.thrust_cmd_N[i] >= d.rotors[i].thrust_min_N &&
@@ -234,11 +245,12 @@ ContactFigures push_wall(double contact_N) {
     s = body.step(s, Wrench(F * u), dt);
   }
   const Wrench& w = fig.final_wrench_cmd_B;
-  std::printf("[ figures  ] park-kim hybrid, %.0f N: contact force at 25 s = %.4f N, max |f - f_d| over "
-              "17..25 s = %.3g N, y/z error max %.3g m, attitude max %.3g deg, saturated steps %d, "
-              "final body wrench [%.3f %.3f %.3f %.3f %.3f %.3f]\n",
-              contact_N, fig.force_at_25_N, fig.max_force_error_hold_N, fig.max_yz_error_m,
-              fig.max_attitude_error_deg, fig.saturated_steps, w[0], w[1], w[2], w[3], w[4], w[5]);
+  std::printf(
+      "[ figures  ] park-kim hybrid, %.0f N: contact force at 25 s = %.4f N, max |f - f_d| over "
+      "17..25 s = %.3g N, y/z error max %.3g m, attitude max %.3g deg, saturated steps %d, "
+      "final body wrench [%.3f %.3f %.3f %.3f %.3f %.3f]\n",
+      contact_N, fig.force_at_25_N, fig.max_force_error_hold_N, fig.max_yz_error_m,
+      fig.max_attitude_error_deg, fig.saturated_steps, w[0], w[1], w[2], w[3], w[4], w[5]);
   return fig;
 }
 

@@ -1,7 +1,7 @@
 // The FlightController facade: hover numbers, external reference, input and parameter errors,
 // and no heap allocation in step().
-#include "aerowrench/controller/error.hpp"
 #include "aerowrench/controller/flight_controller.hpp"
+#include "aerowrench/controller/error.hpp"
 #include "allocation_counter.hpp"
 #include "test_support.hpp"
 
@@ -162,8 +162,9 @@ TEST(FlightController, AllocationCounterCountsOperatorNew) {
 
 TEST(FlightController, StepDoesNotAllocate) {
   for (ControllerKind controller : {ControllerKind::kPose, ControllerKind::kHybrid}) {
-    for (AllocatorKind allocator : {AllocatorKind::kPseudoInverse, AllocatorKind::kNullSpaceShift,
-                                    AllocatorKind::kBoundedMinNorm, AllocatorKind::kWeightedLeastSquares}) {
+    for (AllocatorKind allocator :
+         {AllocatorKind::kPseudoInverse, AllocatorKind::kNullSpaceShift,
+          AllocatorKind::kBoundedMinNorm, AllocatorKind::kWeightedLeastSquares}) {
       for (ReferenceKind reference : {ReferenceKind::kHover, ReferenceKind::kContactProfile,
                                       ReferenceKind::kTognonTrajectory}) {
         FlightControllerParams p;
@@ -185,7 +186,8 @@ TEST(FlightController, StepDoesNotAllocate) {
           sink += fc.step(0.01 * k, 0.001, s).thrust_cmd_N.sum();
         }
         EXPECT_EQ(aerowrench::test::allocation_count() - before, 0)
-            << to_string(controller) << " / " << to_string(allocator) << " / " << to_string(reference);
+            << to_string(controller) << " / " << to_string(allocator) << " / "
+            << to_string(reference);
         EXPECT_TRUE(std::isfinite(sink));
       }
     }

@@ -24,7 +24,8 @@ TEST(HybridController, ForceAxisPiPoseAxesPdAndToolCompensation) {
   const double dt = 0.001;
   const Wrench w = c.update(ref, x, dt);
   const double e_f = 40.0 - 45.0;
-  const double fx = 45.0 - g.kp_force[0] * e_f - g.ki_force[0] * dt * e_f - g.damping_wrench[0] * 0.05;
+  const double fx =
+      45.0 - g.kp_force[0] * e_f - g.ki_force[0] * dt * e_f - g.damping_wrench[0] * 0.05;
   const double fy = -g.kp_position[1] * 0.01 - g.kd_position[1] * (-0.1);
   const double fz = 3.5 * 9.81 - g.kp_position[2] * 0.02;
   EXPECT_NEAR(w[0], fx, 1e-12);
@@ -50,14 +51,16 @@ TEST(HybridController, SelectionMatricesSwapTheLaws) {
   ref.contact_wrench_d << 0, 0, 0, 0.1, 0.2, 0.3;
   VehicleState x;
   const double theta = 0.02;
-  x.R_WB = Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();  // ignored by torque
+  x.R_WB =
+      Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();  // ignored by torque
   x.p_W = Eigen::Vector3d(0.1, 0, 0);
   x.contact_torque_B = Eigen::Vector3d(0.0, 0.2, 0.5);
   const Wrench w = c.update(ref, x, 0.0);
   const Eigen::Vector3d f_W(-g.kp_position[0] * 0.1, 0, 3.5 * 9.81);
   EXPECT_LE((w.head<3>() - x.R_WB.transpose() * f_W).norm(), 1e-12);
   const Eigen::Vector3d e_m = x.contact_torque_B - ref.contact_wrench_d.tail<3>();
-  const Eigen::Vector3d tau = ref.contact_wrench_d.tail<3>() - g.kp_moment.cwiseProduct(e_m) + x.contact_torque_B;
+  const Eigen::Vector3d tau =
+      ref.contact_wrench_d.tail<3>() - g.kp_moment.cwiseProduct(e_m) + x.contact_torque_B;
   EXPECT_LE((w.tail<3>() - tau).norm(), 1e-12);
 }
 

@@ -104,7 +104,8 @@ struct Loop {
     return c;
   }
   // Steps k0 .. k1 - 1 at 1 kHz from s; returns the commands and leaves s at k1.
-  std::vector<ControllerCommand> fly(FlightController& fc, test::BodyState& s, int k0, int k1) const {
+  std::vector<ControllerCommand> fly(FlightController& fc, test::BodyState& s, int k0,
+                                     int k1) const {
     const Eigen::MatrixXd F = allocation_matrix(design);
     std::vector<ControllerCommand> out;
     for (int k = k0; k < k1; ++k) {
@@ -136,7 +137,8 @@ Loop contact_loop() {
   l.params.reference.kind = ReferenceKind::kContactProfile;
   l.params.reference.contact.p_W = Eigen::Vector3d(0, 0, 1);
   l.body = test::body_of(l.design);
-  l.wall = Wall{5000.0, l.params.hybrid_gains.tool_offset_B_m.x(), l.params.hybrid_gains.tool_offset_B_m};
+  l.wall = Wall{5000.0, l.params.hybrid_gains.tool_offset_B_m.x(),
+                l.params.hybrid_gains.tool_offset_B_m};
   l.body.contact_point_B = l.wall.tool_B;
   const Wall wall = l.wall;
   l.body.contact_force_W = [wall](const test::BodyState& s) {

@@ -3,9 +3,9 @@
 // different algorithm), and the near-zero and non-finite rows the closed form must handle.
 #include "min_norm_qp.hpp"
 
+#include <gtest/gtest.h>
 #include <Eigen/Dense>
 #include <cmath>
-#include <gtest/gtest.h>
 #include <limits>
 #include <random>
 

@@ -54,19 +54,21 @@ TEST(PoseController, PidTermsAndSigns) {
   x.p_W = Eigen::Vector3d(0.1, -0.2, 0.05);
   x.v_W = Eigen::Vector3d(-0.3, 0.1, 0.2);
   const double theta = 0.01;
-  x.R_WB = Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitX()).toRotationMatrix();  // rolled by +theta
+  x.R_WB =
+      Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitX()).toRotationMatrix();  // rolled by +theta
   x.omega_B = Eigen::Vector3d(0.0, 0.2, 0.0);
   const double dt = 0.01;
   const Wrench w = c.update(ref, x, dt);
   const Eigen::Vector3d e_p = -x.p_W, de_p = -x.v_W;
-  const Eigen::Vector3d f_W = 1.3 * Eigen::Vector3d(0, 0, 9.81) + gains.kp_position.cwiseProduct(e_p) +
-                              gains.kd_position.cwiseProduct(de_p) +
-                              gains.ki_position.cwiseProduct(dt * e_p);
+  const Eigen::Vector3d f_W =
+      1.3 * Eigen::Vector3d(0, 0, 9.81) + gains.kp_position.cwiseProduct(e_p) +
+      gains.kd_position.cwiseProduct(de_p) + gains.ki_position.cwiseProduct(dt * e_p);
   EXPECT_LE((w.head<3>() - x.R_WB.transpose() * f_W).norm(), 1e-12);
   // e_R = 1/2 (R^T R_d - R_d^T R)^vee = -sin(theta) e_x for a roll of theta.
   const Eigen::Vector3d e_R(-std::sin(theta), 0, 0);
   const Eigen::Vector3d de_R = -x.omega_B;
-  const Eigen::Vector3d tau = gains.kp_attitude.cwiseProduct(e_R) + gains.kd_attitude.cwiseProduct(de_R) +
+  const Eigen::Vector3d tau = gains.kp_attitude.cwiseProduct(e_R) +
+                              gains.kd_attitude.cwiseProduct(de_R) +
                               gains.ki_attitude.cwiseProduct(dt * e_R);
   EXPECT_LE((w.tail<3>() - tau).norm(), 1e-12);
   EXPECT_LT(w[3], 0.0);  // a positive roll is answered by a negative roll torque
@@ -90,8 +92,10 @@ TEST(PoseController, ValidationNamesTheGain) {
   g = PoseGains();
   g.ki_position[0] = std::nan("");
   EXPECT_THROW(PoseController(test::tognon_n7(), g), ControllerError);
-  EXPECT_EQ(make_wrench_controller(ControllerKind::kPose, test::tognon_n7(), PoseGains(), HybridGains())->kind(),
-            ControllerKind::kPose);
+  EXPECT_EQ(
+      make_wrench_controller(ControllerKind::kPose, test::tognon_n7(), PoseGains(), HybridGains())
+          ->kind(),
+      ControllerKind::kPose);
   EXPECT_EQ(parse_controller_kind("hybrid"), ControllerKind::kHybrid);
   EXPECT_STREQ(to_string(ControllerKind::kPose), "pose");
   EXPECT_THROW(parse_controller_kind("lqr"), ControllerError);

@@ -1,7 +1,7 @@
 // Reference generators (reference.hpp): consistency by numerical differentiation, the printed
 // scenario values, validation messages.
-#include "aerowrench/controller/error.hpp"
 #include "aerowrench/controller/reference.hpp"
+#include "aerowrench/controller/error.hpp"
 
 #include <gtest/gtest.h>
 #include <cmath>
@@ -15,7 +15,9 @@ Reference at(const ReferenceGenerator& g, double t) {
   return r;
 }
 
-Eigen::Vector3d vee_of(const Eigen::Matrix3d& S) { return Eigen::Vector3d(S(2, 1), S(0, 2), S(1, 0)); }
+Eigen::Vector3d vee_of(const Eigen::Matrix3d& S) {
+  return Eigen::Vector3d(S(2, 1), S(0, 2), S(1, 0));
+}
 
 // Central differences of p, v, R, omega against v, a, omega, alpha.
 void expect_consistent(const ReferenceGenerator& g, double t) {
@@ -34,8 +36,8 @@ void expect_consistent(const ReferenceGenerator& g, double t) {
 }
 
 TEST(ReferenceNames, RoundTrip) {
-  for (ReferenceKind k : {ReferenceKind::kHover, ReferenceKind::kContactProfile,
-                          ReferenceKind::kTognonTrajectory})
+  for (ReferenceKind k :
+       {ReferenceKind::kHover, ReferenceKind::kContactProfile, ReferenceKind::kTognonTrajectory})
     EXPECT_EQ(parse_reference_kind(to_string(k)), k);
   EXPECT_THROW(parse_reference_kind("circle"), ControllerError);
 }
@@ -51,7 +53,8 @@ TEST(HoverReference, HoldsThePoseWithZeroDerivatives) {
     EXPECT_EQ(r.p_W, Eigen::Vector3d(1, 2, 3));
     EXPECT_NEAR(r.q_WB.w(), 1.0, 1e-15);
     EXPECT_EQ(r.v_W.norm() + r.a_W.norm() + r.omega_B.norm() + r.alpha_B.norm() +
-                  r.contact_wrench_d.norm(), 0.0);
+                  r.contact_wrench_d.norm(),
+              0.0);
   }
 }
 

@@ -41,7 +41,8 @@ struct RigidBody {
     d.dp = s.v_W;
     d.dv = f_W / mass;
     const Eigen::Quaterniond q_dot =
-        s.q_WB * Eigen::Quaterniond(0.0, 0.5 * s.omega_B.x(), 0.5 * s.omega_B.y(), 0.5 * s.omega_B.z());
+        s.q_WB *
+        Eigen::Quaterniond(0.0, 0.5 * s.omega_B.x(), 0.5 * s.omega_B.y(), 0.5 * s.omega_B.z());
     d.dq << q_dot.w(), q_dot.x(), q_dot.y(), q_dot.z();
     d.domega = inertia.ldlt().solve(tau_B - s.omega_B.cross(inertia * s.omega_B));
     return d;

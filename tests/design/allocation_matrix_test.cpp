@@ -46,7 +46,7 @@ TEST(AllocationMatrix, MatrixStacksColumnsInRotorOrder) {
 TEST(AllocationMatrix, RankConditionAndNullSpaceOfKnownMatrix) {
   Eigen::MatrixXd F = Eigen::MatrixXd::Zero(6, 8);
   for (int i = 0; i < 6; ++i) F(i, i) = i + 1.0;  // singular values 6..1
-  F(0, 6) = 1.0;                                    // column 7 duplicates a multiple of column 1
+  F(0, 6) = 1.0;                                  // column 7 duplicates a multiple of column 1
   EXPECT_EQ(matrix_rank(F), 6);
   EXPECT_NEAR(condition_number(F.leftCols(6)), 6.0, 1e-12);
   const Eigen::MatrixXd N = null_space(F);

@@ -113,7 +113,8 @@ TEST(OutputFile, WritesThroughASymlinkToARegularFileAndLeavesNoTemporary) {
   struct stat st {};
   ASSERT_EQ(lstat((dir + "link.json").c_str(), &st), 0);
   EXPECT_TRUE(S_ISLNK(st.st_mode));
-  EXPECT_NE(std::system(("ls " + dir + " | grep -q -v -e '^target.json$' -e '^link.json$'").c_str()), 0);
+  EXPECT_NE(
+      std::system(("ls " + dir + " | grep -q -v -e '^target.json$' -e '^link.json$'").c_str()), 0);
   ASSERT_EQ(symlink((dir + "nowhere").c_str(), (dir + "dangling.json").c_str()), 0);
   EXPECT_THROW(write_output_file(dir + "dangling.json", "x"), OutputError);
   EXPECT_THROW(write_output_file("/dev/full", "x"), OutputError);
@@ -121,7 +122,8 @@ TEST(OutputFile, WritesThroughASymlinkToARegularFileAndLeavesNoTemporary) {
     write_output_file(dir + "target.json", "x", {dir + "link.json"});
     FAIL() << "the input was overwritten";
   } catch (const OutputError& e) {
-    EXPECT_EQ(std::string(e.what()), dir + "target.json: is the input " + dir + "link.json; refusing to overwrite it");
+    EXPECT_EQ(std::string(e.what()),
+              dir + "target.json: is the input " + dir + "link.json; refusing to overwrite it");
   }
   std::system(("rm -rf " + dir).c_str());
 }
@@ -167,25 +169,45 @@ INSTANTIATE_TEST_SUITE_P(
                   j.erase("hover_thrust");
                 },
                 "rotors: has 13 rotors"},
-        BadCase{"zero direction", [](json& j) { j["rotors"][3]["direction"] = {0, 0, 0}; },
+        BadCase{"zero direction",
+                [](json& j) {
+                  j["rotors"][3]["direction"] = {0, 0, 0};
+                },
                 "rotors[3].direction: has zero length"},
-        BadCase{"spin", [](json& j) { j["rotors"][1]["spin"] = 0; }, "rotors[1].spin: must be -1 or +1"},
+        BadCase{"spin", [](json& j) { j["rotors"][1]["spin"] = 0; },
+                "rotors[1].spin: must be -1 or +1"},
         BadCase{"spin type", [](json& j) { j["rotors"][1]["spin"] = 1.5; }, "rotors[1].spin"},
-        BadCase{"min >= max", [](json& j) { j["rotors"][0]["thrust_min"] = 30.0; }, "rotors[0].thrust_min: must be below"},
-        BadCase{"negative min", [](json& j) { j["rotors"][0]["thrust_min"] = -1.0; }, "rotors[0].thrust_min: must not be negative"},
-        BadCase{"asymmetric inertia", [](json& j) { j["inertia"][0][1] = 0.01; }, "inertia: must be symmetric"},
-        BadCase{"indefinite inertia", [](json& j) { j["inertia"][2][2] = -0.1; }, "inertia: must be positive definite"},
-        BadCase{"missing key", [](json& j) { j["rotors"][4].erase("drag_ratio"); }, "rotors[4].drag_ratio: missing key"},
+        BadCase{"min >= max", [](json& j) { j["rotors"][0]["thrust_min"] = 30.0; },
+                "rotors[0].thrust_min: must be below"},
+        BadCase{"negative min", [](json& j) { j["rotors"][0]["thrust_min"] = -1.0; },
+                "rotors[0].thrust_min: must not be negative"},
+        BadCase{"asymmetric inertia", [](json& j) { j["inertia"][0][1] = 0.01; },
+                "inertia: must be symmetric"},
+        BadCase{"indefinite inertia", [](json& j) { j["inertia"][2][2] = -0.1; },
+                "inertia: must be positive definite"},
+        BadCase{"missing key", [](json& j) { j["rotors"][4].erase("drag_ratio"); },
+                "rotors[4].drag_ratio: missing key"},
         BadCase{"missing mass", [](json& j) { j.erase("mass"); }, "mass: missing key"},
         BadCase{"string mass", [](json& j) { j["mass"] = "3.5"; }, "mass: must be a number"},
         BadCase{"negative mass", [](json& j) { j["mass"] = -3.5; }, "mass: must be positive"},
-        BadCase{"short vector", [](json& j) { j["rotors"][0]["position"] = {1, 2}; }, "rotors[0].position: must be an array of 3"},
-        BadCase{"hover size", [](json& j) { j["hover_thrust"] = {1, 2}; }, "hover_thrust: must be an array"},
-        BadCase{"hover above max", [](json& j) { j["hover_thrust"][0] = 40.0; }, "hover_thrust[0]: lies outside"},
-        BadCase{"zero c_f", [](json& j) { j["rotors"][5]["thrust_coefficient"] = 0.0; }, "rotors[5].thrust_coefficient: must be positive"}),
+        BadCase{"short vector",
+                [](json& j) {
+                  j["rotors"][0]["position"] = {1, 2};
+                },
+                "rotors[0].position: must be an array of 3"},
+        BadCase{"hover size",
+                [](json& j) {
+                  j["hover_thrust"] = {1, 2};
+                },
+                "hover_thrust: must be an array"},
+        BadCase{"hover above max", [](json& j) { j["hover_thrust"][0] = 40.0; },
+                "hover_thrust[0]: lies outside"},
+        BadCase{"zero c_f", [](json& j) { j["rotors"][5]["thrust_coefficient"] = 0.0; },
+                "rotors[5].thrust_coefficient: must be positive"}),
     [](const testing::TestParamInfo<BadCase>& info) {
       std::string s = info.param.name;
-      for (char& c : s) if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      for (char& c : s)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
       return s;
     });
 
@@ -196,7 +218,8 @@ TEST(DesignIo, OverflowingNumberIsRejected) {
     parse_design(text, "huge.json");
     FAIL();
   } catch (const DesignError& e) {
-    EXPECT_NE(std::string(e.what()).find("huge.json: not valid JSON"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("huge.json: not valid JSON"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -204,13 +227,16 @@ TEST(DesignIo, DeepNestingIsRefusedBeforeAnyRecursion) {
   // Fuzzing found these: a value or an unknown key nested tens of thousands deep overflowed the
   // stack in nlohmann's recursive dump and copy (tests/fuzz/corpus/fuzz_design_json/crash-*).
   const std::string deep = std::string(60000, '[') + std::string(60000, ']');
-  for (const std::string& text : {"{\"mass\": " + deep + "}", "{\"schema\": \"aerowrench-design/1\", \"x\": " + deep + "}"}) {
+  for (const std::string& text :
+       {"{\"mass\": " + deep + "}", "{\"schema\": \"aerowrench-design/1\", \"x\": " + deep + "}"}) {
     try {
       parse_design(text, "deep.json");
       FAIL();
     } catch (const DesignError& e) {
-      EXPECT_NE(std::string(e.what()).find("deep.json: not valid JSON: nested deeper than 64 levels"),
-                std::string::npos) << e.what();
+      EXPECT_NE(
+          std::string(e.what()).find("deep.json: not valid JSON: nested deeper than 64 levels"),
+          std::string::npos)
+          << e.what();
     }
   }
   // 64 levels are fine (an unknown key that deep survives a round trip).

@@ -1,6 +1,6 @@
 // The checked-in reference designs against the papers' printed numbers.
-#include "aerowrench/design/allocation_matrix.hpp"
 #include "reference_designs.hpp"
+#include "aerowrench/design/allocation_matrix.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,7 +15,8 @@ TEST(ParkKimTableOne, HoverThrustAndEfficienciesMatchThePaper) {
   const Eigen::Matrix<double, 6, 6> A = F;
   // n = 6: the allocation is unique (Park & Kim Sec. III-B).
   const Eigen::VectorXd u_hover = A.fullPivLu().solve(d.hover_wrench_B());
-  EXPECT_NEAR((u_hover - d.hover_thrust_N).cwiseAbs().maxCoeff(), 0.0, 5e-4);  // printed to 4 decimals
+  EXPECT_NEAR((u_hover - d.hover_thrust_N).cwiseAbs().maxCoeff(), 0.0,
+              5e-4);  // printed to 4 decimals
   const double mg = d.mass_kg * d.gravity_mps2;
   EXPECT_NEAR(mg / u_hover.sum(), 0.7610, 5e-5);  // eq. 24, hover
   Wrench contact = d.hover_wrench_B();

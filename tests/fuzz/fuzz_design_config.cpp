@@ -21,11 +21,13 @@ void require_finite(bool finite, const char* what) {
 }
 
 void check_base(const Design& base) {
-  require_finite(std::isfinite(base.mass_kg) && std::isfinite(base.gravity_mps2), "mass or gravity");
+  require_finite(std::isfinite(base.mass_kg) && std::isfinite(base.gravity_mps2),
+                 "mass or gravity");
   require_finite(base.inertia_B_kgm2.allFinite(), "inertia");
   for (const Rotor& r : base.rotors) {
-    require_finite(r.position_B_m.allFinite() && std::isfinite(r.drag_ratio_m) && std::isfinite(r.thrust_min_N) &&
-                       std::isfinite(r.thrust_max_N) && std::isfinite(r.thrust_coefficient),
+    require_finite(r.position_B_m.allFinite() && std::isfinite(r.drag_ratio_m) &&
+                       std::isfinite(r.thrust_min_N) && std::isfinite(r.thrust_max_N) &&
+                       std::isfinite(r.thrust_coefficient),
                    "rotor parameter");
   }
 }
@@ -43,7 +45,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const optimise::ParkKimConfig c = optimise::parse_park_kim_config(j, "fuzz.json");
     check_base(c.base);
-    require_finite(c.task.hover.allFinite() && std::isfinite(c.task.ball_radius_N), "required wrench set");
+    require_finite(c.task.hover.allFinite() && std::isfinite(c.task.ball_radius_N),
+                   "required wrench set");
     for (const auto& w : c.task.contacts) require_finite(w.allFinite(), "contact wrench");
   } catch (const optimise::ConfigError&) {
   }

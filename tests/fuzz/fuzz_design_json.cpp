@@ -16,9 +16,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   try {
-    const std::string second = aerowrench::design_to_json(aerowrench::parse_design(first, "round-trip.json"));
+    const std::string second =
+        aerowrench::design_to_json(aerowrench::parse_design(first, "round-trip.json"));
     if (second != first) {
-      std::fprintf(stderr, "round trip changed the design:\n%s\n---\n%s\n", first.c_str(), second.c_str());
+      std::fprintf(stderr, "round trip changed the design:\n%s\n---\n%s\n", first.c_str(),
+                   second.c_str());
       std::abort();
     }
   } catch (const aerowrench::DesignError& e) {

@@ -3,8 +3,8 @@
 #include "aerowrench/plant/wall_contact.hpp"
 #include "plant_test_support.hpp"
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 namespace aerowrench {
 namespace {
@@ -31,8 +31,8 @@ TEST(WallContact, DefaultWallFacesMinusXAtTheDistance) {
   params.distance_m = 2.0;
   const Wall tilted(params, Eigen::Vector3d::Zero());
   EXPECT_NEAR(tilted.signed_distance_m(Eigen::Vector3d::Zero()), 2.0, 1e-15);
-  EXPECT_NEAR(tilted.signed_distance_m(Eigen::Vector3d(-std::sqrt(2.0), -std::sqrt(2.0), 5.0)),
-              0.0, 1e-15);
+  EXPECT_NEAR(tilted.signed_distance_m(Eigen::Vector3d(-std::sqrt(2.0), -std::sqrt(2.0), 5.0)), 0.0,
+              1e-15);
 }
 
 TEST(WallContact, ToolWrenchByHand) {

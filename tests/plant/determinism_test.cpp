@@ -2,8 +2,8 @@
 #include "aerowrench/plant/plant.hpp"
 #include "plant_test_support.hpp"
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 #include <thread>
 #include <vector>
 
@@ -82,7 +82,7 @@ TEST_F(Determinism, SameSeedSameOutputsBitForBit) {
   EXPECT_TRUE(a.outputs().in_contact);
   Plant c(design, busy_params(12));
   run(c, hover, 1, 1000);
-  EXPECT_NE(flatten(c.outputs()), flatten(a.outputs()));  // the seed matters
+  EXPECT_NE(flatten(c.outputs()), flatten(a.outputs()));    // the seed matters
   EXPECT_EQ(c.outputs().truth.p_W, a.outputs().truth.p_W);  // only through the noise
 }
 

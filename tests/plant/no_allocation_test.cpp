@@ -4,8 +4,8 @@
 #include "allocation_counter.hpp"
 #include "plant_test_support.hpp"
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 namespace aerowrench {
 namespace {
@@ -21,7 +21,7 @@ TEST(NoAllocation, SteppingInContactWithNoiseAllocatesNothing) {
   params.ft_sensor = FtSensorParams{0.1, 0.01, 0.005};
   params.wall.distance_m = 0.6 + 0.02 + 0.001;
   params.initial.thrust_N = test::exact_hover_thrust(design) +
-      allocation_matrix(design).completeOrthogonalDecomposition().solve(push);
+                            allocation_matrix(design).completeOrthogonalDecomposition().solve(push);
   params.disturbance = {Eigen::Vector3d(0.0, 1.0, 0.0), Eigen::Vector3d::Zero(), 0.2, 0.3};
   Plant plant(design, params);
   const RotorVector command = params.initial.thrust_N;

@@ -5,8 +5,8 @@
 #include "aerowrench/plant/random.hpp"
 #include "plant_test_support.hpp"
 
-#include <cmath>
 #include <gtest/gtest.h>
+#include <cmath>
 #include <vector>
 
 namespace aerowrench {
@@ -37,9 +37,9 @@ TEST(GaussianRandom, StandardNormalMoments) {
     within_one_sigma += std::abs(v) < 1.0;
   }
   const SampleStats s = stats(x);
-  EXPECT_LT(std::abs(s.mean), 0.01);                 // 4.5 standard errors
-  EXPECT_NEAR(s.sigma, 1.0, 0.01);                   // 6.3 standard errors of the sample sigma
-  EXPECT_NEAR(fourth / x.size(), 3.0, 0.1);          // kurtosis of a normal, 4.6 standard errors
+  EXPECT_LT(std::abs(s.mean), 0.01);         // 4.5 standard errors
+  EXPECT_NEAR(s.sigma, 1.0, 0.01);           // 6.3 standard errors of the sample sigma
+  EXPECT_NEAR(fourth / x.size(), 3.0, 0.1);  // kurtosis of a normal, 4.6 standard errors
   EXPECT_NEAR(within_one_sigma / double(x.size()), std::erf(1.0 / std::sqrt(2.0)), 0.005);
 }
 

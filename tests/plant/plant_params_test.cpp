@@ -2,8 +2,8 @@
 #include "aerowrench/plant/plant.hpp"
 #include "plant_test_support.hpp"
 
-#include <functional>
 #include <gtest/gtest.h>
+#include <functional>
 #include <limits>
 
 namespace aerowrench {
@@ -67,7 +67,9 @@ TEST(PlantParams, ValidateStandaloneAndAccessors) {
   // Before the first step: the design's hover thrust, its wrench, no contact.
   EXPECT_EQ(plant.outputs().thrust_N, design.hover_thrust_N);
   EXPECT_LT((plant.outputs().body_force_B_N -
-             Eigen::Vector3d(0.0, 0.0, design.mass_kg * design.gravity_mps2)).norm(), 1e-2);
+             Eigen::Vector3d(0.0, 0.0, design.mass_kg * design.gravity_mps2))
+                .norm(),
+            1e-2);
   EXPECT_FALSE(plant.outputs().in_contact);
 }
 

@@ -61,8 +61,8 @@ SpinDrift torque_free_spin(double physics_step_s) {
     const RigidBodyState& s = plant.outputs().truth;
     const Eigen::Vector3d L_W = s.q_WB * (J * s.omega_B);
     drift.momentum = std::max(drift.momentum, (L_W - L0_W).norm() / L0_W.norm());
-    drift.energy = std::max(drift.energy,
-                            std::abs(0.5 * s.omega_B.dot(J * s.omega_B) - energy0) / energy0);
+    drift.energy =
+        std::max(drift.energy, std::abs(0.5 * s.omega_B.dot(J * s.omega_B) - energy0) / energy0);
     drift.omega_change = std::max(drift.omega_change, (s.omega_B - params.initial.omega_B).norm());
   }
   return drift;
@@ -154,8 +154,8 @@ TEST(RigidBody, DisturbanceActsInItsWindowAtTheBodyPoint) {
     ASSERT_EQ(plant.advance_to(k * h), PlantStatus::ok);
     const RigidBodyState& s = plant.outputs().truth;
     const bool active = (k - 1) >= 5 && (k - 1) < 10;
-    const Eigen::Vector3d expected_a = g_W + (active ? Eigen::Vector3d(f_W / design.mass_kg)
-                                                     : Eigen::Vector3d::Zero());
+    const Eigen::Vector3d expected_a =
+        g_W + (active ? Eigen::Vector3d(f_W / design.mass_kg) : Eigen::Vector3d::Zero());
     EXPECT_LT(((s.v_W - v_before) / h - expected_a).norm(), 1e-9) << "step " << k;
     if (k == 6) {  // first step of the window, from rest: J domega/dt = d_7 x f
       const Eigen::Vector3d tau = design.inertia_B_kgm2 * ((s.omega_B - omega_before) / h);

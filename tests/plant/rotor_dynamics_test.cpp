@@ -1,10 +1,10 @@
 // Rotor dynamics: first-order lag, transport delay, thrust limits, rotor speed.
-#include "aerowrench/plant/plant.hpp"
 #include "aerowrench/plant/rotor_dynamics.hpp"
+#include "aerowrench/plant/plant.hpp"
 #include "plant_test_support.hpp"
 
-#include <cmath>
 #include <gtest/gtest.h>
+#include <cmath>
 
 namespace aerowrench {
 namespace {
@@ -29,8 +29,8 @@ TEST(RotorDynamics, LagFollowsTheExponentialAndItsStepMean) {
     EXPECT_LT(std::abs(rotors.thrust_N()[2] / target - (1.0 - std::exp(-t / kTau))), 1e-3);
     EXPECT_NEAR(rotors.thrust_N()[2], target * (1.0 - std::exp(-t / kTau)), 1e-12);
     // Mean over the step = (1/h) * integral of target (1 - exp(-s / tau)) ds over [t - h, t].
-    const double integral = target * (kStep - kTau * (std::exp(-(t - kStep) / kTau) -
-                                                      std::exp(-t / kTau)));
+    const double integral =
+        target * (kStep - kTau * (std::exp(-(t - kStep) / kTau) - std::exp(-t / kTau)));
     EXPECT_NEAR(mean[2], integral / kStep, 1e-12);
     EXPECT_EQ(rotors.thrust_N()[0], 0.0);
   }
@@ -125,9 +125,9 @@ TEST(RotorDynamics, PlantReportsLaggedDelayedThrust) {
     const double t = k * kStep - 0.02;
     const double expected = t <= 0.0 ? 0.0 : 10.0 * (1.0 - std::exp(-t / kTau));
     EXPECT_NEAR(plant.outputs().thrust_N[4], expected, 1e-9) << "step " << k;
-    EXPECT_NEAR(design.rotors[4].thrust_coefficient *
-                    std::pow(plant.outputs().rotor_speed_radps[4], 2),
-                expected, 1e-9);
+    EXPECT_NEAR(
+        design.rotors[4].thrust_coefficient * std::pow(plant.outputs().rotor_speed_radps[4], 2),
+        expected, 1e-9);
   }
 }
 

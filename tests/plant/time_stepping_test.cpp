@@ -67,7 +67,8 @@ TEST(TimeStepping, PartsOfAStepMatchTheWholeStepForConstantAcceleration) {
   whole.set_thrust_commands(RotorVector::Zero(design.rotor_count()));
   parts.set_thrust_commands(RotorVector::Zero(design.rotor_count()));
   ASSERT_EQ(whole.advance_by(3e-3), PlantStatus::ok);
-  for (const double h : {0.4e-3, 0.4e-3, 0.7e-3, 1.5e-3}) ASSERT_EQ(parts.advance_by(h), PlantStatus::ok);
+  for (const double h : {0.4e-3, 0.4e-3, 0.7e-3, 1.5e-3})
+    ASSERT_EQ(parts.advance_by(h), PlantStatus::ok);
   EXPECT_NEAR(parts.time(), 3e-3, 1e-18);
   EXPECT_NEAR(whole.outputs().truth.v_W.z(), -design.gravity_mps2 * 3e-3, 1e-15);
   EXPECT_NEAR(parts.outputs().truth.v_W.z(), -design.gravity_mps2 * 3e-3, 1e-15);

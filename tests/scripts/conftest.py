@@ -1,6 +1,7 @@
 """Fixtures of the sweep tests: the built master and systems, scripts/sweep as a process, and a
 master wrapper that logs every run (and can make one run end as a killed or interrupted master
 would)."""
+
 import os
 import stat
 import subprocess
@@ -28,16 +29,23 @@ def built():
 def run_sweep(args, cwd, timeout=240, env=None, **kwargs):
     """scripts/sweep ARGS in `cwd`; CompletedProcess with text stdout/stderr."""
     full_env = dict(os.environ, AEROWRENCH_BUILD_DIR=str(BUILD), **(env or {}))
-    return subprocess.run([sys.executable, str(SWEEP)] + [str(a) for a in args], cwd=cwd, env=full_env,
-                          capture_output=True, text=True, timeout=timeout, **kwargs)
+    return subprocess.run(
+        [sys.executable, str(SWEEP)] + [str(a) for a in args],
+        cwd=cwd,
+        env=full_env,
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        **kwargs,
+    )
 
 
 class LoggingMaster:
     """An executable that appends its arguments to a log and runs the real master. With
-    FAIL_AT=N and FAIL_MODE, run N ends instead as: exit130 (interrupted), kill (SIGKILL, as the
-    OOM killer does), hup (SIGHUP), usage (a misspelt parameter: the real master's exit 2),
-    initfail (a design the plant cannot open: exit 1 before the first step). SLOW_S=T makes
-every run wait T seconds first."""
+        FAIL_AT=N and FAIL_MODE, run N ends instead as: exit130 (interrupted), kill (SIGKILL, as the
+        OOM killer does), hup (SIGHUP), usage (a misspelt parameter: the real master's exit 2),
+        initfail (a design the plant cannot open: exit 1 before the first step). SLOW_S=T makes
+    every run wait T seconds first."""
 
     def __init__(self, folder, real=COSIM):
         self.path = Path(folder) / "logging-master"

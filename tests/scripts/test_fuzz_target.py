@@ -1,6 +1,7 @@
 """scripts/fuzz-target on a toy libFuzzer binary: a crash and an input that is slow every time
 fail the target, with the input in base64; an input that was slow only once (a stalled
 machine) is reported and does not."""
+
 import base64
 import os
 import shutil
@@ -17,8 +18,11 @@ TIMEOUT_S = 2
 def plain_env(**extra):
     """The environment without the sanitizer stage's preloaded libasan: the toy and the script
     are uninstrumented programs."""
-    env = {k: v for k, v in os.environ.items()
-           if k not in ("LD_PRELOAD", "ASAN_OPTIONS", "AEROWRENCH_FUZZ_FLAGS")}
+    env = {
+        k: v
+        for k, v in os.environ.items()
+        if k not in ("LD_PRELOAD", "ASAN_OPTIONS", "AEROWRENCH_FUZZ_FLAGS")
+    }
     env.update(extra)
     return env
 
@@ -28,9 +32,18 @@ def toy(tmp_path_factory):
     clang = shutil.which("clang")
     assert clang, "clang is missing: scripts/install-deps installs it"
     out = tmp_path_factory.mktemp("toy") / "toy_fuzz_target"
-    subprocess.run([clang, "-g", "-fsanitize=fuzzer", "-o", str(out),
-                    str(Path(__file__).parent / "fuzz_target" / "toy_fuzz_target.c")],
-                   env=plain_env(), check=True)
+    subprocess.run(
+        [
+            clang,
+            "-g",
+            "-fsanitize=fuzzer",
+            "-o",
+            str(out),
+            str(Path(__file__).parent / "fuzz_target" / "toy_fuzz_target.c"),
+        ],
+        env=plain_env(),
+        check=True,
+    )
     return out
 
 
@@ -38,10 +51,16 @@ def run_target(toy, tmp_path, mode, sleep_ms):
     work = tmp_path / "work"
     (work / "corpus").mkdir(parents=True)
     (work / "corpus" / "slow").write_bytes(b"SLOW input")
-    env = plain_env(TOY_MODE=mode, TOY_SLEEP_MS=str(sleep_ms), TOY_MARKER=str(tmp_path / "stalled"),
-                    AEROWRENCH_FUZZ_SECONDS="2", AEROWRENCH_FUZZ_TIMEOUT=str(TIMEOUT_S))
-    result = subprocess.run([str(SCRIPT), str(toy), str(work)], env=env, capture_output=True,
-                            text=True, timeout=120)
+    env = plain_env(
+        TOY_MODE=mode,
+        TOY_SLEEP_MS=str(sleep_ms),
+        TOY_MARKER=str(tmp_path / "stalled"),
+        AEROWRENCH_FUZZ_SECONDS="2",
+        AEROWRENCH_FUZZ_TIMEOUT=str(TIMEOUT_S),
+    )
+    result = subprocess.run(
+        [str(SCRIPT), str(toy), str(work)], env=env, capture_output=True, text=True, timeout=120
+    )
     return result, work
 
 
@@ -90,8 +109,13 @@ def test_a_quiet_target_is_ok_with_its_executions(toy, tmp_path):
 
 
 def test_a_missing_binary_is_a_usage_error(tmp_path):
-    result = subprocess.run([str(SCRIPT), str(tmp_path / "no_such_fuzzer"), str(tmp_path / "w")],
-                            env=plain_env(), capture_output=True, text=True, timeout=30)
+    result = subprocess.run(
+        [str(SCRIPT), str(tmp_path / "no_such_fuzzer"), str(tmp_path / "w")],
+        env=plain_env(),
+        capture_output=True,
+        text=True,
+        timeout=30,
+    )
     assert result.returncode == 2
     assert result.stderr.startswith("usage: scripts/fuzz-target BINARY WORK [DICT]")
     assert not (tmp_path / "w").exists()

@@ -1,4 +1,5 @@
 """Sweep metrics and helpers against hand-derived values."""
+
 import math
 import sys
 from pathlib import Path
@@ -22,8 +23,9 @@ def test_rotation_and_attitude_error_about_z():
     theta = np.array([0.0, 0.3, -1.2])
     q = np.stack([np.cos(theta / 2), 0 * theta, 0 * theta, np.sin(theta / 2)], axis=1)
     R = metrics.rotation_matrices(q)
-    assert R[1] == pytest.approx(np.array([[math.cos(0.3), -math.sin(0.3), 0],
-                                           [math.sin(0.3), math.cos(0.3), 0], [0, 0, 1]]))
+    assert R[1] == pytest.approx(
+        np.array([[math.cos(0.3), -math.sin(0.3), 0], [math.sin(0.3), math.cos(0.3), 0], [0, 0, 1]])
+    )
     e = metrics.attitude_error(np.repeat(np.eye(3)[None], 3, axis=0), R)
     assert e[:, 2] == pytest.approx(np.sin(theta))
     assert np.abs(e[:, :2]).max() == 0.0
@@ -48,13 +50,16 @@ def test_tracking_metrics_of_a_constant_error():
     assert m["e_R_mean"] == 0.0
 
 
-@pytest.mark.parametrize("error, ok, expected", [
-    (lambda t: 0.001 + 0 * t, True, "stable"),
-    (lambda t: 0.1 * np.sin(5 * t), True, "oscillating"),
-    (lambda t: 0.9 * np.exp(-(t - 5.0) / 2) * (t > 5.0), True, "stable"),  # large but decaying
-    (lambda t: np.exp(t - 5.0), True, "diverged"),
-    (lambda t: 0 * t, False, "diverged"),
-])
+@pytest.mark.parametrize(
+    "error, ok, expected",
+    [
+        (lambda t: 0.001 + 0 * t, True, "stable"),
+        (lambda t: 0.1 * np.sin(5 * t), True, "oscillating"),
+        (lambda t: 0.9 * np.exp(-(t - 5.0) / 2) * (t > 5.0), True, "stable"),  # large but decaying
+        (lambda t: np.exp(t - 5.0), True, "diverged"),
+        (lambda t: 0 * t, False, "diverged"),
+    ],
+)
 def test_classification(error, ok, expected):
     cols = synthetic(error)
     cls, last_good = metrics.classify(ok, 10.0, cols, metrics.tracking_metrics(cols))
@@ -65,8 +70,13 @@ def test_classification(error, ok, expected):
 
 def test_rotor_and_contact_metrics():
     t = np.linspace(0, 1, 11)
-    cols = {"time": t, "plant.thrust[1]": 4.0 + 0 * t, "plant.thrust[2]": 9.0 + 0 * t,
-            "controller.saturated": (t >= 0.5).astype(float), "plant.ft_force_B[1]": 44.0 + 2 * t}
+    cols = {
+        "time": t,
+        "plant.thrust[1]": 4.0 + 0 * t,
+        "plant.thrust[2]": 9.0 + 0 * t,
+        "controller.saturated": (t >= 0.5).astype(float),
+        "plant.ft_force_B[1]": 44.0 + 2 * t,
+    }
     design = {"rotors": [{"thrust_coefficient": 1.0 / (2 * math.pi) ** 2}] * 2}
     r = metrics.rotor_metrics(cols, design)
     assert r["peak_thrust_N"] == 9.0
@@ -86,15 +96,28 @@ def test_truncated_csv_keeps_complete_rows(tmp_path):
 
 def test_sweep_helpers():
     assert study.expand_range("plant.thrust_cmd[1..3]") == [
-        "plant.thrust_cmd[1]", "plant.thrust_cmd[2]", "plant.thrust_cmd[3]"]
+        "plant.thrust_cmd[1]",
+        "plant.thrust_cmd[2]",
+        "plant.thrust_cmd[3]",
+    ]
     assert study.parse_values("0:1:5") == [0.0, 0.25, 0.5, 0.75, 1.0]
     assert study.parse_values("0.01,0.03") == [0.01, 0.03]
     with pytest.raises(SweepError):
         study.parse_values("a:b")
     with pytest.raises(SweepError, match="count must be 1 to"):
         study.parse_values("0:1:1000000000")
-    args = study.master_arguments({"@step": 0.002, "@delay:plant.thrust_cmd[1..2]": 0.05, "plant.seed": 3})
-    assert args == ["--step", "0.002", "--delay", "plant.thrust_cmd[1]=0.05",
-                    "--delay", "plant.thrust_cmd[2]=0.05", "--set", "plant.seed=3"]
+    args = study.master_arguments(
+        {"@step": 0.002, "@delay:plant.thrust_cmd[1..2]": 0.05, "plant.seed": 3}
+    )
+    assert args == [
+        "--step",
+        "0.002",
+        "--delay",
+        "plant.thrust_cmd[1]=0.05",
+        "--delay",
+        "plant.thrust_cmd[2]=0.05",
+        "--set",
+        "plant.seed=3",
+    ]
     with pytest.raises(SweepError):
         study.master_arguments({"@bogus": 1.0})

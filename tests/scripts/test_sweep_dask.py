@@ -1,6 +1,7 @@
 """scripts/sweep --scheduler: a real `dask scheduler` and two `dask worker` processes on
 127.0.0.1 give the local run's metrics.csv byte for byte, also when a worker is killed in the
 middle of the sweep. Every process the test starts is stopped."""
+
 import signal
 import subprocess
 import sys
@@ -8,15 +9,29 @@ import time
 from pathlib import Path
 
 import pytest
-
 from aerowrench_py.loopback_cluster import LoopbackCluster
 from conftest import COSIM, DESIGN, SWEEP, run_sweep
 
 
 def args(out, cases, stop, *extra):
-    return [str(a) for a in ["--system", "tf_tracking", "--design", DESIGN, "--param",
-                             f"plant.motor_time_constant=0.02:0.04:{cases}", "--stop", stop, "--seeds", 2,
-                             "--out", out, *extra]]
+    return [
+        str(a)
+        for a in [
+            "--system",
+            "tf_tracking",
+            "--design",
+            DESIGN,
+            "--param",
+            f"plant.motor_time_constant=0.02:0.04:{cases}",
+            "--stop",
+            stop,
+            "--seeds",
+            2,
+            "--out",
+            out,
+            *extra,
+        ]
+    ]
 
 
 @pytest.fixture
@@ -39,8 +54,13 @@ def test_cluster_gives_the_local_metrics(built, tmp_path, cluster):
 
 
 def test_sweep_completes_when_a_worker_is_killed(built, tmp_path, cluster):
-    runner = subprocess.Popen([sys.executable, str(SWEEP)] + args("dask", 8, 0.5, "--scheduler", cluster.address),
-                              cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    runner = subprocess.Popen(
+        [sys.executable, str(SWEEP)] + args("dask", 8, 0.5, "--scheduler", cluster.address),
+        cwd=tmp_path,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     try:
         deadline = time.monotonic() + 120
         while len(list((tmp_path / "dask" / "cases").glob("x*.json"))) < 2:
@@ -58,7 +78,9 @@ def test_sweep_completes_when_a_worker_is_killed(built, tmp_path, cluster):
 
 
 def test_workers_with_another_master_build_are_refused(built, tmp_path, master):
-    with LoopbackCluster(2, log_dir=str(tmp_path), worker_env={1: {"AEROWRENCH_COSIM": str(master.path)}}) as c:
+    with LoopbackCluster(
+        2, log_dir=str(tmp_path), worker_env={1: {"AEROWRENCH_COSIM": str(master.path)}}
+    ) as c:
         proc = run_sweep(args("dask", 2, 0.2, "--scheduler", c.address), tmp_path)
     assert proc.returncode == 2
     assert "the Dask workers run different aerowrench masters" in proc.stderr
@@ -68,8 +90,19 @@ def test_workers_with_another_master_build_are_refused(built, tmp_path, master):
 
 def test_no_scheduler_is_a_message(built, tmp_path):
     from aerowrench_py.loopback_cluster import free_port
-    proc = run_sweep(args("dask", 2, 0.2, "--scheduler", f"tcp://127.0.0.1:{free_port()}",
-                          "--scheduler-timeout", 2), tmp_path)
+
+    proc = run_sweep(
+        args(
+            "dask",
+            2,
+            0.2,
+            "--scheduler",
+            f"tcp://127.0.0.1:{free_port()}",
+            "--scheduler-timeout",
+            2,
+        ),
+        tmp_path,
+    )
     assert proc.returncode == 2 and "no Dask scheduler with workers there" in proc.stderr
     assert "Traceback" not in proc.stderr
 
@@ -87,8 +120,13 @@ def children(pid):
 
 
 def test_sigterm_stops_the_masters_on_the_workers(built, tmp_path, cluster):
-    runner = subprocess.Popen([sys.executable, str(SWEEP)] + args("dask", 2, 300.0, "--scheduler", cluster.address),
-                              cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    runner = subprocess.Popen(
+        [sys.executable, str(SWEEP)] + args("dask", 2, 300.0, "--scheduler", cluster.address),
+        cwd=tmp_path,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     workers = [w.pid for w in cluster.workers]
     try:
         deadline = time.monotonic() + 120

@@ -1,6 +1,7 @@
 """scripts/sweep stopped by signals: SIGINT from a non-interactive shell, SIGTERM, SIGKILL at
 various moments; the masters it started stop with it, and a resume runs exactly the unfinished
 cases to the same metrics.csv as an uninterrupted sweep."""
+
 import json
 import os
 import signal
@@ -9,13 +10,29 @@ import sys
 import time
 
 import pytest
-
 from conftest import DESIGN, SWEEP, run_sweep
 
+
 def args(master, out, stop, jobs=1, cases=4):
-    return [str(a) for a in ["--system", "tf_tracking", "--design", DESIGN, "--param",
-                             f"plant.motor_time_constant=0.02:0.04:{cases}", "--stop", stop,
-                             "--out", out, "--cosim", master.path, "--jobs", jobs]]
+    return [
+        str(a)
+        for a in [
+            "--system",
+            "tf_tracking",
+            "--design",
+            DESIGN,
+            "--param",
+            f"plant.motor_time_constant=0.02:0.04:{cases}",
+            "--stop",
+            stop,
+            "--out",
+            out,
+            "--cosim",
+            master.path,
+            "--jobs",
+            jobs,
+        ]
+    ]
 
 
 def wait_for_runs(master, count, timeout=120):
@@ -56,8 +73,13 @@ def finish_cleanly(survivors):
 def test_sigint_stops_a_sweep_started_by_a_non_interactive_shell(built, master, tmp_path):
     # A non-interactive shell starts a background job with SIGINT ignored.
     command = " ".join(f"'{a}'" for a in [sys.executable, str(SWEEP)] + args(master, "out", 5.0))
-    shell = subprocess.Popen(["bash", "-c", f"{command} & echo $!; wait $!; echo rc=$?"], cwd=tmp_path,
-                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    shell = subprocess.Popen(
+        ["bash", "-c", f"{command} & echo $!; wait $!; echo rc=$?"],
+        cwd=tmp_path,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     runner = int(shell.stdout.readline())
     wait_for_runs(master, 1)
     os.kill(runner, signal.SIGINT)
@@ -79,8 +101,13 @@ def test_sigint_stops_a_sweep_started_by_a_non_interactive_shell(built, master, 
 
 @pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGHUP])
 def test_sigterm_and_sighup_stop_the_child_masters(built, master, tmp_path, signum):
-    runner = subprocess.Popen([sys.executable, str(SWEEP)] + args(master, "out", 300.0, jobs=2), cwd=tmp_path,
-                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    runner = subprocess.Popen(
+        [sys.executable, str(SWEEP)] + args(master, "out", 300.0, jobs=2),
+        cwd=tmp_path,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     wait_for_runs(master, 2)
     time.sleep(0.3)
     pids = master_pids(master)
@@ -97,7 +124,9 @@ def test_sigterm_and_sighup_stop_the_child_masters(built, master, tmp_path, sign
     assert stored(tmp_path / "out") == []  # nothing of the interrupted runs is stored
 
 
-def test_resume_after_kills_at_any_moment_reruns_exactly_the_unfinished_cases(built, master, tmp_path):
+def test_resume_after_kills_at_any_moment_reruns_exactly_the_unfinished_cases(
+    built, master, tmp_path
+):
     clean = run_sweep(args(master, "clean", 0.3, jobs=2), tmp_path)
     assert clean.returncode == 0, clean.stderr
     expected = (tmp_path / "clean" / "metrics.csv").read_bytes()
@@ -108,9 +137,13 @@ def test_resume_after_kills_at_any_moment_reruns_exactly_the_unfinished_cases(bu
             break
         runs = len(master.runs())
         # Each run takes a second more (SLOW_S): a master its killed runner left behind would live on.
-        runner = subprocess.Popen([sys.executable, str(SWEEP)] + args(master, "out", 0.3, jobs=2), cwd=tmp_path,
-                                  env=dict(os.environ, SLOW_S="1"), stdout=subprocess.DEVNULL,
-                                  stderr=subprocess.DEVNULL)
+        runner = subprocess.Popen(
+            [sys.executable, str(SWEEP)] + args(master, "out", 0.3, jobs=2),
+            cwd=tmp_path,
+            env=dict(os.environ, SLOW_S="1"),
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+        )
         try:
             wait_for_runs(master, runs + k)
             time.sleep(delay)

@@ -35,9 +35,12 @@ Options parse(int argc, char** argv) {
   };
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "-o" || a == "--output-file") o.csv_file = value(i);
-    else if (a == "--no-csv") o.csv = false;
-    else if (a == "--time") o.time = true;
+    if (a == "-o" || a == "--output-file")
+      o.csv_file = value(i);
+    else if (a == "--no-csv")
+      o.csv = false;
+    else if (a == "--time")
+      o.time = true;
     else if (a == "--stop") {
       const std::string text = value(i);
       size_t used = 0;
@@ -46,7 +49,8 @@ Options parse(int argc, char** argv) {
       } catch (const std::logic_error&) {
         used = 0;
       }
-      if (used == 0 || used != text.size()) throw std::invalid_argument("--stop '" + text + "' is not a number");
+      if (used == 0 || used != text.size())
+        throw std::invalid_argument("--stop '" + text + "' is not a number");
     } else if (a == "--output") {
       std::stringstream list(value(i));
       for (std::string item; std::getline(list, item, ',');) {
@@ -91,7 +95,8 @@ int main(int argc, char** argv) {
     }
     if (options.time) {
       const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
-      std::fprintf(stderr, "aerowrench-monolithic: %ld steps in %.6f s\n", loop.step_count(), wall.count());
+      std::fprintf(stderr, "aerowrench-monolithic: %ld steps in %.6f s\n", loop.step_count(),
+                   wall.count());
     }
   } catch (const std::exception& e) {
     std::cerr << "aerowrench-monolithic: " << e.what() << "\n";

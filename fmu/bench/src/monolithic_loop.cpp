@@ -24,7 +24,8 @@ struct MonolithicLoop::Component {
 
   Component(std::string n, cosim::ModelDescription d, const fmu::ModelInfo& info)
       : name(std::move(n)), description(std::move(d)), values(info) {
-    for (size_t i = 0; i < info.variable_count; ++i) variables[info.variables[i].name] = &info.variables[i];
+    for (size_t i = 0; i < info.variable_count; ++i)
+      variables[info.variables[i].name] = &info.variables[i];
   }
 
   const fmu::VariableInfo& variable(const std::string& variable_name) const {
@@ -60,8 +61,10 @@ const LinkedModel& linked_model(const cosim::ModelDescription& md, const std::st
     }
     return m;
   }
-  throw std::invalid_argument("the monolithic loop runs DronePlant and DroneController models; "
-                              "component '" + component + "' is a " + md.model_name);
+  throw std::invalid_argument(
+      "the monolithic loop runs DronePlant and DroneController models; "
+      "component '" +
+      component + "' is a " + md.model_name);
 }
 
 }  // namespace
@@ -72,7 +75,8 @@ MonolithicLoop::MonolithicLoop(const LoopOptions& options)
   const cosim::LoadedSystem loaded = cosim::load_system(options.system_file);
   const cosim::SspSystem& system = loaded.system;
   if (system.algorithm && *system.algorithm != "gauss-seidel") {
-    throw std::invalid_argument("the monolithic loop runs Gauss-Seidel; the system asks for " + *system.algorithm);
+    throw std::invalid_argument("the monolithic loop runs Gauss-Seidel; the system asks for " +
+                                *system.algorithm);
   }
   std::map<std::string, Component*> by_name;
   for (const cosim::SspComponent& c : system.components) {
@@ -87,14 +91,15 @@ MonolithicLoop::MonolithicLoop(const LoopOptions& options)
   }
   auto find = [&](const std::string& name) -> Component& {
     const auto it = by_name.find(name);
-    if (it == by_name.end()) throw std::invalid_argument("no component '" + name + "' in the system");
+    if (it == by_name.end())
+      throw std::invalid_argument("no component '" + name + "' in the system");
     return *it->second;
   };
 
   for (const cosim::SspParameter& p : system.parameters) {
     Component& c = find(p.component);
-    const cosim::StartValue v = cosim::parse_start_value(c.description, c.name, p.variable, p.value,
-                                                         "parameter binding");
+    const cosim::StartValue v =
+        cosim::parse_start_value(c.description, c.name, p.variable, p.value, "parameter binding");
     c.values.numbers()[v.vr] = v.number;
     if (v.type == cosim::VarType::String) c.values.strings()[v.vr] = v.text;
   }
@@ -117,7 +122,8 @@ MonolithicLoop::MonolithicLoop(const LoopOptions& options)
   start_ = system.start_time.value_or(0.0);
   const std::optional<double> stop = options.stop_time ? options.stop_time : system.stop_time;
   if (!stop || !system.step_size) {
-    throw std::invalid_argument("the system needs a stop time (or --stop) and a step size annotation");
+    throw std::invalid_argument(
+        "the system needs a stop time (or --stop) and a step size annotation");
   }
   step_ = *system.step_size;
   if (!(step_ > 0.0) || !std::isfinite(step_)) throw std::invalid_argument("the step must be > 0");
@@ -134,15 +140,16 @@ MonolithicLoop::MonolithicLoop(const LoopOptions& options)
     const auto it = c.variables.find(variable);
     const fmu::VariableInfo* v = it == c.variables.end() ? nullptr : it->second;
     if (v == nullptr || v->causality != fmu::Causality::Output || v->type == fmu::VarType::String) {
-      throw std::invalid_argument("the monolithic loop has no " + c.description.model_name + " output '" +
-                                  variable + "'");
+      throw std::invalid_argument("the monolithic loop has no " + c.description.model_name +
+                                  " output '" + variable + "'");
     }
     columns_.push_back(&c.values.numbers()[v->vr]);
     column_names_.push_back(name);
   };
   auto all_outputs = [&](Component& c) {
     for (const cosim::ScalarVariable& v : c.description.variables) {
-      if (v.causality == cosim::Causality::Output && v.type != cosim::VarType::String) add(c, v.name);
+      if (v.causality == cosim::Causality::Output && v.type != cosim::VarType::String)
+        add(c, v.name);
     }
   };
   if (options.outputs.empty()) {
@@ -155,8 +162,10 @@ MonolithicLoop::MonolithicLoop(const LoopOptions& options)
     }
     Component& c = find(spec.substr(0, dot));
     const std::string variable = spec.substr(dot + 1);
-    if (variable == "*") all_outputs(c);
-    else add(c, variable);
+    if (variable == "*")
+      all_outputs(c);
+    else
+      add(c, variable);
   }
   values_.assign(columns_.size(), 0.0);
 }

@@ -26,9 +26,9 @@
 namespace aerowrench::bench {
 
 struct LoopOptions {
-  std::filesystem::path system_file;    // .ssp or .ssd
-  std::optional<double> stop_time;      // default: the SSD's DefaultExperiment
-  std::vector<std::string> outputs;     // comp.var | comp.* ; empty: every output, as the master
+  std::filesystem::path system_file;  // .ssp or .ssd
+  std::optional<double> stop_time;    // default: the SSD's DefaultExperiment
+  std::vector<std::string> outputs;   // comp.var | comp.* ; empty: every output, as the master
 };
 
 class MonolithicLoop {

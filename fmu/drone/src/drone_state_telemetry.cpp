@@ -18,7 +18,8 @@ template <size_t N>
 void name_range(std::array<const double*, N>& out, size_t first, size_t count,
                 const std::function<const double*(const std::string&, const std::string&)>& find,
                 const std::string& role, const std::string& name) {
-  for (size_t i = 0; i < count; ++i) out[first + i] = find(role, name + "[" + std::to_string(i + 1) + "]");
+  for (size_t i = 0; i < count; ++i)
+    out[first + i] = find(role, name + "[" + std::to_string(i + 1) + "]");
 }
 
 }  // namespace
@@ -68,7 +69,8 @@ void DroneStateTelemetry::publish(double sim_time_s) {
   if (sources_.rotor_count) {
     rotors = static_cast<int>(std::lround(*sources_.rotor_count));
   } else {
-    while (rotors < kMaxRotors && (sources_.thrust_N[rotors] || sources_.thrust_cmd_N[rotors])) ++rotors;
+    while (rotors < kMaxRotors && (sources_.thrust_N[rotors] || sources_.thrust_cmd_N[rotors]))
+      ++rotors;
   }
   rotors = std::clamp(rotors, 0, kMaxRotors);
   for (int i = 0; i < rotors; ++i) {
@@ -78,8 +80,10 @@ void DroneStateTelemetry::publish(double sim_time_s) {
   msg.num_rotors = rotors;
   msg.thrust_cmd_N = thrust_cmd_.data();
   msg.thrust_N = thrust_.data();
-  const int size = aerowrench_drone_state_t_encode(buffer_.data(), 0, static_cast<int>(buffer_.size()), &msg);
-  if (size < 0 || lcm_publish(lcm_, channel_.c_str(), buffer_.data(), static_cast<unsigned int>(size)) != 0) {
+  const int size =
+      aerowrench_drone_state_t_encode(buffer_.data(), 0, static_cast<int>(buffer_.size()), &msg);
+  if (size < 0 ||
+      lcm_publish(lcm_, channel_.c_str(), buffer_.data(), static_cast<unsigned int>(size)) != 0) {
     throw std::runtime_error("LCM publish on channel " + channel_ + " failed");
   }
 }

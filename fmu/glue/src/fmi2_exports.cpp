@@ -19,8 +19,7 @@ using aerowrench::fmu::VarType;
 namespace {
 
 void fail(Instance& inst, fmi2Status status, const std::string& message) {
-  inst.logger().log(status, status == fmi2Fatal ? LogCategory::Fatal : LogCategory::Error,
-                    message);
+  inst.logger().log(status, status == fmi2Fatal ? LogCategory::Fatal : LogCategory::Error, message);
 }
 
 // The outcome of a call that did not return fmi2OK: an error or a fatal error changes the state.
@@ -108,7 +107,8 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     return new Instance(instanceName, fmuGUID, fmuResourceLocation, *functions,
                         loggingOn != fmi2False);
   } catch (const std::exception& e) {
-    log_without_instance(functions, instanceName, std::string("fmi2Instantiate failed: ") + e.what());
+    log_without_instance(functions, instanceName,
+                         std::string("fmi2Instantiate failed: ") + e.what());
   } catch (...) {
     log_without_instance(functions, instanceName, "fmi2Instantiate failed: unknown exception");
   }
@@ -265,8 +265,8 @@ fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate FMUstate, si
   });
 }
 
-fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate,
-                                 fmi2Byte serializedState[], size_t size) {
+fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate, fmi2Byte serializedState[],
+                                 size_t size) {
   return guarded(c, Call::FMUstate, __func__, [&](Instance&) {
     if (FMUstate == nullptr || serializedState == nullptr) {
       throw aerowrench::fmu::UsageError("fmi2SerializeFMUstate: null argument");
@@ -282,8 +282,8 @@ fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate,
   });
 }
 
-fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedState[],
-                                   size_t size, fmi2FMUstate* FMUstate) {
+fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedState[], size_t size,
+                                   fmi2FMUstate* FMUstate) {
   return guarded(c, Call::FMUstate, __func__, [&](Instance& i) {
     if (serializedState == nullptr || FMUstate == nullptr) {
       throw aerowrench::fmu::UsageError("fmi2DeSerializeFMUstate: null argument");
@@ -312,8 +312,7 @@ fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference
 
 fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference[], size_t,
                                         const fmi2Integer[], fmi2Real[]) {
-  return unsupported(c, Call::GetRealOutputDerivatives, __func__,
-                     " (maxOutputDerivativeOrder=0)");
+  return unsupported(c, Call::GetRealOutputDerivatives, __func__, " (maxOutputDerivativeOrder=0)");
 }
 
 fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint,

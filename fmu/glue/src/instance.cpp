@@ -16,7 +16,8 @@ constexpr char kStateMagic[] = "aerowrench-fmu-state/3";
 
 constexpr CallState kCallStates[] = {CallState::Instantiated, CallState::InitializationMode,
                                      CallState::StepComplete, CallState::StepFailed,
-                                     CallState::Terminated, CallState::Error, CallState::Fatal};
+                                     CallState::Terminated,   CallState::Error,
+                                     CallState::Fatal};
 
 // fmi2Set accepts finite numbers, for an input within its declared range (inputs change while
 // stepping; parameters are checked when the model is built).
@@ -28,7 +29,8 @@ std::vector<VariableRecord> variable_records(const ModelInfo& info) {
     VariableRecord& r = records[v.vr];
     r.variable = &v;
     r.type = v.type;
-    for (const CallState s : kCallStates) r.settable[static_cast<int>(s)] = settable(v.causality, v.variability, v.initial, s);
+    for (const CallState s : kCallStates)
+      r.settable[static_cast<int>(s)] = settable(v.causality, v.variability, v.initial, s);
     const bool input = v.causality == Causality::Input;
     r.min = input ? std::max(v.min, -kFinite) : -kFinite;
     r.max = input ? std::min(v.max, kFinite) : kFinite;
@@ -36,9 +38,8 @@ std::vector<VariableRecord> variable_records(const ModelInfo& info) {
   return records;
 }
 
-[[noreturn]] void refuse_variable(const ModelInfo& info,
-                                                            fmi2ValueReference vr, VarType type,
-                                                            const char* action) {
+[[noreturn]] void refuse_variable(const ModelInfo& info, fmi2ValueReference vr, VarType type,
+                                  const char* action) {
   const VariableInfo* v = find_variable(info, vr);
   if (v == nullptr) {
     throw UsageError(std::string(action) + ": no variable has value reference " +
@@ -52,7 +53,6 @@ std::vector<VariableRecord> variable_records(const ModelInfo& info) {
   throw UsageError(std::string("fmi2Set: ") + describe(v) + " (causality " +
                    causality_name(v.causality) + ") cannot be set in state " + state_name(state));
 }
-
 
 // FMI 2.0 passes strings UTF-8 encoded: the offset of the first byte of a malformed
 // sequence, or -1.
@@ -198,8 +198,7 @@ void Instance::get_strings(const fmi2ValueReference vr[], size_t n, fmi2String o
 }
 
 template <class T>
-void Instance::set_numbers(const fmi2ValueReference vr[], size_t n, VarType type,
-                           const T in[]) {
+void Instance::set_numbers(const fmi2ValueReference vr[], size_t n, VarType type, const T in[]) {
   if (n > 0 && (vr == nullptr || in == nullptr)) throw UsageError("fmi2Set: null array");
   const bool boolean = type == VarType::Boolean;
   double* numbers = values_.numbers().data();
@@ -269,8 +268,8 @@ void Instance::check_serialised(const char* bytes, size_t size) const {
   StateReader r(bytes, size);
   if (r.get_string() != kStateMagic) throw UsageError("FMU state: not an aerowrench FMU state");
   if (r.get_string() != info.model_identifier || r.get_string() != info.guid) {
-    throw UsageError(std::string("FMU state: saved by another FMU than ") +
-                     info.model_identifier + " " + info.guid);
+    throw UsageError(std::string("FMU state: saved by another FMU than ") + info.model_identifier +
+                     " " + info.guid);
   }
 }
 

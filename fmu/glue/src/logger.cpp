@@ -11,8 +11,7 @@ Logger::Logger(fmi2CallbackLogger callback, fmi2ComponentEnvironment environment
   enabled_.fill(logging_on);
 }
 
-bool Logger::set_categories(bool on, size_t count, const fmi2String names[],
-                            std::string* unknown) {
+bool Logger::set_categories(bool on, size_t count, const fmi2String names[], std::string* unknown) {
   if (count == 0) {
     enabled_.fill(on);
     return true;
@@ -37,7 +36,6 @@ bool Logger::set_categories(bool on, size_t count, const fmi2String names[],
   }
   return all_known;
 }
-
 
 void Logger::log(fmi2Status status, LogCategory category, const std::string& message) const {
   const bool always = status == fmi2Error || status == fmi2Fatal;

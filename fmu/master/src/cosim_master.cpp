@@ -1,8 +1,8 @@
 #include "cosim_master.hpp"
 
+#include "aerowrench/fmi2/number_format.hpp"
 #include "csv_writer.hpp"
 #include "lcm_telemetry.hpp"
-#include "aerowrench/fmi2/number_format.hpp"
 #include "output_path.hpp"
 #include "progress_bar.hpp"
 #include "ssp_system.hpp"
@@ -31,7 +31,8 @@ const ScalarVariable& variable_of(const Component& c, const std::string& name,
                                   const std::string& what) {
   const ScalarVariable* v = c.instance->model().find(name);
   if (v == nullptr) {
-    throw std::invalid_argument(what + ": component '" + c.name + "' has no variable '" + name + "'");
+    throw std::invalid_argument(what + ": component '" + c.name + "' has no variable '" + name +
+                                "'");
   }
   return *v;
 }
@@ -100,7 +101,8 @@ struct CoSimulation::Impl {
     if (options.order.empty()) {
       for (size_t i = 0; i < coupled.components.size(); ++i) coupled.order.push_back(i);
     } else {
-      for (const auto& name : options.order) coupled.order.push_back(component_index(name, "--order"));
+      for (const auto& name : options.order)
+        coupled.order.push_back(component_index(name, "--order"));
       std::vector<size_t> sorted = coupled.order;
       std::sort(sorted.begin(), sorted.end());
       if (sorted.size() != coupled.components.size() ||
@@ -108,14 +110,15 @@ struct CoSimulation::Impl {
         throw std::invalid_argument("--order must name every component exactly once");
       }
     }
-    for (size_t p = 0; p < coupled.order.size(); ++p) coupled.components[coupled.order[p]].position = p;
+    for (size_t p = 0; p < coupled.order.size(); ++p)
+      coupled.components[coupled.order[p]].position = p;
   }
 
   void resolve_links(const SspSystem& system) {
     std::map<std::string, size_t> link_into;
     for (const SspConnection& k : system.connections) {
-      const std::string label = k.start_element + "." + k.start_connector + " -> " +
-                                k.end_element + "." + k.end_connector;
+      const std::string label = k.start_element + "." + k.start_connector + " -> " + k.end_element +
+                                "." + k.end_connector;
       Link link;
       link.source = component_index(k.start_element, "connection " + label);
       link.target = component_index(k.end_element, "connection " + label);
@@ -129,10 +132,13 @@ struct CoSimulation::Impl {
       if (in.causality != Causality::Input) {
         throw std::invalid_argument("connection " + label + ": the end is not an input");
       }
-      const auto numeric = [](VarType t) { return t == VarType::Integer || t == VarType::Enumeration; };
+      const auto numeric = [](VarType t) {
+        return t == VarType::Integer || t == VarType::Enumeration;
+      };
       if (out.type != in.type && !(numeric(out.type) && numeric(in.type))) {
-        throw std::invalid_argument("connection " + label + ": types differ (" + type_name(out.type) +
-                                    " output, " + type_name(in.type) + " input)");
+        throw std::invalid_argument("connection " + label + ": types differ (" +
+                                    type_name(out.type) + " output, " + type_name(in.type) +
+                                    " input)");
       }
       const std::string target_name = k.end_element + "." + k.end_connector;
       if (link_into.count(target_name)) {
@@ -148,7 +154,8 @@ struct CoSimulation::Impl {
       const std::string target_name = d.component + "." + d.variable;
       const auto it = link_into.find(target_name);
       if (it == link_into.end()) {
-        throw std::invalid_argument("--delay " + target_name + ": no connection ends at this input");
+        throw std::invalid_argument("--delay " + target_name +
+                                    ": no connection ends at this input");
       }
       double seconds = 0.0;
       try {
@@ -156,7 +163,8 @@ struct CoSimulation::Impl {
         seconds = std::stod(d.value, &used);
         if (used != d.value.size()) throw std::invalid_argument("");
       } catch (const std::logic_error&) {
-        throw std::invalid_argument("--delay " + target_name + ": '" + d.value + "' is not a number");
+        throw std::invalid_argument("--delay " + target_name + ": '" + d.value +
+                                    "' is not a number");
       }
       coupled.links[it->second].delay_steps = delay_steps(seconds, "into " + target_name);
     }
@@ -176,8 +184,8 @@ struct CoSimulation::Impl {
     const long m = std::lround(seconds / step);
     if (std::fabs(seconds - m * step) > 1e-9 * std::max(seconds, step)) {
       warn("connection " + label + ": delay " + std::to_string(seconds) +
-           " s is not a multiple of the step; using " + std::to_string(m) + " steps = " +
-           std::to_string(m * step) + " s");
+           " s is not a multiple of the step; using " + std::to_string(m) +
+           " steps = " + std::to_string(m * step) + " s");
     }
     return m;
   }
@@ -200,12 +208,15 @@ struct CoSimulation::Impl {
     for (const std::string& spec : options.outputs) {
       const size_t dot = spec.find('.');
       if (dot == std::string::npos) {
-        throw std::invalid_argument("--output '" + spec + "' is not component.variable or component.*");
+        throw std::invalid_argument("--output '" + spec +
+                                    "' is not component.variable or component.*");
       }
       const size_t ci = component_index(spec.substr(0, dot), "--output " + spec);
       const std::string var = spec.substr(dot + 1);
-      if (var == "*") all_outputs(ci);
-      else add(ci, variable_of(coupled.components[ci], var, "--output"));
+      if (var == "*")
+        all_outputs(ci);
+      else
+        add(ci, variable_of(coupled.components[ci], var, "--output"));
     }
     row.assign(columns.size(), 0.0);
   }
@@ -217,8 +228,10 @@ struct CoSimulation::Impl {
     }
     stop = options.stop_time.value_or(*system.stop_time);
     if (!options.step_size && !system.step_size) {
-      throw std::invalid_argument(std::string("no communication step: give --step or an ssc:Annotation "
-                                              "type=\"") + kAnnotationType + "\" with <Master stepSize=...>");
+      throw std::invalid_argument(
+          std::string("no communication step: give --step or an ssc:Annotation "
+                      "type=\"") +
+          kAnnotationType + "\" with <Master stepSize=...>");
     }
     step = options.step_size.value_or(*system.step_size);
     if (!(step > 0.0) || !std::isfinite(step)) throw std::invalid_argument("the step must be > 0");
@@ -237,10 +250,11 @@ struct CoSimulation::Impl {
     steps = std::lround(n);
     if (std::fabs(n - steps) > 1e-9 * std::max(1.0, n)) {
       throw std::invalid_argument("stop - start = " + std::to_string(stop - start) +
-                                  " s is not a multiple of the step " + std::to_string(step) + " s");
+                                  " s is not a multiple of the step " + std::to_string(step) +
+                                  " s");
     }
-    algorithm = options.algorithm.value_or(
-        system.algorithm ? parse_algorithm(*system.algorithm) : Algorithm::GaussSeidel);
+    algorithm = options.algorithm.value_or(system.algorithm ? parse_algorithm(*system.algorithm)
+                                                            : Algorithm::GaussSeidel);
   }
 
   void resolve_start_values(const SspSystem& system) {
@@ -250,14 +264,15 @@ struct CoSimulation::Impl {
         warn("parameter binding " + p.component + "." + p.variable + ": no such variable; ignored");
         continue;
       }
-      start_values.push_back(parse_start_value(coupled.components[ci].instance->model(), p.component,
-                                               p.variable, p.value, "parameter binding"));
+      start_values.push_back(parse_start_value(coupled.components[ci].instance->model(),
+                                               p.component, p.variable, p.value,
+                                               "parameter binding"));
       start_values.back().component = ci;
     }
     for (const Assignment& a : options.overrides) {
       const size_t ci = component_index(a.component, "--set");
-      start_values.push_back(parse_start_value(coupled.components[ci].instance->model(), a.component,
-                                               a.variable, a.value, "--set"));
+      start_values.push_back(parse_start_value(coupled.components[ci].instance->model(),
+                                               a.component, a.variable, a.value, "--set"));
       start_values.back().component = ci;
     }
   }
@@ -300,7 +315,8 @@ struct CoSimulation::Impl {
     if (!(period_steps <= static_cast<double>(steps))) {
       lcm_every = steps + 1;
       if (steps > 0) {
-        warn("--lcm-rate " + rate + " Hz is less than one message per run; only t = start is published");
+        warn("--lcm-rate " + rate +
+             " Hz is less than one message per run; only t = start is published");
       }
     } else if (period_steps < 0.5) {
       lcm_every = 1;
@@ -314,7 +330,8 @@ struct CoSimulation::Impl {
     csv = std::make_unique<CsvWriter>(options.csv_file, column_names);
     if (!options.lcm_url) return;
     std::vector<TelemetryGroup> groups(coupled.components.size());
-    for (size_t ci = 0; ci < coupled.components.size(); ++ci) groups[ci].component = coupled.components[ci].name;
+    for (size_t ci = 0; ci < coupled.components.size(); ++ci)
+      groups[ci].component = coupled.components[ci].name;
     for (size_t i = 0; i < columns.size(); ++i) {
       TelemetryGroup& g = groups[columns[i].component];
       g.names.push_back(column_names[i].substr(g.component.size() + 1));
@@ -357,7 +374,8 @@ struct CoSimulation::Impl {
 
   void initialise() {
     for (Component& c : coupled.components) c.instance->setup_experiment(start, stop);
-    for (const StartValue& v : start_values) apply_start_value(*coupled.components[v.component].instance, v);
+    for (const StartValue& v : start_values)
+      apply_start_value(*coupled.components[v.component].instance, v);
     for (Component& c : coupled.components) c.instance->enter_initialization_mode();
     // Propagate the initial outputs through the connections, one pass per component.
     for (Component& c : coupled.components) read_observed(c);
@@ -417,7 +435,8 @@ struct CoSimulation::Impl {
   }
 };
 
-CoSimulation::CoSimulation(const MasterOptions& options, std::function<void(const std::string&)> warn)
+CoSimulation::CoSimulation(const MasterOptions& options,
+                           std::function<void(const std::string&)> warn)
     : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
   s.warn = std::move(warn);

@@ -29,7 +29,7 @@ struct RunSummary {
 };
 
 class CoSimulation {
-public:
+ public:
   // Loads the system and every FMU, resolves connections, parameters and columns. Throws
   // std::runtime_error / std::invalid_argument naming the cause; warnings go to `warn`.
   CoSimulation(const MasterOptions& options, std::function<void(const std::string&)> warn);
@@ -48,7 +48,7 @@ public:
   long step_count() const;
   Algorithm algorithm() const;
 
-private:
+ private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

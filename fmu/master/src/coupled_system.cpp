@@ -79,7 +79,9 @@ Slot observe(Component& c, const ScalarVariable& v) {
   if (const auto it = o.slot_of.find(v.name); it != o.slot_of.end()) return it->second;
   if (o.sealed) throw std::logic_error("observe " + c.name + "." + v.name + " after sealing");
   const ValueGroup group = group_of(c, v);
-  auto& vr = group == ValueGroup::Real ? o.real_vr : group == ValueGroup::Integer ? o.int_vr : o.bool_vr;
+  auto& vr = group == ValueGroup::Real      ? o.real_vr
+             : group == ValueGroup::Integer ? o.int_vr
+                                            : o.bool_vr;
   const Slot slot{group, vr.size()};
   vr.push_back(v.value_reference);
   o.slot_of[v.name] = slot;

@@ -70,8 +70,8 @@ struct DelayedInput {
 template <class Value>
 struct InputGroup {
   std::vector<fmi2ValueReference> vr;
-  std::vector<size_t> link;              // CoupledSystem::links
-  std::vector<const double*> current;    // the sources' latest outputs, once sealed
+  std::vector<size_t> link;            // CoupledSystem::links
+  std::vector<const double*> current;  // the sources' latest outputs, once sealed
   std::vector<DelayedInput> delayed;
   std::vector<Value> values;
 };
@@ -87,13 +87,13 @@ struct Component {
   std::unique_ptr<FmuInstance> instance;
   Observed observed;
   Inputs inputs;
-  size_t position = 0;                 // in the Gauss-Seidel order
-  std::vector<size_t> delayed_out;     // CoupledSystem::links with a delay starting here
+  size_t position = 0;              // in the Gauss-Seidel order
+  std::vector<size_t> delayed_out;  // CoupledSystem::links with a delay starting here
 };
 
 struct CoupledSystem {
   std::vector<Component> components;  // SSD order
-  std::vector<size_t> order;           // Gauss-Seidel order (indices into components)
+  std::vector<size_t> order;          // Gauss-Seidel order (indices into components)
   std::vector<Link> links;
 };
 

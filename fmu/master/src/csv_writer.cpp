@@ -56,7 +56,9 @@ CsvWriter::~CsvWriter() {
 }
 
 void CsvWriter::write_row(double time, const double* values) {
-  if (failed_) throw std::runtime_error("cannot write CSV file " + path_.string() + ": an earlier write failed");
+  if (failed_)
+    throw std::runtime_error("cannot write CSV file " + path_.string() +
+                             ": an earlier write failed");
   append_number(buffer_, time);
   for (size_t i = 0; i < columns_; ++i) {
     buffer_ += ',';

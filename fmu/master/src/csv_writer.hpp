@@ -17,7 +17,7 @@ namespace aerowrench::cosim {
 void append_csv_field(std::string& line, const std::string& field);
 
 class CsvWriter {
-public:
+ public:
   // Opens with open_output_file (check_output_path is the caller's job) and writes the header.
   CsvWriter(const std::filesystem::path& file, const std::vector<std::string>& columns);
   // Writes what it can without throwing (a failed run still keeps its complete rows).
@@ -33,7 +33,7 @@ public:
   // The time of the last row on disk (nullopt: none yet).
   std::optional<double> last_time_on_disk() const { return last_time_on_disk_; }
 
-private:
+ private:
   void fail(const std::string& cause);
 
   int fd_ = -1;
@@ -41,7 +41,7 @@ private:
   size_t columns_ = 0;
   std::string buffer_;
   struct PendingRow {
-    size_t end;                 // offset in buffer_ just past the row's '\n'
+    size_t end;                  // offset in buffer_ just past the row's '\n'
     std::optional<double> time;  // nullopt: the header
   };
   std::vector<PendingRow> pending_;

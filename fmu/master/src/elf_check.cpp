@@ -57,20 +57,21 @@ void check_shared_library(const std::filesystem::path& library) {
   if (header.e_type != ET_DYN) throw fault("not a shared object");
   if (header.e_phentsize != sizeof(Elf64_Phdr) || header.e_phnum == 0 ||
       !fits(header.e_phoff, header.e_phnum, sizeof(Elf64_Phdr), size)) {
-    throw fault("its program header table lies beyond the end of the file (" + std::to_string(size) +
-                " bytes): truncated?");
+    throw fault("its program header table lies beyond the end of the file (" +
+                std::to_string(size) + " bytes): truncated?");
   }
   for (const Elf64_Phdr& segment : read_table<Elf64_Phdr>(in, header.e_phoff, header.e_phnum)) {
     if (segment.p_type == PT_LOAD && !fits(segment.p_offset, 1, segment.p_filesz, size)) {
-      throw fault("a loaded segment ends at byte " + std::to_string(segment.p_offset + segment.p_filesz) +
+      throw fault("a loaded segment ends at byte " +
+                  std::to_string(segment.p_offset + segment.p_filesz) +
                   ", beyond the end of the file (" + std::to_string(size) + " bytes): truncated?");
     }
   }
   if (header.e_shoff == 0) return;  // no section table (allowed)
   if (header.e_shentsize != sizeof(Elf64_Shdr) ||
       !fits(header.e_shoff, header.e_shnum, sizeof(Elf64_Shdr), size)) {
-    throw fault("its section header table lies beyond the end of the file (" + std::to_string(size) +
-                " bytes): truncated?");
+    throw fault("its section header table lies beyond the end of the file (" +
+                std::to_string(size) + " bytes): truncated?");
   }
   for (const Elf64_Shdr& section : read_table<Elf64_Shdr>(in, header.e_shoff, header.e_shnum)) {
     if (section.sh_type != SHT_NOBITS && !fits(section.sh_offset, 1, section.sh_size, size)) {

@@ -80,8 +80,8 @@ Fmu::Fmu(const std::filesystem::path& fmu_file) : file_(fmu_file), unzipped_("ae
     throw std::runtime_error("FMU " + fmu_file.string() +
                              " needs an execution tool (needsExecutionTool=true): not supported");
   }
-  const auto binary = unzipped_.path() / "binaries" / "linux64" /
-                      (model_.co_simulation.model_identifier + ".so");
+  const auto binary =
+      unzipped_.path() / "binaries" / "linux64" / (model_.co_simulation.model_identifier + ".so");
   if (!std::filesystem::is_regular_file(binary)) {
     throw std::runtime_error("FMU " + fmu_file.string() + " has no binaries/linux64/" +
                              model_.co_simulation.model_identifier + ".so");
@@ -93,10 +93,12 @@ Fmu::Fmu(const std::filesystem::path& fmu_file) : file_(fmu_file), unzipped_("ae
   }
   try {
     api_.getVersion = resolve<fmi2GetVersionTYPE>(library_, "fmi2GetVersion", binary);
-    api_.getTypesPlatform = resolve<fmi2GetTypesPlatformTYPE>(library_, "fmi2GetTypesPlatform", binary);
+    api_.getTypesPlatform =
+        resolve<fmi2GetTypesPlatformTYPE>(library_, "fmi2GetTypesPlatform", binary);
     api_.instantiate = resolve<fmi2InstantiateTYPE>(library_, "fmi2Instantiate", binary);
     api_.freeInstance = resolve<fmi2FreeInstanceTYPE>(library_, "fmi2FreeInstance", binary);
-    api_.setupExperiment = resolve<fmi2SetupExperimentTYPE>(library_, "fmi2SetupExperiment", binary);
+    api_.setupExperiment =
+        resolve<fmi2SetupExperimentTYPE>(library_, "fmi2SetupExperiment", binary);
     api_.enterInitializationMode =
         resolve<fmi2EnterInitializationModeTYPE>(library_, "fmi2EnterInitializationMode", binary);
     api_.exitInitializationMode =
@@ -138,8 +140,8 @@ FmuInstance::FmuInstance(std::shared_ptr<Fmu> fmu, std::string name, LogOptions 
   callbacks_.reset(new fmi2CallbackFunctions{logger, std::calloc, std::free, nullptr, this});
   const ModelDescription& md = fmu_->model();
   component_ = fmu_->api().instantiate(name_.c_str(), fmi2CoSimulation, md.guid.c_str(),
-                                       fmu_->resource_uri().c_str(), callbacks_.get(),
-                                       fmi2False, log.verbose ? fmi2True : fmi2False);
+                                       fmu_->resource_uri().c_str(), callbacks_.get(), fmi2False,
+                                       log.verbose ? fmi2True : fmi2False);
   if (component_ == nullptr) {
     throw FmuCallError(name_ + ": fmi2Instantiate of " + fmu_->file().string() + " failed" +
                            (last_message_.empty() ? "" : ": " + last_message_),

@@ -20,12 +20,12 @@ namespace aerowrench::cosim {
 // A call that returned fmi2Discard/Error/Fatal/Pending; what() names the instance, the
 // function, the status and the FMU's last logged message.
 class FmuCallError : public std::runtime_error {
-public:
+ public:
   FmuCallError(const std::string& message, fmi2Status status)
       : std::runtime_error(message), status_(status) {}
   fmi2Status status() const { return status_; }
 
-private:
+ private:
   fmi2Status status_;
 };
 
@@ -54,7 +54,7 @@ struct Fmi2Api {
 // canBeInstantiatedOnlyOncePerProcess (then load it once per instance: each load unzips
 // its own copy of the binary).
 class Fmu {
-public:
+ public:
   explicit Fmu(const std::filesystem::path& fmu_file);
   ~Fmu();
   Fmu(const Fmu&) = delete;
@@ -71,7 +71,7 @@ public:
   bool fatal() const { return fatal_; }
   void mark_fatal() { fatal_ = true; }
 
-private:
+ private:
   std::filesystem::path file_;
   TempDir unzipped_;
   ModelDescription model_;
@@ -93,7 +93,7 @@ struct LogOptions {
 
 // One instance of an FMU: a component of the system.
 class FmuInstance {
-public:
+ public:
   FmuInstance(std::shared_ptr<Fmu> fmu, std::string name, LogOptions log);
   ~FmuInstance();
   FmuInstance(const FmuInstance&) = delete;
@@ -136,7 +136,7 @@ public:
   // Called by the logger callback.
   void log(fmi2Status status, const char* category, const char* message);
 
-private:
+ private:
   static bool succeeded(fmi2Status s) { return s == fmi2OK || s == fmi2Warning; }
   void check_fast(fmi2Status status, const char* function) {
     if (!succeeded(status)) check(status, function);

@@ -24,13 +24,17 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if ((arg == "-o" || arg == "--prefix") && i + 1 >= argc) return fail(arg + " needs a value");
-    if (arg == "-o") out_path = argv[++i];
-    else if (arg == "--prefix") prefix = argv[++i];
+    if (arg == "-o")
+      out_path = argv[++i];
+    else if (arg == "--prefix")
+      prefix = argv[++i];
     else if (arg == "-h" || arg == "--help") {
       std::puts("usage: aerowrench-lcm2csv LOG [-o OUT.csv] [--prefix AEROWRENCH_]");
       return 0;
-    } else if (log_path.empty()) log_path = arg;
-    else return fail("unexpected argument " + arg);
+    } else if (log_path.empty())
+      log_path = arg;
+    else
+      return fail("unexpected argument " + arg);
   }
   if (log_path.empty()) return fail("no log file given");
 
@@ -49,11 +53,14 @@ int main(int argc, char** argv) {
   const bool closed = out == stdout ? std::fflush(out) == 0 : std::fclose(out) == 0;
   if (!written || !closed) return fail("cannot write " + out_path);
   if (table.skipped_bytes > 0) {
-    std::fprintf(stderr, "aerowrench-lcm2csv: %ju bytes outside LCM events skipped\n", table.skipped_bytes);
+    std::fprintf(stderr, "aerowrench-lcm2csv: %ju bytes outside LCM events skipped\n",
+                 table.skipped_bytes);
   }
   if (table.skipped > 0) {
-    std::fprintf(stderr, "aerowrench-lcm2csv: %ld events on %s* channels are not aerowrench.signals_t; skipped\n",
-                 table.skipped, prefix.c_str());
+    std::fprintf(
+        stderr,
+        "aerowrench-lcm2csv: %ld events on %s* channels are not aerowrench.signals_t; skipped\n",
+        table.skipped, prefix.c_str());
   }
   std::fprintf(stderr, "aerowrench-lcm2csv: %ld messages, %zu rows, %zu columns\n", table.messages,
                table.rows.size(), table.columns.size());

@@ -19,7 +19,8 @@ std::uintmax_t size_of(const std::filesystem::path& path) {
 }
 
 std::uint32_t big_endian_u32(const unsigned char* p) {
-  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) | p[3];
+  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) |
+         p[3];
 }
 
 struct EventWalk {
@@ -38,7 +39,8 @@ EventWalk walk_events(const std::filesystem::path& path) {
     if (!in.read(reinterpret_cast<char*>(header.data()), header.size())) break;
     if (big_endian_u32(header.data()) != 0xEDA1DA01u) break;
     const std::uintmax_t end = walk.whole_bytes + kEventHeaderBytes +
-                               big_endian_u32(header.data() + 20) + big_endian_u32(header.data() + 24);
+                               big_endian_u32(header.data() + 20) +
+                               big_endian_u32(header.data() + 24);
     if (end > size) break;
     walk.whole_bytes = end;
     ++walk.events;
@@ -52,8 +54,8 @@ std::optional<std::filesystem::path> lcm_log_path(const std::string& url) {
   const std::string scheme = "file://";
   if (url.compare(0, scheme.size(), scheme) != 0) return std::nullopt;
   const size_t query = url.find('?');
-  const std::string path = url.substr(scheme.size(), query == std::string::npos ? std::string::npos
-                                                                                : query - scheme.size());
+  const std::string path = url.substr(
+      scheme.size(), query == std::string::npos ? std::string::npos : query - scheme.size());
   const std::string options = query == std::string::npos ? "" : "&" + url.substr(query + 1) + "&";
   const bool writes = options.find("&mode=w&") != std::string::npos ||
                       options.find("&mode=a&") != std::string::npos;

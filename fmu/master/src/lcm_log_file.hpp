@@ -15,7 +15,7 @@ namespace aerowrench::cosim {
 std::optional<std::filesystem::path> lcm_log_path(const std::string& url);
 
 class LcmLogFile {
-public:
+ public:
   // Records what the file already holds (mode=a appends to it).
   explicit LcmLogFile(std::filesystem::path path);
 
@@ -31,7 +31,7 @@ public:
   void check_closed() const;
   const std::filesystem::path& path() const { return path_; }
 
-private:
+ private:
   std::filesystem::path path_;
   std::uintmax_t initial_bytes_ = 0;
   long initial_events_ = 0;

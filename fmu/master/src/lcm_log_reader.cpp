@@ -2,8 +2,8 @@
 
 #include "csv_writer.hpp"
 
-#include "aerowrench_signals_t.h"
 #include "aerowrench/fmi2/number_format.hpp"
+#include "aerowrench_signals_t.h"
 
 #include <cmath>
 #include <cstdint>
@@ -30,7 +30,7 @@ std::uint64_t big_endian(const std::uint8_t* bytes, size_t count) {
 
 // Reads the fields of an lcm-gen encoding front to back; every read is bounds-checked.
 class Cursor {
-public:
+ public:
   Cursor(const std::uint8_t* data, size_t size) : data_(data), size_(size) {}
   size_t left() const { return size_ - pos_; }
   bool i32(std::int32_t& out) { return read(out, 4); }
@@ -48,7 +48,7 @@ public:
     return true;
   }
 
-private:
+ private:
   template <typename T>
   bool read(T& out, size_t count) {
     if (count > left()) return false;
@@ -79,7 +79,8 @@ std::string signals_payload_error(const std::vector<std::uint8_t>& payload) {
       return "bad name string " + std::to_string(i) + " (length < 1, past the payload or no NUL)";
     }
   }
-  if (!c.skip(8 * static_cast<size_t>(num_signals))) return "signals_t payload ends inside the values";
+  if (!c.skip(8 * static_cast<size_t>(num_signals)))
+    return "signals_t payload ends inside the values";
   return "";
 }
 
@@ -157,7 +158,8 @@ void read_signals_log(const std::filesystem::path& log, const std::string& prefi
     if (static_cast<std::uintmax_t>(channel_length) > left - kEventHeaderBytes) {
       fail("channel beyond the end of the file");
     }
-    const std::uintmax_t body_left = left - kEventHeaderBytes - static_cast<std::uintmax_t>(channel_length);
+    const std::uintmax_t body_left =
+        left - kEventHeaderBytes - static_cast<std::uintmax_t>(channel_length);
     if (data_length < 0 || static_cast<std::uintmax_t>(data_length) > body_left) {
       fail("data length " + std::to_string(data_length) + " beyond the end of the file");
     }
@@ -181,7 +183,8 @@ void read_signals_log(const std::filesystem::path& log, const std::string& prefi
           fail("channel " + channel + ": signals_t does not decode");
         }
         const std::unique_ptr<aerowrench_signals_t, MessageCleanup> cleanup(&msg);
-        if (!std::isfinite(msg.sim_time_s)) fail("channel " + channel + ": sim_time_s is not finite");
+        if (!std::isfinite(msg.sim_time_s))
+          fail("channel " + channel + ": sim_time_s is not finite");
         add_message(msg, table, column_of);
       }
     }
@@ -201,7 +204,8 @@ std::string signals_csv(const SignalTable& table) {
     append_number(text, row.time_s);
     for (size_t c = 0; c < table.columns.size(); ++c) {
       text += ',';
-      if (const auto it = row.values.find(c); it != row.values.end()) append_number(text, it->second);
+      if (const auto it = row.values.find(c); it != row.values.end())
+        append_number(text, it->second);
     }
     text += '\n';
   }

@@ -25,8 +25,8 @@ struct SignalRow {
 struct SignalTable {
   std::vector<std::string> columns;  // <component>.<name>, in order of first appearance
   std::vector<SignalRow> rows;
-  long messages = 0;  // signals_t messages read
-  long skipped = 0;   // events on <prefix>* channels holding another LCM type
+  long messages = 0;                 // signals_t messages read
+  long skipped = 0;                  // events on <prefix>* channels holding another LCM type
   std::uintmax_t skipped_bytes = 0;  // bytes outside events (before a sync word, trailing)
 };
 

@@ -12,8 +12,9 @@ LcmTelemetry::LcmTelemetry(const std::string& url, std::string channel_prefix,
     : groups_(std::move(groups)) {
   for (const auto& g : groups_) {
     if (channel_prefix.size() + g.component.size() > static_cast<size_t>(kMaxLcmChannelLength)) {
-      throw std::invalid_argument("LCM channel " + channel_prefix + g.component + " is longer than " +
-                                  std::to_string(kMaxLcmChannelLength) + " characters");
+      throw std::invalid_argument("LCM channel " + channel_prefix + g.component +
+                                  " is longer than " + std::to_string(kMaxLcmChannelLength) +
+                                  " characters");
     }
   }
   lcm_ = lcm_create(url.c_str());
@@ -60,8 +61,8 @@ void LcmTelemetry::publish(double sim_time_s, const double* row) {
     msg.num_signals = static_cast<int32_t>(ch.values.size());
     msg.name = const_cast<char**>(ch.names.data());
     msg.value = ch.values.data();
-    const int size = aerowrench_signals_t_encode(ch.buffer.data(), 0,
-                                                 static_cast<int>(ch.buffer.size()), &msg);
+    const int size =
+        aerowrench_signals_t_encode(ch.buffer.data(), 0, static_cast<int>(ch.buffer.size()), &msg);
     if (size < 0 || lcm_publish(lcm_, ch.name.c_str(), ch.buffer.data(),
                                 static_cast<unsigned int>(size)) != 0) {
       throw std::runtime_error("LCM publish on channel " + ch.name + " failed");

@@ -21,11 +21,12 @@ struct TelemetryGroup {
 };
 
 class LcmTelemetry {
-public:
+ public:
   // `url` is an LCM provider URL (udpm://, file://...?mode=w, memq://). Throws
   // std::runtime_error naming the URL when LCM cannot create it, std::invalid_argument
   // naming the component when a channel name is longer than LCM allows.
-  LcmTelemetry(const std::string& url, std::string channel_prefix, std::vector<TelemetryGroup> groups);
+  LcmTelemetry(const std::string& url, std::string channel_prefix,
+               std::vector<TelemetryGroup> groups);
   ~LcmTelemetry();
   LcmTelemetry(const LcmTelemetry&) = delete;
   LcmTelemetry& operator=(const LcmTelemetry&) = delete;
@@ -38,7 +39,7 @@ public:
   void close();
   lcm_t* handle() const { return lcm_; }
 
-private:
+ private:
   struct Channel {
     std::string name;
     std::vector<const char*> names;

@@ -40,8 +40,9 @@ int main(int argc, char** argv) {
       throw;
     }
     if (simulation.summary().interrupted) {
-      std::fprintf(stderr, "aerowrench-cosim: interrupted (SIG%s); rows up to t = %.9g s are in %s\n",
-                   sigabbrev_np(*interrupt), simulation.summary().last_time, options->csv_file.c_str());
+      std::fprintf(
+          stderr, "aerowrench-cosim: interrupted (SIG%s); rows up to t = %.9g s are in %s\n",
+          sigabbrev_np(*interrupt), simulation.summary().last_time, options->csv_file.c_str());
       return 130;
     }
     std::fprintf(stderr, "aerowrench-cosim: %ld steps of %g s (%s), %zu columns -> %s\n",

@@ -43,23 +43,26 @@ std::vector<std::string> split(const std::string& text, char separator) {
 
 std::string usage(const std::vector<TelemetryPlugin>& plugins) {
   std::string text =
-         "usage: aerowrench-cosim SYSTEM.ssp|SYSTEM.ssd [options]\n"
-         "  -o, --output-file FILE   CSV results (default results.csv)\n"
-         "  --start T, --stop T      start/stop time [s] (default: the SSD's DefaultExperiment)\n"
-         "  --step H                 communication step [s] (default: the SSD's aerowrench annotation)\n"
-         "  --algorithm A            jacobi | gauss-seidel (default: the SSD's, else gauss-seidel)\n"
-         "  --order A,B,...          Gauss-Seidel order of the components (default: SSD order)\n"
-         "  --set comp.var=value     set a parameter/start value before initialisation (repeatable)\n"
-         "  --delay comp.input=D     delay [s] of the connection into comp.input (repeatable;\n"
-         "                           rounded to the nearest multiple of the step)\n"
-         "  --output comp.var|comp.* CSV column(s) (repeatable, comma lists allowed;\n"
-         "                           default: every output of every component)\n"
-         "  --lcm URL                publish telemetry to an LCM URL (udpm://..., file:///x.lcmlog?mode=w)\n"
-         "  --lcm-rate HZ            telemetry rate (default 50; period rounded to a multiple of the step,\n"
-         "                           at least one step, at most the run: only t = start)\n"
-         "  --lcm-prefix P           channel prefix (default AEROWRENCH_), channel = P<component>\n"
-         "  --no-progress            no progress bar (it is drawn only on a terminal anyway)\n"
-         "  -v, --verbose            print every FMU log message (warnings and errors always print)\n";
+      "usage: aerowrench-cosim SYSTEM.ssp|SYSTEM.ssd [options]\n"
+      "  -o, --output-file FILE   CSV results (default results.csv)\n"
+      "  --start T, --stop T      start/stop time [s] (default: the SSD's DefaultExperiment)\n"
+      "  --step H                 communication step [s] (default: the SSD's aerowrench "
+      "annotation)\n"
+      "  --algorithm A            jacobi | gauss-seidel (default: the SSD's, else gauss-seidel)\n"
+      "  --order A,B,...          Gauss-Seidel order of the components (default: SSD order)\n"
+      "  --set comp.var=value     set a parameter/start value before initialisation (repeatable)\n"
+      "  --delay comp.input=D     delay [s] of the connection into comp.input (repeatable;\n"
+      "                           rounded to the nearest multiple of the step)\n"
+      "  --output comp.var|comp.* CSV column(s) (repeatable, comma lists allowed;\n"
+      "                           default: every output of every component)\n"
+      "  --lcm URL                publish telemetry to an LCM URL (udpm://..., "
+      "file:///x.lcmlog?mode=w)\n"
+      "  --lcm-rate HZ            telemetry rate (default 50; period rounded to a multiple of the "
+      "step,\n"
+      "                           at least one step, at most the run: only t = start)\n"
+      "  --lcm-prefix P           channel prefix (default AEROWRENCH_), channel = P<component>\n"
+      "  --no-progress            no progress bar (it is drawn only on a terminal anyway)\n"
+      "  -v, --verbose            print every FMU log message (warnings and errors always print)\n";
   for (const TelemetryPlugin& p : plugins) {
     std::string head = "  " + p.option + " " + p.value_name;
     head.resize(std::max<size_t>(head.size() + 1, 27), ' ');
@@ -135,7 +138,8 @@ std::optional<MasterOptions> parse_command_line(int argc, const char* const* arg
     } else if (!arg.empty() && arg[0] == '-') {
       throw std::invalid_argument("unknown option " + arg);
     } else if (have_system) {
-      throw std::invalid_argument("more than one system file: " + o.system_file.string() + ", " + arg);
+      throw std::invalid_argument("more than one system file: " + o.system_file.string() + ", " +
+                                  arg);
     } else {
       o.system_file = arg;
       have_system = true;

@@ -18,18 +18,18 @@ struct Assignment {
 };
 
 struct MasterOptions {
-  std::filesystem::path system_file;             // .ssp or .ssd
+  std::filesystem::path system_file;  // .ssp or .ssd
   std::filesystem::path csv_file = "results.csv";
   std::optional<double> start_time, stop_time, step_size;
-  std::optional<Algorithm> algorithm;            // default: the SSD's, else Gauss-Seidel
-  std::vector<std::string> order;                // Gauss-Seidel order (component names)
-  std::vector<Assignment> overrides;             // --set comp.var=value
-  std::vector<Assignment> delays;                // --delay comp.input=seconds
-  std::vector<std::string> outputs;              // --output comp.var | comp.* ; empty: all outputs
+  std::optional<Algorithm> algorithm;  // default: the SSD's, else Gauss-Seidel
+  std::vector<std::string> order;      // Gauss-Seidel order (component names)
+  std::vector<Assignment> overrides;   // --set comp.var=value
+  std::vector<Assignment> delays;      // --delay comp.input=seconds
+  std::vector<std::string> outputs;    // --output comp.var | comp.* ; empty: all outputs
   std::optional<std::string> lcm_url;
   double lcm_rate_hz = 50.0;
   std::string lcm_prefix = "AEROWRENCH_";
-  std::vector<TelemetryOption> telemetry;         // from the plug-ins' options
+  std::vector<TelemetryOption> telemetry;  // from the plug-ins' options
   bool verbose = false;
   bool progress = true;
 };

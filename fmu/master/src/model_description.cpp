@@ -74,7 +74,6 @@ ModelDescription parse_model_description(const std::string& xml_text, const std:
       cs.attribute("canBeInstantiatedOnlyOncePerProcess").as_bool(false);
   cap.can_get_and_set_fmu_state = cs.attribute("canGetAndSetFMUstate").as_bool(false);
 
-
   for (const pugi::xml_node sv : root.child("ModelVariables").children("ScalarVariable")) {
     ScalarVariable v;
     v.name = sv.attribute("name").as_string();
@@ -100,10 +99,10 @@ ModelDescription parse_model_description(const std::string& xml_text, const std:
     if (!typed) fail(origin, where + " has no Real/Integer/Boolean/String/Enumeration element");
     if (const pugi::xml_attribute start = type_node.attribute("start")) v.start = start.as_string();
     const std::string initial = sv.attribute("initial").as_string();
-    v.initial = parse_attribute(
-        initial, fmi2::parse_initial,
-        fmi2::default_initial(v.causality, v.variability, v.start.has_value()), "initial",
-        origin + ": " + where);
+    v.initial =
+        parse_attribute(initial, fmi2::parse_initial,
+                        fmi2::default_initial(v.causality, v.variability, v.start.has_value()),
+                        "initial", origin + ": " + where);
     md.variables.push_back(std::move(v));
   }
   return md;

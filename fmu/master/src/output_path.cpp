@@ -31,7 +31,8 @@ void check_output_path(const std::filesystem::path& path, const std::string& wha
   }
   for (const auto& input : inputs) {
     struct stat in {};
-    if (::stat(input.c_str(), &in) == 0 && in.st_dev == target.st_dev && in.st_ino == target.st_ino) {
+    if (::stat(input.c_str(), &in) == 0 && in.st_dev == target.st_dev &&
+        in.st_ino == target.st_ino) {
       throw std::invalid_argument(what + " " + path.string() + " is the input " + input.string() +
                                   "; writing it would destroy the input");
     }
@@ -41,7 +42,8 @@ void check_output_path(const std::filesystem::path& path, const std::string& wha
 int open_output_file(const std::filesystem::path& path, const std::string& what) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NONBLOCK | O_CLOEXEC, 0666);
   if (fd < 0) {
-    throw std::runtime_error("cannot write " + what + " " + path.string() + ": " + std::strerror(errno));
+    throw std::runtime_error("cannot write " + what + " " + path.string() + ": " +
+                             std::strerror(errno));
   }
   struct stat st {};
   if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) ||

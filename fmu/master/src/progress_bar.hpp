@@ -6,12 +6,12 @@
 namespace aerowrench::cosim {
 
 class ProgressBar {
-public:
+ public:
   ProgressBar(double start, double stop, bool enabled);
   ~ProgressBar();
   void update(double time);  // redraws at most 10 times a second
 
-private:
+ private:
   void draw(double time);
   double start_, stop_;
   bool enabled_;

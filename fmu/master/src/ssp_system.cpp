@@ -125,7 +125,8 @@ std::vector<NamedValue> binding_values(const pugi::xml_node& element,
     std::vector<NamedValue> values;
     if (!source.empty()) {
       if (std::string(b.attribute("sourceBase").as_string("SSD")) != "SSD") {
-        throw std::runtime_error(origin + ": ParameterBinding sourceBase='component' not supported");
+        throw std::runtime_error(origin +
+                                 ": ParameterBinding sourceBase='component' not supported");
       }
       const std::filesystem::path ssv = ssd_folder / source;
       pugi::xml_document doc;
@@ -140,10 +141,13 @@ std::vector<NamedValue> binding_values(const pugi::xml_node& element,
   return out;
 }
 
-std::filesystem::path resolve_source(const std::string& source, const std::filesystem::path& folder) {
+std::filesystem::path resolve_source(const std::string& source,
+                                     const std::filesystem::path& folder) {
   std::string path = source;
-  if (path.rfind("file://", 0) == 0) path = path.substr(7);
-  else if (path.rfind("file:", 0) == 0) path = path.substr(5);
+  if (path.rfind("file://", 0) == 0)
+    path = path.substr(7);
+  else if (path.rfind("file:", 0) == 0)
+    path = path.substr(5);
   const std::filesystem::path p(path);
   return p.is_absolute() ? p : folder / p;
 }
@@ -189,7 +193,8 @@ SspSystem parse_ssd(const std::string& xml_text, const std::filesystem::path& ss
     }
     component.source = resolve_source(source, ssd_folder);
     for (const pugi::xml_node k : children(child(c, "Connectors"), "Connector")) {
-      component.connectors.push_back({k.attribute("name").as_string(), k.attribute("kind").as_string()});
+      component.connectors.push_back(
+          {k.attribute("name").as_string(), k.attribute("kind").as_string()});
     }
     for (auto& v : binding_values(c, ssd_folder, origin + ": component '" + component.name + "'")) {
       v.name = component.name + "." + v.name;
@@ -205,8 +210,8 @@ SspSystem parse_ssd(const std::string& xml_text, const std::filesystem::path& ss
     connection.start_connector = k.attribute("startConnector").as_string();
     connection.end_element = k.attribute("endElement").as_string();
     connection.end_connector = k.attribute("endConnector").as_string();
-    const std::string label = connection.start_element + "." + connection.start_connector +
-                              " -> " + connection.end_element + "." + connection.end_connector;
+    const std::string label = connection.start_element + "." + connection.start_connector + " -> " +
+                              connection.end_element + "." + connection.end_connector;
     if (connection.start_element.empty() || connection.end_element.empty()) {
       throw std::runtime_error(origin + ": connection " + label +
                                " uses a system connector; only component-to-component "
@@ -214,18 +219,21 @@ SspSystem parse_ssd(const std::string& xml_text, const std::filesystem::path& ss
     }
     if (child(k, "LinearTransformation") || child(k, "BooleanMappingTransformation") ||
         child(k, "IntegerMappingTransformation") || child(k, "EnumerationMappingTransformation")) {
-      throw std::runtime_error(origin + ": connection " + label + ": transformations are not supported");
+      throw std::runtime_error(origin + ": connection " + label +
+                               ": transformations are not supported");
     }
     if (const pugi::xml_node a = aerowrench_annotation(k, "Connection")) {
       if (const pugi::xml_attribute delay = a.attribute("delay")) {
-        connection.delay_s = parse_double(delay.as_string(), origin + ": connection " + label + " delay");
+        connection.delay_s =
+            parse_double(delay.as_string(), origin + ": connection " + label + " delay");
       }
     }
     out.connections.push_back(std::move(connection));
   }
 
   std::vector<NamedValue> all = std::move(component_level);
-  for (auto& v : binding_values(system, ssd_folder, origin + ": system")) all.push_back(std::move(v));
+  for (auto& v : binding_values(system, ssd_folder, origin + ": system"))
+    all.push_back(std::move(v));
   for (const auto& v : all) {
     const SspComponent* owner = nullptr;
     for (const auto& c : out.components) {

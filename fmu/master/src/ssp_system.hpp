@@ -51,7 +51,7 @@ struct SspSystem {
   // In order of increasing precedence: component-level bindings, then system-level ones
   // (SSP 1.0: bindings at a higher level win; later bindings at one level win).
   std::vector<SspParameter> parameters;
-  std::vector<std::string> warnings;  // names that matched no component
+  std::vector<std::string> warnings;            // names that matched no component
   std::optional<double> start_time, stop_time;  // ssd:DefaultExperiment
   std::optional<double> step_size;              // <aw:Master stepSize="..."/>
   std::optional<std::string> algorithm;         // <aw:Master algorithm="jacobi|gauss-seidel"/>

@@ -41,7 +41,8 @@ StartValue parse_start_value(const ModelDescription& model, const std::string& c
       case VarType::Integer:
       case VarType::Enumeration: {
         const long value = std::stol(text, &used);
-        if (used != text.size() || value != static_cast<fmi2Integer>(value)) throw std::invalid_argument(bad);
+        if (used != text.size() || value != static_cast<fmi2Integer>(value))
+          throw std::invalid_argument(bad);
         out.number = static_cast<double>(value);
         break;
       }
@@ -51,8 +52,7 @@ StartValue parse_start_value(const ModelDescription& model, const std::string& c
         out.number = value ? 1.0 : 0.0;
         break;
       }
-      case VarType::String:
-        break;
+      case VarType::String: break;
     }
   } catch (const std::logic_error&) {
     throw std::invalid_argument(bad);
@@ -62,9 +62,7 @@ StartValue parse_start_value(const ModelDescription& model, const std::string& c
 
 void apply_start_value(FmuInstance& instance, const StartValue& s) {
   switch (s.type) {
-    case VarType::Real:
-      instance.set_real(&s.vr, 1, &s.number);
-      return;
+    case VarType::Real: instance.set_real(&s.vr, 1, &s.number); return;
     case VarType::Integer:
     case VarType::Enumeration: {
       const fmi2Integer value = static_cast<fmi2Integer>(s.number);
@@ -76,9 +74,7 @@ void apply_start_value(FmuInstance& instance, const StartValue& s) {
       instance.set_boolean(&s.vr, 1, &value);
       return;
     }
-    case VarType::String:
-      instance.set_string(s.vr, s.text);
-      return;
+    case VarType::String: instance.set_string(s.vr, s.text); return;
   }
 }
 

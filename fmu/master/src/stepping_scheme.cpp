@@ -4,8 +4,10 @@ namespace aerowrench::cosim {
 namespace {
 
 class Jacobi final : public SteppingScheme {
-public:
-  long ring_offset(const CoupledSystem&, const Link& link) const override { return -link.delay_steps; }
+ public:
+  long ring_offset(const CoupledSystem&, const Link& link) const override {
+    return -link.delay_steps;
+  }
 
   void step(CoupledSystem& s, long k, double t, double h) override {
     for (Component& c : s.components) send_inputs(c, k);
@@ -18,7 +20,7 @@ public:
 };
 
 class GaussSeidel final : public SteppingScheme {
-public:
+ public:
   long ring_offset(const CoupledSystem& s, const Link& link) const override {
     const bool stepped = s.components[link.source].position < s.components[link.target].position;
     return (stepped ? 1 : 0) - link.delay_steps;

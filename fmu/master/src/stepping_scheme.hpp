@@ -10,7 +10,7 @@
 namespace aerowrench::cosim {
 
 class SteppingScheme {
-public:
+ public:
   virtual ~SteppingScheme() = default;
   // The ring offset j - k of the value y(t_j) a delayed link applies in step k (seal()).
   virtual long ring_offset(const CoupledSystem& system, const Link& link) const = 0;

@@ -6,7 +6,7 @@
 namespace aerowrench::cosim {
 
 class TempDir {
-public:
+ public:
   // Creates a fresh directory under $TMPDIR (or /tmp) named <prefix>XXXXXX.
   explicit TempDir(const char* prefix = "aerowrench-cosim-");
   ~TempDir();
@@ -15,7 +15,7 @@ public:
 
   const std::filesystem::path& path() const { return path_; }
 
-private:
+ private:
   std::filesystem::path path_;
 };
 

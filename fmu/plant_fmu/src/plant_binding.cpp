@@ -26,74 +26,89 @@ void write_seed(const PlantParams& p, fmi2ValueReference ref, ValueStore& values
 }  // namespace
 
 const Binding<PlantParams>& parameters() {
-  static const P binding(DronePlant::kModelInfo, {
-      P::real(vr::physics_step, [](PlantParams& p) { return &p.physics_step_s; }),
-      P::real(vr::motor_time_constant, [](PlantParams& p) { return &p.motor_time_constant_s; }),
-      P::real(vr::motor_delay, [](PlantParams& p) { return &p.motor_delay_s; }),
-      P::boolean(vr::wall_enabled, [](PlantParams& p) { return &p.wall.enabled; }),
-      P::real(vr::wall_distance, [](PlantParams& p) { return &p.wall.distance_m; }),
-      P::real(vr::wall_normal_W, [](PlantParams& p) { return p.wall.normal_W.data(); }),
-      P::real(vr::wall_stiffness, [](PlantParams& p) { return &p.wall.stiffness_Npm; }),
-      P::real(vr::wall_damping, [](PlantParams& p) { return &p.wall.damping_Nspm; }),
-      P::real(vr::wall_friction, [](PlantParams& p) { return &p.wall.friction_coefficient; }),
-      P::boolean(vr::tool_enabled, [](PlantParams& p) { return &p.tool.enabled; }),
-      P::real(vr::tool_offset_B, [](PlantParams& p) { return p.tool.tip_offset_B_m.data(); }),
-      P::real(vr::tool_tip_radius, [](PlantParams& p) { return &p.tool.tip_radius_m; }),
-      P::real(vr::ft_force_sigma, [](PlantParams& p) { return &p.ft_sensor.force_sigma_N; }),
-      P::real(vr::ft_torque_sigma, [](PlantParams& p) { return &p.ft_sensor.torque_sigma_Nm; }),
-      P::real(vr::ft_filter_time_constant,
-              [](PlantParams& p) { return &p.ft_sensor.filter_time_constant_s; }),
-      P::real(vr::noise_position_sigma, [](PlantParams& p) { return &p.noise.position_sigma_m; }),
-      P::real(vr::noise_velocity_sigma, [](PlantParams& p) { return &p.noise.velocity_sigma_mps; }),
-      P::real(vr::noise_attitude_sigma, [](PlantParams& p) { return &p.noise.attitude_sigma_rad; }),
-      P::real(vr::noise_angular_velocity_sigma,
-              [](PlantParams& p) { return &p.noise.angular_velocity_sigma_radps; }),
-      P::converted(vr::seed, read_seed, write_seed),
-      P::real(vr::initial_p_W, [](PlantParams& p) { return p.initial.p_W.data(); }),
-      P::wxyz(vr::initial_q_WB, [](PlantParams& p) { return p.initial.q_WB.coeffs().data(); }),
-      P::real(vr::disturbance_start, [](PlantParams& p) { return &p.disturbance.start_s; }),
-      P::real(vr::disturbance_end, [](PlantParams& p) { return &p.disturbance.end_s; }),
-      P::real(vr::divergence_max_distance, [](PlantParams& p) { return &p.limits.max_distance_m; }),
-      P::real(vr::divergence_max_speed, [](PlantParams& p) { return &p.limits.max_speed_mps; }),
-      P::real(vr::divergence_max_angular_speed,
-              [](PlantParams& p) { return &p.limits.max_angular_speed_radps; }),
-      P::real(vr::divergence_max_contact_force,
-              [](PlantParams& p) { return &p.limits.max_contact_force_N; }),
-      P::real(vr::divergence_max_penetration,
-              [](PlantParams& p) { return &p.limits.max_penetration_m; }),
-  });
+  static const P binding(
+      DronePlant::kModelInfo,
+      {
+          P::real(vr::physics_step, [](PlantParams& p) { return &p.physics_step_s; }),
+          P::real(vr::motor_time_constant, [](PlantParams& p) { return &p.motor_time_constant_s; }),
+          P::real(vr::motor_delay, [](PlantParams& p) { return &p.motor_delay_s; }),
+          P::boolean(vr::wall_enabled, [](PlantParams& p) { return &p.wall.enabled; }),
+          P::real(vr::wall_distance, [](PlantParams& p) { return &p.wall.distance_m; }),
+          P::real(vr::wall_normal_W, [](PlantParams& p) { return p.wall.normal_W.data(); }),
+          P::real(vr::wall_stiffness, [](PlantParams& p) { return &p.wall.stiffness_Npm; }),
+          P::real(vr::wall_damping, [](PlantParams& p) { return &p.wall.damping_Nspm; }),
+          P::real(vr::wall_friction, [](PlantParams& p) { return &p.wall.friction_coefficient; }),
+          P::boolean(vr::tool_enabled, [](PlantParams& p) { return &p.tool.enabled; }),
+          P::real(vr::tool_offset_B, [](PlantParams& p) { return p.tool.tip_offset_B_m.data(); }),
+          P::real(vr::tool_tip_radius, [](PlantParams& p) { return &p.tool.tip_radius_m; }),
+          P::real(vr::ft_force_sigma, [](PlantParams& p) { return &p.ft_sensor.force_sigma_N; }),
+          P::real(vr::ft_torque_sigma, [](PlantParams& p) { return &p.ft_sensor.torque_sigma_Nm; }),
+          P::real(vr::ft_filter_time_constant,
+                  [](PlantParams& p) { return &p.ft_sensor.filter_time_constant_s; }),
+          P::real(vr::noise_position_sigma,
+                  [](PlantParams& p) { return &p.noise.position_sigma_m; }),
+          P::real(vr::noise_velocity_sigma,
+                  [](PlantParams& p) { return &p.noise.velocity_sigma_mps; }),
+          P::real(vr::noise_attitude_sigma,
+                  [](PlantParams& p) { return &p.noise.attitude_sigma_rad; }),
+          P::real(vr::noise_angular_velocity_sigma,
+                  [](PlantParams& p) { return &p.noise.angular_velocity_sigma_radps; }),
+          P::converted(vr::seed, read_seed, write_seed),
+          P::real(vr::initial_p_W, [](PlantParams& p) { return p.initial.p_W.data(); }),
+          P::wxyz(vr::initial_q_WB, [](PlantParams& p) { return p.initial.q_WB.coeffs().data(); }),
+          P::real(vr::disturbance_start, [](PlantParams& p) { return &p.disturbance.start_s; }),
+          P::real(vr::disturbance_end, [](PlantParams& p) { return &p.disturbance.end_s; }),
+          P::real(vr::divergence_max_distance,
+                  [](PlantParams& p) { return &p.limits.max_distance_m; }),
+          P::real(vr::divergence_max_speed, [](PlantParams& p) { return &p.limits.max_speed_mps; }),
+          P::real(vr::divergence_max_angular_speed,
+                  [](PlantParams& p) { return &p.limits.max_angular_speed_radps; }),
+          P::real(vr::divergence_max_contact_force,
+                  [](PlantParams& p) { return &p.limits.max_contact_force_N; }),
+          P::real(vr::divergence_max_penetration,
+                  [](PlantParams& p) { return &p.limits.max_penetration_m; }),
+      });
   return binding;
 }
 
 const Binding<PlantInputs>& inputs() {
-  static const I binding(DronePlant::kModelInfo, {
-      I::channels(vr::thrust_cmd, [](PlantInputs& in) { return in.thrust_cmd_N.data(); },
-                  live_commands),
-      I::real(vr::disturbance_force_W, [](PlantInputs& in) { return in.disturbance.force_W_N.data(); }),
-      I::real(vr::disturbance_point_B, [](PlantInputs& in) { return in.disturbance.point_B_m.data(); }),
-  });
+  static const I binding(
+      DronePlant::kModelInfo,
+      {
+          I::channels(
+              vr::thrust_cmd, [](PlantInputs& in) { return in.thrust_cmd_N.data(); },
+              live_commands),
+          I::real(vr::disturbance_force_W,
+                  [](PlantInputs& in) { return in.disturbance.force_W_N.data(); }),
+          I::real(vr::disturbance_point_B,
+                  [](PlantInputs& in) { return in.disturbance.point_B_m.data(); }),
+      });
   return binding;
 }
 
 const Binding<PlantOutputs>& outputs() {
-  static const O binding(DronePlant::kModelInfo, {
-      O::real(vr::p_W, [](PlantOutputs& o) { return o.measured.p_W.data(); }),
-      O::real(vr::v_W, [](PlantOutputs& o) { return o.measured.v_W.data(); }),
-      O::wxyz(vr::q_WB, [](PlantOutputs& o) { return o.measured.q_WB.coeffs().data(); }),
-      O::real(vr::omega_B, [](PlantOutputs& o) { return o.measured.omega_B.data(); }),
-      O::real(vr::true_p_W, [](PlantOutputs& o) { return o.truth.p_W.data(); }),
-      O::real(vr::true_v_W, [](PlantOutputs& o) { return o.truth.v_W.data(); }),
-      O::wxyz(vr::true_q_WB, [](PlantOutputs& o) { return o.truth.q_WB.coeffs().data(); }),
-      O::real(vr::true_omega_B, [](PlantOutputs& o) { return o.truth.omega_B.data(); }),
-      O::real(vr::ft_force_B, [](PlantOutputs& o) { return o.ft_force_B_N.data(); }),
-      O::real(vr::ft_torque_B, [](PlantOutputs& o) { return o.ft_torque_B_Nm.data(); }),
-      O::channels(vr::thrust, [](PlantOutputs& o) { return o.thrust_N.data(); }, live_thrusts),
-      O::channels(vr::rotor_speed, [](PlantOutputs& o) { return o.rotor_speed_radps.data(); },
-                  live_speeds),
-      O::real(vr::body_force_B, [](PlantOutputs& o) { return o.body_force_B_N.data(); }),
-      O::real(vr::body_torque_B, [](PlantOutputs& o) { return o.body_torque_B_Nm.data(); }),
-      O::boolean(vr::in_contact, [](PlantOutputs& o) { return &o.in_contact; }),
-  });
+  static const O binding(
+      DronePlant::kModelInfo,
+      {
+          O::real(vr::p_W, [](PlantOutputs& o) { return o.measured.p_W.data(); }),
+          O::real(vr::v_W, [](PlantOutputs& o) { return o.measured.v_W.data(); }),
+          O::wxyz(vr::q_WB, [](PlantOutputs& o) { return o.measured.q_WB.coeffs().data(); }),
+          O::real(vr::omega_B, [](PlantOutputs& o) { return o.measured.omega_B.data(); }),
+          O::real(vr::true_p_W, [](PlantOutputs& o) { return o.truth.p_W.data(); }),
+          O::real(vr::true_v_W, [](PlantOutputs& o) { return o.truth.v_W.data(); }),
+          O::wxyz(vr::true_q_WB, [](PlantOutputs& o) { return o.truth.q_WB.coeffs().data(); }),
+          O::real(vr::true_omega_B, [](PlantOutputs& o) { return o.truth.omega_B.data(); }),
+          O::real(vr::ft_force_B, [](PlantOutputs& o) { return o.ft_force_B_N.data(); }),
+          O::real(vr::ft_torque_B, [](PlantOutputs& o) { return o.ft_torque_B_Nm.data(); }),
+          O::channels(
+              vr::thrust, [](PlantOutputs& o) { return o.thrust_N.data(); }, live_thrusts),
+          O::channels(
+              vr::rotor_speed, [](PlantOutputs& o) { return o.rotor_speed_radps.data(); },
+              live_speeds),
+          O::real(vr::body_force_B, [](PlantOutputs& o) { return o.body_force_B_N.data(); }),
+          O::real(vr::body_torque_B, [](PlantOutputs& o) { return o.body_torque_B_Nm.data(); }),
+          O::boolean(vr::in_contact, [](PlantOutputs& o) { return &o.in_contact; }),
+      });
   return binding;
 }
 

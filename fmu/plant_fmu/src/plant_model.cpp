@@ -49,12 +49,13 @@ class PlantModel final : public Model {
     outputs().write(plant_->outputs(), values);
   }
 
-  void do_step(ValueStore& values, double t, double h) override {
+  void do_step(ValueStore& values, double, double h) override {
     const DisturbanceParams before = inputs_.disturbance;
     inputs().read(values, inputs_);
     plant_->set_thrust_commands(inputs_.thrust_cmd_N);
     if (!same(inputs_.disturbance, before)) plant_->set_disturbance(inputs_.disturbance);
-    // By h, not to t + h - start: plant time counts from 0 exactly even for a large start.
+    // By h, not to the communication point minus the start: plant time counts from 0 exactly
+    // even for a large start time.
     if (plant_->advance_by(h) != PlantStatus::ok) throw diverged();
     outputs().write(plant_->outputs(), values);
   }

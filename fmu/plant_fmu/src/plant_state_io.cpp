@@ -38,7 +38,8 @@ template <class M>
 void get_matrix(StateReader& in, M& m) {
   const auto n = in.get<std::int64_t>();
   if constexpr (M::SizeAtCompileTime == Eigen::Dynamic) {
-    if (n < 0 || n > M::MaxSizeAtCompileTime) throw std::runtime_error("FMU state: bad vector size");
+    if (n < 0 || n > M::MaxSizeAtCompileTime)
+      throw std::runtime_error("FMU state: bad vector size");
     m.resize(static_cast<Eigen::Index>(n));
   } else if (n != M::SizeAtCompileTime) {
     throw std::runtime_error("FMU state: bad vector size");

@@ -34,7 +34,8 @@ TEST(ConfigLimits, NumberBeyondDoubleRangeNamesTheFile) {
 
 TEST(ConfigLimits, DeepNestingIsRefusedBeforeAnyRecursion) {
   const std::string path =
-      write_temp("deep_config.json", "{\"mass_kg\": " + std::string(60000, '[') + std::string(60000, ']') + "}");
+      write_temp("deep_config.json",
+                 "{\"mass_kg\": " + std::string(60000, '[') + std::string(60000, ']') + "}");
   const std::string message = config_error([&] { read_config_file(path); });
   EXPECT_NE(message.find("nested deeper than 64 levels"), std::string::npos) << message;
   std::remove(path.c_str());
@@ -50,7 +51,8 @@ TEST(ConfigLimits, SpecialFoldersAndHugeFilesAreRefusedNamingThePath) {
   EXPECT_EQ(config_error([&] { read_config_file(big); }),
             big + ": larger than 16 MiB, not a config file");
   std::remove(big.c_str());
-  const std::string limit = write_temp("limit_config.json", "{}" + std::string((16u << 20) - 2, ' '));
+  const std::string limit =
+      write_temp("limit_config.json", "{}" + std::string((16u << 20) - 2, ' '));
   EXPECT_EQ(read_config_file(limit), nlohmann::json::object());  // 16 MiB exactly is read
   std::remove(limit.c_str());
 }

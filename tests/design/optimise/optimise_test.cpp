@@ -11,17 +11,17 @@
 #include "park_kim_test_config.hpp"
 #include "reference_designs.hpp"
 
-#include <Eigen/LU>
-#include <coin/IpReturnCodes.hpp>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <Eigen/LU>
 #include <cmath>
+#include <coin/IpReturnCodes.hpp>
 #include <cstdio>
 #include <fstream>
 #include <random>
 #include <sstream>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <utility>
 
 using namespace aerowrench;
@@ -66,7 +66,8 @@ TEST(ClpVerification, BoxLpAgreesWithClpForRedundantRotors) {
 TEST(ClpVerification, ZeroTorqueReachAgreesWithClp) {
   const Design d = read_design(source_path("design/designs/park_kim_table1.json"));
   const Eigen::MatrixXd F = allocation_matrix(d);
-  for (const Eigen::Vector3d& e : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0.6, 0, 0.8)}) {
+  for (const Eigen::Vector3d& e :
+       {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0.6, 0, 0.8)}) {
     for (const bool zero_torque : {true, false}) {
       // max s s.t. M u = s [e; 0], box: variables [u; s].
       const int rows = zero_torque ? 6 : 3;
@@ -78,7 +79,8 @@ TEST(ClpVerification, ZeroTorqueReachAgreesWithClp) {
       Eigen::VectorXd lo = Eigen::VectorXd::Zero(7), hi = Eigen::VectorXd::Constant(7, 25.3095);
       lo(6) = -1e3;
       hi(6) = 1e3;
-      const LpResult lp = clp_minimise(A, Eigen::VectorXd::Zero(rows), Eigen::VectorXd::Zero(rows), cost, lo, hi);
+      const LpResult lp =
+          clp_minimise(A, Eigen::VectorXd::Zero(rows), Eigen::VectorXd::Zero(rows), cost, lo, hi);
       ASSERT_TRUE(lp.optimal);
       const auto reach = max_force_along(d, e, zero_torque);
       ASSERT_TRUE(reach.has_value());
@@ -95,7 +97,8 @@ TEST(ClpVerification, WarmResolveAgreesWithColdSolves) {
   const Eigen::VectorXd cost = Eigen::VectorXd::NullaryExpr(8, [&]() { return g(rng); });
   ClpLp warm(F, Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6), cost, lo, hi);
   for (int k = 0; k < 20; ++k) {
-    const Eigen::VectorXd w = F * Eigen::VectorXd::NullaryExpr(8, [&]() { return 5.0 + 4.0 * std::tanh(g(rng)); });
+    const Eigen::VectorXd w =
+        F * Eigen::VectorXd::NullaryExpr(8, [&]() { return 5.0 + 4.0 * std::tanh(g(rng)); });
     for (int r = 0; r < 6; ++r) warm.set_row_bounds(r, w(r), w(r));
     const LpResult a = warm.solve(), b = clp_minimise(F, w, w, cost, lo, hi);
     ASSERT_TRUE(a.optimal && b.optimal) << k;
@@ -112,7 +115,8 @@ TEST(ClpVerification, WarmMarginsOfTheVerificationPointsMatchTheSquareInverse) {
   ThrustMarginLp lp(F, d.thrust_min_N(), d.thrust_max_N());
   for (const auto& w : sample_required_set(c.task, 200)) {
     const Eigen::VectorXd u = F_inv * w;  // n = 6: the only u with F u = w
-    const double expected = std::min((u - d.thrust_min_N()).minCoeff(), (d.thrust_max_N() - u).minCoeff());
+    const double expected =
+        std::min((u - d.thrust_min_N()).minCoeff(), (d.thrust_max_N() - u).minCoeff());
     EXPECT_NEAR(lp.margin(w), expected, 1e-9);
   }
 }
@@ -120,7 +124,8 @@ TEST(ClpVerification, WarmMarginsOfTheVerificationPointsMatchTheSquareInverse) {
 TEST(ClpVerification, RankLossIsCaught) {
   Design d = read_design(source_path("design/designs/park_kim_table1.json"));
   for (auto& r : d.rotors) r.direction_B = Eigen::Vector3d::UnitZ();
-  const VerificationReport report = verify_design(d, park_kim_required_set(3.5, 9.81, 0.0, 0.0), {});
+  const VerificationReport report =
+      verify_design(d, park_kim_required_set(3.5, 9.81, 0.0, 0.0), {});
   EXPECT_FALSE(report.passed);
   EXPECT_EQ(report.rank, 4);
   EXPECT_NE(report.reason.find("rank"), std::string::npos);
@@ -138,7 +143,8 @@ TEST(ParkKimNlp, IpoptDerivativeCheckerFindsNoErrors) {
   run_ipopt(nlp, s);
   const std::string text = slurp(journal);
   EXPECT_NE(text.find("Starting derivative checker"), std::string::npos);
-  EXPECT_NE(text.find("No errors detected by derivative checker"), std::string::npos) << text.substr(0, 4000);
+  EXPECT_NE(text.find("No errors detected by derivative checker"), std::string::npos)
+      << text.substr(0, 4000);
   std::remove(journal.c_str());
 }
 
@@ -157,7 +163,8 @@ TEST(ParkKimNlp, FacetRowsMatchTheExactContainmentMargin) {
   const Eigen::VectorXd g = nlp.constraints(x);
   const int facet_rows = nlp.constraint_count() - 6 - 6;
   const Design d = with_directions(c.base, x.head(18));
-  const double exact = containment_margin(hyperplane_shifting(allocation_matrix(d), d.thrust_min_N(), d.thrust_max_N()), c.task);
+  const double exact = containment_margin(
+      hyperplane_shifting(allocation_matrix(d), d.thrust_min_N(), d.thrust_max_N()), c.task);
   EXPECT_NEAR(g.head(facet_rows).minCoeff(), exact, 1e-4);
 }
 
@@ -172,8 +179,14 @@ TEST(ParkKim, OptimisedDesignMeetsTheAcceptanceNumbers) {
   EXPECT_GE(hover, 0.7605);
   EXPECT_GE(contact, 0.8240);
   EXPECT_NEAR(force_extent(r.design, Eigen::Vector3d::UnitZ()), 107.8, 0.5);
-  EXPECT_GE(containment_margin(hyperplane_shifting(allocation_matrix(r.design), r.design.thrust_min_N(), r.design.thrust_max_N()), c.task), 0.0);
-  EXPECT_LT((allocation_matrix(r.design) * r.design.hover_thrust_N - r.design.hover_wrench_B()).norm(), 1e-6);
+  EXPECT_GE(
+      containment_margin(hyperplane_shifting(allocation_matrix(r.design), r.design.thrust_min_N(),
+                                             r.design.thrust_max_N()),
+                         c.task),
+      0.0);
+  EXPECT_LT(
+      (allocation_matrix(r.design) * r.design.hover_thrust_N - r.design.hover_wrench_B()).norm(),
+      1e-6);
 }
 
 TEST(ParkKim, IsotropicBaselineNeedsTiltNear69DegreesWithTheRightSign) {
@@ -184,7 +197,8 @@ TEST(ParkKim, IsotropicBaselineNeedsTiltNear69DegreesWithTheRightSign) {
   EXPECT_NEAR(r.alpha_rad * 180.0 / M_PI, 69.1, 0.2);
   EXPECT_NE(r.notes[0].find("not inside"), std::string::npos);  // the other sign never works
   const double mg = c.base.mass_kg * c.base.gravity_mps2;
-  EXPECT_NEAR(force_efficiency(r.design, {0, 0, mg}).efficiency, std::cos(r.alpha_rad), 1e-9);  // balanced: eta = cos alpha
+  EXPECT_NEAR(force_efficiency(r.design, {0, 0, mg}).efficiency, std::cos(r.alpha_rad),
+              1e-9);  // balanced: eta = cos alpha
   EXPECT_NEAR(force_extent(r.design, Eigen::Vector3d::UnitZ()), 54.3, 0.3);
 }
 
@@ -215,7 +229,8 @@ TEST(Tool, InfeasibleTaskExitsNonZeroAndWritesNothing) {
   const std::string out = testing::TempDir() + "never_written.json";
   std::remove(out.c_str());
   const std::string cmd = std::string(AEROWRENCH_DESIGN_TOOL) + " park-kim " +
-                          source_path("design/configs/park_kim_infeasible_200N.json") + " --out " + out + " > /dev/null 2>&1";
+                          source_path("design/configs/park_kim_infeasible_200N.json") + " --out " +
+                          out + " > /dev/null 2>&1";
   EXPECT_NE(std::system(cmd.c_str()), 0);
   EXPECT_FALSE(std::ifstream(out).good());
 }
@@ -235,7 +250,8 @@ TEST(Tool, ConfigOrDesignThatIsNotAFileIsRefusedNamingIt) {
     const std::string cmd = "timeout 60 " + std::string(AEROWRENCH_DESIGN_TOOL) + " " + command +
                             " " + path + " > /dev/null 2> " + err;
     const int status = std::system(cmd.c_str());
-    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << command << " " << path << ": " << status;
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2)
+        << command << " " << path << ": " << status;
     EXPECT_EQ(slurp(err), "aerowrench-design: " + path + ": not a regular file\n") << command;
   }
   std::remove(fifo.c_str());
@@ -244,7 +260,8 @@ TEST(Tool, ConfigOrDesignThatIsNotAFileIsRefusedNamingIt) {
 TEST(Tool, AnalyzeReadsACheckedInDesign) {
   const std::string out = testing::TempDir() + "analysis.json";
   const std::string cmd = std::string(AEROWRENCH_DESIGN_TOOL) + " analyze " +
-                          source_path("design/designs/park_kim_optimised.json") + " > " + out + " 2> /dev/null";
+                          source_path("design/designs/park_kim_optimised.json") + " > " + out +
+                          " 2> /dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   const nlohmann::json a = nlohmann::json::parse(slurp(out));
   EXPECT_GE(a.at("hover").at("efficiency").get<double>(), 0.7605);
@@ -255,7 +272,8 @@ TEST(Tool, AnalyzeReadsACheckedInDesign) {
 TEST(Tool, OutOfRangeMultiStartOptionsAreRefusedNamingTheRange) {
   const std::string err = testing::TempDir() + "options.err";
   for (const auto& [option, range] :
-       {std::pair<std::string, std::string>{"--restarts 0", "--restarts needs an integer in [1, 100000], got '0'"},
+       {std::pair<std::string, std::string>{"--restarts 0",
+                                            "--restarts needs an integer in [1, 100000], got '0'"},
         {"--restarts 2000000000", "--restarts needs an integer in [1, 100000], got '2000000000'"},
         {"--workers 100000", "--workers needs an integer in [0, 256], got '100000'"},
         {"--workers -2", "--workers needs an integer in [0, 256], got '-2'"}}) {
@@ -271,10 +289,12 @@ TEST(Tool, OutOfRangeMultiStartOptionsAreRefusedNamingTheRange) {
 TEST(Tool, ParkKimDesignIsTheSameForEveryWorkerCount) {
   std::vector<nlohmann::json> designs;
   for (const int workers : {1, 2, 3}) {
-    const std::string out = testing::TempDir() + "park_kim_workers_" + std::to_string(workers) + ".json";
+    const std::string out =
+        testing::TempDir() + "park_kim_workers_" + std::to_string(workers) + ".json";
     const std::string cmd = std::string(AEROWRENCH_DESIGN_TOOL) + " park-kim " +
-                            source_path("design/configs/park_kim_table1.json") + " --restarts 10 --workers " +
-                            std::to_string(workers) + " --out " + out + " > /dev/null 2>&1";
+                            source_path("design/configs/park_kim_table1.json") +
+                            " --restarts 10 --workers " + std::to_string(workers) + " --out " +
+                            out + " > /dev/null 2>&1";
     ASSERT_EQ(std::system(cmd.c_str()), 0);
     nlohmann::json design = nlohmann::json::parse(slurp(out));
     design.at("provenance").erase("time_s");
@@ -294,7 +314,8 @@ struct ToolRun {
 
 ToolRun run_tool(const std::string& arguments) {
   const std::string err = testing::TempDir() + "tool_" + std::to_string(getpid()) + ".err";
-  const int status = std::system((std::string(AEROWRENCH_DESIGN_TOOL) + " " + arguments + " > /dev/null 2> " + err).c_str());
+  const int status = std::system(
+      (std::string(AEROWRENCH_DESIGN_TOOL) + " " + arguments + " > /dev/null 2> " + err).c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err)};
 }
 
@@ -321,7 +342,8 @@ TEST(Tool, OutputsThatAreNotRegularFilesOrAreTheInputAreRefused) {
                                   {dir, "is a folder"},
                                   {config, "is the input " + config}}) {
     for (const char* option : {"--out", "--nonoptimised-out", "--restart-log"}) {
-      const ToolRun r = run_tool("tognon " + config + " --restarts 1 " + std::string(option) + " " + path);
+      const ToolRun r =
+          run_tool("tognon " + config + " --restarts 1 " + std::string(option) + " " + path);
       EXPECT_EQ(r.exit_code, 1) << option << " " << path;
       EXPECT_NE(r.err.find("aerowrench-design: " + path + ": " + why), std::string::npos) << r.err;
     }
@@ -340,12 +362,13 @@ TEST(Tool, OutputsThatAreNotRegularFilesOrAreTheInputAreRefused) {
 TEST(Tool, AFullFileSystemGivesExit1AndLeavesNoTemporaryFile) {
   const std::string mount = testing::TempDir() + "aerowrench_full_fs";
   std::system(("mkdir -p " + mount).c_str());
-  if (geteuid() != 0 || std::system(("mount -t tmpfs -o size=8k tmpfs " + mount + " 2> /dev/null").c_str()) != 0)
+  if (geteuid() != 0 ||
+      std::system(("mount -t tmpfs -o size=8k tmpfs " + mount + " 2> /dev/null").c_str()) != 0)
     GTEST_SKIP() << "cannot mount a small tmpfs (needs root)";
   std::system(("head -c 4096 /dev/zero > " + mount + "/filler 2> /dev/null").c_str());
   std::system(("echo old > " + mount + "/design.json").c_str());
-  const ToolRun r = run_tool("tognon " + source_path("design/configs/tognon_n7.json") + " --restarts 1 --out " + mount +
-                             "/design.json");
+  const ToolRun r = run_tool("tognon " + source_path("design/configs/tognon_n7.json") +
+                             " --restarts 1 --out " + mount + "/design.json");
   const std::string kept = slurp(mount + "/design.json");
   const bool temporary = leftover_temporary(mount, "design.json");
   std::system(("umount " + mount).c_str());
@@ -356,9 +379,10 @@ TEST(Tool, AFullFileSystemGivesExit1AndLeavesNoTemporaryFile) {
 }
 
 TEST(Tool, RestartLogHasOneRowPerRestart) {
-  const std::string csv = testing::TempDir() + "restarts.csv", out = testing::TempDir() + "restarts_design.json";
-  const ToolRun r = run_tool("tognon " + source_path("design/configs/tognon_n7.json") + " --restarts 3 --out " + out +
-                             " --restart-log " + csv);
+  const std::string csv = testing::TempDir() + "restarts.csv",
+                    out = testing::TempDir() + "restarts_design.json";
+  const ToolRun r = run_tool("tognon " + source_path("design/configs/tognon_n7.json") +
+                             " --restarts 3 --out " + out + " --restart-log " + csv);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json design = nlohmann::json::parse(slurp(out));
   std::istringstream lines(slurp(csv));
@@ -386,19 +410,25 @@ TEST(Tool, RestartLogHasOneRowPerRestart) {
 
 TEST(Tool, AnalyzeTaskChecksContainmentOfADesignWithoutATask) {
   const std::string out = testing::TempDir() + "analysis_task.json";
-  const std::string cmd = std::string(AEROWRENCH_DESIGN_TOOL) + " analyze " + source_path("design/designs/park_kim_table1.json") +
-                          " --task " + source_path("design/configs/park_kim_table1.json") + " > " + out + " 2> /dev/null";
+  const std::string cmd = std::string(AEROWRENCH_DESIGN_TOOL) + " analyze " +
+                          source_path("design/designs/park_kim_table1.json") + " --task " +
+                          source_path("design/configs/park_kim_table1.json") + " > " + out +
+                          " 2> /dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   const nlohmann::json a = nlohmann::json::parse(slurp(out));
   const Design d = read_design(source_path("design/designs/park_kim_table1.json"));
   const ParkKimConfig c = table1_config();
-  const double exact = containment_margin(hyperplane_shifting(allocation_matrix(d), d.thrust_min_N(), d.thrust_max_N()), c.task);
+  const double exact = containment_margin(
+      hyperplane_shifting(allocation_matrix(d), d.thrust_min_N(), d.thrust_max_N()), c.task);
   EXPECT_NEAR(a.at("containment_margin_N").get<double>(), exact, 1e-12);
   EXPECT_EQ(a.at("task").at("hover_force_radius_N").get<double>(), 10.0);
-  const ToolRun wrong = run_tool("analyze " + source_path("design/designs/tognon_n7_optimised.json") + " --task " +
-                                 source_path("design/configs/park_kim_table1.json"));
+  const ToolRun wrong =
+      run_tool("analyze " + source_path("design/designs/tognon_n7_optimised.json") + " --task " +
+               source_path("design/configs/park_kim_table1.json"));
   EXPECT_EQ(wrong.exit_code, 2);
-  EXPECT_NE(wrong.err.find("the task's weight m g = 34.335 N differs from the design's 12.753 N"), std::string::npos) << wrong.err;
+  EXPECT_NE(wrong.err.find("the task's weight m g = 34.335 N differs from the design's 12.753 N"),
+            std::string::npos)
+      << wrong.err;
 }
 
 TEST(Tool, ATognonConfigWithThreeRotorsExits2) {
@@ -409,7 +439,9 @@ TEST(Tool, ATognonConfigWithThreeRotorsExits2) {
   std::ofstream(config) << j.dump();
   const ToolRun r = run_tool("tognon " + config + " --out " + testing::TempDir() + "never.json");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("key 'rotor_count': Tognon & Franchi's omniplus design needs n >= 7"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("key 'rotor_count': Tognon & Franchi's omniplus design needs n >= 7"),
+            std::string::npos)
+      << r.err;
 }
 
 // The exact facet test is the pass criterion; its margin is the smoothing's (n - 5) sqrt(eps) / 2.
@@ -418,7 +450,8 @@ TEST(ParkKim, VerificationIsExactAndTheMarginIsBelow1e4N) {
   const Design d = read_design(source_path("design/designs/park_kim_optimised.json"));
   const VerificationReport v = verify_design(d, c.task, c.settings.verification);
   EXPECT_TRUE(v.passed) << v.reason;
-  const double exact = containment_margin(hyperplane_shifting(allocation_matrix(d), d.thrust_min_N(), d.thrust_max_N()), c.task);
+  const double exact = containment_margin(
+      hyperplane_shifting(allocation_matrix(d), d.thrust_min_N(), d.thrust_max_N()), c.task);
   EXPECT_EQ(v.containment_margin_N, exact);
   EXPECT_GE(exact, 0.0);
   EXPECT_LE(exact, 1e-4);
@@ -426,5 +459,7 @@ TEST(ParkKim, VerificationIsExactAndTheMarginIsBelow1e4N) {
   tighter.ball_radius_N += 0.01;  // the ball-facing facets are active: now short of the ball
   const VerificationReport failed = verify_design(d, tighter, c.settings.verification);
   EXPECT_FALSE(failed.passed);
-  EXPECT_NE(failed.reason.find("RW_total is not inside AW: exact containment margin"), std::string::npos) << failed.reason;
+  EXPECT_NE(failed.reason.find("RW_total is not inside AW: exact containment margin"),
+            std::string::npos)
+      << failed.reason;
 }

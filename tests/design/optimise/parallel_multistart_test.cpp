@@ -11,11 +11,11 @@
 #include "park_kim_test_config.hpp"
 #include "reference_designs.hpp"
 
-#include <coin/IpReturnCodes.hpp>
 #include <gtest/gtest.h>
 #include <sched.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <coin/IpReturnCodes.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -33,17 +33,20 @@ namespace {
 // Park & Kim's multi-start one restart after the other: every restart to Ipopt's end (a converged
 // one again at the final epsilon), then the converged ones verified from the least objective up
 // until one passes.
-OptimisationResult plain_serial_multistart(const Design& base, const RequiredWrenchSet& rw, const ParkKimSettings& s) {
+OptimisationResult plain_serial_multistart(const Design& base, const RequiredWrenchSet& rw,
+                                           const ParkKimSettings& s) {
   OptimisationResult result;
   const RotorGeometry geometry = rotor_geometry(base);
   const int n = base.rotor_count();
   std::vector<std::pair<double, int>> converged;
   std::vector<Eigen::VectorXd> solutions;
   for (int k = 0; k < s.restarts; ++k) {
-    Ipopt::SmartPtr<ParkKimNlp> nlp = new ParkKimNlp(geometry, rw, s.epsilon, park_kim_start(base, rw, s.seed, k));
+    Ipopt::SmartPtr<ParkKimNlp> nlp =
+        new ParkKimNlp(geometry, rw, s.epsilon, park_kim_start(base, rw, s.seed, k));
     IpoptOutcome outcome = run_ipopt(nlp, s.ipopt);
     if (outcome.converged && nlp->solution().size() == 4 * n) {
-      Ipopt::SmartPtr<ParkKimNlp> fine = new ParkKimNlp(geometry, rw, s.final_epsilon, nlp->solution());
+      Ipopt::SmartPtr<ParkKimNlp> fine =
+          new ParkKimNlp(geometry, rw, s.final_epsilon, nlp->solution());
       const IpoptOutcome refined = run_ipopt(fine, s.ipopt);
       if (refined.converged) {
         nlp = fine;
@@ -67,7 +70,8 @@ OptimisationResult plain_serial_multistart(const Design& base, const RequiredWre
       record.reason = "not verified: worse than the kept design";
       continue;
     }
-    const Design candidate = with_directions(base, solutions[static_cast<std::size_t>(k)].head(3 * n));
+    const Design candidate =
+        with_directions(base, solutions[static_cast<std::size_t>(k)].head(3 * n));
     const VerificationReport report = verify_design(candidate, rw, s.verification);
     record.verified = report.passed;
     record.reason = report.reason;
@@ -159,11 +163,13 @@ TEST(ForkedWorkers, EveryClaimIsRunOnceAndFailingChildrenAreCounted) {
     by_parent += table.published(k)->objective == static_cast<double>(parent);
   }
   EXPECT_LT(by_parent, 40);  // the children took some
-  EXPECT_EQ(run_in_forked_workers(3, [&] {
-              if (getpid() != parent) throw std::runtime_error("child");
-            }),
+  EXPECT_EQ(run_in_forked_workers(3,
+                                  [&] {
+                                    if (getpid() != parent) throw std::runtime_error("child");
+                                  }),
             2);
-  EXPECT_THROW(run_in_forked_workers(2, [] { throw std::runtime_error("parent"); }), std::runtime_error);
+  EXPECT_THROW(run_in_forked_workers(2, [] { throw std::runtime_error("parent"); }),
+               std::runtime_error);
 }
 
 // A worker whose parent is killed is killed too (it is gone or a zombie within 5 s).
@@ -268,7 +274,8 @@ TEST(TognonMultiStart, TheDesignDoesNotDependOnTheWorkerCount) {
   for (const TognonResult& r : results) {
     EXPECT_EQ(r.optimised.best_restart, results[0].optimised.best_restart);
     EXPECT_EQ(r.optimised.objective, results[0].optimised.objective);
-    EXPECT_EQ(allocation_matrix(r.optimised.design), allocation_matrix(results[0].optimised.design));
+    EXPECT_EQ(allocation_matrix(r.optimised.design),
+              allocation_matrix(results[0].optimised.design));
     for (std::size_t k = 0; k < r.optimised.restarts.size(); ++k)
       EXPECT_EQ(r.optimised.restarts[k].objective, results[0].optimised.restarts[k].objective) << k;
   }

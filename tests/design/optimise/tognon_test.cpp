@@ -1,19 +1,19 @@
 // Tognon & Franchi optimiser: derivative check, Newton-Raphson projection, acceptance numbers.
+#include "aerowrench/optimise/tognon.hpp"
 #include "aerowrench/design/allocation_matrix.hpp"
 #include "aerowrench/optimise/config.hpp"
-#include "aerowrench/optimise/tognon.hpp"
 #include "aerowrench/optimise/tognon_eigen_nlp.hpp"
 #include "aerowrench/optimise/tognon_nlp.hpp"
 #include "reference_designs.hpp"
 
-#include <Eigen/SVD>
 #include <gtest/gtest.h>
+#include <unistd.h>
+#include <Eigen/SVD>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <random>
 #include <sstream>
-#include <unistd.h>
 
 using namespace aerowrench;
 using namespace aerowrench::optimise;
@@ -27,7 +27,8 @@ TognonConfig config(const std::string& name) {
 
 // The journal of one Ipopt iteration with the first-order derivative checker on.
 std::string derivative_check_journal(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp) {
-  const std::string journal = testing::TempDir() + "tognon_derivative_check_" + std::to_string(getpid()) + ".txt";
+  const std::string journal =
+      testing::TempDir() + "tognon_derivative_check_" + std::to_string(getpid()) + ".txt";
   IpoptSettings s;
   s.derivative_test = "first-order";
   s.max_iter = 1;
@@ -45,16 +46,19 @@ std::string derivative_check_journal(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp) {
 TEST(Tognon, IpoptDerivativeCheckerFindsNoErrors) {
   const TognonConfig c = config("tognon_n7.json");
   std::mt19937_64 rng(4);
-  const std::string text = derivative_check_journal(new TognonNlp(rotor_geometry(c.base), random_directions(7, rng)));
+  const std::string text =
+      derivative_check_journal(new TognonNlp(rotor_geometry(c.base), random_directions(7, rng)));
   EXPECT_NE(text.find("No errors detected by derivative checker"), std::string::npos);
 }
 
 TEST(TognonEigenNlp, IpoptDerivativeCheckerFindsNoErrors) {
   const TognonConfig c = config("tognon_n7.json");
   std::mt19937_64 rng(5);
-  const std::string text = derivative_check_journal(new TognonEigenNlp(rotor_geometry(c.base), random_directions(7, rng)));
+  const std::string text = derivative_check_journal(
+      new TognonEigenNlp(rotor_geometry(c.base), random_directions(7, rng)));
   EXPECT_NE(text.find("Starting derivative checker"), std::string::npos);
-  EXPECT_NE(text.find("No errors detected by derivative checker"), std::string::npos) << text.substr(0, 4000);
+  EXPECT_NE(text.find("No errors detected by derivative checker"), std::string::npos)
+      << text.substr(0, 4000);
 }
 
 // best() is a near-feasible point of lower cond(F) than the start (recomputed here by SVD).
@@ -68,9 +72,11 @@ TEST(TognonEigenNlp, BestPointIsNearFeasibleAndBetterThanTheStart) {
   ASSERT_EQ(v.size(), 21);
   const Eigen::MatrixXd F = allocation_from(geometry, v);
   EXPECT_LT(F.rowwise().sum().cwiseAbs().maxCoeff(), TognonEigenNlp::kNearFeasible);
-  for (int i = 0; i < 7; ++i) EXPECT_NEAR(v.segment<3>(3 * i).squaredNorm(), 1.0, TognonEigenNlp::kNearFeasible);
+  for (int i = 0; i < 7; ++i)
+    EXPECT_NEAR(v.segment<3>(3 * i).squaredNorm(), 1.0, TognonEigenNlp::kNearFeasible);
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(F);
-  EXPECT_LT(svd.singularValues()(0) / svd.singularValues()(5), 0.9 * condition_number(allocation_from(geometry, v0)));
+  EXPECT_LT(svd.singularValues()(0) / svd.singularValues()(5),
+            0.9 * condition_number(allocation_from(geometry, v0)));
 }
 
 TEST(Tognon, NewtonRaphsonReachesTheBalanceConstraint) {
@@ -78,7 +84,8 @@ TEST(Tognon, NewtonRaphsonReachesTheBalanceConstraint) {
   std::mt19937_64 rng(8);
   const Eigen::VectorXd v0 = random_directions(7, rng);
   const Eigen::VectorXd v = newton_raphson_projection(c.base, v0, 40);
-  const Eigen::MatrixXd F0 = allocation_from(rotor_geometry(c.base), v0), F = allocation_from(rotor_geometry(c.base), v);
+  const Eigen::MatrixXd F0 = allocation_from(rotor_geometry(c.base), v0),
+                        F = allocation_from(rotor_geometry(c.base), v);
   EXPECT_LT(F.rowwise().sum().norm(), 1e-3 * F0.rowwise().sum().norm());
   for (int i = 0; i < 7; ++i) EXPECT_NEAR(v.segment<3>(3 * i).norm(), 1.0, 1e-12);
 }
@@ -96,7 +103,8 @@ TEST(Tognon, SevenRotorsReachTheBestKnownConditionNumber) {
   EXPECT_TRUE(check_omniplus(F).omniplus);
   EXPECT_GT(r.nonoptimised_cond, condition_number(F));
   EXPECT_TRUE(check_omniplus(allocation_matrix(r.nonoptimised)).omniplus);
-  for (const Rotor& rotor : r.optimised.design.rotors) EXPECT_NEAR(rotor.direction_B.norm(), 1.0, 1e-12);
+  for (const Rotor& rotor : r.optimised.design.rotors)
+    EXPECT_NEAR(rotor.direction_B.norm(), 1.0, 1e-12);
 }
 
 TEST(Tognon, EightRotorsReachNearTheBestKnownConditionNumber) {
@@ -117,8 +125,10 @@ TEST(Tognon, AConfigWithFewerThanSevenRotorsIsABadConfig) {
     parse_tognon_config(j, "n3.json");
     FAIL() << "accepted";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("n3.json: key 'rotor_count': Tognon & Franchi's omniplus design needs n >= 7"),
-              std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(
+                  "n3.json: key 'rotor_count': Tognon & Franchi's omniplus design needs n >= 7"),
+              std::string::npos)
+        << e.what();
   }
 }
 

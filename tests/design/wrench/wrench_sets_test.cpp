@@ -6,8 +6,8 @@
 #include "aerowrench/design/wrench_set.hpp"
 #include "reference_designs.hpp"
 
-#include <Eigen/LU>
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 #include <cmath>
 #include <random>
 
@@ -31,7 +31,8 @@ TEST(SmoothMax, Eq23OverestimatesByAtMostHalfSqrtEpsilon) {
 }
 
 TEST(HyperplaneShifting, UnitCubeHasSixFacets) {
-  const HyperplaneSet cube = hyperplane_shifting(Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones());
+  const HyperplaneSet cube = hyperplane_shifting(Eigen::Matrix3d::Identity(),
+                                                 Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones());
   EXPECT_EQ(cube.subsets, 3);
   EXPECT_EQ(cube.dependent_subsets, 0);
   EXPECT_EQ(cube.rank, 3);
@@ -48,7 +49,8 @@ TEST(HyperplaneShifting, UnitCubeHasSixFacets) {
 TEST(HyperplaneShifting, DependentSubsetsAreSkippedAndCounted) {
   Eigen::Matrix3d M;
   M << 1, 2, 0, 0, 0, 1, 0, 0, 0;  // columns 1 and 2 parallel: one dependent pair, rank 2
-  const HyperplaneSet set = hyperplane_shifting(M, Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones());
+  const HyperplaneSet set =
+      hyperplane_shifting(M, Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones());
   EXPECT_EQ(set.dependent_subsets, 1);
   EXPECT_EQ(set.C.rows(), 4);
   EXPECT_EQ(set.rank, 2);
@@ -100,31 +102,39 @@ TEST(RequiredWrench, SupportOfBallMatchesDenseSample) {
 TEST(RequiredWrench, TableOneDesignContainsRwTotalUpToPrintedDigits) {
   const Design d = table1();
   const RequiredWrenchSet rw = park_kim_required_set(d.mass_kg, d.gravity_mps2, 10.0, 45.0);
-  const double margin = containment_margin(hyperplane_shifting(allocation_matrix(d), d.thrust_min_N(), d.thrust_max_N()), rw);
-  EXPECT_NEAR(margin, -1.9276e-4, 1e-6);  // independent numpy computation; tight, rounded to 4 digits
-  const double big = containment_margin(hyperplane_shifting(allocation_matrix(d), d.thrust_min_N(), d.thrust_max_N()),
-                                         park_kim_required_set(d.mass_kg, d.gravity_mps2, 10.0, 60.0));
+  const double margin = containment_margin(
+      hyperplane_shifting(allocation_matrix(d), d.thrust_min_N(), d.thrust_max_N()), rw);
+  EXPECT_NEAR(margin, -1.9276e-4,
+              1e-6);  // independent numpy computation; tight, rounded to 4 digits
+  const double big = containment_margin(
+      hyperplane_shifting(allocation_matrix(d), d.thrust_min_N(), d.thrust_max_N()),
+      park_kim_required_set(d.mass_kg, d.gravity_mps2, 10.0, 60.0));
   EXPECT_LT(big, -1.0);
 }
 
 TEST(RequiredWrench, RankDeficientDesignNeverContains) {
   Design d = table1();
   for (auto& r : d.rotors) r.direction_B = Eigen::Vector3d::UnitZ();  // classic hexarotor: rank 4
-  const HyperplaneSet aw = hyperplane_shifting(allocation_matrix(d), d.thrust_min_N(), d.thrust_max_N());
+  const HyperplaneSet aw =
+      hyperplane_shifting(allocation_matrix(d), d.thrust_min_N(), d.thrust_max_N());
   EXPECT_EQ(aw.rank, 4);
-  EXPECT_EQ(containment_margin(aw, park_kim_required_set(d.mass_kg, d.gravity_mps2, 0.0, 0.0)), -INFINITY);
+  EXPECT_EQ(containment_margin(aw, park_kim_required_set(d.mass_kg, d.gravity_mps2, 0.0, 0.0)),
+            -INFINITY);
 }
 
 TEST(BoxLp, SquareSystemGivesTheInverse) {
   const Design d = table1();
   const Eigen::MatrixXd F = allocation_matrix(d);
   const Wrench w = d.hover_wrench_B();
-  const BoxLpResult lp = solve_box_lp(F, w, Eigen::VectorXd::Ones(6), d.thrust_min_N(), d.thrust_max_N());
+  const BoxLpResult lp =
+      solve_box_lp(F, w, Eigen::VectorXd::Ones(6), d.thrust_min_N(), d.thrust_max_N());
   ASSERT_TRUE(lp.feasible);
   EXPECT_LT((lp.u - F.inverse() * w).norm(), 1e-9);
   Wrench too_much = w;
   too_much(2) = 200.0;
-  EXPECT_FALSE(solve_box_lp(F, too_much, Eigen::VectorXd::Ones(6), d.thrust_min_N(), d.thrust_max_N()).feasible);
+  EXPECT_FALSE(
+      solve_box_lp(F, too_much, Eigen::VectorXd::Ones(6), d.thrust_min_N(), d.thrust_max_N())
+          .feasible);
 }
 
 // A flat hexarotor (every v_i = e_3, rank F = 4) hovers with u_i = m g / 6: the LP works on the
@@ -134,7 +144,8 @@ TEST(BoxLp, RankDeficientFlatHexarotorHovers) {
   for (auto& r : d.rotors) r.direction_B = Eigen::Vector3d::UnitZ();
   const Eigen::MatrixXd F = allocation_matrix(d);
   const double mg = d.mass_kg * d.gravity_mps2;
-  const BoxLpResult lp = solve_box_lp(F, d.hover_wrench_B(), Eigen::VectorXd::Ones(6), d.thrust_min_N(), d.thrust_max_N());
+  const BoxLpResult lp = solve_box_lp(F, d.hover_wrench_B(), Eigen::VectorXd::Ones(6),
+                                      d.thrust_min_N(), d.thrust_max_N());
   ASSERT_TRUE(lp.feasible);
   EXPECT_NEAR(lp.cost, mg, 1e-9);  // sum u_i = f_z for every allocation
   EXPECT_LT((F * lp.u - d.hover_wrench_B()).norm(), 1e-9);
@@ -142,18 +153,23 @@ TEST(BoxLp, RankDeficientFlatHexarotorHovers) {
   ASSERT_TRUE(eff.feasible);
   EXPECT_NEAR(eff.efficiency, 1.0, 1e-12);
   EXPECT_FALSE(force_efficiency(d, {1.0, 0, mg}).feasible);
-  Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(2, 3);  // rank 0: feasible only for w = 0, each u at its cheaper bound
-  const BoxLpResult none = solve_box_lp(zero, Eigen::Vector2d::Zero(), Eigen::Vector3d(1, -1, 2), Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones());
+  Eigen::MatrixXd zero =
+      Eigen::MatrixXd::Zero(2, 3);  // rank 0: feasible only for w = 0, each u at its cheaper bound
+  const BoxLpResult none = solve_box_lp(zero, Eigen::Vector2d::Zero(), Eigen::Vector3d(1, -1, 2),
+                                        Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones());
   ASSERT_TRUE(none.feasible);
   EXPECT_EQ(none.u, Eigen::Vector3d(0, 1, 0));
-  EXPECT_FALSE(solve_box_lp(zero, Eigen::Vector2d(1, 0), Eigen::Vector3d::Ones(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones()).feasible);
+  EXPECT_FALSE(solve_box_lp(zero, Eigen::Vector2d(1, 0), Eigen::Vector3d::Ones(),
+                            Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones())
+                   .feasible);
 }
 
 TEST(BoxLp, HandDerivedTwoVariableCase) {
   // min u1 + 2 u2 s.t. u1 + u2 = 1.5, 0 <= u <= 1: u = (1, 0.5), cost 2.
   Eigen::MatrixXd M(1, 2);
   M << 1, 1;
-  const BoxLpResult lp = solve_box_lp(M, Eigen::VectorXd::Constant(1, 1.5), Eigen::Vector2d(1, 2), Eigen::Vector2d::Zero(), Eigen::Vector2d::Ones());
+  const BoxLpResult lp = solve_box_lp(M, Eigen::VectorXd::Constant(1, 1.5), Eigen::Vector2d(1, 2),
+                                      Eigen::Vector2d::Zero(), Eigen::Vector2d::Ones());
   ASSERT_TRUE(lp.feasible);
   EXPECT_NEAR(lp.cost, 2.0, 1e-12);
   EXPECT_NEAR(lp.u(0), 1.0, 1e-12);
@@ -185,7 +201,8 @@ TEST(ForceEfficiency, ExtentsMatchFigures6And7) {
 
 TEST(ForceEfficiency, ZeroTorqueReachEqualsInverseBound) {
   const Design d = table1();
-  const Eigen::VectorXd per_newton = allocation_matrix(d).inverse().col(2);  // u for w = [0,0,1,0,0,0]
+  const Eigen::VectorXd per_newton =
+      allocation_matrix(d).inverse().col(2);  // u for w = [0,0,1,0,0,0]
   double s = INFINITY;
   for (int i = 0; i < 6; ++i)
     if (per_newton(i) > 0) s = std::min(s, 25.3095 / per_newton(i));

@@ -2,6 +2,7 @@
 parameter_set (fmu/bench/fmpy_ssp.py): the contact force still reaches 45 N in the hold phase,
 and the outputs equal the bundled master's Jacobi run shifted by one row (bit for bit
 until the ramp starts, see below)."""
+
 import os
 import subprocess
 import sys
@@ -28,8 +29,12 @@ def test_pk_contact_in_fmpy_simulate_ssp(tmp_path):
     assert abs(contact.mean() - 45.0) <= 0.01 * 45.0, contact.mean()
 
     out = tmp_path / "jacobi.csv"
-    proc = subprocess.run([COSIM, str(SSP), "--algorithm", "jacobi", "-o", str(out), "--no-progress"],
-                          capture_output=True, text=True, timeout=300)
+    proc = subprocess.run(
+        [COSIM, str(SSP), "--algorithm", "jacobi", "-o", str(out), "--no-progress"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert proc.returncode == 0, proc.stderr
     header = out.read_text().splitlines()[0].split(",")
     master = np.loadtxt(out, delimiter=",", skiprows=1)

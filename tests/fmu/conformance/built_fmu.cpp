@@ -82,12 +82,12 @@ const cosim::ScalarVariable& BuiltFmu::variable(const std::string& name) const {
 
 Component::Component(const BuiltFmu& fmu, const std::string& name)
     : fmu_(fmu), callbacks_{record_message, std::calloc, std::free, nullptr, this} {
-  component_ = fmi2().fmi2Instantiate(name.c_str(), fmi2CoSimulation, fmu.model().guid.c_str(),
-                                      fmu.resource_uri().c_str(), &callbacks_, fmi2False,
-                                      fmi2False);
+  component_ =
+      fmi2().fmi2Instantiate(name.c_str(), fmi2CoSimulation, fmu.model().guid.c_str(),
+                             fmu.resource_uri().c_str(), &callbacks_, fmi2False, fmi2False);
   if (component_ == nullptr) {
-    throw std::runtime_error("fmi2Instantiate of " + fmu.model().model_name + " failed: " +
-                             log_text());
+    throw std::runtime_error("fmi2Instantiate of " + fmu.model().model_name +
+                             " failed: " + log_text());
   }
 }
 

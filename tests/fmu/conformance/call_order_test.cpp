@@ -27,8 +27,8 @@ bool contains(const std::vector<State>& states, State s) {
 }
 
 const std::vector<State> kExceptInProgressAndFatal = {
-    S::Instantiated, S::InitializationMode, S::StepComplete, S::StepFailed, S::StepCanceled,
-    S::Terminated, S::Error};
+    S::Instantiated, S::InitializationMode, S::StepComplete, S::StepFailed,
+    S::StepCanceled, S::Terminated,         S::Error};
 const std::vector<State> kGet = {S::InitializationMode, S::StepComplete, S::StepFailed,
                                  S::StepCanceled,       S::Terminated,   S::Error};
 const std::vector<State> kSet = {S::Instantiated, S::InitializationMode, S::StepComplete};
@@ -117,15 +117,23 @@ const std::vector<Row>& table() {
         S::StepCanceled, S::Terminated, S::Error},
        Allowed::Ok,
        [](Case& k) { return k.f().fmi2SetDebugLogging(k.c.get(), fmi2True, 0, nullptr); }},
-      {"fmi2SetupExperiment", {S::Instantiated}, Allowed::Ok,
+      {"fmi2SetupExperiment",
+       {S::Instantiated},
+       Allowed::Ok,
        [](Case& k) {
          return k.f().fmi2SetupExperiment(k.c.get(), fmi2False, 0.0, 0.0, fmi2False, 0.0);
        }},
-      {"fmi2EnterInitializationMode", {S::Instantiated}, Allowed::Ok,
+      {"fmi2EnterInitializationMode",
+       {S::Instantiated},
+       Allowed::Ok,
        [](Case& k) { return k.f().fmi2EnterInitializationMode(k.c.get()); }},
-      {"fmi2ExitInitializationMode", {S::InitializationMode}, Allowed::Ok,
+      {"fmi2ExitInitializationMode",
+       {S::InitializationMode},
+       Allowed::Ok,
        [](Case& k) { return k.f().fmi2ExitInitializationMode(k.c.get()); }},
-      {"fmi2Terminate", {S::StepComplete, S::StepFailed}, Allowed::Ok,
+      {"fmi2Terminate",
+       {S::StepComplete, S::StepFailed},
+       Allowed::Ok,
        [](Case& k) { return k.f().fmi2Terminate(k.c.get()); }},
       {"fmi2Reset", kExceptInProgressAndFatal, Allowed::Ok,
        [](Case& k) { return k.f().fmi2Reset(k.c.get()); }},
@@ -203,9 +211,13 @@ const std::vector<Row>& table() {
          fmi2Real value = 0.0;
          return k.f().fmi2GetRealOutputDerivatives(k.c.get(), &output, 1, &order, &value);
        }},
-      {"fmi2DoStep", {S::StepComplete}, Allowed::Ok,
+      {"fmi2DoStep",
+       {S::StepComplete},
+       Allowed::Ok,
        [](Case& k) { return k.f().fmi2DoStep(k.c.get(), kStep, kStep, fmi2True); }},
-      {"fmi2CancelStep", {S::StepInProgress}, Allowed::Ok,
+      {"fmi2CancelStep",
+       {S::StepInProgress},
+       Allowed::Ok,
        [](Case& k) { return k.f().fmi2CancelStep(k.c.get()); }},
       {"fmi2GetStatus", kStatus, Allowed::Ok,
        status_of<fmi2Status>(&Fmi2::fmi2GetStatus, fmi2DoStepStatus)},

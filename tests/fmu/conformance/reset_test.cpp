@@ -17,11 +17,13 @@ using Parameters = std::map<std::string, double>;
 using Trajectory = std::vector<double>;
 
 // Noise, motor lag and delay: the random generator and the delay line must restart too.
-const Parameters kPlantParameters = {
-    {"noise_position_sigma", 0.01}, {"noise_velocity_sigma", 0.02},
-    {"noise_attitude_sigma", 0.05}, {"noise_angular_velocity_sigma", 0.1},
-    {"motor_time_constant", 0.03},  {"motor_delay", 0.005},
-    {"seed", 7}};
+const Parameters kPlantParameters = {{"noise_position_sigma", 0.01},
+                                     {"noise_velocity_sigma", 0.02},
+                                     {"noise_attitude_sigma", 0.05},
+                                     {"noise_angular_velocity_sigma", 0.1},
+                                     {"motor_time_constant", 0.03},
+                                     {"motor_delay", 0.005},
+                                     {"seed", 7}};
 constexpr int kSteps = 2000;
 
 void check(Component& c, fmi2Status status, const char* call) {

@@ -33,8 +33,7 @@ const char* state_name(State s) {
 
 const std::vector<State>& reachable_states() {
   static const std::vector<State> states = {State::Instantiated, State::InitializationMode,
-                                            State::StepComplete, State::Terminated,
-                                            State::Error};
+                                            State::StepComplete, State::Terminated, State::Error};
   return states;
 }
 

@@ -39,8 +39,10 @@ std::string design_text(const std::string& name, double mass) {
   std::string rotors;
   for (int i = 0; i < 6; ++i) rotors += (i ? ", " : "") + rotor;
   return R"({"schema": "aerowrench-design/1", "name": ")" + name + R"(", "mass": )" +
-         std::to_string(mass) + R"(, "gravity": 9.81, "inertia": [[0.1, 0, 0], [0, 0.1, 0],)"
-         R"( [0, 0, 0.2]], "rotors": [)" + rotors + "]}";
+         std::to_string(mass) +
+         R"(, "gravity": 9.81, "inertia": [[0.1, 0, 0], [0, 0.1, 0],)"
+         R"( [0, 0, 0.2]], "rotors": [)" +
+         rotors + "]}";
 }
 
 TEST(DesignCache, ParsesAgainOnlyWhenTheTextDiffers) {

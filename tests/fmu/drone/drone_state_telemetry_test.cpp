@@ -38,10 +38,11 @@ TEST(DroneStateTelemetry, MapsContractVariablesIntoTheMessage) {
     values["controller/thrust_cmd[" + std::to_string(i) + "]"] = 200 + i;
   }
   values["plant/rotor_count"] = 6;
-  const auto sources = drone_state_sources([&](const std::string& role, const std::string& name) -> const double* {
-    const auto it = values.find(role + "/" + name);
-    return it == values.end() ? nullptr : &it->second;
-  });
+  const auto sources =
+      drone_state_sources([&](const std::string& role, const std::string& name) -> const double* {
+        const auto it = values.find(role + "/" + name);
+        return it == values.end() ? nullptr : &it->second;
+      });
   lcm_t* lcm = lcm_create("memq://");
   ASSERT_NE(lcm, nullptr);
   aerowrench_drone_state_t* received = nullptr;
@@ -66,7 +67,7 @@ TEST(DroneStateTelemetry, MapsContractVariablesIntoTheMessage) {
   EXPECT_EQ(got.wrench_sensor_B[4], 0);  // ft_torque_B absent: zero
   EXPECT_EQ(got.wrench_cmd_B[5], 86);
   EXPECT_EQ(got.p_ref_W[0], 71);
-  EXPECT_EQ(got.q_ref_WB[0], 0);          // ref_q_WB absent: zero
+  EXPECT_EQ(got.q_ref_WB[0], 0);  // ref_q_WB absent: zero
   // Values are read at publish time, not when the sources are made.
   values["plant/true_p_W[1]"] = -1.0;
   telemetry.publish(2.6);

@@ -30,14 +30,24 @@ def decode_drone_state(data):
         at += 8 * n
         return list(values)
 
-    msg = {"sim_time_s": doubles(1)[0], "p_W": doubles(3), "q_WB": doubles(4),
-           "v_W": doubles(3), "omega_B": doubles(3)}
+    msg = {
+        "sim_time_s": doubles(1)[0],
+        "p_W": doubles(3),
+        "q_WB": doubles(4),
+        "v_W": doubles(3),
+        "omega_B": doubles(3),
+    }
     (n,) = struct.unpack_from(">i", data, at)
     at += 4
     msg["num_rotors"] = n
     msg["thrust_cmd_N"], msg["thrust_N"] = doubles(n), doubles(n)
-    for name, size in [("wrench_cmd_B", 6), ("wrench_body_B", 6), ("wrench_sensor_B", 6),
-                       ("p_ref_W", 3), ("q_ref_WB", 4)]:
+    for name, size in [
+        ("wrench_cmd_B", 6),
+        ("wrench_body_B", 6),
+        ("wrench_sensor_B", 6),
+        ("p_ref_W", 3),
+        ("q_ref_WB", 4),
+    ]:
         msg[name] = doubles(size)
     assert at == len(data)
     return msg
@@ -52,34 +62,60 @@ def test_the_option_is_offered_and_needs_lcm():
 
 
 def test_an_unknown_component_is_refused_naming_the_option(tmp_path):
-    result = cosim(SSP, "-o", tmp_path / "r.csv", "--no-progress", "--stop", "0.01",
-                   "--lcm", "memq://", "--lcm-drone", "plant,pilot")
+    result = cosim(
+        SSP,
+        "-o",
+        tmp_path / "r.csv",
+        "--no-progress",
+        "--stop",
+        "0.01",
+        "--lcm",
+        "memq://",
+        "--lcm-drone",
+        "plant,pilot",
+    )
     assert result.returncode == 2
     assert "--lcm-drone: no component named 'pilot'" in result.stderr
 
 
 def test_drone_state_messages_carry_the_plant_and_controller_values(tmp_path):
     log, out = tmp_path / "run.lcmlog", tmp_path / "run.csv"
-    result = cosim(SSP, "-o", out, "--no-progress", "--stop", "0.1", "--lcm",
-                   f"file://{log}?mode=w", "--lcm-rate", "50", "--lcm-drone", "plant,controller")
+    result = cosim(
+        SSP,
+        "-o",
+        out,
+        "--no-progress",
+        "--stop",
+        "0.1",
+        "--lcm",
+        f"file://{log}?mode=w",
+        "--lcm-rate",
+        "50",
+        "--lcm-drone",
+        "plant,controller",
+    )
     assert result.returncode == 0, result.stderr
-    states = [decode_drone_state(e.data) for e in lcm.EventLog(str(log), "r")
-              if e.channel == "AEROWRENCH_DRONE_STATE"]
+    states = [
+        decode_drone_state(e.data)
+        for e in lcm.EventLog(str(log), "r")
+        if e.channel == "AEROWRENCH_DRONE_STATE"
+    ]
     with open(out) as f:
         rows = {float(r["time"]): r for r in csv.DictReader(f)}
     # 50 Hz over 0.1 s at a 1 ms step: t = 0, 0.02, ..., 0.1.
     assert [round(s["sim_time_s"], 9) for s in states] == pytest.approx(
-        [0.0, 0.02, 0.04, 0.06, 0.08, 0.1])
+        [0.0, 0.02, 0.04, 0.06, 0.08, 0.1]
+    )
     for s in states:
         row = rows[min(rows, key=lambda t: abs(t - s["sim_time_s"]))]
         assert s["num_rotors"] == 6  # the packed Park & Kim design
         assert s["p_W"] == [float(row[f"plant.true_p_W[{i}]"]) for i in (1, 2, 3)]
         assert s["thrust_N"] == [float(row[f"plant.thrust[{i}]"]) for i in range(1, 7)]
-        assert s["thrust_cmd_N"] == [float(row[f"controller.thrust_cmd[{i}]"])
-                                     for i in range(1, 7)]
+        assert s["thrust_cmd_N"] == [float(row[f"controller.thrust_cmd[{i}]"]) for i in range(1, 7)]
         assert s["p_ref_W"] == [float(row[f"controller.ref_p_W[{i}]"]) for i in (1, 2, 3)]
     # aerowrench-lcm2csv (generic) skips the plug-in's messages and counts them.
-    converted = subprocess.run([LCM2CSV, str(log), "-o", str(tmp_path / "back.csv")],
-                               capture_output=True, text=True)
+    converted = subprocess.run(
+        [LCM2CSV, str(log), "-o", str(tmp_path / "back.csv")], capture_output=True, text=True
+    )
     assert converted.returncode == 0, converted.stderr
     assert f"{len(states)} events on AEROWRENCH_* channels are not" in converted.stderr

@@ -38,7 +38,8 @@ void collect(const Binding<S>& binding, std::map<fmi2ValueReference, int>& seen)
 }
 
 // Every parameter, input and output is in exactly one table, apart from `outside`.
-void expect_every_variable_bound_once(const ModelInfo& info, const std::map<fmi2ValueReference, int>& seen,
+void expect_every_variable_bound_once(const ModelInfo& info,
+                                      const std::map<fmi2ValueReference, int>& seen,
                                       const std::set<std::string>& outside) {
   for (size_t i = 0; i < info.variable_count; ++i) {
     const VariableInfo& v = info.variables[i];
@@ -64,8 +65,8 @@ TEST(Bindings, EveryVariableIsInExactlyOneTable) {
 // The library defaults written through the binding equal the XML start values, except the
 // listed differences (and every listed difference is one).
 template <class S, class Difference>
-void expect_start_values_are_library_defaults(const Binding<S>& binding, const Difference* differences,
-                                              int count) {
+void expect_start_values_are_library_defaults(const Binding<S>& binding,
+                                              const Difference* differences, int count) {
   const ModelInfo& info = binding.info();
   ValueStore start(info), library(info);
   binding.write(S{}, library);
@@ -78,7 +79,8 @@ void expect_start_values_are_library_defaults(const Binding<S>& binding, const D
   for (const auto& field : binding.fields()) {
     for (int k = 0; k < field.size; ++k) {
       const VariableInfo& v = *find_variable(info, field.refs[k]);
-      const bool same = start.real(v.vr) == library.real(v.vr) && start.string(v.vr) == library.string(v.vr);
+      const bool same =
+          start.real(v.vr) == library.real(v.vr) && start.string(v.vr) == library.string(v.vr);
       EXPECT_EQ(same, listed.count(v.name) == 0)
           << info.model_identifier << " " << v.name << ": XML start " << start.real(v.vr) << " '"
           << start.string(v.vr) << "', library default " << library.real(v.vr) << " '"
@@ -113,8 +115,9 @@ class Resources {
              (std::string("aerowrench_binding_") +
               testing::UnitTest::GetInstance()->current_test_info()->name())) {
     std::filesystem::create_directories(dir_);
-    std::filesystem::copy_file(std::string(AEROWRENCH_SOURCE_DIR) + "/design/designs/park_kim_table1.json",
-                               dir_ / "design.json", std::filesystem::copy_options::overwrite_existing);
+    std::filesystem::copy_file(
+        std::string(AEROWRENCH_SOURCE_DIR) + "/design/designs/park_kim_table1.json",
+        dir_ / "design.json", std::filesystem::copy_options::overwrite_existing);
   }
   ~Resources() { std::filesystem::remove_all(dir_); }
   std::string dir() const { return dir_.string(); }
@@ -150,11 +153,14 @@ TEST(Bindings, PlantErrorsNameTheFmuVariable) {
   };
   EXPECT_EQ(error([](ValueStore&) {}), "");
   EXPECT_EQ(error([](ValueStore& v) {
-              for (const char* n : {"wall_normal_W[1]", "wall_normal_W[2]", "wall_normal_W[3]"}) set(v, n, 0.0);
+              for (const char* n : {"wall_normal_W[1]", "wall_normal_W[2]", "wall_normal_W[3]"})
+                set(v, n, 0.0);
             }),
             "wall_normal_W must be a finite non-zero vector");
   const std::string inside = error([](ValueStore& v) { set(v, "wall_distance", 0.5); });
-  EXPECT_EQ(inside.rfind("tool_offset_B: the tool tip starts inside the wall (penetration 0.1", 0), 0u) << inside;
+  EXPECT_EQ(inside.rfind("tool_offset_B: the tool tip starts inside the wall (penetration 0.1", 0),
+            0u)
+      << inside;
   EXPECT_NE(inside.find(" m) (see wall_distance)"), std::string::npos) << inside;
   EXPECT_EQ(error([](ValueStore& v) { set(v, "divergence_max_penetration", 0.0); }),
             "divergence_max_penetration = 0 must be finite and positive");
@@ -163,7 +169,8 @@ TEST(Bindings, PlantErrorsNameTheFmuVariable) {
   EXPECT_EQ(error([](ValueStore& v) { set(v, "wall_damping", -1.0); }),
             "wall_damping = -1 must be finite and >= 0");
   EXPECT_EQ(error([](ValueStore& v) {
-              for (const char* n : {"initial_q_WB[1]", "initial_q_WB[2]", "initial_q_WB[3]", "initial_q_WB[4]"})
+              for (const char* n :
+                   {"initial_q_WB[1]", "initial_q_WB[2]", "initial_q_WB[3]", "initial_q_WB[4]"})
                 set(v, n, 0.0);
             }),
             "initial_q_WB must be a non-zero quaternion");
@@ -193,21 +200,26 @@ TEST(Bindings, ControllerErrorsNameTheFmuVariableOneBased) {
               with("reference", "park_kim_contact")(v);
               set(v, "contact_ramp_end", 4.0);
             }),
-            "contact_ramp_end = 4.000000 s must be after the ramp start 5.000000 s (see contact_ramp_start)");
+            "contact_ramp_end = 4.000000 s must be after the ramp start 5.000000 s (see "
+            "contact_ramp_start)");
   EXPECT_EQ(error([&](ValueStore& v) {
               with("reference", "tognon_trajectory")(v);
               set(v, "tognon_duration", 0.0);
             }),
             "tognon_duration must be > 0");
-  EXPECT_EQ(error([&](ValueStore& v) {
-              for (const char* n : {"hover_q_WB[1]", "hover_q_WB[2]", "hover_q_WB[3]", "hover_q_WB[4]"}) set(v, n, 0.0);
-            }),
-            "hover_q_WB must be a non-zero quaternion");
-  EXPECT_EQ(error(with("allocator", "fastest")).rfind("allocator: unknown allocator 'fastest'", 0), 0u);
+  EXPECT_EQ(
+      error([&](ValueStore& v) {
+        for (const char* n : {"hover_q_WB[1]", "hover_q_WB[2]", "hover_q_WB[3]", "hover_q_WB[4]"})
+          set(v, n, 0.0);
+      }),
+      "hover_q_WB must be a non-zero quaternion");
+  EXPECT_EQ(error(with("allocator", "fastest")).rfind("allocator: unknown allocator 'fastest'", 0),
+            0u);
   // Inputs too: the first command is computed when the model is built.
   EXPECT_EQ(error([](ValueStore& v) {
               v.set_boolean(by_name(v.info(), "use_external_reference")->vr, true);
-              for (const char* n : {"ext_q_WB[1]", "ext_q_WB[2]", "ext_q_WB[3]", "ext_q_WB[4]"}) set(v, n, 0.1);
+              for (const char* n : {"ext_q_WB[1]", "ext_q_WB[2]", "ext_q_WB[3]", "ext_q_WB[4]"})
+                set(v, n, 0.1);
             }),
             "ext_q_WB has norm 0.200000, expected a unit quaternion");
   EXPECT_EQ(error([](ValueStore& v) { set(v, "q_WB[1]", 0.25); }),

@@ -1,14 +1,19 @@
 """Shared helpers of the FMU interface tests: locate the built .fmu files, load instances
 through FMPy's FMU2Slave with a logger that records every message, and couple two FMUs."""
+
 import os
 import pathlib
 import sys
 
 import pytest
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
-from fmpy.fmi2 import fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE
-from fmpy import calloc, free
+from fmpy import calloc, extract, free, read_model_description
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+)
 
 BUILD_DIR = pathlib.Path(os.environ.get("AEROWRENCH_BUILD_DIR", "/work/main/build"))
 SOURCE_DIR = pathlib.Path(__file__).resolve().parents[3]
@@ -19,8 +24,9 @@ from reference_designs import DESIGNS, default_design, design  # noqa: E402, F40
 def fmu_path(name):
     path = BUILD_DIR / "fmu" / f"{name}.fmu"
     if not path.exists():
-        pytest.fail(f"{path} is missing: build the {name}_fmu target "
-                    f"(AEROWRENCH_BUILD_DIR={BUILD_DIR})")
+        pytest.fail(
+            f"{path} is missing: build the {name}_fmu target (AEROWRENCH_BUILD_DIR={BUILD_DIR})"
+        )
     return path
 
 
@@ -58,9 +64,12 @@ class Unit:
         self.variables = {v.name: v for v in self.md.modelVariables}
 
     def slave(self, instance_name, messages=None, parameters=None, initialize=True):
-        fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
-                        modelIdentifier=self.md.coSimulation.modelIdentifier,
-                        instanceName=instance_name)
+        fmu = FMU2Slave(
+            guid=self.md.guid,
+            unzipDirectory=self.dir,
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName=instance_name,
+        )
         messages = messages if messages is not None else Messages()
         fmu._test_callbacks = make_callbacks(messages)  # keep the ctypes objects alive
         fmu.instantiate(callbacks=fmu._test_callbacks)
@@ -74,8 +83,12 @@ class Unit:
 
     def set(self, fmu, name, value):
         kind = self.variables[name].type
-        setter = {"Real": fmu.setReal, "Integer": fmu.setInteger, "Boolean": fmu.setBoolean,
-                  "String": fmu.setString}[kind]
+        setter = {
+            "Real": fmu.setReal,
+            "Integer": fmu.setInteger,
+            "Boolean": fmu.setBoolean,
+            "String": fmu.setString,
+        }[kind]
         setter([self.vr[name]], [value])
 
     def refs(self, *names):
@@ -91,9 +104,13 @@ class CoSimulation:
 
     def __init__(self, plant_unit, plant, controller_unit, controller):
         self.plant, self.controller = plant, controller
-        names = [v.name for v in controller_unit.md.modelVariables
-                 if v.causality == "input" and v.name in plant_unit.vr
-                 and plant_unit.variables[v.name].causality == "output"]
+        names = [
+            v.name
+            for v in controller_unit.md.modelVariables
+            if v.causality == "input"
+            and v.name in plant_unit.vr
+            and plant_unit.variables[v.name].causality == "output"
+        ]
         self.connected = names
         self.sensor_out = plant_unit.refs(*names)
         self.sensor_in = controller_unit.refs(*names)

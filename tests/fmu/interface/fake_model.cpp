@@ -41,8 +41,6 @@ class Integrator final : public Model {
 
 const ModelInfo& model_info() { return FakeModel::kModelInfo; }
 
-std::unique_ptr<Model> create_model(const ModelContext&) {
-  return std::make_unique<Integrator>();
-}
+std::unique_ptr<Model> create_model(const ModelContext&) { return std::make_unique<Integrator>(); }
 
 }  // namespace aerowrench::fmu

@@ -52,7 +52,8 @@ int main(int argc, char** argv) {
   const std::string guid = match[1];
   const std::string resources = "file://" + stage + "/resources";
 
-  void* library = dlopen((stage + "/binaries/linux64/" + id + ".so").c_str(), RTLD_NOW | RTLD_LOCAL);
+  void* library =
+      dlopen((stage + "/binaries/linux64/" + id + ".so").c_str(), RTLD_NOW | RTLD_LOCAL);
   if (library == nullptr) {
     std::fprintf(stderr, "dlopen: %s\n", dlerror());
     return 2;

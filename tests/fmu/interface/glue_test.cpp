@@ -10,13 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "FakeModel_variables.hpp"
+#include "aerowrench/fmu/binding.hpp"
 #include "aerowrench/fmu/call_state.hpp"
 #include "aerowrench/fmu/logger.hpp"
-#include "aerowrench/fmu/binding.hpp"
 #include "aerowrench/fmu/resource_uri.hpp"
 #include "aerowrench/fmu/state_buffer.hpp"
 #include "aerowrench/fmu/status.hpp"
-#include "FakeModel_variables.hpp"
 #include "fmi2Functions.h"
 
 namespace aerowrench::fmu {
@@ -50,17 +50,16 @@ TEST(ResourceUri, AcceptsTheCommonForms) {
 }
 
 TEST(ResourceUri, RefusesWithTheReason) {
-  const std::vector<std::pair<const char*, const char*>> bad = {
-      {"", "empty"},
-      {"http://host/x", "file: scheme"},
-      {"/tmp/x", "file: scheme"},
-      {"file://host/x", "not local"},
-      {"file:x", "absolute"},
-      {"file://", "absolute"},
-      {"file:///a%2", "truncated"},
-      {"file:///a%zz", "bad percent"},
-      {"file:///a%00b", "bad percent"},
-      {"file:///a?b", "query"}};
+  const std::vector<std::pair<const char*, const char*>> bad = {{"", "empty"},
+                                                                {"http://host/x", "file: scheme"},
+                                                                {"/tmp/x", "file: scheme"},
+                                                                {"file://host/x", "not local"},
+                                                                {"file:x", "absolute"},
+                                                                {"file://", "absolute"},
+                                                                {"file:///a%2", "truncated"},
+                                                                {"file:///a%zz", "bad percent"},
+                                                                {"file:///a%00b", "bad percent"},
+                                                                {"file:///a?b", "query"}};
   for (const auto& [uri, reason] : bad) {
     try {
       resource_directory(uri);
@@ -78,7 +77,8 @@ TEST(Status, RanksBySeverity) {
   EXPECT_LT(severity(fmi2Warning), severity(fmi2Discard));
   EXPECT_LT(severity(fmi2Discard), severity(fmi2Error));
   EXPECT_LT(severity(fmi2Error), severity(fmi2Fatal));
-  for (const fmi2Status s : {fmi2OK, fmi2Warning, fmi2Discard, fmi2Pending}) EXPECT_FALSE(failed(s)) << s;
+  for (const fmi2Status s : {fmi2OK, fmi2Warning, fmi2Discard, fmi2Pending})
+    EXPECT_FALSE(failed(s)) << s;
   EXPECT_TRUE(failed(fmi2Error));
   EXPECT_TRUE(failed(fmi2Fatal));
   EXPECT_STREQ(status_name(fmi2Discard), "fmi2Discard");
@@ -86,8 +86,9 @@ TEST(Status, RanksBySeverity) {
 
 TEST(CallState, FollowsTheTableOfSection4_2_4) {
   using S = CallState;
-  const S all[] = {S::Instantiated, S::InitializationMode, S::StepComplete, S::StepFailed,
-                   S::Terminated, S::Error, S::Fatal};
+  const S all[] = {S::Instantiated, S::InitializationMode, S::StepComplete,
+                   S::StepFailed,   S::Terminated,         S::Error,
+                   S::Fatal};
   auto states = [&](Call c) {
     std::string s;
     for (S st : all) s += allowed(c, st) ? '1' : '0';
@@ -122,28 +123,35 @@ struct Fields {
 };
 
 using FieldBinding = Binding<Fields>;
-constexpr fmi2ValueReference kWxyzRefs[4] = {8, 0, 7, 2};  // w -> y[2], x -> x, y -> y[1], z -> offset
+constexpr fmi2ValueReference kWxyzRefs[4] = {8, 0, 7,
+                                             2};  // w -> y[2], x -> x, y -> y[1], z -> offset
 
 const FieldBinding& fields_binding() {
-  static const FieldBinding binding(FakeModel::kModelInfo, {
-      FieldBinding::real(FakeModel::vr::gain, [](Fields& f) { return &f.gain; }),
-      FieldBinding::wxyz(kWxyzRefs, [](Fields& f) { return f.xyzw.data(); }),
-      FieldBinding::boolean(FakeModel::vr::enabled, [](Fields& f) { return &f.enabled; }),
-      FieldBinding::converted(
-          FakeModel::vr::count,
-          [](const ValueStore& v, fmi2ValueReference r, Fields& f) { f.count = v.integer(r) * 10; },
-          [](const Fields& f, fmi2ValueReference r, ValueStore& v) { v.set_integer(r, f.count / 10); }),
-  });
+  static const FieldBinding binding(
+      FakeModel::kModelInfo,
+      {
+          FieldBinding::real(FakeModel::vr::gain, [](Fields& f) { return &f.gain; }),
+          FieldBinding::wxyz(kWxyzRefs, [](Fields& f) { return f.xyzw.data(); }),
+          FieldBinding::boolean(FakeModel::vr::enabled, [](Fields& f) { return &f.enabled; }),
+          FieldBinding::converted(
+              FakeModel::vr::count,
+              [](const ValueStore& v, fmi2ValueReference r, Fields& f) {
+                f.count = v.integer(r) * 10;
+              },
+              [](const Fields& f, fmi2ValueReference r, ValueStore& v) {
+                v.set_integer(r, f.count / 10);
+              }),
+      });
   return binding;
 }
 
 TEST(Binding, ReadsAndWritesEveryKindOfField) {
   ValueStore values(FakeModel::kModelInfo);
-  values.set_real(1, 2.5);     // gain
-  values.set_real(8, -2.25);   // w
-  values.set_real(0, -0.5);    // x
-  values.set_real(7, 1.5);     // y
-  values.set_real(2, 0.75);    // z
+  values.set_real(1, 2.5);    // gain
+  values.set_real(8, -2.25);  // w
+  values.set_real(0, -0.5);   // x
+  values.set_real(7, 1.5);    // y
+  values.set_real(2, 0.75);   // z
   values.set_boolean(5, true);
   values.set_integer(4, 7);
   Fields f;
@@ -161,8 +169,10 @@ TEST(Binding, ReadsAndWritesEveryKindOfField) {
 }
 
 TEST(Binding, ChannelsBeyondTheLiveCountAreIgnoredAndWrittenAsZero) {
-  const FieldBinding binding(FakeModel::kModelInfo, {FieldBinding::channels(
-      FakeModel::vr::y, [](Fields& f) { return f.channels.data(); }, [](const Fields& f) { return f.live; })});
+  const FieldBinding binding(FakeModel::kModelInfo,
+                             {FieldBinding::channels(
+                                 FakeModel::vr::y, [](Fields& f) { return f.channels.data(); },
+                                 [](const Fields& f) { return f.live; })});
   ValueStore values(FakeModel::kModelInfo);
   values.set_real(7, 3.0);
   values.set_real(8, 4.0);
@@ -180,19 +190,20 @@ TEST(Binding, NamesTheValueAFieldPointerMeans) {
   const FieldBinding& binding = fields_binding();
   Fields f;
   EXPECT_EQ(binding.name(f, &f.gain), "gain");
-  EXPECT_EQ(binding.name(f, &f.xyzw[3]), "y[2]");   // Eigen's w is the first (w, x, y, z) entry
+  EXPECT_EQ(binding.name(f, &f.xyzw[3]), "y[2]");  // Eigen's w is the first (w, x, y, z) entry
   EXPECT_EQ(binding.name(f, &f.xyzw[0]), "x");
   EXPECT_EQ(binding.name(f, &f.xyzw[1], 1), "y[1]");
-  EXPECT_EQ(binding.name(f, &f.xyzw[3], 4), "y");   // the group as a whole: its base name
-  EXPECT_EQ(binding.name(f, &f.channels[0]), "");   // not bound
-  Fields copy = f;                                  // any instance: no addresses are kept
+  EXPECT_EQ(binding.name(f, &f.xyzw[3], 4), "y");  // the group as a whole: its base name
+  EXPECT_EQ(binding.name(f, &f.channels[0]), "");  // not bound
+  Fields copy = f;                                 // any instance: no addresses are kept
   EXPECT_EQ(binding.name(copy, &copy.gain), "gain");
   EXPECT_EQ(binding.name(copy, &f.gain), "");
 }
 
 // A library error pointing at a field, as PlantError and ControllerError do.
 struct FieldError : std::runtime_error {
-  FieldError(const double* f, const std::string& why) : std::runtime_error("gain_field" + why), at(f), text(why) {}
+  FieldError(const double* f, const std::string& why)
+      : std::runtime_error("gain_field" + why), at(f), text(why) {}
   const double* field() const { return at; }
   int field_count() const { return 1; }
   const double* see_also() const { return nullptr; }
@@ -204,16 +215,19 @@ struct FieldError : std::runtime_error {
 TEST(Binding, RethrowNamedUsesTheFmuNameAndKeepsOtherErrors) {
   Fields f;
   try {
-    rethrow_named<FieldError>(fields_binding(), f, [&] { throw FieldError(&f.gain, " = -1 must be >= 0"); });
+    rethrow_named<FieldError>(fields_binding(), f,
+                              [&] { throw FieldError(&f.gain, " = -1 must be >= 0"); });
     ADD_FAILURE() << "no error";
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "gain = -1 must be >= 0");
   }
   double unbound = 0.0;
-  EXPECT_THROW(rethrow_named<FieldError>(fields_binding(), f, [&] { throw FieldError(&unbound, "!"); }),
-               FieldError);
-  EXPECT_THROW(rethrow_named<FieldError>(fields_binding(), f, [] { throw std::out_of_range("other"); }),
-               std::out_of_range);
+  EXPECT_THROW(
+      rethrow_named<FieldError>(fields_binding(), f, [&] { throw FieldError(&unbound, "!"); }),
+      FieldError);
+  EXPECT_THROW(
+      rethrow_named<FieldError>(fields_binding(), f, [] { throw std::out_of_range("other"); }),
+      std::out_of_range);
 }
 
 TEST(ValueStore, ParameterRangesAreCheckedNamingTheParameter) {
@@ -224,7 +238,8 @@ TEST(ValueStore, ParameterRangesAreCheckedNamingTheParameter) {
     check_parameter_ranges(values);
     ADD_FAILURE() << "no error";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "initialisation: 'count' (vr 4) = 11 is outside its declared range [0, 10]");
+    EXPECT_STREQ(e.what(),
+                 "initialisation: 'count' (vr 4) = 11 is outside its declared range [0, 10]");
   }
   values.set_integer(FakeModel::vr::count, 10);
   values.set_real(FakeModel::vr::x, 1e300);  // an input: checked by fmi2Set, not here
@@ -271,15 +286,15 @@ TEST(Logger, CategoriesEscapingAndErrorsAlwaysForwarded) {
 
 // --- the exported functions with the fake model ---------------------------------------------
 
-constexpr fmi2ValueReference kX = 0, kGain = 1, kOffset = 2, kLabel = 3, kCount = 4,
-                             kEnabled = 5, kY1 = 7, kY2 = 8, kTime = 9;
+constexpr fmi2ValueReference kX = 0, kGain = 1, kOffset = 2, kLabel = 3, kCount = 4, kEnabled = 5,
+                             kY1 = 7, kY2 = 8, kTime = 9;
 
 class Fmi2Api : public ::testing::Test {
  protected:
   void SetUp() override {
     g_log.clear();
-    c_ = fmi2Instantiate("fake", fmi2CoSimulation, "{fake-model-guid}", "file:///tmp/",
-                         &callbacks_, fmi2False, fmi2False);
+    c_ = fmi2Instantiate("fake", fmi2CoSimulation, "{fake-model-guid}", "file:///tmp/", &callbacks_,
+                         fmi2False, fmi2False);
     ASSERT_NE(c_, nullptr);
   }
   void TearDown() override { fmi2FreeInstance(c_); }
@@ -308,18 +323,23 @@ TEST_F(Fmi2Api, InstantiationRefusesWrongGuidTypeAndResources) {
   EXPECT_EQ(fmi2Instantiate("x", fmi2CoSimulation, "{other}", "file:///tmp", &callbacks_, 0, 0),
             nullptr);
   EXPECT_TRUE(logged("{other}"));
-  EXPECT_EQ(fmi2Instantiate("x", fmi2ModelExchange, "{fake-model-guid}", "file:///tmp",
-                            &callbacks_, 0, 0), nullptr);
+  EXPECT_EQ(fmi2Instantiate("x", fmi2ModelExchange, "{fake-model-guid}", "file:///tmp", &callbacks_,
+                            0, 0),
+            nullptr);
   EXPECT_TRUE(logged("co-simulation only"));
   EXPECT_EQ(fmi2Instantiate("x", fmi2CoSimulation, "{fake-model-guid}", "file:///no/such/dir",
-                            &callbacks_, 0, 0), nullptr);
+                            &callbacks_, 0, 0),
+            nullptr);
   EXPECT_TRUE(logged("does not exist"));
-  EXPECT_EQ(fmi2Instantiate("x", fmi2CoSimulation, "{fake-model-guid}", "http://x/",
-                            &callbacks_, 0, 0), nullptr);
-  EXPECT_EQ(fmi2Instantiate("", fmi2CoSimulation, "{fake-model-guid}", "file:///tmp",
-                            &callbacks_, 0, 0), nullptr);
-  EXPECT_EQ(fmi2Instantiate("x", fmi2CoSimulation, "{fake-model-guid}", "file:///tmp",
-                            nullptr, 0, 0), nullptr);
+  EXPECT_EQ(
+      fmi2Instantiate("x", fmi2CoSimulation, "{fake-model-guid}", "http://x/", &callbacks_, 0, 0),
+      nullptr);
+  EXPECT_EQ(
+      fmi2Instantiate("", fmi2CoSimulation, "{fake-model-guid}", "file:///tmp", &callbacks_, 0, 0),
+      nullptr);
+  EXPECT_EQ(
+      fmi2Instantiate("x", fmi2CoSimulation, "{fake-model-guid}", "file:///tmp", nullptr, 0, 0),
+      nullptr);
 }
 
 TEST_F(Fmi2Api, StepsTheModelWithInputsAndParameters) {
@@ -335,7 +355,7 @@ TEST_F(Fmi2Api, StepsTheModelWithInputsAndParameters) {
   ASSERT_EQ(set(kX, 2.0), fmi2OK);
   ASSERT_EQ(fmi2DoStep(c_, 0.0, 0.5, fmi2True), fmi2OK);
   EXPECT_DOUBLE_EQ(get(kY1), 3.0 * 2.0 * 0.5);
-  ASSERT_EQ(set(kOffset, 1.0), fmi2OK);  // tunable parameter after initialisation
+  ASSERT_EQ(set(kOffset, 1.0), fmi2OK);                    // tunable parameter after initialisation
   ASSERT_EQ(fmi2DoStep(c_, 0.5, 0.25, fmi2True), fmi2OK);  // variable step size
   EXPECT_DOUBLE_EQ(get(kY1), 1.0 + 3.0 + 3.0 * 2.0 * 0.25);
   const fmi2ValueReference enabled = kEnabled;

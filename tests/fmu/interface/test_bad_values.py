@@ -5,6 +5,7 @@ design paths. Each gives fmi2Error with a logged message naming the variable (a 
 may instead end the run with a divergence message); nothing crashes, hangs or lets a
 non-finite value reach an output. Parameters are set in initialization mode and inputs after
 it, as a master does; each case runs on a fresh instance."""
+
 import json
 import math
 import pathlib
@@ -13,10 +14,9 @@ import shutil
 from dataclasses import dataclass, field
 
 import pytest
+from conftest import DESIGNS, Messages, Unit, default_design
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import fmi2String, fmi2ValueReference
-
-from conftest import DESIGNS, Messages, Unit, default_design
 
 FMI2_ERROR = 3
 STEPS = 10
@@ -24,8 +24,10 @@ H = 0.001
 NAMES = ["DronePlant", "DroneController"]
 # Quantities that cannot be negative, known here from their names, not from the ranges the
 # model descriptions declare.
-NON_NEGATIVE = re.compile(r"sigma|time_constant|delay|step|seed|stiffness|damping|friction|"
-                          r"radius|duration|divergence_max|selection|(^|_)k[pdi]_")
+NON_NEGATIVE = re.compile(
+    r"sigma|time_constant|delay|step|seed|stiffness|damping|friction|"
+    r"radius|duration|divergence_max|selection|(^|_)k[pdi]_"
+)
 
 
 @dataclass
@@ -35,14 +37,21 @@ class Outcome:
 
 
 def settable(unit, types=("Real", "Integer")):
-    return [v for v in unit.md.modelVariables
-            if v.causality in ("input", "parameter") and v.type in types]
+    return [
+        v
+        for v in unit.md.modelVariables
+        if v.causality in ("input", "parameter") and v.type in types
+    ]
 
 
 def put(unit, fmu, variable, value):
     if isinstance(value, bytes):  # bytes as they are, not UTF-8 encoded by FMPy
-        fmu.fmi2SetString(fmu.component, (fmi2ValueReference * 1)(variable.valueReference), 1,
-                          (fmi2String * 1)(value))
+        fmu.fmi2SetString(
+            fmu.component,
+            (fmi2ValueReference * 1)(variable.valueReference),
+            1,
+            (fmi2String * 1)(value),
+        )
     else:
         unit.set(fmu, variable.name, int(value) if variable.type == "Integer" else value)
 
@@ -110,8 +119,7 @@ def test_non_finite_and_huge_numbers_are_refused(name, tmp_path):
         for value in (math.nan, math.inf, -math.inf):
             problems.append(problem(unit, v, value, naming(v)))
         for value in (1e300, -1e300):
-            problems.append(problem(unit, v, value,
-                                    lambda m, v=v: v.name in m or "diverged" in m))
+            problems.append(problem(unit, v, value, lambda m, v=v: v.name in m or "diverged" in m))
     assert_no_problems(problems)
 
 
@@ -124,21 +132,36 @@ def test_values_just_outside_the_declared_range_are_refused(name, tmp_path):
             problems.append(f"{v.name} declares no range [min, max]")
             continue
         low, high = float(v.min), float(v.max)
-        outside = ([low - 1, high + 1] if v.type == "Integer"
-                   else [math.nextafter(low, -math.inf), math.nextafter(high, math.inf)])
+        outside = (
+            [low - 1, high + 1]
+            if v.type == "Integer"
+            else [math.nextafter(low, -math.inf), math.nextafter(high, math.inf)]
+        )
         for value in outside:
-            if v.type == "Integer" and not -2**31 <= value < 2**31:
+            if v.type == "Integer" and not -(2**31) <= value < 2**31:
                 continue
-            problems.append(problem(unit, v, value,
-                                    lambda m, v=v: v.name in m and "range" in m))
+            problems.append(problem(unit, v, value, lambda m, v=v: v.name in m and "range" in m))
     assert_no_problems(problems)
 
 
-@pytest.mark.parametrize("name, expected", [
-    ("DronePlant", {"physics_step", "motor_time_constant", "motor_delay", "seed",
-                    "ft_filter_time_constant", "noise_attitude_sigma", "wall_stiffness"}),
-    ("DroneController", {"pose_kp_position[1]", "hybrid_ki_force[3]", "tognon_duration"}),
-])
+@pytest.mark.parametrize(
+    "name, expected",
+    [
+        (
+            "DronePlant",
+            {
+                "physics_step",
+                "motor_time_constant",
+                "motor_delay",
+                "seed",
+                "ft_filter_time_constant",
+                "noise_attitude_sigma",
+                "wall_stiffness",
+            },
+        ),
+        ("DroneController", {"pose_kp_position[1]", "hybrid_ki_force[3]", "tognon_duration"}),
+    ],
+)
 def test_negative_values_of_non_negative_quantities_are_refused(name, expected, tmp_path):
     unit = Unit(name, tmp_path)
     quantities = [v for v in settable(unit) if NON_NEGATIVE.search(v.name)]
@@ -154,26 +177,43 @@ def test_extreme_values_inside_the_declared_range_run_or_fail_naming_the_cause(n
         # A refusal may name the whole vector (a tool tip inside the wall: tool_offset_B).
         vector = re.sub(r"\[\d+\]$", "", v.name)
         for value in (float(v.min), float(v.max)):
-            problems.append(problem(unit, v, value,
-                                    lambda m, vector=vector: vector in m or "diverged" in m,
-                                    refused=False))
+            problems.append(
+                problem(
+                    unit,
+                    v,
+                    value,
+                    lambda m, vector=vector: vector in m or "diverged" in m,
+                    refused=False,
+                )
+            )
     assert_no_problems(problems)
 
 
-@pytest.mark.parametrize("name, kinds", [
-    ("DronePlant", set()),
-    ("DroneController", {"controller", "allocator", "reference"}),
-])
+@pytest.mark.parametrize(
+    "name, kinds",
+    [
+        ("DronePlant", set()),
+        ("DroneController", {"controller", "allocator", "reference"}),
+    ],
+)
 def test_unknown_and_malformed_strings_are_refused(name, kinds, tmp_path):
     unit = Unit(name, tmp_path)
     strings = [v for v in settable(unit, ("String",)) if v.name != "design"]
     assert {v.name for v in strings} == kinds
     design = unit.variables["design"]
-    problems = [problem(unit, design, value, naming(design))
-                for value in (b"\xff\xfe.json", b"designs/caf\xc3.json")]
+    problems = [
+        problem(unit, design, value, naming(design))
+        for value in (b"\xff\xfe.json", b"designs/caf\xc3.json")
+    ]
     for v in strings:
-        for value in ("no_such_kind", "", v.start.upper(), v.start + " ", b"\xc3\x28",
-                      v.start.encode() + b"\x80"):
+        for value in (
+            "no_such_kind",
+            "",
+            v.start.upper(),
+            v.start + " ",
+            b"\xc3\x28",
+            v.start.encode() + b"\x80",
+        ):
             problems.append(problem(unit, v, value, naming(v)))
     assert_no_problems(problems)
 
@@ -203,7 +243,9 @@ def test_design_paths_with_spaces_and_percent_signs(name, tmp_path):
 
     design = unit.variables["design"]
     missing = str(tmp_path / "no such %20 dir" / "design 100%.json")
-    assert_no_problems([
-        problem(unit, design, missing, lambda m: missing in m and "cannot open" in m),
-        problem(unit, design, str(absolute.parent), lambda m: str(absolute.parent) in m),
-    ])
+    assert_no_problems(
+        [
+            problem(unit, design, missing, lambda m: missing in m and "cannot open" in m),
+            problem(unit, design, str(absolute.parent), lambda m: str(absolute.parent) in m),
+        ]
+    )

@@ -1,12 +1,12 @@
 """fmu/glue/generate_variables.py: the value-reference table generated from the XML, and the
 rules it enforces on the modelDescription sources."""
+
 import re
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
 
 import pytest
-
 from conftest import SOURCE_DIR
 
 SCRIPT = SOURCE_DIR / "fmu" / "glue" / "generate_variables.py"
@@ -14,8 +14,9 @@ PACKED = SOURCE_DIR / "fmu" / "glue" / "generate_model_description.py"
 
 
 def generate(xml_path, out_path):
-    return subprocess.run([sys.executable, str(SCRIPT), str(xml_path), str(out_path)],
-                          capture_output=True, text=True)
+    return subprocess.run(
+        [sys.executable, str(SCRIPT), str(xml_path), str(out_path)], capture_output=True, text=True
+    )
 
 
 @pytest.mark.parametrize("name", ["DronePlant", "DroneController"])
@@ -25,13 +26,17 @@ def test_generated_table_matches_every_variable(name, tmp_path):
     assert generate(xml, header).returncode == 0
     text = header.read_text()
     rows = re.findall(r'\{"([^"]+)", (\d+), VarType::(\w+), Causality::(\w+)', text)
-    expected = [(sv.get("name"), sv.get("valueReference"), next(iter(sv)).tag)
-                for sv in ET.parse(xml).getroot().find("ModelVariables")]
+    expected = [
+        (sv.get("name"), sv.get("valueReference"), next(iter(sv)).tag)
+        for sv in ET.parse(xml).getroot().find("ModelVariables")
+    ]
     assert sorted((n, vr, t) for n, vr, t, _ in rows) == sorted(expected)
     arrays = dict(re.findall(r"inline constexpr fmi2ValueReference (\w+)\[(\d+)\]", text))
     assert arrays["thrust_cmd"] == "12"
     if name == "DronePlant":
-        assert arrays["q_WB"] == "4" and arrays["true_q_WB"] == "4" and arrays["rotor_speed"] == "12"
+        assert (
+            arrays["q_WB"] == "4" and arrays["true_q_WB"] == "4" and arrays["rotor_speed"] == "12"
+        )
     else:
         assert arrays["wrench_cmd"] == "6" and arrays["wrench_alloc"] == "6"
 
@@ -42,13 +47,22 @@ BROKEN = {
     "no start": ('<Real unit="m" start="0"/>', '<Real unit="m"/>', "has no start value"),
     "gap": ('name="a[2]"', 'name="a[3]"', "without gaps"),
     "duplicate vr": ('valueReference="1"', 'valueReference="0"', "duplicate valueReference"),
-    "written structure": ("</ModelVariables>", "</ModelVariables><ModelStructure/>",
-                          "<ModelStructure> is generated"),
+    "written structure": (
+        "</ModelVariables>",
+        "</ModelVariables><ModelStructure/>",
+        "<ModelStructure> is generated",
+    ),
     "naming": ('variableNamingConvention="structured"', "", "structured"),
-    "start outside range": ('unit="s" start="0"', 'unit="s" start="0" min="1" max="2"',
-                            "outside [1.0, 2.0]"),
-    "min above max": ('unit="s" start="0"', 'unit="s" start="0" min="1" max="-1"',
-                      "min 1.0 > max -1.0"),
+    "start outside range": (
+        'unit="s" start="0"',
+        'unit="s" start="0" min="1" max="2"',
+        "outside [1.0, 2.0]",
+    ),
+    "min above max": (
+        'unit="s" start="0"',
+        'unit="s" start="0" min="1" max="-1"',
+        "min 1.0 > max -1.0",
+    ),
 }
 
 MINIMAL = """<?xml version="1.0"?>
@@ -89,31 +103,48 @@ def test_broken_descriptions_are_refused_with_the_reason(case, tmp_path):
 
 
 def test_packed_description_adds_index_comments_and_the_model_structure(tmp_path):
-    (tmp_path / "m.xml").write_text(MINIMAL.replace(
-        "</ModelVariables>",
-        '  <ScalarVariable name="n" valueReference="3" causality="calculatedParameter"'
-        ' variability="fixed" description="count"><Integer/></ScalarVariable>\n'
-        '    <ScalarVariable name="z" valueReference="4" causality="output" initial="exact"'
-        ' description="z"><Real unit="1" start="1"/></ScalarVariable>\n  </ModelVariables>'))
+    (tmp_path / "m.xml").write_text(
+        MINIMAL.replace(
+            "</ModelVariables>",
+            '  <ScalarVariable name="n" valueReference="3" causality="calculatedParameter"'
+            ' variability="fixed" description="count"><Integer/></ScalarVariable>\n'
+            '    <ScalarVariable name="z" valueReference="4" causality="output" initial="exact"'
+            ' description="z"><Real unit="1" start="1"/></ScalarVariable>\n  </ModelVariables>',
+        )
+    )
     out = tmp_path / "packed.xml"
-    result = subprocess.run([sys.executable, str(PACKED), str(tmp_path / "m.xml"), str(out)],
-                            capture_output=True, text=True)
+    result = subprocess.run(
+        [sys.executable, str(PACKED), str(tmp_path / "m.xml"), str(out)],
+        capture_output=True,
+        text=True,
+    )
     assert result.returncode == 0, result.stderr
     text = out.read_text()
     assert re.findall(r"<!-- (\d+) -->\s*<ScalarVariable name=\"([^\"]+)\"", text) == [
-        ("1", "a[1]"), ("2", "a[2]"), ("3", "y"), ("4", "n"), ("5", "z")]
+        ("1", "a[1]"),
+        ("2", "a[2]"),
+        ("3", "y"),
+        ("4", "n"),
+        ("5", "z"),
+    ]
     structure = ET.fromstring(text).find("ModelStructure")
     # Outputs: y and z (indices 3, 5) without direct feedthrough. Initial unknowns: the
     # calculated output y and the calculated parameter n, not the exact output z.
     assert [(u.get("index"), u.get("dependencies")) for u in structure.find("Outputs")] == [
-        ("3", ""), ("5", "")]
+        ("3", ""),
+        ("5", ""),
+    ]
     assert [u.get("index") for u in structure.find("InitialUnknowns")] == ["3", "4"]
     assert all(u.get("dependencies") is None for u in structure.find("InitialUnknowns"))
 
 
 def test_packed_description_refuses_hand_written_index_comments(tmp_path):
-    (tmp_path / "m.xml").write_text(MINIMAL.replace("<ScalarVariable name=\"y\"",
-                                                    "<!-- 3 -->\n    <ScalarVariable name=\"y\""))
-    result = subprocess.run([sys.executable, str(PACKED), str(tmp_path / "m.xml"),
-                             str(tmp_path / "packed.xml")], capture_output=True, text=True)
+    (tmp_path / "m.xml").write_text(
+        MINIMAL.replace('<ScalarVariable name="y"', '<!-- 3 -->\n    <ScalarVariable name="y"')
+    )
+    result = subprocess.run(
+        [sys.executable, str(PACKED), str(tmp_path / "m.xml"), str(tmp_path / "packed.xml")],
+        capture_output=True,
+        text=True,
+    )
     assert result.returncode != 0 and "are generated; remove them" in result.stderr

@@ -2,6 +2,7 @@
 fmi2ExitInitializationMode), and built again when a value was set after that. Either way the
 outputs, and the run after them, equal those of an instance that had the same values before
 fmi2EnterInitializationMode."""
+
 import numpy as np
 
 
@@ -30,8 +31,17 @@ def controller_outputs(unit):
 
 
 # Sensors away from the hover point: the first command depends on every one of them.
-SENSORS = {"p_W[1]": 0.02, "p_W[2]": -0.01, "p_W[3]": 0.03, "v_W[1]": 0.1, "v_W[3]": -0.05,
-           "q_WB[1]": 0.9998, "q_WB[2]": 0.0175, "omega_B[2]": 0.2, "ft_force_B[1]": 1.5}
+SENSORS = {
+    "p_W[1]": 0.02,
+    "p_W[2]": -0.01,
+    "p_W[3]": 0.03,
+    "v_W[1]": 0.1,
+    "v_W[3]": -0.05,
+    "q_WB[1]": 0.9998,
+    "q_WB[2]": 0.0175,
+    "omega_B[2]": 0.2,
+    "ft_force_B[1]": 1.5,
+}
 
 
 def test_controller_sensors_set_in_initialisation_mode(controller_unit):
@@ -45,8 +55,9 @@ def test_controller_sensors_set_in_initialisation_mode(controller_unit):
     during.exitInitializationMode()
     np.testing.assert_array_equal(read(controller_unit, during, outputs), expected)
     step_both(before, during, 20)
-    np.testing.assert_array_equal(read(controller_unit, during, outputs),
-                                  read(controller_unit, before, outputs))
+    np.testing.assert_array_equal(
+        read(controller_unit, during, outputs), read(controller_unit, before, outputs)
+    )
     for fmu in (before, during):
         fmu.terminate()
         fmu.freeInstance()
@@ -66,8 +77,11 @@ def test_controller_parameter_set_in_initialisation_mode_initialises_again(contr
 
 def test_plant_thrust_commands_set_in_initialisation_mode(plant_unit):
     commands = {f"thrust_cmd[{k}]": 2.0 + k for k in range(1, 7)}
-    outputs = [f"true_p_W[{k}]" for k in (1, 2, 3)] + [f"thrust[{k}]" for k in range(1, 7)] + \
-              [f"body_force_B[{k}]" for k in (1, 2, 3)]
+    outputs = (
+        [f"true_p_W[{k}]" for k in (1, 2, 3)]
+        + [f"thrust[{k}]" for k in range(1, 7)]
+        + [f"body_force_B[{k}]" for k in (1, 2, 3)]
+    )
     before = plant_unit.slave("before", parameters=commands)
     during, start = in_initialisation_mode(plant_unit, "during", outputs, commands)
     # The outputs at the start do not depend on the commands; the steps after do.

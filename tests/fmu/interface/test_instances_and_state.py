@@ -1,7 +1,7 @@
 """Several instances in one process, and FMU states (get/set and serialised) reproducing the
 trajectory bit for bit."""
-import numpy as np
 
+import numpy as np
 from conftest import CoSimulation
 
 
@@ -20,8 +20,12 @@ def coupled(plant_unit, controller_unit, tag, plant_parameters=None, controller_
 
 
 def test_two_instances_of_each_stay_independent(plant_unit, controller_unit):
-    noisy = {"noise_position_sigma": 0.01, "noise_velocity_sigma": 0.02, "seed": 7,
-             "motor_time_constant": 0.03}
+    noisy = {
+        "noise_position_sigma": 0.01,
+        "noise_velocity_sigma": 0.02,
+        "seed": 7,
+        "motor_time_constant": 0.03,
+    }
     offset = {"hover_p_W[1]": 0.2, "hover_p_W[3]": -0.1}
     alone = coupled(plant_unit, controller_unit, "A", noisy, offset)
     p_true = plant_unit.array("true_p_W", 3)
@@ -59,7 +63,9 @@ def check_state_round_trip(sim, units, serialise, warmup_steps=300):
         blobs = [f.serializeFMUstate(s) for f, s in zip((sim.plant, sim.controller), states)]
         for f, s in zip((sim.plant, sim.controller), states):
             f.freeFMUstate(s)
-        states = [f.deSerializeFMUstate(blob) for f, blob in zip((sim.plant, sim.controller), blobs)]
+        states = [
+            f.deSerializeFMUstate(blob) for f, blob in zip((sim.plant, sim.controller), blobs)
+        ]
     t_saved = sim.t
     first = run(sim, 300, observe)
     for f, s in zip((sim.plant, sim.controller), states):
@@ -73,25 +79,42 @@ def check_state_round_trip(sim, units, serialise, warmup_steps=300):
 
 
 def test_get_set_fmu_state_reproduces_the_trajectory(plant_unit, controller_unit):
-    sim = coupled(plant_unit, controller_unit, "S",
-                  {"noise_position_sigma": 0.005, "seed": 3, "motor_delay": 0.005,
-                   "motor_time_constant": 0.02}, {"hover_p_W[2]": 0.3})
+    sim = coupled(
+        plant_unit,
+        controller_unit,
+        "S",
+        {
+            "noise_position_sigma": 0.005,
+            "seed": 3,
+            "motor_delay": 0.005,
+            "motor_time_constant": 0.02,
+        },
+        {"hover_p_W[2]": 0.3},
+    )
     check_state_round_trip(sim, (plant_unit, controller_unit), serialise=False)
 
 
 def test_serialised_fmu_state_reproduces_the_trajectory(plant_unit, controller_unit):
-    sim = coupled(plant_unit, controller_unit, "Z",
-                  {"noise_attitude_sigma": 0.01, "seed": 5, "motor_time_constant": 0.03},
-                  {"hover_p_W[1]": -0.2})
+    sim = coupled(
+        plant_unit,
+        controller_unit,
+        "Z",
+        {"noise_attitude_sigma": 0.01, "seed": 5, "motor_time_constant": 0.03},
+        {"hover_p_W[1]": -0.2},
+    )
     check_state_round_trip(sim, (plant_unit, controller_unit), serialise=True)
 
 
 def test_fmu_state_after_five_seconds_reproduces_the_trajectory(plant_unit, controller_unit):
     """Past 5 s at 1 kHz (where a recorded step history would outgrow any reserve) the state is
     still exact, and the controller's serialised state has the size it had after one step."""
-    sim = coupled(plant_unit, controller_unit, "L",
-                  {"noise_position_sigma": 0.005, "seed": 11, "motor_time_constant": 0.02},
-                  {"hover_p_W[1]": 0.15, "hover_p_W[3]": -0.1})
+    sim = coupled(
+        plant_unit,
+        controller_unit,
+        "L",
+        {"noise_position_sigma": 0.005, "seed": 11, "motor_time_constant": 0.02},
+        {"hover_p_W[1]": 0.15, "hover_p_W[3]": -0.1},
+    )
     sim.step(0.001)
     size_at_start = serialised_size(sim.controller)
     check_state_round_trip(sim, (plant_unit, controller_unit), serialise=False, warmup_steps=5200)

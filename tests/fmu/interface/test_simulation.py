@@ -1,12 +1,12 @@
 """Each FMU alone under FMPy's simulate_fmu, and both coupled by a Python master loop over
 FMU2Slave: the Park & Kim design hovers, the Tognon n = 7 design follows its trajectory."""
+
 import json
 
 import numpy as np
 import pytest
-from fmpy import simulate_fmu
-
 from conftest import DESIGNS, CoSimulation, default_design, design, fmu_path
+from fmpy import simulate_fmu
 
 
 def allocation_matrix(d):
@@ -24,10 +24,15 @@ def test_plant_alone_hovers_on_constant_hover_thrust():
     d = json.loads(default_design().read_text())
     hover = d["hover_thrust"]
     start = {f"thrust_cmd[{i + 1}]": u for i, u in enumerate(hover)}
-    out = [f"true_p_W[{k}]" for k in (1, 2, 3)] + [f"thrust[{k}]" for k in range(1, 13)] + \
-          [f"body_force_B[{k}]" for k in (1, 2, 3)] + ["rotor_count"]
-    result = simulate_fmu(str(fmu_path("DronePlant")), stop_time=1.0, step_size=0.001,
-                          start_values=start, output=out)
+    out = (
+        [f"true_p_W[{k}]" for k in (1, 2, 3)]
+        + [f"thrust[{k}]" for k in range(1, 13)]
+        + [f"body_force_B[{k}]" for k in (1, 2, 3)]
+        + ["rotor_count"]
+    )
+    result = simulate_fmu(
+        str(fmu_path("DronePlant")), stop_time=1.0, step_size=0.001, start_values=start, output=out
+    )
     assert abs(result["time"][-1] - 1.0) < 1e-9
     last = result[-1]
     assert last["rotor_count"] == 6
@@ -45,10 +50,14 @@ def test_plant_alone_hovers_on_constant_hover_thrust():
 
 def test_controller_alone_on_constant_sensors_commands_hover():
     d = json.loads(default_design().read_text())
-    out = [f"thrust_cmd[{k}]" for k in range(1, 13)] + [f"wrench_alloc[{k}]" for k in range(1, 7)] + \
-          ["saturated"]
-    result = simulate_fmu(str(fmu_path("DroneController")), stop_time=0.5, step_size=0.001,
-                          output=out)
+    out = (
+        [f"thrust_cmd[{k}]" for k in range(1, 13)]
+        + [f"wrench_alloc[{k}]" for k in range(1, 7)]
+        + ["saturated"]
+    )
+    result = simulate_fmu(
+        str(fmu_path("DroneController")), stop_time=0.5, step_size=0.001, output=out
+    )
     assert abs(result["time"][-1] - 0.5) < 1e-9
     last = result[-1]
     u = np.array([last[f"thrust_cmd[{k}]"] for k in range(1, 13)])
@@ -66,8 +75,11 @@ def test_controller_alone_on_constant_sensors_commands_hover():
 PARK_KIM_DESIGNS = sorted(p.name for p in DESIGNS.glob("park_kim_*.json"))
 
 
-@pytest.mark.parametrize("motor", [{}, {"motor_time_constant": 0.03, "motor_delay": 0.005}],
-                         ids=["ideal_motor", "lag_30ms_delay_5ms"])
+@pytest.mark.parametrize(
+    "motor",
+    [{}, {"motor_time_constant": 0.03, "motor_delay": 0.005}],
+    ids=["ideal_motor", "lag_30ms_delay_5ms"],
+)
 @pytest.mark.parametrize("design_name", PARK_KIM_DESIGNS)
 def test_park_kim_design_hovers_5_s_within_1_mm(design_name, motor, plant_unit, controller_unit):
     name = f"designs/{design_name}"
@@ -85,17 +97,25 @@ def test_park_kim_design_hovers_5_s_within_1_mm(design_name, motor, plant_unit, 
     assert worst < 1e-3
 
 
-TOGNON_DESIGNS = [n for n in ("tognon_n7_paper.json", "tognon_n7_optimised.json")
-                  if (DESIGNS / n).exists()]
+TOGNON_DESIGNS = [
+    n for n in ("tognon_n7_paper.json", "tognon_n7_optimised.json") if (DESIGNS / n).exists()
+]
 
 
 @pytest.mark.parametrize("design_name", TOGNON_DESIGNS)
 def test_tognon_n7_design_follows_its_trajectory(design_name, plant_unit, controller_unit):
     name = f"designs/{design_name}"
-    plant = plant_unit.slave("plant", parameters={"design": name, "wall_enabled": False,
-                                                  "tool_enabled": False})
-    controller = controller_unit.slave("controller", parameters={
-        "design": name, "reference": "tognon_trajectory", "allocator": "null_space_shift"})
+    plant = plant_unit.slave(
+        "plant", parameters={"design": name, "wall_enabled": False, "tool_enabled": False}
+    )
+    controller = controller_unit.slave(
+        "controller",
+        parameters={
+            "design": name,
+            "reference": "tognon_trajectory",
+            "allocator": "null_space_shift",
+        },
+    )
     assert plant.getInteger(plant_unit.refs("rotor_count")) == [7]
     sim = CoSimulation(plant_unit, plant, controller_unit, controller)
     p_true, q_true = plant_unit.array("true_p_W", 3), plant_unit.array("true_q_WB", 4)
@@ -121,8 +141,10 @@ def test_tognon_n7_design_follows_its_trajectory(design_name, plant_unit, contro
             travelled_angle += 2 * np.arccos(min(1.0, abs(float(q @ q_prev))))
             q_prev = q
     p_final = np.array(plant.getReal(p_true))
-    print(f"{design_name}: max position error {e_p:.3e} m, max attitude error "
-          f"{np.degrees(e_R):.3f} deg, attitude travelled {np.degrees(travelled_angle):.0f} deg")
+    print(
+        f"{design_name}: max position error {e_p:.3e} m, max attitude error "
+        f"{np.degrees(e_R):.3f} deg, attitude travelled {np.degrees(travelled_angle):.0f} deg"
+    )
     np.testing.assert_allclose(p_final, [2.0, 1.0, 1.0], atol=1e-3)
     assert e_p < 1e-3 and np.degrees(e_R) < 0.1
     assert np.degrees(travelled_angle) > 360.0  # the body really turned around
@@ -159,8 +181,9 @@ def test_plant_disturbance_acts_only_inside_its_time_window(plant_unit):
     hover = d["hover_thrust"] + [0.0] * (12 - len(d["rotors"]))
     positions = []
     for force in ([0.0, 0.0, 0.0], [2.0, -1.0, 3.0]):
-        plant = plant_unit.slave(f"window{force[0]}", parameters={
-            "disturbance_start": 0.05, "disturbance_end": 0.15})
+        plant = plant_unit.slave(
+            f"window{force[0]}", parameters={"disturbance_start": 0.05, "disturbance_end": 0.15}
+        )
         plant.setReal(plant_unit.array("thrust_cmd", 12), hover)
         plant.setReal(plant_unit.array("disturbance_force_W", 3), force)
         for k in range(200):
@@ -177,8 +200,9 @@ def test_park_kim_contact_scenario_pushes_45_N(plant_unit, controller_unit):
     force 5-15 s, hold 45 N against the wall (default plant wall at x = 1 m) 15-25 s."""
     d = json.loads(default_design().read_text())
     plant = plant_unit.slave("plant")
-    controller = controller_unit.slave("controller", parameters={
-        "controller": "hybrid", "reference": "park_kim_contact"})
+    controller = controller_unit.slave(
+        "controller", parameters={"controller": "hybrid", "reference": "park_kim_contact"}
+    )
     sim = CoSimulation(plant_unit, plant, controller_unit, controller)
     ft, p_true = plant_unit.array("ft_force_B", 3), plant_unit.array("true_p_W", 3)
     q_true, thrust = plant_unit.array("true_q_WB", 4), plant_unit.array("thrust", 12)
@@ -197,8 +221,10 @@ def test_park_kim_contact_scenario_pushes_45_N(plant_unit, controller_unit):
             q = np.array(plant.getReal(q_true))
             tilt = max(tilt, 2 * np.arccos(min(1.0, abs(q[0]))))
     hold_force = np.array(hold_force)
-    print(f"contact hold 15-25 s: f_x mean {hold_force.mean():.3f} N, min {hold_force.min():.3f}, "
-          f"max {hold_force.max():.3f}; max |y|,|z| {lateral:.2e} m; max tilt {np.degrees(tilt):.3f} deg")
+    print(
+        f"contact hold 15-25 s: f_x mean {hold_force.mean():.3f} N, min {hold_force.min():.3f}, "
+        f"max {hold_force.max():.3f}; max |y|,|z| {lateral:.2e} m; max tilt {np.degrees(tilt):.3f} deg"
+    )
     assert plant.getBoolean(plant_unit.refs("in_contact")) == [True]
     assert abs(hold_force[-1000:].mean() - 45.0) < 0.5
     assert lateral < 5e-3 and np.degrees(tilt) < 1.0
@@ -209,10 +235,17 @@ def test_tognon_non_optimised_design_saturates_on_the_same_trajectory(plant_unit
     if not (DESIGNS / "tognon_n7_nonoptimised.json").exists():
         pytest.fail("design/designs/tognon_n7_nonoptimised.json is missing")
     name = "designs/tognon_n7_nonoptimised.json"
-    plant = plant_unit.slave("plant", parameters={"design": name, "wall_enabled": False,
-                                                  "tool_enabled": False})
-    controller = controller_unit.slave("controller", parameters={
-        "design": name, "reference": "tognon_trajectory", "allocator": "null_space_shift"})
+    plant = plant_unit.slave(
+        "plant", parameters={"design": name, "wall_enabled": False, "tool_enabled": False}
+    )
+    controller = controller_unit.slave(
+        "controller",
+        parameters={
+            "design": name,
+            "reference": "tognon_trajectory",
+            "allocator": "null_space_shift",
+        },
+    )
     sim = CoSimulation(plant_unit, plant, controller_unit, controller)
     u_max = max(r["thrust_max"] for r in design("tognon_n7_nonoptimised.json")["rotors"])
     saturated, at_limit = 0, 0
@@ -243,6 +276,7 @@ def test_external_reference_switch(plant_unit, controller_unit):
 @pytest.mark.parametrize("name", ["DronePlant", "DroneController"])
 def test_variable_communication_step_reaches_the_stop_time(name):
     """simulate_fmu shortens the last step (canHandleVariableCommunicationStepSize)."""
-    result = simulate_fmu(str(fmu_path(name)), stop_time=0.0105, step_size=0.002,
-                          output_interval=0.002)
+    result = simulate_fmu(
+        str(fmu_path(name)), stop_time=0.0105, step_size=0.002, output_interval=0.002
+    )
     assert abs(result["time"][-1] - 0.0105) < 1e-12

@@ -1,5 +1,6 @@
 """fmu/glue/write_zip.py, which packs the FMUs and the SSPs: reproducible bytes, the --store
 prefixes stored uncompressed, the rest deflated, and no half-written archive on an error."""
+
 import subprocess
 import sys
 import zipfile
@@ -10,8 +11,9 @@ WRITE_ZIP = SOURCE_DIR / "fmu" / "glue" / "write_zip.py"
 
 
 def write_zip(out, root, *args):
-    return subprocess.run([sys.executable, str(WRITE_ZIP), str(out), str(root), *args],
-                          capture_output=True, text=True)
+    return subprocess.run(
+        [sys.executable, str(WRITE_ZIP), str(out), str(root), *args], capture_output=True, text=True
+    )
 
 
 def test_archives_are_reproducible_and_store_only_the_given_prefixes(tmp_path):
@@ -20,7 +22,12 @@ def test_archives_are_reproducible_and_store_only_the_given_prefixes(tmp_path):
     (root / "binaries" / "linux64" / "x.so").write_bytes(b"\x7fELF" + b"a" * 4000)
     (root / "doc.txt").write_text("b" * 4000)
     for name in ("one.zip", "two.zip"):
-        assert write_zip(tmp_path / name, root, "--store", "binaries/", "binaries", "doc.txt").returncode == 0
+        assert (
+            write_zip(
+                tmp_path / name, root, "--store", "binaries/", "binaries", "doc.txt"
+            ).returncode
+            == 0
+        )
     assert (tmp_path / "one.zip").read_bytes() == (tmp_path / "two.zip").read_bytes()
     with zipfile.ZipFile(tmp_path / "one.zip") as z:
         info = {i.filename: i for i in z.infolist()}

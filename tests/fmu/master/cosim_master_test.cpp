@@ -1,6 +1,6 @@
 #include "cosim_master.hpp"
-#include "temp_dir.hpp"
 #include "error_text.hpp"
+#include "temp_dir.hpp"
 
 #include <gtest/gtest.h>
 

@@ -16,7 +16,8 @@ std::filesystem::path cut_copy(const TempDir& dir, size_t size) {
   std::ifstream in("/proc/self/exe", std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const auto file = dir.path() / ("cut" + std::to_string(size) + ".so");
-  std::ofstream(file, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(std::min(size, bytes.size())));
+  std::ofstream(file, std::ios::binary)
+      .write(bytes.data(), static_cast<std::streamsize>(std::min(size, bytes.size())));
   return file;
 }
 
@@ -38,8 +39,9 @@ TEST(ElfCheck, AWholeLibraryPassesAndATruncatedOneNamesTheFault) {
   EXPECT_NE(fault(cut_copy(dir, 100)).find("program header table lies beyond the end of the file"),
             std::string::npos);
   EXPECT_NE(fault(cut_copy(dir, size / 2)).find("beyond the end of the file"), std::string::npos);
-  EXPECT_NE(fault(cut_copy(dir, size - 1)).find("section header table lies beyond the end of the file"),
-            std::string::npos);
+  EXPECT_NE(
+      fault(cut_copy(dir, size - 1)).find("section header table lies beyond the end of the file"),
+      std::string::npos);
   const auto text = dir.path() / "text.so";
   std::ofstream(text) << "#!/bin/sh\n";
   EXPECT_NE(fault(text).find("not an ELF file"), std::string::npos);

@@ -21,7 +21,8 @@ TEST(ZipArchive, ExtractsTheTestFmu) {
   EXPECT_TRUE(std::filesystem::is_regular_file(dir.path() / "modelDescription.xml"));
   EXPECT_TRUE(std::filesystem::is_regular_file(dir.path() / "binaries/linux64/AwTestLag.so"));
   EXPECT_FALSE(is_zip_file(dir.path() / "modelDescription.xml"));
-  EXPECT_THROW(extract_zip(dir.path() / "modelDescription.xml", dir.path() / "x"), std::runtime_error);
+  EXPECT_THROW(extract_zip(dir.path() / "modelDescription.xml", dir.path() / "x"),
+               std::runtime_error);
 }
 
 TEST(TempDir, IsRemovedWithItsContents) {

@@ -53,7 +53,8 @@ TEST(LcmLogFile, ATornOrShortLogIsAnErrorAndLosesOnlyItsTornEvent) {
     watched.check_closed();
     ADD_FAILURE() << "a torn log passed";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("it holds 1 of the 3 events published"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("it holds 1 of the 3 events published"), std::string::npos)
+        << e.what();
   }
   EXPECT_EQ(std::filesystem::file_size(log), first.size());  // cut to its whole events
 }

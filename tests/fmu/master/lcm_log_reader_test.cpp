@@ -19,7 +19,8 @@ namespace {
 
 using Bytes = std::string;
 
-Bytes encode(double time, const char* component, std::vector<const char*> names, std::vector<double> values) {
+Bytes encode(double time, const char* component, std::vector<const char*> names,
+             std::vector<double> values) {
   aerowrench_signals_t msg{};
   msg.sim_time_s = time;
   msg.component = const_cast<char*>(component);
@@ -67,7 +68,8 @@ void put_be32(Bytes& b, size_t at, std::uint32_t v) {
 }
 
 std::string error_of(const std::filesystem::path& file, SignalTable& table) {
-  return aerowrench::test::error_text<std::runtime_error>([&] { read_signals_log(file, "AW_", table); });
+  return aerowrench::test::error_text<std::runtime_error>(
+      [&] { read_signals_log(file, "AW_", table); });
 }
 
 // Event framing: 28-byte header (sync, eventnum, timestamp, channel length, data length).
@@ -109,7 +111,8 @@ TEST(LcmLogReader, SkipsOtherTypesAndBytesBeforeASyncWord) {
 TEST(LcmLogReader, NotARegularFileIsAnError) {
   SignalTable table;
   EXPECT_EQ(error_of("/dev/zero", table), "LCM log /dev/zero is not a regular file");
-  EXPECT_EQ(error_of("/nonexistent.lcmlog", table), "LCM log /nonexistent.lcmlog is not a regular file");
+  EXPECT_EQ(error_of("/nonexistent.lcmlog", table),
+            "LCM log /nonexistent.lcmlog is not a regular file");
 }
 
 // Each broken event comes after one good one: the error names the broken event's offset,
@@ -124,8 +127,9 @@ TEST(LcmLogReader, BadEventsAreErrorsNamingTheOffsetAndKeepEarlierRows) {
   const size_t second = kHeader + 4 + good.size();  // offset of the second event
   const size_t payload = second + kHeader + 4;      // its payload: hash, time, component "A"
   const size_t num_signals = payload + 8 + 8 + 4 + 2;
-  const size_t first_name = num_signals + 4;        // length of name[0] = "y"
-  const std::string at = "LCM log " + log.string() + ": event at byte offset " + std::to_string(second) + ": ";
+  const size_t first_name = num_signals + 4;  // length of name[0] = "y"
+  const std::string at =
+      "LCM log " + log.string() + ": event at byte offset " + std::to_string(second) + ": ";
 
   const auto check = [&](const Bytes& bytes, const std::string& expected) {
     write_bytes(log, bytes);

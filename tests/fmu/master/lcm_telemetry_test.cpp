@@ -19,7 +19,8 @@ struct Received {
   std::vector<std::vector<double>> values;
 };
 
-void on_signals(const lcm_recv_buf_t*, const char* channel, const aerowrench_signals_t* msg, void* user) {
+void on_signals(const lcm_recv_buf_t*, const char* channel, const aerowrench_signals_t* msg,
+                void* user) {
   auto* r = static_cast<Received*>(user);
   r->channels.push_back(channel);
   r->times.push_back(msg->sim_time_s);
@@ -32,8 +33,9 @@ void on_signals(const lcm_recv_buf_t*, const char* channel, const aerowrench_sig
 
 // memq:// delivers in-process: publish one row, receive one message per component.
 TEST(LcmTelemetry, PublishesOneSignalsMessagePerComponentOverMemq) {
-  LcmTelemetry telemetry("memq://", "AW_",
-                         {{"plant", {"p_W[1]", "p_W[3]"}, {0, 2}}, {"ctrl", {"thrust_cmd[1]"}, {1}}});
+  LcmTelemetry telemetry(
+      "memq://", "AW_",
+      {{"plant", {"p_W[1]", "p_W[3]"}, {0, 2}}, {"ctrl", {"thrust_cmd[1]"}, {1}}});
   Received received;
   aerowrench_signals_t_subscription_t* subscription =
       aerowrench_signals_t_subscribe(telemetry.handle(), "AW_.*", on_signals, &received);

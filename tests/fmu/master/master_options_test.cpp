@@ -17,10 +17,13 @@ std::optional<MasterOptions> parse(std::vector<const char*> args) {
 }  // namespace
 
 TEST(MasterOptions, ParsesEveryOption) {
-  const auto o = parse({"sys.ssp", "-o", "r.csv", "--start", "1", "--stop", "2.5", "--step", "1e-3",
-                        "--algorithm", "jacobi", "--order", "b,a", "--set", "plant.motor.tau=0.05",
-                        "--delay", "ctrl.x=0.01", "--output", "a.*,b.y", "--output", "c.z",
-                        "--lcm", "memq://", "--lcm-rate", "100", "--lcm-prefix", "P_", "--no-progress", "-v"});
+  const auto o =
+      parse({"sys.ssp",      "-o",          "r.csv",         "--start",    "1",
+             "--stop",       "2.5",         "--step",        "1e-3",       "--algorithm",
+             "jacobi",       "--order",     "b,a",           "--set",      "plant.motor.tau=0.05",
+             "--delay",      "ctrl.x=0.01", "--output",      "a.*,b.y",    "--output",
+             "c.z",          "--lcm",       "memq://",       "--lcm-rate", "100",
+             "--lcm-prefix", "P_",          "--no-progress", "-v"});
   ASSERT_TRUE(o);
   EXPECT_EQ(o->system_file, "sys.ssp");
   EXPECT_EQ(o->csv_file, "r.csv");
@@ -87,8 +90,8 @@ std::optional<MasterOptions> parse_with_plugins(std::vector<const char*> args) {
 }  // namespace
 
 TEST(MasterOptions, PluginOptionsMakeTheirExtensionsAndNeedLcm) {
-  const auto o = parse_with_plugins({"sys.ssp", "--lcm", "memq://", "--lcm-extra", "a",
-                                     "--lcm-extra", "b"});
+  const auto o =
+      parse_with_plugins({"sys.ssp", "--lcm", "memq://", "--lcm-extra", "a", "--lcm-extra", "b"});
   ASSERT_TRUE(o);
   ASSERT_EQ(o->telemetry.size(), 2u);
   EXPECT_EQ(o->telemetry[0].option, "--lcm-extra");

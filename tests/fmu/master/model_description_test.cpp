@@ -71,17 +71,27 @@ TEST(ModelDescription, RejectsBadInputNamingTheCause) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message("<fmiModelDescription fmiVersion=\"1.0\" guid=\"g\"/>").find("not 2.0"), std::string::npos);
-  EXPECT_NE(message("<fmiModelDescription fmiVersion=\"2.0\" guid=\"g\"><ModelExchange modelIdentifier=\"m\"/></fmiModelDescription>")
-                .find("no CoSimulation"), std::string::npos);
-  EXPECT_NE(message("<fmiModelDescription fmiVersion=\"2.0\" guid=\"g\"><CoSimulation modelIdentifier=\"m\"/>"
-                    "<ModelVariables><ScalarVariable name=\"a\" valueReference=\"1\" causality=\"sideways\"><Real/></ScalarVariable>"
-                    "</ModelVariables></fmiModelDescription>")
-                .find("unknown causality 'sideways'"), std::string::npos);
-  EXPECT_NE(message("<fmiModelDescription fmiVersion=\"2.0\" guid=\"g\"><CoSimulation modelIdentifier=\"m\"/>"
-                    "<ModelVariables><ScalarVariable name=\"a\"><Real/></ScalarVariable>"
-                    "</ModelVariables></fmiModelDescription>")
-                .find("'a' has no valueReference"), std::string::npos);
+  EXPECT_NE(message("<fmiModelDescription fmiVersion=\"1.0\" guid=\"g\"/>").find("not 2.0"),
+            std::string::npos);
+  EXPECT_NE(message("<fmiModelDescription fmiVersion=\"2.0\" guid=\"g\"><ModelExchange "
+                    "modelIdentifier=\"m\"/></fmiModelDescription>")
+                .find("no CoSimulation"),
+            std::string::npos);
+  EXPECT_NE(
+      message(
+          "<fmiModelDescription fmiVersion=\"2.0\" guid=\"g\"><CoSimulation modelIdentifier=\"m\"/>"
+          "<ModelVariables><ScalarVariable name=\"a\" valueReference=\"1\" "
+          "causality=\"sideways\"><Real/></ScalarVariable>"
+          "</ModelVariables></fmiModelDescription>")
+          .find("unknown causality 'sideways'"),
+      std::string::npos);
+  EXPECT_NE(
+      message(
+          "<fmiModelDescription fmiVersion=\"2.0\" guid=\"g\"><CoSimulation modelIdentifier=\"m\"/>"
+          "<ModelVariables><ScalarVariable name=\"a\"><Real/></ScalarVariable>"
+          "</ModelVariables></fmiModelDescription>")
+          .find("'a' has no valueReference"),
+      std::string::npos);
   EXPECT_NE(message("<oops").find("file.xml: XML error"), std::string::npos);
 }
 
@@ -90,8 +100,11 @@ TEST(ModelDescription, ValueReferenceMustBeAnUnsigned32BitInteger) {
   auto parse = [](const std::string& vr) {
     return parse_model_description(
         "<fmiModelDescription fmiVersion=\"2.0\" guid=\"g\"><CoSimulation modelIdentifier=\"m\"/>"
-        "<ModelVariables><ScalarVariable name=\"a\" valueReference=\"" + vr + "\"><Real/></ScalarVariable>"
-        "</ModelVariables></fmiModelDescription>", "file.xml");
+        "<ModelVariables><ScalarVariable name=\"a\" valueReference=\"" +
+            vr +
+            "\"><Real/></ScalarVariable>"
+            "</ModelVariables></fmiModelDescription>",
+        "file.xml");
   };
   EXPECT_EQ(parse("4294967295").variables.at(0).value_reference, 4294967295u);
   EXPECT_EQ(parse("17").variables.at(0).value_reference, 17u);
@@ -102,7 +115,8 @@ TEST(ModelDescription, ValueReferenceMustBeAnUnsigned32BitInteger) {
     } catch (const std::runtime_error& e) {
       EXPECT_NE(std::string(e.what()).find("file.xml: variable 'a': valueReference '" + bad +
                                            "' is not an unsigned 32-bit integer"),
-                std::string::npos) << e.what();
+                std::string::npos)
+          << e.what();
     }
   }
 }

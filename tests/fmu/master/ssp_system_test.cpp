@@ -1,6 +1,6 @@
 #include "ssp_system.hpp"
-#include "temp_dir.hpp"
 #include "error_text.hpp"
+#include "temp_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -25,8 +25,9 @@ std::string binding(const std::string& parameters, const std::string& prefix = "
   return "<ssd:ParameterBindings><ssd:ParameterBinding" +
          (prefix.empty() ? std::string() : " prefix=\"" + prefix + "\"") +
          "><ssd:ParameterValues><ssv:ParameterSet version=\"1.0\" name=\"p\"><ssv:Parameters>" +
-         parameters + "</ssv:Parameters></ssv:ParameterSet></ssd:ParameterValues>"
-                      "</ssd:ParameterBinding></ssd:ParameterBindings>";
+         parameters +
+         "</ssv:Parameters></ssv:ParameterSet></ssd:ParameterValues>"
+         "</ssd:ParameterBinding></ssd:ParameterBindings>";
 }
 
 const char* kElements = R"(<ssd:Elements>
@@ -43,25 +44,26 @@ const char* kElements = R"(<ssd:Elements>
 </ssd:Elements>)";
 
 std::string error_of(const std::string& xml) {
-  return aerowrench::test::error_text<std::runtime_error>([&] { parse_ssd(xml, "/base", "sys.ssd"); });
+  return aerowrench::test::error_text<std::runtime_error>(
+      [&] { parse_ssd(xml, "/base", "sys.ssd"); });
 }
 
 }  // namespace
 
 TEST(SspSystem, ParsesComponentsConnectionsBindingsAndExperiment) {
-  const std::string xml = ssd(
-      binding(R"(<ssv:Parameter name="plant.m"><ssv:Real value="3"/></ssv:Parameter>
+  const std::string xml =
+      ssd(binding(R"(<ssv:Parameter name="plant.m"><ssv:Real value="3"/></ssv:Parameter>
                  <ssv:Parameter name="plant2.n"><ssv:Integer value="4"/></ssv:Parameter>
                  <ssv:Parameter name="ghost.z"><ssv:Real value="1"/></ssv:Parameter>)") +
-          kElements +
-          R"(<ssd:Connections>
+              kElements +
+              R"(<ssd:Connections>
             <ssd:Connection startElement="plant" startConnector="x" endElement="plant2" endConnector="u">
               <ssd:Annotations><ssc:Annotation type="org.aerowrench.cosim">
                 <aw:Connection xmlns:aw="urn:x" delay="0.02"/></ssc:Annotation></ssd:Annotations>
             </ssd:Connection>
             <ssd:Connection startElement="plant2" startConnector="y" endElement="plant" endConnector="f"/>
           </ssd:Connections>)",
-      R"(<ssd:DefaultExperiment startTime="1" stopTime="26"><ssd:Annotations>
+          R"(<ssd:DefaultExperiment startTime="1" stopTime="26"><ssd:Annotations>
            <ssc:Annotation type="org.aerowrench.cosim"><aw:Master xmlns:aw="urn:x" stepSize="0.001" algorithm="jacobi"/></ssc:Annotation>
          </ssd:Annotations></ssd:DefaultExperiment>)");
   const SspSystem s = parse_ssd(xml, "/base", "sys.ssd");
@@ -99,7 +101,8 @@ TEST(SspSystem, ParsesComponentsConnectionsBindingsAndExperiment) {
 
 TEST(SspSystem, BindingPrefixIsPrepended) {
   const std::string xml =
-      ssd(binding(R"(<ssv:Parameter name="m"><ssv:Real value="5"/></ssv:Parameter>)", "plant.") + kElements);
+      ssd(binding(R"(<ssv:Parameter name="m"><ssv:Real value="5"/></ssv:Parameter>)", "plant.") +
+          kElements);
   const SspSystem s = parse_ssd(xml, "/base", "sys.ssd");
   ASSERT_EQ(s.parameters.size(), 3u);
   EXPECT_EQ(s.parameters[2].component, "plant");
@@ -114,27 +117,32 @@ TEST(SspSystem, UnsupportedFeaturesAreErrorsNamingTheCause) {
   EXPECT_NE(error_of(ssd("")).find("no components"), std::string::npos);
   EXPECT_NE(error_of(ssd("<ssd:Elements><ssd:System name=\"n\"/></ssd:Elements>")).find("nested"),
             std::string::npos);
-  EXPECT_NE(error_of(ssd(std::string(kElements) +
-                         "<ssd:Connections><ssd:Connection startConnector=\"a\" endElement=\"plant\" "
-                         "endConnector=\"f\"/></ssd:Connections>"))
-                .find("system connector"),
-            std::string::npos);
-  EXPECT_NE(error_of(ssd(std::string(kElements) +
-                         "<ssd:Connections><ssd:Connection startElement=\"plant\" startConnector=\"x\" "
-                         "endElement=\"plant\" endConnector=\"f\"><ssc:LinearTransformation factor=\"2\"/>"
-                         "</ssd:Connection></ssd:Connections>"))
-                .find("transformations are not supported"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(ssd(std::string(kElements) +
+                   "<ssd:Connections><ssd:Connection startConnector=\"a\" endElement=\"plant\" "
+                   "endConnector=\"f\"/></ssd:Connections>"))
+          .find("system connector"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of(
+          ssd(std::string(kElements) +
+              "<ssd:Connections><ssd:Connection startElement=\"plant\" startConnector=\"x\" "
+              "endElement=\"plant\" endConnector=\"f\"><ssc:LinearTransformation factor=\"2\"/>"
+              "</ssd:Connection></ssd:Connections>"))
+          .find("transformations are not supported"),
+      std::string::npos);
   EXPECT_NE(error_of(ssd("<ssd:Elements><ssd:Component name=\"a\" source=\"a.fmu\"/>"
                          "<ssd:Component name=\"a\" source=\"b.fmu\"/></ssd:Elements>"))
                 .find("two components are named 'a'"),
             std::string::npos);
-  EXPECT_NE(error_of(ssd(std::string(kElements) + "<ssd:Connections><ssd:Connection startElement=\"plant\" "
-                         "startConnector=\"x\" endElement=\"plant2\" endConnector=\"u\"><ssd:Annotations>"
-                         "<ssc:Annotation type=\"org.aerowrench.cosim\"><Connection delay=\"soon\"/>"
-                         "</ssc:Annotation></ssd:Annotations></ssd:Connection></ssd:Connections>"))
-                .find("'soon' is not a number"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(ssd(std::string(kElements) +
+                   "<ssd:Connections><ssd:Connection startElement=\"plant\" "
+                   "startConnector=\"x\" endElement=\"plant2\" endConnector=\"u\"><ssd:Annotations>"
+                   "<ssc:Annotation type=\"org.aerowrench.cosim\"><Connection delay=\"soon\"/>"
+                   "</ssc:Annotation></ssd:Annotations></ssd:Connection></ssd:Connections>"))
+          .find("'soon' is not a number"),
+      std::string::npos);
 }
 
 TEST(SspSystem, LoadsTheTestSspArchive) {
@@ -155,7 +163,8 @@ std::string bound_to(const std::string& source) {
 }
 
 std::string error_in(const std::string& xml, const std::filesystem::path& folder) {
-  return aerowrench::test::error_text<std::runtime_error>([&] { parse_ssd(xml, folder, "sys.ssd"); });
+  return aerowrench::test::error_text<std::runtime_error>(
+      [&] { parse_ssd(xml, folder, "sys.ssd"); });
 }
 
 }  // namespace
@@ -163,7 +172,8 @@ std::string error_in(const std::string& xml, const std::filesystem::path& folder
 // An .ssv source is read only when it is a regular file of at most 64 MiB (fuzz input
 // crash-ssd-ssv-dev-zero.ssd read /dev/zero until out of memory).
 TEST(SspSystem, ParameterSourceMustBeASmallRegularFile) {
-  EXPECT_NE(error_of(bound_to("/dev/zero")).find("/dev/zero is not a regular file"), std::string::npos);
+  EXPECT_NE(error_of(bound_to("/dev/zero")).find("/dev/zero is not a regular file"),
+            std::string::npos);
   TempDir dir;
   std::filesystem::create_directory(dir.path() / "folder.ssv");
   EXPECT_NE(error_in(bound_to("folder.ssv"), dir.path()).find("folder.ssv is not a regular file"),
@@ -172,11 +182,14 @@ TEST(SspSystem, ParameterSourceMustBeASmallRegularFile) {
   std::ofstream(big).put('<');
   std::filesystem::resize_file(big, kMaxTextBytes + 1);  // sparse: no 64 MiB written
   EXPECT_NE(error_in(bound_to("big.ssv"), dir.path())
-                .find((dir.path() / "big.ssv").string() + " has 67108865 bytes, more than 67108864 (64 MiB)"),
+                .find((dir.path() / "big.ssv").string() +
+                      " has 67108865 bytes, more than 67108864 (64 MiB)"),
             std::string::npos);
   std::ofstream(dir.path() / "ok.ssv")
-      << "<ssv:ParameterSet xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" "
-         "version=\"1.0\" name=\"p\"><ssv:Parameters><ssv:Parameter name=\"k\"><ssv:Real value=\"2.5\"/>"
+      << "<ssv:ParameterSet "
+         "xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" "
+         "version=\"1.0\" name=\"p\"><ssv:Parameters><ssv:Parameter name=\"k\"><ssv:Real "
+         "value=\"2.5\"/>"
          "</ssv:Parameter></ssv:Parameters></ssv:ParameterSet>";
   const SspSystem s = parse_ssd(bound_to("ok.ssv"), dir.path(), "sys.ssd");
   ASSERT_EQ(s.parameters.size(), 1u);
@@ -186,13 +199,16 @@ TEST(SspSystem, ParameterSourceMustBeASmallRegularFile) {
 
 TEST(SspSystem, NumbersMustBeFinite) {
   const auto delayed = [](const std::string& delay) {
-    return ssd(std::string(kElements) + "<ssd:Connections><ssd:Connection startElement=\"plant\" "
+    return ssd(std::string(kElements) +
+               "<ssd:Connections><ssd:Connection startElement=\"plant\" "
                "startConnector=\"x\" endElement=\"plant2\" endConnector=\"u\"><ssd:Annotations>"
-               "<ssc:Annotation type=\"org.aerowrench.cosim\"><Connection delay=\"" + delay +
+               "<ssc:Annotation type=\"org.aerowrench.cosim\"><Connection delay=\"" +
+               delay +
                "\"/></ssc:Annotation></ssd:Annotations></ssd:Connection></ssd:Connections>");
   };
   for (const std::string bad : {"nan", "NAN", "inf", "-inf", "infinity"}) {
-    EXPECT_NE(error_of(delayed(bad)).find("delay: '" + bad + "' is not finite"), std::string::npos) << bad;
+    EXPECT_NE(error_of(delayed(bad)).find("delay: '" + bad + "' is not finite"), std::string::npos)
+        << bad;
   }
   EXPECT_NE(error_of(delayed("1e999")).find("'1e999' is not a number"), std::string::npos);
   EXPECT_DOUBLE_EQ(*parse_ssd(delayed("0.25"), "/base", "sys.ssd").connections.at(0).delay_s, 0.25);

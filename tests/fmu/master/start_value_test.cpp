@@ -9,7 +9,8 @@ using namespace aerowrench::cosim;
 
 namespace {
 
-const char* kXml = R"(<fmiModelDescription fmiVersion="2.0" guid="g"><CoSimulation modelIdentifier="m"/>
+const char* kXml =
+    R"(<fmiModelDescription fmiVersion="2.0" guid="g"><CoSimulation modelIdentifier="m"/>
 <ModelVariables>
   <ScalarVariable name="r" valueReference="1" causality="parameter" variability="fixed"><Real start="0"/></ScalarVariable>
   <ScalarVariable name="i" valueReference="2" causality="parameter" variability="fixed"><Integer start="0"/></ScalarVariable>
@@ -42,7 +43,8 @@ TEST(StartValue, RejectsBadValuesNamingTheCause) {
   EXPECT_EQ(error_of(md, "r", "1.5x"), "--set: '1.5x' is not a valid Real for c.r");
   EXPECT_EQ(error_of(md, "r", "nan"), "--set: 'nan' is not a valid Real for c.r");
   EXPECT_EQ(error_of(md, "i", "1.5"), "--set: '1.5' is not a valid Integer for c.i");
-  EXPECT_EQ(error_of(md, "i", "99999999999"), "--set: '99999999999' is not a valid Integer for c.i");
+  EXPECT_EQ(error_of(md, "i", "99999999999"),
+            "--set: '99999999999' is not a valid Integer for c.i");
   EXPECT_EQ(error_of(md, "b", "yes"), "--set: 'yes' is not a valid Boolean for c.b");
   EXPECT_EQ(error_of(md, "q", "1"), "--set: component 'c' has no variable 'q'");
   EXPECT_NE(error_of(md, "y", "1").find("c.y (causality output) cannot be set"), std::string::npos);

@@ -4,6 +4,7 @@ Per step of h with the input held, the FMU computes x <- a x + (1 - a) k u, a = 
 so a sampled first-order lag is reproduced exactly by the recursion below. Paths come from
 the environment (set by CTest): AW_COSIM, AW_LCM2CSV, AW_TEST_SSP, AW_TEST_SSD.
 """
+
 import math
 import os
 import pty
@@ -26,8 +27,13 @@ TAU_B, K_B = 0.2, 1.5  # B.k = 1.5 from the system-level binding beats B's own k
 
 def run(tmp_path, *args, system=SSP, expect=0, name="out.csv", env=None):
     csv = tmp_path / name
-    proc = subprocess.run([COSIM, str(system), "-o", str(csv), *args], capture_output=True,
-                          text=True, env=env, timeout=60)
+    proc = subprocess.run(
+        [COSIM, str(system), "-o", str(csv), *args],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=60,
+    )
     assert proc.returncode == expect, proc.stderr
     return csv, proc
 
@@ -73,7 +79,7 @@ def test_jacobi_lags_gauss_seidel_by_exactly_one_step(tmp_path):
     ja, _ = load(run(tmp_path, "--output", "A.y,B.u,B.y", "--algorithm", "jacobi", name="j.csv")[0])
     np.testing.assert_array_equal(ja["A.y"], gs["A.y"])
     np.testing.assert_array_equal(ja["B.u"][1:], gs["A.y"][:-1])  # u over [t_n, t_n+1] = A.y(t_n)
-    np.testing.assert_array_equal(gs["B.u"][1:], gs["A.y"][1:])   # u over [t_n, t_n+1] = A.y(t_n+1)
+    np.testing.assert_array_equal(gs["B.u"][1:], gs["A.y"][1:])  # u over [t_n, t_n+1] = A.y(t_n+1)
     np.testing.assert_allclose(ja["B.y"], lag_b(lag_a(ja["time"][:-1])), rtol=1e-12, atol=1e-15)
     # Reversing the Gauss-Seidel order (B before A) gives the Jacobi result.
     rev, _ = load(run(tmp_path, "--output", "A.y,B.u,B.y", "--order", "B,A", name="rev.csv")[0])
@@ -84,13 +90,31 @@ def test_jacobi_lags_gauss_seidel_by_exactly_one_step(tmp_path):
 def test_connection_delay_shifts_the_input_by_exactly_the_delay(tmp_path, algorithm):
     m = 5
     base, _ = load(run(tmp_path, "--algorithm", algorithm, "--output", "A.y,B.u", name="b.csv")[0])
-    late, _ = load(run(tmp_path, "--algorithm", algorithm, "--output", "A.y,B.u",
-                       "--delay", f"B.u={m * H}", name="d.csv")[0])
-    np.testing.assert_array_equal(late["B.u"][m + 1:], base["B.u"][1:-m])
-    np.testing.assert_array_equal(late["B.u"][1:m + 1], np.full(m, base["A.y"][0]))
+    late, _ = load(
+        run(
+            tmp_path,
+            "--algorithm",
+            algorithm,
+            "--output",
+            "A.y,B.u",
+            "--delay",
+            f"B.u={m * H}",
+            name="d.csv",
+        )[0]
+    )
+    np.testing.assert_array_equal(late["B.u"][m + 1 :], base["B.u"][1:-m])
+    np.testing.assert_array_equal(late["B.u"][1 : m + 1], np.full(m, base["A.y"][0]))
     # A delay that is not a multiple of the step is rounded to the nearest one, with a warning.
-    csv, proc = run(tmp_path, "--algorithm", algorithm, "--output", "A.y,B.u",
-                    "--delay", "B.u=0.0521", name="r.csv")
+    csv, proc = run(
+        tmp_path,
+        "--algorithm",
+        algorithm,
+        "--output",
+        "A.y,B.u",
+        "--delay",
+        "B.u=0.0521",
+        name="r.csv",
+    )
     assert "not a multiple of the step; using 5 steps" in proc.stderr
     np.testing.assert_array_equal(load(csv)[0]["B.u"], late["B.u"])
 
@@ -105,12 +129,14 @@ def test_delay_annotation_in_a_bare_ssd(tmp_path):
         '<ssd:Connection startElement="A" startConnector="y" endElement="B" endConnector="u">'
         '<ssd:Annotations><ssc:Annotation type="org.aerowrench.cosim">'
         '<aw:Connection xmlns:aw="https://github.com/aerowrench/cosim" delay="0.03"/>'
-        '</ssc:Annotation></ssd:Annotations></ssd:Connection>')
+        "</ssc:Annotation></ssd:Annotations></ssd:Connection>",
+    )
     ssd = tmp_path / "delayed.ssd"
     ssd.write_text(text)
     # The annotation keeps the SSD valid against the SSP 1.0 schema (FMPy's copy).
-    from lxml import etree
     from fmpy.ssp.ssd import validate_tree
+    from lxml import etree
+
     validate_tree(etree.fromstring(text.encode()), "SystemStructureDescription.xsd")
     annotated, _ = load(run(tmp_path, "--output", "B.u", system=ssd, name="a.csv")[0])
     cli, _ = load(run(tmp_path, "--output", "B.u", "--delay", "B.u=0.03", name="c.csv")[0])
@@ -122,8 +148,17 @@ def test_delay_annotation_in_a_bare_ssd(tmp_path):
 
 
 def test_set_overrides_bindings_and_start_values(tmp_path):
-    csv, _ = run(tmp_path, "--set", "A.k=3", "--set", "A.x0=0.25", "--set", "B.mode=integrator",
-                 "--output", "A.y,B.y")
+    csv, _ = run(
+        tmp_path,
+        "--set",
+        "A.k=3",
+        "--set",
+        "A.x0=0.25",
+        "--set",
+        "B.mode=integrator",
+        "--output",
+        "A.y,B.y",
+    )
     r, _ = load(csv)
     t = r["time"]
     np.testing.assert_allclose(r["A.y"], lag_a(t, k=3.0, x0=0.25), rtol=1e-13, atol=1e-15)
@@ -132,12 +167,15 @@ def test_set_overrides_bindings_and_start_values(tmp_path):
     np.testing.assert_allclose(r["B.y"], expected, rtol=1e-12, atol=1e-15)
 
 
-@pytest.mark.parametrize("arg,message", [
-    ("A.nope=1", "component 'A' has no variable 'nope'"),
-    ("A.y=1", "A.y (causality output) cannot be set before initialisation"),
-    ("A.k=abc", "'abc' is not a valid Real for A.k"),
-    ("Z.k=1", "no component named 'Z'"),
-])
+@pytest.mark.parametrize(
+    "arg,message",
+    [
+        ("A.nope=1", "component 'A' has no variable 'nope'"),
+        ("A.y=1", "A.y (causality output) cannot be set before initialisation"),
+        ("A.k=abc", "'abc' is not a valid Real for A.k"),
+        ("Z.k=1", "no component named 'Z'"),
+    ],
+)
 def test_bad_set_is_rejected_with_the_cause(tmp_path, arg, message):
     _, proc = run(tmp_path, "--set", arg, expect=2)
     assert message in proc.stderr
@@ -155,7 +193,9 @@ def test_fmi2_error_stops_the_run_and_keeps_the_rows(tmp_path):
 
 
 def test_start_stop_step_overrides(tmp_path):
-    r, _ = load(run(tmp_path, "--start", "0.2", "--stop", "0.7", "--step", "0.02", "--output", "A.y")[0])
+    r, _ = load(
+        run(tmp_path, "--start", "0.2", "--stop", "0.7", "--step", "0.02", "--output", "A.y")[0]
+    )
     np.testing.assert_allclose(r["time"], 0.2 + 0.02 * np.arange(26), rtol=0, atol=1e-15)
     np.testing.assert_allclose(r["A.y"], lag_a(r["time"] - 0.2), rtol=1e-13, atol=1e-15)
     _, proc = run(tmp_path, "--stop", "0.333", expect=2)
@@ -166,13 +206,17 @@ def test_lcm_file_log_round_trips_to_the_csv(tmp_path):
     log = tmp_path / "run.lcmlog"
     csv, _ = run(tmp_path, "--lcm", f"file://{log}?mode=w", "--lcm-rate", "100")
     back = tmp_path / "back.csv"
-    subprocess.run([LCM2CSV, str(log), "-o", str(back)], check=True, capture_output=True, timeout=60)
+    subprocess.run(
+        [LCM2CSV, str(log), "-o", str(back)], check=True, capture_output=True, timeout=60
+    )
     assert back.read_text() == csv.read_text()
     # At 20 Hz the log holds every 5th row.
     log20 = tmp_path / "run20.lcmlog"
     csv20, _ = run(tmp_path, "--lcm", f"file://{log20}?mode=w", "--lcm-rate", "20", name="o20.csv")
     back20 = tmp_path / "back20.csv"
-    subprocess.run([LCM2CSV, str(log20), "-o", str(back20)], check=True, capture_output=True, timeout=60)
+    subprocess.run(
+        [LCM2CSV, str(log20), "-o", str(back20)], check=True, capture_output=True, timeout=60
+    )
     lines = csv20.read_text().splitlines()
     assert back20.read_text().splitlines() == [lines[0]] + lines[1::5]
 
@@ -186,7 +230,9 @@ def test_lcm2csv_keeps_the_rows_before_a_bad_event(tmp_path):
     last_event = data.rfind(b"\xed\xa1\xda\x01")
     log.write_bytes(data[:-10])
     back = tmp_path / "back.csv"
-    proc = subprocess.run([LCM2CSV, str(log), "-o", str(back)], capture_output=True, text=True, timeout=60)
+    proc = subprocess.run(
+        [LCM2CSV, str(log), "-o", str(back)], capture_output=True, text=True, timeout=60
+    )
     assert proc.returncode == 2
     assert f"event at byte offset {last_event}: data length" in proc.stderr
     assert "beyond the end of the file (the rows before it were written)" in proc.stderr
@@ -196,11 +242,15 @@ def test_lcm2csv_keeps_the_rows_before_a_bad_event(tmp_path):
     assert received[:-1] == expected[:-1]
     header = expected[0].split(",")
     last = expected[-1].split(",")
-    assert received[-1].split(",") == [v if not h.startswith("B.") else "" for h, v in zip(header, last)]
+    assert received[-1].split(",") == [
+        v if not h.startswith("B.") else "" for h, v in zip(header, last)
+    ]
     # No row was read at all: the error, and no output file.
     log.write_bytes(data[:20])
     empty = tmp_path / "empty.csv"
-    proc = subprocess.run([LCM2CSV, str(log), "-o", str(empty)], capture_output=True, text=True, timeout=60)
+    proc = subprocess.run(
+        [LCM2CSV, str(log), "-o", str(empty)], capture_output=True, text=True, timeout=60
+    )
     assert proc.returncode == 2 and "event at byte offset 0: truncated event header" in proc.stderr
     assert not empty.exists()
 
@@ -214,13 +264,19 @@ def test_lcm_udpm_inside_a_private_network_namespace(tmp_path):
         pytest.skip("needs lcm-logger and permission for unshare --net")
     url = "udpm://239.255.76.67:7667?ttl=0"
     log, csv = tmp_path / "udp.lcmlog", tmp_path / "udp.csv"
-    script = (f"ip link set lo up && ip link set lo multicast on && ip route add 224.0.0.0/4 dev lo && "
-              f"({logger} --lcm-url='{url}' -q {log} & L=$!; sleep 0.5; "
-              f"{COSIM} {SSP} -o {csv} --lcm '{url}' --lcm-rate 100; rc=$?; "
-              f"sleep 0.5; kill -INT $L; wait $L; exit $rc)")
-    subprocess.run(["unshare", "--net", "sh", "-c", script], check=True, capture_output=True, timeout=60)
+    script = (
+        f"ip link set lo up && ip link set lo multicast on && ip route add 224.0.0.0/4 dev lo && "
+        f"({logger} --lcm-url='{url}' -q {log} & L=$!; sleep 0.5; "
+        f"{COSIM} {SSP} -o {csv} --lcm '{url}' --lcm-rate 100; rc=$?; "
+        f"sleep 0.5; kill -INT $L; wait $L; exit $rc)"
+    )
+    subprocess.run(
+        ["unshare", "--net", "sh", "-c", script], check=True, capture_output=True, timeout=60
+    )
     back = tmp_path / "back.csv"
-    subprocess.run([LCM2CSV, str(log), "-o", str(back)], check=True, capture_output=True, timeout=60)
+    subprocess.run(
+        [LCM2CSV, str(log), "-o", str(back)], check=True, capture_output=True, timeout=60
+    )
     sent = {line.split(",")[0]: line for line in csv.read_text().splitlines()[1:]}
     received = back.read_text().splitlines()
     assert received[0] == csv.read_text().splitlines()[0]
@@ -243,9 +299,12 @@ def test_sigint_stops_cleanly(tmp_path):
     scratch = tmp_path / "tmp"
     scratch.mkdir()
     csv = tmp_path / "long.csv"
-    p = subprocess.Popen([COSIM, SSP, "-o", str(csv), "--stop", "1000", "--step", "1e-5",
-                          "--output", "A.y"], stderr=subprocess.PIPE, text=True,
-                         env=dict(os.environ, TMPDIR=str(scratch)))
+    p = subprocess.Popen(
+        [COSIM, SSP, "-o", str(csv), "--stop", "1000", "--step", "1e-5", "--output", "A.y"],
+        stderr=subprocess.PIPE,
+        text=True,
+        env=dict(os.environ, TMPDIR=str(scratch)),
+    )
     while not csv.exists() or csv.stat().st_size < 10000:
         assert p.poll() is None
         time.sleep(0.01)
@@ -264,8 +323,9 @@ def test_progress_bar_only_on_a_terminal(tmp_path):
     _, proc = run(tmp_path)
     assert "\r" not in proc.stderr and "%" not in proc.stderr
     master, slave = pty.openpty()
-    p = subprocess.Popen([COSIM, SSP, "-o", str(tmp_path / "tty.csv")], stdout=subprocess.DEVNULL,
-                         stderr=slave)
+    p = subprocess.Popen(
+        [COSIM, SSP, "-o", str(tmp_path / "tty.csv")], stdout=subprocess.DEVNULL, stderr=slave
+    )
     os.close(slave)
     output = b""
     while True:
@@ -285,6 +345,7 @@ def fmpy_parameter_set(ssp):
     """FMPy ignores SSD parameter bindings: collect them into a parameter_set (component
     bindings as "<component>.<name>", then system bindings, which take precedence)."""
     from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
+
     ssd = read_ssd(ssp)
     values = {}
     for component in ssd.system.elements:
@@ -301,6 +362,7 @@ def fmpy_parameter_set(ssp):
 
 def test_same_ssp_runs_in_fmpy_simulate_ssp(tmp_path):
     from fmpy.ssp.simulation import simulate_ssp
+
     # FMPy ignores the DefaultExperiment and the bindings; it runs Jacobi, starts inputs at
     # 0.0 and labels the outputs after the step [t_i, t_i+1] with t_i.
     fm = simulate_ssp(SSP, stop_time=1.0, step_size=H, parameter_set=fmpy_parameter_set(SSP))
@@ -308,16 +370,18 @@ def test_same_ssp_runs_in_fmpy_simulate_ssp(tmp_path):
     n = min(len(fm), len(ours["time"]) - 1)
     assert n == 100
     for name in ["A.y", "A.steps", "B.y"]:
-        np.testing.assert_array_equal(fm[name][:n].astype(float), ours[name][1:n + 1])
-    np.testing.assert_array_equal(fm["B.u"][:n - 1], ours["B.u"][2:n + 1])
+        np.testing.assert_array_equal(fm[name][:n].astype(float), ours[name][1 : n + 1])
+    np.testing.assert_array_equal(fm["B.u"][: n - 1], ours["B.u"][2 : n + 1])
 
 
 def test_feedback_loop_follows_the_scheme_recursion(tmp_path):
     """A.y -> B.u and B.y -> A.u (A: lag with x0 = 1, k = -1; B: integrator): the coupled
     recursion of each scheme, computed here step by step."""
     fmu = os.path.join(os.path.dirname(SSD), "resources", "AwTestLag.fmu")
-    ns = ('xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" '
-          'xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"')
+    ns = (
+        'xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" '
+        'xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"'
+    )
     ssd = tmp_path / "loop.ssd"
     ssd.write_text(f"""<?xml version="1.0"?>
 <ssd:SystemStructureDescription version="1.0" name="loop" {ns}>
@@ -333,11 +397,27 @@ def test_feedback_loop_follows_the_scheme_recursion(tmp_path):
   </ssd:System>
   <ssd:DefaultExperiment startTime="0" stopTime="0.5"/>
 </ssd:SystemStructureDescription>""")
-    common = ["--step", "0.01", "--set", "A.x0=1", "--set", "A.k=-1", "--set", "A.tau=0.1",
-              "--set", "B.mode=integrator", "--set", "B.k=4", "--output", "A.y,B.y"]
+    common = [
+        "--step",
+        "0.01",
+        "--set",
+        "A.x0=1",
+        "--set",
+        "A.k=-1",
+        "--set",
+        "A.tau=0.1",
+        "--set",
+        "B.mode=integrator",
+        "--set",
+        "B.k=4",
+        "--output",
+        "A.y,B.y",
+    ]
     a = math.exp(-H / 0.1)
     for algorithm in ["gauss-seidel", "jacobi"]:
-        r, _ = load(run(tmp_path, *common, "--algorithm", algorithm, system=ssd, name=f"{algorithm}.csv")[0])
+        r, _ = load(
+            run(tmp_path, *common, "--algorithm", algorithm, system=ssd, name=f"{algorithm}.csv")[0]
+        )
         ya, yb = [1.0], [0.0]
         for _ in range(50):
             ya_next = a * ya[-1] + (1 - a) * (-1.0) * yb[-1]
@@ -348,25 +428,43 @@ def test_feedback_loop_follows_the_scheme_recursion(tmp_path):
         np.testing.assert_allclose(r["B.y"], yb, rtol=1e-12, atol=1e-15)
 
 
-@pytest.mark.parametrize("elements,connections,message", [
-    ('<ssd:Component name="A" source="{fmu}"><ssd:Connectors><ssd:Connector name="y" kind="input"/>'
-     '</ssd:Connectors></ssd:Component>', "",
-     "SSD connector A.y has kind 'input' but the FMU variable has causality 'output'"),
-    ('<ssd:Component name="A" source="{fmu}"/><ssd:Component name="B" source="{fmu}"/>',
-     '<ssd:Connection startElement="A" startConnector="y" endElement="B" endConnector="k"/>',
-     "connection A.y -> B.k: the end is not an input"),
-    ('<ssd:Component name="A" source="{fmu}"/><ssd:Component name="B" source="{fmu}"/>',
-     '<ssd:Connection startElement="A" startConnector="y" endElement="B" endConnector="u"/>'
-     '<ssd:Connection startElement="B" startConnector="y" endElement="B" endConnector="u"/>',
-     "input B.u has more than one connection"),
-    ('<ssd:Component name="A" source="{fmu}"/>',
-     '<ssd:Connection startElement="A" startConnector="y" endElement="C" endConnector="u"/>',
-     "connection A.y -> C.u: no component named 'C'"),
-    ('<ssd:Component name="A" source="{fmu}"/>',
-     '<ssd:Connection startElement="A" startConnector="steps" endElement="A" endConnector="u"/>',
-     "connection A.steps -> A.u: types differ (Integer output, Real input)"),
-    ('<ssd:Component name="A" source="/nonexistent/X.fmu"/>', "", "FMU /nonexistent/X.fmu does not exist"),
-])
+@pytest.mark.parametrize(
+    "elements,connections,message",
+    [
+        (
+            '<ssd:Component name="A" source="{fmu}"><ssd:Connectors><ssd:Connector name="y" kind="input"/>'
+            "</ssd:Connectors></ssd:Component>",
+            "",
+            "SSD connector A.y has kind 'input' but the FMU variable has causality 'output'",
+        ),
+        (
+            '<ssd:Component name="A" source="{fmu}"/><ssd:Component name="B" source="{fmu}"/>',
+            '<ssd:Connection startElement="A" startConnector="y" endElement="B" endConnector="k"/>',
+            "connection A.y -> B.k: the end is not an input",
+        ),
+        (
+            '<ssd:Component name="A" source="{fmu}"/><ssd:Component name="B" source="{fmu}"/>',
+            '<ssd:Connection startElement="A" startConnector="y" endElement="B" endConnector="u"/>'
+            '<ssd:Connection startElement="B" startConnector="y" endElement="B" endConnector="u"/>',
+            "input B.u has more than one connection",
+        ),
+        (
+            '<ssd:Component name="A" source="{fmu}"/>',
+            '<ssd:Connection startElement="A" startConnector="y" endElement="C" endConnector="u"/>',
+            "connection A.y -> C.u: no component named 'C'",
+        ),
+        (
+            '<ssd:Component name="A" source="{fmu}"/>',
+            '<ssd:Connection startElement="A" startConnector="steps" endElement="A" endConnector="u"/>',
+            "connection A.steps -> A.u: types differ (Integer output, Real input)",
+        ),
+        (
+            '<ssd:Component name="A" source="/nonexistent/X.fmu"/>',
+            "",
+            "FMU /nonexistent/X.fmu does not exist",
+        ),
+    ],
+)
 def test_bad_system_is_rejected_with_the_cause(tmp_path, elements, connections, message):
     fmu = os.path.join(os.path.dirname(SSD), "resources", "AwTestLag.fmu")
     ssd = tmp_path / "bad.ssd"
@@ -381,6 +479,7 @@ def test_bad_system_is_rejected_with_the_cause(tmp_path, elements, connections, 
 
 
 # --- Output and the disk -------------------------------------------------------------------
+
 
 def one_lag_ssd(tmp_path, name="A", stop=1.0):
     """A system of one AwTestLag component (no connections) named `name`."""
@@ -404,9 +503,13 @@ def in_small_tmpfs(tmp_path, command, size="256k"):
     saved = tmp_path / "fs"
     mount = tmp_path / "mnt"
     mount.mkdir()
-    script = (f"mount --make-rprivate / && mount -t tmpfs -o size={size} tmpfs {mount} || exit 99; "
-              f"FS={mount}; {command}; rc=$?; cp -a {mount} {saved}; umount {mount}; exit $rc")
-    proc = subprocess.run(["unshare", "-m", "sh", "-c", script], capture_output=True, text=True, timeout=120)
+    script = (
+        f"mount --make-rprivate / && mount -t tmpfs -o size={size} tmpfs {mount} || exit 99; "
+        f"FS={mount}; {command}; rc=$?; cp -a {mount} {saved}; umount {mount}; exit $rc"
+    )
+    proc = subprocess.run(
+        ["unshare", "-m", "sh", "-c", script], capture_output=True, text=True, timeout=120
+    )
     assert proc.returncode != 99, proc.stderr
     return proc
 
@@ -424,10 +527,16 @@ def assert_whole_rows(csv):
 def test_full_disk_keeps_the_whole_rows_and_removes_the_temporary_folders(tmp_path):
     scratch = tmp_path / "tmp"
     scratch.mkdir()
-    proc = in_small_tmpfs(tmp_path, f"TMPDIR={scratch} {COSIM} {SSP} -o $FS/full.csv --stop 100 --step 1e-4 "
-                                    f"--output A.y --no-progress")
+    proc = in_small_tmpfs(
+        tmp_path,
+        f"TMPDIR={scratch} {COSIM} {SSP} -o $FS/full.csv --stop 100 --step 1e-4 "
+        f"--output A.y --no-progress",
+    )
     assert proc.returncode == 1, proc.stderr
-    assert "cannot write CSV file " in proc.stderr and "full.csv: No space left on device" in proc.stderr
+    assert (
+        "cannot write CSV file " in proc.stderr
+        and "full.csv: No space left on device" in proc.stderr
+    )
     r = assert_whole_rows(tmp_path / "fs" / "full.csv")
     last = float(re.search(r"it holds the rows up to t = (\S+) s", proc.stderr).group(1))
     assert r["time"][-1] == last
@@ -440,17 +549,24 @@ def test_full_disk_under_the_lcm_log_is_an_error_and_keeps_whole_events(tmp_path
     scratch = tmp_path / "tmp"
     scratch.mkdir()
     csv = tmp_path / "rows.csv"
-    proc = in_small_tmpfs(tmp_path, f"TMPDIR={scratch} {COSIM} {SSP} -o {csv} --stop 100 --step 1e-3 "
-                                    f'--lcm "file://$FS/run.lcmlog?mode=w" --lcm-rate 1000 --no-progress')
+    proc = in_small_tmpfs(
+        tmp_path,
+        f"TMPDIR={scratch} {COSIM} {SSP} -o {csv} --stop 100 --step 1e-3 "
+        f'--lcm "file://$FS/run.lcmlog?mode=w" --lcm-rate 1000 --no-progress',
+    )
     assert proc.returncode == 1, proc.stderr
     assert "cannot write LCM log " in proc.stderr and "run.lcmlog" in proc.stderr
     back = tmp_path / "back.csv"
-    convert = subprocess.run([LCM2CSV, str(tmp_path / "fs" / "run.lcmlog"), "-o", str(back)],
-                             capture_output=True, text=True, timeout=60)
+    convert = subprocess.run(
+        [LCM2CSV, str(tmp_path / "fs" / "run.lcmlog"), "-o", str(back)],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
     assert convert.returncode == 0, convert.stderr  # no torn event
     received = back.read_text().splitlines()
     sent = csv.read_text().splitlines()
-    assert len(received) > 100 and received == sent[:len(received)]
+    assert len(received) > 100 and received == sent[: len(received)]
     assert list(scratch.iterdir()) == []
 
 
@@ -465,42 +581,75 @@ def test_outputs_that_are_an_input_a_device_or_a_fifo_are_refused(tmp_path):
     link.symlink_to("/dev/full")
     fifo = tmp_path / "fifo.csv"
     os.mkfifo(fifo)
-    for path, kind in [("/dev/full", "a device"), (link, "a device"), (fifo, "a FIFO"), (tmp_path, "a directory")]:
-        proc = subprocess.run([COSIM, SSP, "-o", str(path)], capture_output=True, text=True, timeout=20)
+    for path, kind in [
+        ("/dev/full", "a device"),
+        (link, "a device"),
+        (fifo, "a FIFO"),
+        (tmp_path, "a directory"),
+    ]:
+        proc = subprocess.run(
+            [COSIM, SSP, "-o", str(path)], capture_output=True, text=True, timeout=20
+        )
         assert proc.returncode == 2 and f"CSV file {path} is {kind}" in proc.stderr, proc.stderr
-        proc = subprocess.run([COSIM, SSP, "-o", str(tmp_path / "x.csv"), "--lcm", f"file://{path}?mode=w"],
-                              capture_output=True, text=True, timeout=20)
+        proc = subprocess.run(
+            [COSIM, SSP, "-o", str(tmp_path / "x.csv"), "--lcm", f"file://{path}?mode=w"],
+            capture_output=True,
+            text=True,
+            timeout=20,
+        )
         assert proc.returncode == 2 and f"LCM log {path} is {kind}" in proc.stderr, proc.stderr
-    _, proc = run(tmp_path, "--lcm", f"file://{tmp_path / 'same.csv'}?mode=w", name="same.csv", expect=2)
+    _, proc = run(
+        tmp_path, "--lcm", f"file://{tmp_path / 'same.csv'}?mode=w", name="same.csv", expect=2
+    )
     assert "is the input" in proc.stderr or "is also the LCM log" in proc.stderr
 
 
 def test_header_names_with_commas_are_quoted_in_the_csv_and_in_lcm2csv(tmp_path):
     import csv as csv_module
+
     ssd = one_lag_ssd(tmp_path, name="A,1")
     log = tmp_path / "q.lcmlog"
-    out, _ = run(tmp_path, "--step", "0.01", "--set", "A,1.u=1", "--lcm", f"file://{log}?mode=w", "--lcm-rate", "100",
-                 system=ssd, name="q.csv")
+    out, _ = run(
+        tmp_path,
+        "--step",
+        "0.01",
+        "--set",
+        "A,1.u=1",
+        "--lcm",
+        f"file://{log}?mode=w",
+        "--lcm-rate",
+        "100",
+        system=ssd,
+        name="q.csv",
+    )
     with open(out, newline="") as f:
         rows = list(csv_module.reader(f))
     assert rows[0] == ["time", "A,1.y", "A,1.steps", "A,1.above_half"]
     assert all(len(row) == 4 for row in rows) and len(rows) == 102
-    np.testing.assert_allclose([float(row[1]) for row in rows[1:]], lag_a(np.arange(101) * H, k=1.0, tau=1.0),
-                               rtol=1e-13)
+    np.testing.assert_allclose(
+        [float(row[1]) for row in rows[1:]], lag_a(np.arange(101) * H, k=1.0, tau=1.0), rtol=1e-13
+    )
     back = tmp_path / "back.csv"
-    subprocess.run([LCM2CSV, str(log), "-o", str(back)], check=True, capture_output=True, timeout=60)
+    subprocess.run(
+        [LCM2CSV, str(log), "-o", str(back)], check=True, capture_output=True, timeout=60
+    )
     assert back.read_text() == out.read_text()
 
 
 # --- Signals and blocking ------------------------------------------------------------------
+
 
 @pytest.mark.parametrize("signal_number", [signal.SIGTERM, signal.SIGHUP, signal.SIGPIPE])
 def test_hangup_pipe_and_term_stop_like_sigint(tmp_path, signal_number):
     scratch = tmp_path / "tmp"
     scratch.mkdir()
     csv = tmp_path / "long.csv"
-    p = subprocess.Popen([COSIM, SSP, "-o", str(csv), "--stop", "1000", "--step", "1e-5", "--output", "A.y"],
-                         stderr=subprocess.PIPE, text=True, env=dict(os.environ, TMPDIR=str(scratch)))
+    p = subprocess.Popen(
+        [COSIM, SSP, "-o", str(csv), "--stop", "1000", "--step", "1e-5", "--output", "A.y"],
+        stderr=subprocess.PIPE,
+        text=True,
+        env=dict(os.environ, TMPDIR=str(scratch)),
+    )
     while not csv.exists() or csv.stat().st_size < 10000:
         assert p.poll() is None
         time.sleep(0.01)
@@ -515,13 +664,14 @@ def test_hangup_pipe_and_term_stop_like_sigint(tmp_path, signal_number):
 def truncated_fmu_ssd(tmp_path, keep_fraction):
     """A copy of AwTestLag.fmu whose shared library is cut to keep_fraction of its size."""
     import zipfile
+
     fmu = os.path.join(os.path.dirname(SSD), "resources", "AwTestLag.fmu")
     cut = tmp_path / "Cut.fmu"
     with zipfile.ZipFile(fmu) as src, zipfile.ZipFile(cut, "w") as dst:
         for item in src.infolist():
             data = src.read(item)
             if item.filename.endswith(".so"):
-                data = data[:int(len(data) * keep_fraction)]
+                data = data[: int(len(data) * keep_fraction)]
             dst.writestr(item, data)
     ssd = tmp_path / "cut.ssd"
     ssd.write_text(one_lag_ssd(tmp_path).read_text().replace(fmu, str(cut)))
@@ -533,7 +683,9 @@ def test_truncated_shared_library_is_an_error_not_sigbus(tmp_path, keep_fraction
     scratch = tmp_path / "tmp"
     scratch.mkdir()
     ssd = truncated_fmu_ssd(tmp_path, keep_fraction)
-    _, proc = run(tmp_path, "--step", "0.01", system=ssd, expect=2, env=dict(os.environ, TMPDIR=str(scratch)))
+    _, proc = run(
+        tmp_path, "--step", "0.01", system=ssd, expect=2, env=dict(os.environ, TMPDIR=str(scratch))
+    )
     assert "cannot load " in proc.stderr and "AwTestLag.so" in proc.stderr
     assert "beyond the end of the file" in proc.stderr or "program header" in proc.stderr
     assert list(scratch.iterdir()) == []
@@ -541,12 +693,16 @@ def test_truncated_shared_library_is_an_error_not_sigbus(tmp_path, keep_fraction
 
 # --- Time arithmetic -----------------------------------------------------------------------
 
-@pytest.mark.parametrize("args,message", [
-    (["--stop", "inf"], "the start and stop times must be finite"),
-    (["--stop", "1e308"], "more than the 2^53 the master counts exactly"),
-    (["--start", "-inf"], "the start and stop times must be finite"),
-    (["--lcm", "memq://", "--lcm-rate", "inf"], "--lcm-rate must be positive and finite"),
-])
+
+@pytest.mark.parametrize(
+    "args,message",
+    [
+        (["--stop", "inf"], "the start and stop times must be finite"),
+        (["--stop", "1e308"], "more than the 2^53 the master counts exactly"),
+        (["--start", "-inf"], "the start and stop times must be finite"),
+        (["--lcm", "memq://", "--lcm-rate", "inf"], "--lcm-rate must be positive and finite"),
+    ],
+)
 def test_unbounded_times_are_refused(tmp_path, args, message):
     _, proc = run(tmp_path, *args, "--step", "0.01", system=one_lag_ssd(tmp_path), expect=2)
     assert message in proc.stderr
@@ -555,16 +711,32 @@ def test_unbounded_times_are_refused(tmp_path, args, message):
 def test_lcm_rate_below_one_message_per_run_is_clamped_and_said(tmp_path):
     log = tmp_path / "slow.lcmlog"
     csv, proc = run(tmp_path, "--lcm", f"file://{log}?mode=w", "--lcm-rate", "1e-30")
-    assert "--lcm-rate 1e-30 Hz is less than one message per run; only t = start is published" in proc.stderr
+    assert (
+        "--lcm-rate 1e-30 Hz is less than one message per run; only t = start is published"
+        in proc.stderr
+    )
     back = tmp_path / "back.csv"
-    subprocess.run([LCM2CSV, str(log), "-o", str(back)], check=True, capture_output=True, timeout=60)
+    subprocess.run(
+        [LCM2CSV, str(log), "-o", str(back)], check=True, capture_output=True, timeout=60
+    )
     assert back.read_text().splitlines() == csv.read_text().splitlines()[:2]
 
 
 def test_large_start_time_keeps_every_step(tmp_path):
     start = 1.7e9
-    r, _ = load(run(tmp_path, "--start", str(start), "--stop", str(start + 1), "--step", "1e-3",
-                    "--output", "A.steps,A.y")[0])
+    r, _ = load(
+        run(
+            tmp_path,
+            "--start",
+            str(start),
+            "--stop",
+            str(start + 1),
+            "--step",
+            "1e-3",
+            "--output",
+            "A.steps,A.y",
+        )[0]
+    )
     assert len(r["time"]) == 1001
     np.testing.assert_array_equal(r["A.steps"], np.arange(1001))
     np.testing.assert_allclose(r["time"] - start, np.arange(1001) * 1e-3, rtol=0, atol=3e-7)

@@ -1,6 +1,6 @@
-#include "temp_dir.hpp"
 #include "zip_archive.hpp"
 #include "error_text.hpp"
+#include "temp_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -70,7 +70,8 @@ void write_zip(const std::filesystem::path& file,
 
 std::string error_of(const std::filesystem::path& archive, const std::filesystem::path& to,
                      const ZipLimits& limits = {}) {
-  return aerowrench::test::error_text<std::runtime_error>([&] { extract_zip(archive, to, limits); });
+  return aerowrench::test::error_text<std::runtime_error>(
+      [&] { extract_zip(archive, to, limits); });
 }
 
 }  // namespace
@@ -89,12 +90,13 @@ TEST(ZipArchive, HandWrittenArchiveExtractsExactly) {
 // Zip slip: an entry may not leave the destination, by an absolute name or by "..".
 TEST(ZipArchive, EntriesEscapingTheDestinationAreErrorsNamingArchiveAndEntry) {
   TempDir dir;
-  for (const std::string name : {"../escape.txt", "/tmp/aw-zip-slip.txt", "a/../../escape.txt", "a/.."}) {
+  for (const std::string name :
+       {"../escape.txt", "/tmp/aw-zip-slip.txt", "a/../../escape.txt", "a/.."}) {
     const auto zip = dir.path() / "slip.zip";
     write_zip(zip, {{"fine.txt", "x"}, {name, "evil"}});
-    EXPECT_EQ(error_of(zip, dir.path() / "out"),
-              "zip archive " + zip.string() + " has an unsafe entry name '" + name +
-                  "' (absolute or with a '..' component)");
+    EXPECT_EQ(error_of(zip, dir.path() / "out"), "zip archive " + zip.string() +
+                                                     " has an unsafe entry name '" + name +
+                                                     "' (absolute or with a '..' component)");
   }
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "escape.txt"));
   EXPECT_FALSE(std::filesystem::exists("/tmp/aw-zip-slip.txt"));
@@ -103,7 +105,9 @@ TEST(ZipArchive, EntriesEscapingTheDestinationAreErrorsNamingArchiveAndEntry) {
 TEST(ZipArchive, EntryCountAndTotalSizeAreCapped) {
   TempDir dir;
   const auto zip = dir.path() / "three.zip";
-  write_zip(zip, {{"a", std::string(100, 'a')}, {"b", std::string(100, 'b')}, {"c", std::string(100, 'c')}});
+  write_zip(
+      zip,
+      {{"a", std::string(100, 'a')}, {"b", std::string(100, 'b')}, {"c", std::string(100, 'c')}});
   ZipLimits limits;
   limits.max_entries = 2;
   EXPECT_EQ(error_of(zip, dir.path() / "o1", limits),

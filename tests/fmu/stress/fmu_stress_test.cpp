@@ -42,7 +42,8 @@ Channels channels(const cosim::ModelDescription& md) {
       c.base.push_back(9.0);
     }
   } else {
-    const char* names[] = {"p_W[1]", "p_W[2]", "p_W[3]", "q_WB[1]", "q_WB[2]", "q_WB[3]", "q_WB[4]"};
+    const char* names[] = {"p_W[1]",  "p_W[2]",  "p_W[3]", "q_WB[1]",
+                           "q_WB[2]", "q_WB[3]", "q_WB[4]"};
     const double values[] = {0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0};
     for (int i = 0; i < 7; ++i) {
       c.inputs.push_back(ref(md, names[i]));
@@ -50,14 +51,16 @@ Channels channels(const cosim::ModelDescription& md) {
     }
   }
   for (const cosim::ScalarVariable& v : md.variables)
-    if (v.causality == cosim::Causality::Output && v.type == cosim::VarType::Real) c.outputs.push_back(v.value_reference);
+    if (v.causality == cosim::Causality::Output && v.type == cosim::VarType::Real)
+      c.outputs.push_back(v.value_reference);
   return c;
 }
 
 // Instance k's input at step s: its own small, deterministic perturbation of the operating point.
 std::vector<double> inputs_at(const Channels& c, int k, int s) {
   std::vector<double> u = c.base;
-  for (size_t i = 0; i < u.size(); ++i) u[i] += 0.01 * std::sin(0.1 * s + 0.7 * k + 0.3 * static_cast<double>(i));
+  for (size_t i = 0; i < u.size(); ++i)
+    u[i] += 0.01 * std::sin(0.1 * s + 0.7 * k + 0.3 * static_cast<double>(i));
   return u;
 }
 
@@ -66,7 +69,8 @@ struct Run {
   std::vector<double> trajectory;
 };
 
-std::unique_ptr<cosim::FmuInstance> start(const std::shared_ptr<cosim::Fmu>& fmu, const std::string& name) {
+std::unique_ptr<cosim::FmuInstance> start(const std::shared_ptr<cosim::Fmu>& fmu,
+                                          const std::string& name) {
   auto instance = std::make_unique<cosim::FmuInstance>(fmu, name, cosim::LogOptions{});
   instance->setup_experiment(0.0, 1e9);
   instance->enter_initialization_mode();
@@ -127,11 +131,13 @@ int main(int argc, char** argv) {
     }
     // Distinct inputs must give distinct trajectories, or the comparison above proves nothing.
     if (count > 1 && solo[0] == solo[1]) {
-      std::fprintf(stderr, "instances 0 and 1 have identical trajectories: the inputs do not act\n");
+      std::fprintf(stderr,
+                   "instances 0 and 1 have identical trajectories: the inputs do not act\n");
       return 1;
     }
-    std::printf("%s: %d cycles, %d instances x %d interleaved steps, %zu outputs each: no cross-talk\n",
-                argv[1], cycles, count, steps, c.outputs.size());
+    std::printf(
+        "%s: %d cycles, %d instances x %d interleaved steps, %zu outputs each: no cross-talk\n",
+        argv[1], cycles, count, steps, c.outputs.size());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 1;

@@ -1,5 +1,6 @@
 """A run that blows up, or cannot start, ends with fmi2Error and the FMU's message, the master
 exits non-zero, and its CSV holds every row up to the last good step."""
+
 import os
 import re
 import subprocess
@@ -17,7 +18,15 @@ UNSTABLE = [f"controller.pose_kd_attitude[{i}]=1e4" for i in (1, 2, 3)]
 
 def cosim(tmp_path, name, *sets):
     out = tmp_path / name
-    args = [str(COSIM), str(BUILD / "systems/tf_tracking.ssp"), "-o", str(out), "--no-progress", "--stop", "3"]
+    args = [
+        str(COSIM),
+        str(BUILD / "systems/tf_tracking.ssp"),
+        "-o",
+        str(out),
+        "--no-progress",
+        "--stop",
+        "3",
+    ]
     for s in (*UNSTABLE, *sets):
         args += ["--set", s]
     proc = subprocess.run(args, capture_output=True, text=True, timeout=300)
@@ -39,7 +48,7 @@ def test_unstable_gain_ends_with_fmi2_error_and_keeps_every_good_row(tmp_path):
     assert text.endswith("\n")
     assert float(lines[-1].split(",")[0]) == last_good
     # Every row up to the last good step, byte for byte those of the run that was not stopped.
-    assert lines == reference.splitlines(keepends=True)[:len(lines)]
+    assert lines == reference.splitlines(keepends=True)[: len(lines)]
     assert len(lines) == 1 + round(last_good / 0.001) + 1
 
 
@@ -53,8 +62,15 @@ def test_a_design_path_that_is_not_a_file_fails_at_initialisation_naming_it(tmp_
     """design=/dev/zero used to be read until memory ran out; a folder is refused the same way.
     The other component, left in initialisation mode, is freed without an fmi2Terminate."""
     for path in ("/dev/zero", "/tmp"):
-        args = [str(COSIM), str(BUILD / "systems/pk_contact.ssp"), "-o", str(tmp_path / "z.csv"),
-                "--no-progress", "--set", f"plant.design={path}"]
+        args = [
+            str(COSIM),
+            str(BUILD / "systems/pk_contact.ssp"),
+            "-o",
+            str(tmp_path / "z.csv"),
+            "--no-progress",
+            "--set",
+            f"plant.design={path}",
+        ]
         proc = subprocess.run(args, capture_output=True, text=True, timeout=60)
         assert proc.returncode == 1, proc.stderr
         # The plant is built when the master first reads its outputs in initialisation mode.

@@ -1,5 +1,6 @@
 """scripts/sweep on a built system: deterministic, resumable, and a diverging case is recorded
 without losing the others."""
+
 import csv
 import json
 import os
@@ -11,8 +12,11 @@ SOURCE = Path(os.environ.get("AEROWRENCH_SOURCE_DIR", Path(__file__).resolve().p
 BUILD = Path(os.environ.get("AEROWRENCH_BUILD_DIR", SOURCE / "build"))
 
 STUDY = {
-    "name": "delay_check", "system": "tf_tracking", "design": str(SOURCE / "design/designs/tognon_n7_optimised.json"),
-    "stop": 4.0, "seeds": 2,
+    "name": "delay_check",
+    "system": "tf_tracking",
+    "design": str(SOURCE / "design/designs/tognon_n7_optimised.json"),
+    "stop": 4.0,
+    "seeds": 2,
     "axes": [{"label": "plant motor command delay [s]", "values": [0.0, 0.1]}],
     "set": {"plant.motor_delay": "x"},
     "fixed": {"plant.noise_position_sigma": 0.01},
@@ -20,9 +24,22 @@ STUDY = {
 
 
 def sweep(study_file, out):
-    proc = subprocess.run([sys.executable, str(SOURCE / "scripts/sweep"), "--study", str(study_file),
-                           "--out", str(out), "--jobs", "2"], capture_output=True, text=True, timeout=600,
-                          env=dict(os.environ, AEROWRENCH_BUILD_DIR=str(BUILD)))
+    proc = subprocess.run(
+        [
+            sys.executable,
+            str(SOURCE / "scripts/sweep"),
+            "--study",
+            str(study_file),
+            "--out",
+            str(out),
+            "--jobs",
+            "2",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=600,
+        env=dict(os.environ, AEROWRENCH_BUILD_DIR=str(BUILD)),
+    )
     assert proc.returncode == 0, proc.stderr
     return {r["case"]: r for r in csv.DictReader(open(out / "metrics.csv"))}
 
@@ -47,7 +64,9 @@ def test_sweep_is_deterministic_resumable_and_keeps_diverged_cases(tmp_path):
     (cases / "x001_s2.json").unlink()
     before = (tmp_path / "a/metrics.csv").read_bytes()
     sweep(study_file, tmp_path / "a")
-    assert {p.name: p.stat().st_mtime_ns for p in cases.glob("*.json") if p.name != "x001_s2.json"} == kept
+    assert {
+        p.name: p.stat().st_mtime_ns for p in cases.glob("*.json") if p.name != "x001_s2.json"
+    } == kept
     assert (cases / "x001_s2.json").exists()
     assert (tmp_path / "a/metrics.csv").read_bytes() == before
     assert (tmp_path / "a/delay_check.png").stat().st_size > 0

@@ -1,4 +1,5 @@
 """The papers' scenarios run by the bundled master on the built .ssp systems."""
+
 import json
 import math
 import os
@@ -16,8 +17,8 @@ SYSTEMS = BUILD / "systems"
 sys.path.insert(0, str(SOURCE / "scripts"))
 sys.path.insert(0, str(SOURCE / "fmu/systems"))
 sys.path.insert(0, str(SOURCE / "tests/support"))
-from aerowrench_py import metrics  # noqa: E402
 import generate_ssd  # noqa: E402
+from aerowrench_py import metrics  # noqa: E402
 from reference_designs import design  # noqa: E402
 
 NAMES = ["pk_contact", "pk_contact_isotropic", "tf_tracking", "tf_tracking_nonoptimised"]
@@ -25,8 +26,12 @@ NAMES = ["pk_contact", "pk_contact_isotropic", "tf_tracking", "tf_tracking_nonop
 
 def run(system, tmp_path, *args):
     out = tmp_path / f"{system}.csv"
-    proc = subprocess.run([str(COSIM), str(SYSTEMS / f"{system}.ssp"), "-o", str(out), "--no-progress", *args],
-                          capture_output=True, text=True, timeout=600)
+    proc = subprocess.run(
+        [str(COSIM), str(SYSTEMS / f"{system}.ssp"), "-o", str(out), "--no-progress", *args],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
     assert proc.returncode == 0, proc.stderr
     return metrics.load_csv(out)
 
@@ -34,15 +39,23 @@ def run(system, tmp_path, *args):
 @pytest.mark.parametrize("name", NAMES)
 def test_checked_in_ssd_is_the_generator_output(name):
     spec = json.loads((SOURCE / f"fmu/systems/{name}.system.json").read_text())
-    assert generate_ssd.generate(spec, SOURCE / "modelDescription") == (SOURCE / f"fmu/systems/{name}.ssd").read_text()
+    assert (
+        generate_ssd.generate(spec, SOURCE / "modelDescription")
+        == (SOURCE / f"fmu/systems/{name}.ssd").read_text()
+    )
 
 
 def window(cols, a, b):
     return (cols["time"] >= a) & (cols["time"] <= b)
 
 
-@pytest.mark.parametrize("system, design_file", [("pk_contact", "park_kim_optimised.json"),
-                                                  ("pk_contact_isotropic", "park_kim_isotropic.json")])
+@pytest.mark.parametrize(
+    "system, design_file",
+    [
+        ("pk_contact", "park_kim_optimised.json"),
+        ("pk_contact_isotropic", "park_kim_isotropic.json"),
+    ],
+)
 def test_park_kim_contact_scenario(system, design_file, tmp_path):
     cols = run(system, tmp_path)
     d = design(design_file)
@@ -52,7 +65,9 @@ def test_park_kim_contact_scenario(system, design_file, tmp_path):
     fc = cols["plant.ft_force_B[1]"][hold]
     assert abs(fc.mean() - 45.0) <= 0.01 * 45.0, fc.mean()
     final = window(cols, 20.0, 25.0)
-    f_B = np.stack([cols[f"plant.body_force_B[{i}]"][final] for i in (1, 2, 3)], axis=1).mean(axis=0)
+    f_B = np.stack([cols[f"plant.body_force_B[{i}]"][final] for i in (1, 2, 3)], axis=1).mean(
+        axis=0
+    )
     assert f_B == pytest.approx([45.0, 0.0, mg], abs=0.02 * 45.0)
     n = len(d["rotors"])
     cmd = np.stack([cols[f"controller.thrust_cmd[{i}]"] for i in range(1, n + 1)], axis=1)
@@ -60,8 +75,10 @@ def test_park_kim_contact_scenario(system, design_file, tmp_path):
     assert cmd.max() <= d["rotors"][0]["thrust_max"] + 1e-9
     tracking = metrics.tracking_metrics(cols)
     assert tracking["max_attitude_error"] < math.sin(math.radians(1.0))
-    print(f"{system}: mean contact force 15-25 s {fc.mean():.4f} N, body force 20-25 s {f_B.round(4)}, "
-          f"thrust {cmd.min():.4f}..{cmd.max():.4f} N, max attitude error {tracking['max_attitude_error']:.2e}")
+    print(
+        f"{system}: mean contact force 15-25 s {fc.mean():.4f} N, body force 20-25 s {f_B.round(4)}, "
+        f"thrust {cmd.min():.4f}..{cmd.max():.4f} N, max attitude error {tracking['max_attitude_error']:.2e}"
+    )
 
 
 def rotor_speeds_hz(cols, d):
@@ -79,8 +96,10 @@ def test_tognon_tracking_with_the_optimised_design(tmp_path):
     m = metrics.tracking_metrics(cols)
     assert m["max_position_error_m"] < 0.01
     assert m["max_attitude_error"] < math.sin(math.radians(1.0))
-    print(f"tf_tracking: rotor speed {speed.min():.2f}..{speed.max():.2f} Hz, max |e_p| "
-          f"{m['max_position_error_m']:.2e} m, max |e_R| {m['max_attitude_error']:.2e}")
+    print(
+        f"tf_tracking: rotor speed {speed.min():.2f}..{speed.max():.2f} Hz, max |e_p| "
+        f"{m['max_position_error_m']:.2e} m, max |e_R| {m['max_attitude_error']:.2e}"
+    )
 
 
 def test_tognon_tracking_with_the_non_optimised_design_needs_more(tmp_path):
@@ -91,5 +110,7 @@ def test_tognon_tracking_with_the_non_optimised_design_needs_more(tmp_path):
     # Fig. 6: the non-optimised design asks for more than 130 Hz; the allocator clips at the limit
     # and reports saturation.
     assert saturated.max() == 1.0 or speed.max() > 130.0
-    print(f"tf_tracking_nonoptimised: rotor speed up to {speed.max():.2f} Hz, saturated "
-          f"{metrics.integrate(saturated, cols['time']) / cols['time'][-1]:.3f} of the time")
+    print(
+        f"tf_tracking_nonoptimised: rotor speed up to {speed.max():.2f} Hz, saturated "
+        f"{metrics.integrate(saturated, cols['time']) / cols['time'][-1]:.3f} of the time"
+    )

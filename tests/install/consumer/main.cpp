@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   double worst = 0.0;
   for (int i = 0; i < 6; ++i) worst = std::fmax(worst, std::fabs(result.thrust_N[i] - printed[i]));
   const double residual = (result.wrench_B - design.hover_wrench_B()).norm();
-  std::printf("hover thrust deviation from Table I: %.2e N, wrench residual %.2e\n", worst, residual);
+  std::printf("hover thrust deviation from Table I: %.2e N, wrench residual %.2e\n", worst,
+              residual);
   return worst < 5e-4 && residual < 1e-9 ? 0 : 1;
 }

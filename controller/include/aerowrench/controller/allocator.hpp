@@ -11,10 +11,10 @@
 namespace aerowrench::controller {
 
 enum class AllocatorKind {
-  kPseudoInverse,        // "pseudo_inverse": u = clip(F^+ w)
-  kNullSpaceShift,       // "null_space_shift": Tognon Problem 2, u = F^+ w + lambda° b (eqs. 12-13)
-  kBoundedMinNorm,       // "bounded_min_norm": min ||u|| s.t. F u = w, u_min <= u <= u_max (Problem 1,
-                         //   both bounds), falling back to the weighted least squares below when infeasible
+  kPseudoInverse,   // "pseudo_inverse": u = clip(F^+ w)
+  kNullSpaceShift,  // "null_space_shift": Tognon Problem 2, u = F^+ w + lambda° b (eqs. 12-13)
+  kBoundedMinNorm,  // "bounded_min_norm": min ||u|| s.t. F u = w, u_min <= u <= u_max (Problem 1,
+  //   both bounds), falling back to the weighted least squares below when infeasible
   kWeightedLeastSquares  // "weighted_least_squares": closest achievable wrench (see AllocatorParams)
 };
 
@@ -29,8 +29,8 @@ enum class AllocationStatus {
 };
 
 struct AllocationResult {
-  RotorVector thrust_N;   // always within [thrust_min, thrust_max] and finite
-  Wrench wrench_B;        // the wrench u actually produces: F u
+  RotorVector thrust_N;  // always within [thrust_min, thrust_max] and finite
+  Wrench wrench_B;       // the wrench u actually produces: F u
   AllocationStatus status = AllocationStatus::kExact;
 };
 
@@ -39,8 +39,8 @@ struct AllocatorParams {
   //   ||W (F u - w)||^2 + eps ||u||^2, u_min <= u <= u_max, eps = regularisation * trace(F^T W^2 F),
   // W = diag(force_weight * 1_3, torque_weight * 1_3); torque above force keeps the attitude
   // loop alive while the translation lags. Solved exactly (active set on the thrust box).
-  double force_weight = 1.0;     // 1/N
-  double torque_weight = 10.0;   // 1/(N m)
+  double force_weight = 1.0;      // 1/N
+  double torque_weight = 10.0;    // 1/(N m)
   double regularisation = 1e-10;  // picks the smallest u among equally close wrenches
 };
 

@@ -16,7 +16,8 @@ namespace aerowrench::controller {
 struct ControllerSensors {
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();  // normalised inside; |q| must be in [0.5, 2]
+  Eigen::Quaterniond q_WB =
+      Eigen::Quaterniond::Identity();  // normalised inside; |q| must be in [0.5, 2]
   Eigen::Vector3d omega_B = Eigen::Vector3d::Zero();
   // Force/torque sensor at the tool tip: the wrench the tool exerts ON the environment, body axes.
   Eigen::Vector3d ft_force_B = Eigen::Vector3d::Zero();
@@ -31,11 +32,11 @@ struct ExternalReference {
 };
 
 struct ControllerCommand {
-  RotorVector thrust_cmd_N;     // one entry per rotor of the design, within its thrust limits
-  Wrench wrench_cmd_B;          // the wrench the controller asked for, [f_B; tau_B]
-  Wrench wrench_alloc_B;        // the wrench the thrusts produce, F u
-  bool saturated = false;       // the allocator could not produce wrench_cmd_B exactly
-  Reference reference;          // the reference used at this step
+  RotorVector thrust_cmd_N;  // one entry per rotor of the design, within its thrust limits
+  Wrench wrench_cmd_B;       // the wrench the controller asked for, [f_B; tau_B]
+  Wrench wrench_alloc_B;     // the wrench the thrusts produce, F u
+  bool saturated = false;    // the allocator could not produce wrench_cmd_B exactly
+  Reference reference;       // the reference used at this step
 };
 
 struct FlightControllerParams {

@@ -30,16 +30,17 @@ struct HybridGains {
   // control of the other five axes (Park & Kim Sec. IV-B, pushing along +x).
   Vector6d selection_wrench = (Vector6d() << 1, 0, 0, 0, 0, 0).finished();
   Vector6d selection_pose = (Vector6d() << 0, 1, 1, 1, 1, 1).finished();
-  Eigen::Vector3d kp_force = Eigen::Vector3d::Constant(0.5);      // N/N
-  Eigen::Vector3d ki_force = Eigen::Vector3d::Constant(2.0);      // 1/s
-  Eigen::Vector3d kp_moment = Eigen::Vector3d::Constant(0.5);     // (N m)/(N m)
-  Eigen::Vector3d ki_moment = Eigen::Vector3d::Constant(2.0);     // 1/s
-  Eigen::Vector3d kp_position = Eigen::Vector3d::Constant(60.0);  // N/m
-  Eigen::Vector3d kd_position = Eigen::Vector3d::Constant(30.0);  // N s/m
-  Eigen::Vector3d kp_attitude = Eigen::Vector3d::Constant(8.0);   // N m/rad
-  Eigen::Vector3d kd_attitude = Eigen::Vector3d::Constant(2.0);   // N m s/rad
+  Eigen::Vector3d kp_force = Eigen::Vector3d::Constant(0.5);         // N/N
+  Eigen::Vector3d ki_force = Eigen::Vector3d::Constant(2.0);         // 1/s
+  Eigen::Vector3d kp_moment = Eigen::Vector3d::Constant(0.5);        // (N m)/(N m)
+  Eigen::Vector3d ki_moment = Eigen::Vector3d::Constant(2.0);        // 1/s
+  Eigen::Vector3d kp_position = Eigen::Vector3d::Constant(60.0);     // N/m
+  Eigen::Vector3d kd_position = Eigen::Vector3d::Constant(30.0);     // N s/m
+  Eigen::Vector3d kp_attitude = Eigen::Vector3d::Constant(8.0);      // N m/rad
+  Eigen::Vector3d kd_attitude = Eigen::Vector3d::Constant(2.0);      // N m s/rad
   Eigen::Vector3d damping_wrench = Eigen::Vector3d::Constant(20.0);  // N s/m, see above
-  Eigen::Vector3d tool_offset_B_m = Eigen::Vector3d(0.5, 0.0, 0.0);  // r_com of eq. 29: CoM -> tool tip
+  Eigen::Vector3d tool_offset_B_m =
+      Eigen::Vector3d(0.5, 0.0, 0.0);  // r_com of eq. 29: CoM -> tool tip
   // Anti-windup: each integral of e_f (N s) and e_m (N m s) is clamped to +-limit.
   Eigen::Vector3d integral_limit_force = Eigen::Vector3d::Constant(50.0);
   Eigen::Vector3d integral_limit_moment = Eigen::Vector3d::Constant(10.0);

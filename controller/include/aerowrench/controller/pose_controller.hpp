@@ -16,12 +16,12 @@
 namespace aerowrench::controller {
 
 struct PoseGains {
-  Eigen::Vector3d kp_position = Eigen::Vector3d::Constant(40.0);   // N/m
-  Eigen::Vector3d kd_position = Eigen::Vector3d::Constant(20.0);   // N s/m
-  Eigen::Vector3d ki_position = Eigen::Vector3d::Constant(10.0);   // N/(m s)
-  Eigen::Vector3d kp_attitude = Eigen::Vector3d::Constant(4.0);    // N m/rad
-  Eigen::Vector3d kd_attitude = Eigen::Vector3d::Constant(1.0);    // N m s/rad
-  Eigen::Vector3d ki_attitude = Eigen::Vector3d::Constant(1.0);    // N m/(rad s)
+  Eigen::Vector3d kp_position = Eigen::Vector3d::Constant(40.0);  // N/m
+  Eigen::Vector3d kd_position = Eigen::Vector3d::Constant(20.0);  // N s/m
+  Eigen::Vector3d ki_position = Eigen::Vector3d::Constant(10.0);  // N/(m s)
+  Eigen::Vector3d kp_attitude = Eigen::Vector3d::Constant(4.0);   // N m/rad
+  Eigen::Vector3d kd_attitude = Eigen::Vector3d::Constant(1.0);   // N m s/rad
+  Eigen::Vector3d ki_attitude = Eigen::Vector3d::Constant(1.0);   // N m/(rad s)
   // Anti-windup: each integral of the error is clamped to +-limit (m s, rad s).
   Eigen::Vector3d integral_limit_position = Eigen::Vector3d::Constant(1.0);
   Eigen::Vector3d integral_limit_attitude = Eigen::Vector3d::Constant(1.0);

@@ -16,7 +16,8 @@ struct Reference {
   Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d a_W = Eigen::Vector3d::Zero();
   Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();  // desired body-to-world rotation R_d
-  Eigen::Vector3d omega_B = Eigen::Vector3d::Zero();  // omega_d, in the desired body frame: dR_d/dt = R_d [omega_d]x
+  Eigen::Vector3d omega_B =
+      Eigen::Vector3d::Zero();  // omega_d, in the desired body frame: dR_d/dt = R_d [omega_d]x
   Eigen::Vector3d alpha_B = Eigen::Vector3d::Zero();  // d(omega_d)/dt, in the desired body frame
   // Desired contact wrench exerted on the environment: [f_d in W; tau_d in B] (Park & Kim eq. 26).
   // Only the components selected by S_w are used (hybrid controller).
@@ -57,9 +58,10 @@ struct TognonTrajectoryParams {
   double duration_s = 40.0;
   Eigen::Vector3d p_start_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_final_W = Eigen::Vector3d(2.0, 1.0, 1.0);
-  double azimuth_turns = 4.0;        // revolutions of the z-axis about z_W
-  double polar_cycles = 2.0;         // times the z-axis goes from z_W to the polar amplitude and back
-  double polar_amplitude_rad = 3.14159265358979323846 * 0.75;  // 135 deg: far into the lower hemisphere
+  double azimuth_turns = 4.0;  // revolutions of the z-axis about z_W
+  double polar_cycles = 2.0;   // times the z-axis goes from z_W to the polar amplitude and back
+  double polar_amplitude_rad =
+      3.14159265358979323846 * 0.75;  // 135 deg: far into the lower hemisphere
 };
 
 struct ReferenceParams {

@@ -29,11 +29,11 @@ Eigen::MatrixXd null_space(const Eigen::MatrixXd& F, double relative_tolerance =
 bool is_balanced(const Eigen::MatrixXd& F, double tolerance = 1e-9);
 
 struct OmniplusReport {
-  bool omniplus = false;          // rank 6 and a strictly positive null vector (Tognon Prop. 1, Cor. 2)
+  bool omniplus = false;  // rank 6 and a strictly positive null vector (Tognon Prop. 1, Cor. 2)
   int rank = 0;
-  Eigen::VectorXd null_vector;    // b > 0 with F b = 0, max-normalised to 1; empty if none
-  double min_entry = 0.0;         // min_i b_i of the best null vector found (LP margin)
-  std::string reason;             // why not, when omniplus is false
+  Eigen::VectorXd null_vector;  // b > 0 with F b = 0, max-normalised to 1; empty if none
+  double min_entry = 0.0;       // min_i b_i of the best null vector found (LP margin)
+  std::string reason;           // why not, when omniplus is false
 };
 // Omniplus test: rank(F) = 6 and max_{b in null(F), |b|_inf <= 1} min_i b_i > 0, solved as an LP.
 OmniplusReport check_omniplus(const Eigen::MatrixXd& F);

@@ -17,8 +17,8 @@ struct BoxLpResult {
 
 // `feasibility_tolerance` is the allowed bound violation of the basic entries (same unit as u).
 // Throws std::invalid_argument on bad sizes, n > 12 or lo > hi.
-BoxLpResult solve_box_lp(const Eigen::MatrixXd& M, const Eigen::VectorXd& w, const Eigen::VectorXd& g,
-                         const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
-                         double feasibility_tolerance = 1e-9);
+BoxLpResult solve_box_lp(const Eigen::MatrixXd& M, const Eigen::VectorXd& w,
+                         const Eigen::VectorXd& g, const Eigen::VectorXd& lo,
+                         const Eigen::VectorXd& hi, double feasibility_tolerance = 1e-9);
 
 }  // namespace aerowrench

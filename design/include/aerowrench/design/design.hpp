@@ -19,14 +19,15 @@ class DesignError : public std::runtime_error {
 };
 
 struct Rotor {
-  Eigen::Vector3d position_B_m = Eigen::Vector3d::Zero();  // r_i (Park & Kim eq. 4), d_i (Tognon eq. 3)
+  Eigen::Vector3d position_B_m =
+      Eigen::Vector3d::Zero();  // r_i (Park & Kim eq. 4), d_i (Tognon eq. 3)
   Eigen::Vector3d direction_B = Eigen::Vector3d::UnitZ();  // unit thrust direction v_i
-  int spin = 1;                      // sigma_i / c_i: -1 when the propeller's angular velocity points along v_i
-  double drag_ratio_m = 0.0;         // k_i = c_d / c_f: drag torque per newton of thrust
+  int spin = 1;  // sigma_i / c_i: -1 when the propeller's angular velocity points along v_i
+  double drag_ratio_m = 0.0;  // k_i = c_d / c_f: drag torque per newton of thrust
   double thrust_min_N = 0.0;
   double thrust_max_N = 0.0;
-  double thrust_coefficient = 0.0;   // c_f in T = c_f * omega^2, omega in rad/s
-  std::string extra_json = "{}";     // keys this version does not know, kept on round trip
+  double thrust_coefficient = 0.0;  // c_f in T = c_f * omega^2, omega in rad/s
+  std::string extra_json = "{}";    // keys this version does not know, kept on round trip
 };
 
 struct Design {
@@ -35,7 +36,7 @@ struct Design {
   double gravity_mps2 = 9.81;
   Eigen::Matrix3d inertia_B_kgm2 = Eigen::Matrix3d::Identity();
   std::vector<Rotor> rotors;
-  Eigen::VectorXd hover_thrust_N;    // empty when the file has none
+  Eigen::VectorXd hover_thrust_N;      // empty when the file has none
   std::string provenance_json = "{}";  // a JSON object: how the design was made
   std::string analysis_json = "{}";    // a JSON object: cond F, margins, efficiencies
   std::string extra_json = "{}";       // unknown top-level keys, kept on round trip
@@ -58,7 +59,8 @@ Design read_design(const std::string& path);
 std::string design_to_json(const Design& design);
 // Writes by write_output_file (output_file.hpp): temporary file, then rename; refuses a device, a
 // FIFO, a folder or one of `inputs` as `path`. Throws OutputError naming `path`.
-void write_design(const Design& design, const std::string& path, const std::vector<std::string>& inputs = {});
+void write_design(const Design& design, const std::string& path,
+                  const std::vector<std::string>& inputs = {});
 // Throws DesignError naming `source` and the offending key when the design breaks a rule
 // of ARCHITECTURE.md: 1..12 rotors, unit-normalisable directions, spin +-1, 0 <= thrust_min <
 // thrust_max, symmetric positive definite inertia, finite numbers, positive mass and gravity.

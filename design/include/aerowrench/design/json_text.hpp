@@ -44,7 +44,8 @@ template <class Error>
 nlohmann::json parse_json_text(const std::string& text, const std::string& source) {
   const auto limit = [&source](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
     if (depth > kMaxJsonDepth)
-      throw Error(source + ": not valid JSON: nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+      throw Error(source + ": not valid JSON: nested deeper than " + std::to_string(kMaxJsonDepth) +
+                  " levels");
     return true;
   };
   try {

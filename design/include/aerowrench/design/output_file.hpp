@@ -22,6 +22,7 @@ void check_output_path(const std::string& path, const std::vector<std::string>& 
 
 // check_output_path, then writes `text` by temporary file + rename(2) into the file `path` names
 // (through a symlink: its target). Throws OutputError naming `path`; no temporary file remains.
-void write_output_file(const std::string& path, const std::string& text, const std::vector<std::string>& inputs = {});
+void write_output_file(const std::string& path, const std::string& text,
+                       const std::vector<std::string>& inputs = {});
 
 }  // namespace aerowrench

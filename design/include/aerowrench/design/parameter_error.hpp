@@ -18,7 +18,10 @@ class ParameterError : public Base {
                  int field_count = 1, const double* see_also = nullptr,
                  const std::string& see_also_name = "")
       : Base(name + reason + (see_also != nullptr ? " (see " + see_also_name + ")" : "")),
-        reason_(reason), field_(field), count_(field_count), see_also_(see_also) {}
+        reason_(reason),
+        field_(field),
+        count_(field_count),
+        see_also_(see_also) {}
 
   const double* field() const { return field_; }  // nullptr: not about one parameter
   int field_count() const { return count_; }

@@ -23,19 +23,20 @@ namespace aerowrench {
 enum class PlantStatus { ok, diverged };
 
 struct PlantOutputs {
-  RigidBodyState measured;             // with NoiseParams noise
+  RigidBodyState measured;  // with NoiseParams noise
   RigidBodyState truth;
-  Eigen::Vector3d ft_force_B_N = Eigen::Vector3d::Zero();    // sensor: force the tool exerts on
-  Eigen::Vector3d ft_torque_B_Nm = Eigen::Vector3d::Zero();  // the wall, about the bar root, body frame
-  Eigen::Vector3d ft_true_force_B_N = Eigen::Vector3d::Zero();   // the same without noise/filter
+  Eigen::Vector3d ft_force_B_N = Eigen::Vector3d::Zero();  // sensor: force the tool exerts on
+  Eigen::Vector3d ft_torque_B_Nm =
+      Eigen::Vector3d::Zero();  // the wall, about the bar root, body frame
+  Eigen::Vector3d ft_true_force_B_N = Eigen::Vector3d::Zero();  // the same without noise/filter
   Eigen::Vector3d ft_true_torque_B_Nm = Eigen::Vector3d::Zero();
-  RotorVector thrust_N;                // rotor thrust at the current time
-  RotorVector rotor_speed_radps;       // from T = c_f omega^2
-  Eigen::Vector3d body_force_B_N = Eigen::Vector3d::Zero();   // rotor wrench F T applied over
-  Eigen::Vector3d body_torque_B_Nm = Eigen::Vector3d::Zero(); // the last physics step
-  Eigen::Vector3d tip_position_W_m = Eigen::Vector3d::Zero(); // centre of the tool tip sphere
-  bool in_contact = false;             // the tip touched the wall in the last physics step
-  double penetration_m = 0.0;          // tip depth into the wall in the last physics step
+  RotorVector thrust_N;                                        // rotor thrust at the current time
+  RotorVector rotor_speed_radps;                               // from T = c_f omega^2
+  Eigen::Vector3d body_force_B_N = Eigen::Vector3d::Zero();    // rotor wrench F T applied over
+  Eigen::Vector3d body_torque_B_Nm = Eigen::Vector3d::Zero();  // the last physics step
+  Eigen::Vector3d tip_position_W_m = Eigen::Vector3d::Zero();  // centre of the tool tip sphere
+  bool in_contact = false;     // the tip touched the wall in the last physics step
+  double penetration_m = 0.0;  // tip depth into the wall in the last physics step
 };
 
 // Why the plant diverged, at plant time t_s: `reason` says what left its bounds and `limit` is
@@ -49,8 +50,8 @@ struct Divergence {
 
 // Everything needed to resume bit for bit (for fmi2GetFMUstate / fmi2SetFMUstate).
 struct PlantState {
-  std::int64_t step_index = 0;         // whole physics steps taken
-  double open_step_s = 0.0;            // time taken of the physics step under way
+  std::int64_t step_index = 0;  // whole physics steps taken
+  double open_step_s = 0.0;     // time taken of the physics step under way
   double body_p_W[3] = {0, 0, 0};
   double body_q_WB[4] = {1, 0, 0, 0};  // ODE order w, x, y, z
   double body_v_W[3] = {0, 0, 0};
@@ -93,7 +94,7 @@ class Plant {
   // non-finite t_s.
   PlantStatus advance_to(double t_s);
 
-  double time() const;                 // step_index * physics_step_s + the open step's part
+  double time() const;  // step_index * physics_step_s + the open step's part
   PlantStatus status() const;
   const std::string& error_message() const;
   const Divergence& divergence() const;
@@ -101,7 +102,7 @@ class Plant {
   const double* exceeded_limit() const;
   const PlantOutputs& outputs() const;
   int rotor_count() const;
-  double motor_delay_s() const;        // the delay actually applied (whole physics steps)
+  double motor_delay_s() const;  // the delay actually applied (whole physics steps)
   const PlantParams& params() const;
   const Design& design() const;
 

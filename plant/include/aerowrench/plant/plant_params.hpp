@@ -80,11 +80,11 @@ struct DisturbanceParams {
 
 // Divergence detection: beyond any of these the plant stops in the error state.
 struct DivergenceLimits {
-  double max_distance_m = 1e4;          // |p_W - p0|
-  double max_speed_mps = 1e3;           // |v_W|
-  double max_angular_speed_radps = 1e4; // |omega|
-  double max_contact_force_N = 1e5;     // |contact force|, "contact explosion"
-  double max_penetration_m = 0.05;      // tip depth inside the wall
+  double max_distance_m = 1e4;           // |p_W - p0|
+  double max_speed_mps = 1e3;            // |v_W|
+  double max_angular_speed_radps = 1e4;  // |omega|
+  double max_contact_force_N = 1e5;      // |contact force|, "contact explosion"
+  double max_penetration_m = 0.05;       // tip depth inside the wall
 };
 
 struct PlantParams {

@@ -17,8 +17,8 @@ class GaussianRandom {
  public:
   explicit GaussianRandom(std::uint64_t seed);
   std::uint64_t next_u64();
-  double uniform();                 // in (0, 1)
-  double normal();                  // N(0, 1)
+  double uniform();  // in (0, 1)
+  double normal();   // N(0, 1)
   double normal(double sigma) { return sigma == 0.0 ? 0.0 : sigma * normal(); }
   const RandomState& state() const { return state_; }
   void set_state(const RandomState& state) { state_ = state; }

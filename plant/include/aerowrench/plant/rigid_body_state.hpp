@@ -9,7 +9,8 @@ namespace aerowrench {
 struct RigidBodyState {
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();  // w() x() y() z(), unit, w >= 0 not enforced
+  Eigen::Quaterniond q_WB =
+      Eigen::Quaterniond::Identity();  // w() x() y() z(), unit, w >= 0 not enforced
   Eigen::Vector3d omega_B = Eigen::Vector3d::Zero();
 };
 

@@ -13,7 +13,7 @@ namespace aerowrench {
 struct RotorDynamicsState {
   std::vector<double> delay_line;  // delay_steps x n commands, ring buffer
   int delay_head = 0;
-  RotorVector thrust_N;            // lag state at the current time (within the limits)
+  RotorVector thrust_N;  // lag state at the current time (within the limits)
 };
 
 // The checks of RotorDynamics' timing arguments (step > 0, tau >= 0, 0 <= delay <= 10 s): throws
@@ -26,8 +26,8 @@ class RotorDynamics {
  public:
   // Throws PlantError for tau < 0, delay < 0, step <= 0. initial_thrust_N sizes n and fills the
   // delay line (the command "before" time 0).
-  RotorDynamics(const Design& design, double physics_step_s, double time_constant_s,
-                double delay_s, const RotorVector& initial_thrust_N);
+  RotorDynamics(const Design& design, double physics_step_s, double time_constant_s, double delay_s,
+                const RotorVector& initial_thrust_N);
 
   // One physics step with the command held over it. Returns the mean thrust over the step (the
   // exact integral of the lag response, clipped), which is what the plant applies; thrust_N()

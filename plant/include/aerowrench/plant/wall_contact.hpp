@@ -24,7 +24,9 @@ class Wall {
   const Eigen::Vector3d& normal_W() const { return normal_W_; }
   double offset_m() const { return offset_m_; }
   // Positive outside (on the drone's side), negative inside the wall.
-  double signed_distance_m(const Eigen::Vector3d& x_W) const { return normal_W_.dot(x_W) - offset_m_; }
+  double signed_distance_m(const Eigen::Vector3d& x_W) const {
+    return normal_W_.dot(x_W) - offset_m_;
+  }
 
  private:
   Eigen::Vector3d normal_W_;

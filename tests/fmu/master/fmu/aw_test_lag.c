@@ -38,8 +38,8 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
   if (functions == NULL || fmuType != fmi2CoSimulation) return NULL;
   if (guid == NULL || strcmp(guid, "{6b0f2c5e-aw01-4c1a-9d7e-test0lag0001}") != 0) {
     if (functions->logger) {
-      functions->logger(functions->componentEnvironment, instanceName, fmi2Error,
-                        "logStatusError", "wrong GUID %s", guid ? guid : "(null)");
+      functions->logger(functions->componentEnvironment, instanceName, fmi2Error, "logStatusError",
+                        "wrong GUID %s", guid ? guid : "(null)");
     }
     return NULL;
   }
@@ -57,13 +57,19 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
 void fmi2FreeInstance(fmi2Component c) { free(c); }
 
 fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean on, size_t n, const fmi2String cat[]) {
-  (void)c; (void)on; (void)n; (void)cat;
+  (void)c;
+  (void)on;
+  (void)n;
+  (void)cat;
   return fmi2OK;
 }
 
 fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean tolDefined, fmi2Real tol,
                                fmi2Real start, fmi2Boolean stopDefined, fmi2Real stop) {
-  (void)tolDefined; (void)tol; (void)stopDefined; (void)stop;
+  (void)tolDefined;
+  (void)tol;
+  (void)stopDefined;
+  (void)stop;
   ((Lag*)c)->time = start;
   return fmi2OK;
 }
@@ -81,7 +87,10 @@ fmi2Status fmi2ExitInitializationMode(fmi2Component c) {
   return fmi2OK;
 }
 
-fmi2Status fmi2Terminate(fmi2Component c) { (void)c; return fmi2OK; }
+fmi2Status fmi2Terminate(fmi2Component c) {
+  (void)c;
+  return fmi2OK;
+}
 
 fmi2Status fmi2Reset(fmi2Component c) {
   Lag* m = (Lag*)c;
@@ -101,13 +110,16 @@ fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t n,
       case VR_TAU: v[i] = m->tau; break;
       case VR_X0: v[i] = m->x0; break;
       case VR_FAIL: v[i] = m->fail_time; break;
-      default: log_error(m, "fmi2GetReal: no Real with value reference %g", vr[i]); return fmi2Error;
+      default:
+        log_error(m, "fmi2GetReal: no Real with value reference %g", vr[i]);
+        return fmi2Error;
     }
   }
   return fmi2OK;
 }
 
-fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Real v[]) {
+fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t n,
+                       const fmi2Real v[]) {
   Lag* m = (Lag*)c;
   for (size_t i = 0; i < n; ++i) {
     if (!isfinite(v[i])) {
@@ -118,30 +130,43 @@ fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t n,
       case VR_U: m->u = v[i]; break;
       case VR_K: m->k = v[i]; break;
       case VR_TAU:
-        if (!(v[i] > 0.0)) { log_error(m, "tau must be > 0, got %g", v[i]); return fmi2Error; }
+        if (!(v[i] > 0.0)) {
+          log_error(m, "tau must be > 0, got %g", v[i]);
+          return fmi2Error;
+        }
         m->tau = v[i];
         break;
       case VR_X0: m->x0 = v[i]; break;
       case VR_FAIL: m->fail_time = v[i]; break;
-      default: log_error(m, "fmi2SetReal: value reference %g is not settable", vr[i]); return fmi2Error;
+      default:
+        log_error(m, "fmi2SetReal: value reference %g is not settable", vr[i]);
+        return fmi2Error;
     }
   }
   return fmi2OK;
 }
 
-fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Integer v[]) {
+fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t n,
+                          fmi2Integer v[]) {
   Lag* m = (Lag*)c;
   for (size_t i = 0; i < n; ++i) {
-    if (vr[i] != VR_STEPS) { log_error(m, "fmi2GetInteger: no Integer %g", vr[i]); return fmi2Error; }
+    if (vr[i] != VR_STEPS) {
+      log_error(m, "fmi2GetInteger: no Integer %g", vr[i]);
+      return fmi2Error;
+    }
     v[i] = m->steps;
   }
   return fmi2OK;
 }
 
-fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Boolean v[]) {
+fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t n,
+                          fmi2Boolean v[]) {
   Lag* m = (Lag*)c;
   for (size_t i = 0; i < n; ++i) {
-    if (vr[i] != VR_ABOVE) { log_error(m, "fmi2GetBoolean: no Boolean %g", vr[i]); return fmi2Error; }
+    if (vr[i] != VR_ABOVE) {
+      log_error(m, "fmi2GetBoolean: no Boolean %g", vr[i]);
+      return fmi2Error;
+    }
     v[i] = (m->initialized ? m->x : m->x0) > 0.5 ? fmi2True : fmi2False;
   }
   return fmi2OK;
@@ -150,31 +175,45 @@ fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t
 fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2String v[]) {
   Lag* m = (Lag*)c;
   for (size_t i = 0; i < n; ++i) {
-    if (vr[i] != VR_MODE) { log_error(m, "fmi2GetString: no String %g", vr[i]); return fmi2Error; }
+    if (vr[i] != VR_MODE) {
+      log_error(m, "fmi2GetString: no String %g", vr[i]);
+      return fmi2Error;
+    }
     v[i] = m->integrator ? "integrator" : "lag";
   }
   return fmi2OK;
 }
 
-fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2String v[]) {
+fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t n,
+                         const fmi2String v[]) {
   Lag* m = (Lag*)c;
   for (size_t i = 0; i < n; ++i) {
-    if (vr[i] != VR_MODE || v[i] == NULL) { log_error(m, "fmi2SetString: bad String %g", vr[i]); return fmi2Error; }
-    if (strcmp(v[i], "lag") == 0) m->integrator = 0;
-    else if (strcmp(v[i], "integrator") == 0) m->integrator = 1;
-    else { log_error(m, "mode must be lag or integrator (value reference %g)", vr[i]); return fmi2Error; }
+    if (vr[i] != VR_MODE || v[i] == NULL) {
+      log_error(m, "fmi2SetString: bad String %g", vr[i]);
+      return fmi2Error;
+    }
+    if (strcmp(v[i], "lag") == 0)
+      m->integrator = 0;
+    else if (strcmp(v[i], "integrator") == 0)
+      m->integrator = 1;
+    else {
+      log_error(m, "mode must be lag or integrator (value reference %g)", vr[i]);
+      return fmi2Error;
+    }
   }
   return fmi2OK;
 }
 
-fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Integer v[]) {
+fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t n,
+                          const fmi2Integer v[]) {
   (void)v;
   if (n == 0) return fmi2OK;
   log_error((Lag*)c, "fmi2SetInteger: no settable Integer %g", vr[0]);
   return fmi2Error;
 }
 
-fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Boolean v[]) {
+fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t n,
+                          const fmi2Boolean v[]) {
   (void)v;
   if (n == 0) return fmi2OK;
   log_error((Lag*)c, "fmi2SetBoolean: no settable Boolean %g", vr[0]);

@@ -34,7 +34,8 @@ class ClpLp {
 };
 
 // One cold solve of the LP above.
-LpResult clp_minimise(const Eigen::MatrixXd& A, const Eigen::VectorXd& row_lo, const Eigen::VectorXd& row_hi,
-                      const Eigen::VectorXd& cost, const Eigen::VectorXd& col_lo, const Eigen::VectorXd& col_hi);
+LpResult clp_minimise(const Eigen::MatrixXd& A, const Eigen::VectorXd& row_lo,
+                      const Eigen::VectorXd& row_hi, const Eigen::VectorXd& cost,
+                      const Eigen::VectorXd& col_lo, const Eigen::VectorXd& col_hi);
 
 }  // namespace aerowrench::optimise

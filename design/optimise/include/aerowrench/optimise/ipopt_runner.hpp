@@ -11,7 +11,7 @@ struct IpoptSettings {
   double acceptable_tol = 1e-6;
   int max_iter = 300;
   int print_level = 0;
-  int lbfgs_history = 6;                 // limited_memory_max_history (each pair costs KKT back-solves)
+  int lbfgs_history = 6;  // limited_memory_max_history (each pair costs KKT back-solves)
   // limited_memory_aug_solver: "sherman-morrison" back-solves the KKT matrix once per L-BFGS update
   // column at every factorisation; "extended" puts the update into the KKT matrix (same step, one
   // back-solve per right-hand side; MUMPS 5.5 spends as long on each call as on the solve itself).

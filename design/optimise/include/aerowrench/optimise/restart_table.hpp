@@ -11,11 +11,11 @@ namespace aerowrench::optimise {
 
 // What one restart's local solve produced, in plain values.
 struct RestartRun {
-  int status = 0;           // Ipopt::ApplicationReturnStatus of the run
-  bool converged = false;   // the run produced a usable solution
-  double objective = 0.0;   // of the solution
-  Eigen::VectorXd solution; // at most 4 kMaxRotors values
-  double finished_s = 0.0;  // when the run ended, seconds from the start of the multi-start
+  int status = 0;            // Ipopt::ApplicationReturnStatus of the run
+  bool converged = false;    // the run produced a usable solution
+  double objective = 0.0;    // of the solution
+  Eigen::VectorXd solution;  // at most 4 kMaxRotors values
+  double finished_s = 0.0;   // when the run ended, seconds from the start of the multi-start
 };
 
 class RestartTable {

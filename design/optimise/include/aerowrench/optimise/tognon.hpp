@@ -20,18 +20,20 @@ struct TognonSettings {
   std::uint64_t seed = 1;
   double balance_tolerance = 1e-9;  // |F 1| of an accepted design
   int stall_iterations = 1000000;   // stop a run once its best cond(F) has not improved this long
-  int workers = 0;                  // processes sharing the restarts (0: one per core); the result does not depend on it
-  IpoptSettings ipopt;              // the run on cond(F)
-  IpoptSettings epigraph_ipopt;     // the short epigraph run after it
-  int polish_count = 2;             // restarts of least cond(F) whose epigraph run is repeated ...
-  IpoptSettings polish_ipopt;       // ... with these settings
+  int workers =
+      0;  // processes sharing the restarts (0: one per core); the result does not depend on it
+  IpoptSettings ipopt;           // the run on cond(F)
+  IpoptSettings epigraph_ipopt;  // the short epigraph run after it
+  int polish_count = 2;          // restarts of least cond(F) whose epigraph run is repeated ...
+  IpoptSettings polish_ipopt;    // ... with these settings
 };
 
 // Empty when Problem 3 may be posed for this etero part, else the reason (n < 7: Corollary 2).
 std::string tognon_refusal(const Design& base);
 
 // Lines 3-6 of Algorithm 1: v <- v - A^+ A v, then every v_i renormalised, `iterations` times.
-Eigen::VectorXd newton_raphson_projection(const Design& base, const Eigen::VectorXd& v, int iterations);
+Eigen::VectorXd newton_raphson_projection(const Design& base, const Eigen::VectorXd& v,
+                                          int iterations);
 
 // Algorithm 1 lines 2-6 for restart k: seeded random directions, then Newton-Raphson.
 Eigen::VectorXd tognon_start(const Design& base, const TognonSettings& settings, int restart);

@@ -13,10 +13,10 @@
 namespace aerowrench::optimise {
 
 struct VerificationOptions {
-  int ball_samples = 2000;          // points on the F_h sphere (plus hover and contacts)
-  double thrust_tolerance_N = 1e-6; // allowed LP thrust-margin deficit
-  double max_condition = 1e6;       // rank check: cond(F) above this counts as rank loss
-  double margin_tolerance_N = 1e-9; // allowed exact containment-margin deficit
+  int ball_samples = 2000;           // points on the F_h sphere (plus hover and contacts)
+  double thrust_tolerance_N = 1e-6;  // allowed LP thrust-margin deficit
+  double max_condition = 1e6;        // rank check: cond(F) above this counts as rank loss
+  double margin_tolerance_N = 1e-9;  // allowed exact containment-margin deficit
 };
 
 struct VerificationReport {
@@ -25,9 +25,9 @@ struct VerificationReport {
   double cond_F = 0.0;
   int points = 0;
   int failed_points = 0;
-  double min_thrust_margin_N = 0.0;  // min over points of max_t {F u = w, lo + t <= u <= hi - t}
-  double containment_margin_N = 0.0; // exact: min_j d_j - max_{w in RW_total} c_j^T w
-  std::string reason;                // empty when passed
+  double min_thrust_margin_N = 0.0;   // min over points of max_t {F u = w, lo + t <= u <= hi - t}
+  double containment_margin_N = 0.0;  // exact: min_j d_j - max_{w in RW_total} c_j^T w
+  std::string reason;                 // empty when passed
 };
 
 // LP thrust margin of a wrench: max t s.t. F u = w, lo + t <= u <= hi - t (negative: outside AW;
@@ -46,6 +46,7 @@ class ThrustMarginLp {
 double thrust_margin(const Eigen::MatrixXd& F, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
                      const Eigen::Matrix<double, 6, 1>& w);
 
-VerificationReport verify_design(const Design& design, const RequiredWrenchSet& rw, const VerificationOptions& options);
+VerificationReport verify_design(const Design& design, const RequiredWrenchSet& rw,
+                                 const VerificationOptions& options);
 
 }  // namespace aerowrench::optimise

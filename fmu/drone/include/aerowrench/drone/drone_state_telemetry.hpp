@@ -35,11 +35,11 @@ DroneStateSources drone_state_sources(
     const std::function<const double*(const std::string& role, const std::string& name)>& find);
 
 class DroneStateTelemetry {
-public:
+ public:
   DroneStateTelemetry(lcm_t* lcm, std::string channel, DroneStateSources sources);
   void publish(double sim_time_s);
 
-private:
+ private:
   lcm_t* lcm_;
   std::string channel_;
   DroneStateSources sources_;

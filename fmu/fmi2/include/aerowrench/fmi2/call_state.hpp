@@ -93,8 +93,7 @@ constexpr bool settable(Causality causality, Variability variability, Initial in
     case CallState::InitializationMode:
       return input || (variability != Variability::Constant && initial == Initial::Exact);
     case CallState::StepComplete:
-      return input ||
-             (causality == Causality::Parameter && variability == Variability::Tunable);
+      return input || (causality == Causality::Parameter && variability == Variability::Tunable);
     default: return false;
   }
 }

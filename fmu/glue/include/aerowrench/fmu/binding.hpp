@@ -33,16 +33,18 @@ class Binding {
     const fmi2ValueReference* refs;
     int size;
     Layout layout = Layout::Consecutive;
-    double* (*real)(S&) = nullptr;      // a Real group: its first value
-    int (*live)(const S&) = nullptr;    // how many of a Real group's values exist (nullptr: all)
-    bool* (*flag)(S&) = nullptr;        // a Boolean
+    double* (*real)(S&) = nullptr;    // a Real group: its first value
+    int (*live)(const S&) = nullptr;  // how many of a Real group's values exist (nullptr: all)
+    bool* (*flag)(S&) = nullptr;      // a Boolean
     void (*read)(const ValueStore&, fmi2ValueReference, S&) = nullptr;  // anything else
     void (*write)(const S&, fmi2ValueReference, ValueStore&) = nullptr;
   };
 
   using RealAt = double* (*)(S&);
 
-  static Field real(const fmi2ValueReference& vr, RealAt at) { return Field{&vr, 1, Layout::Consecutive, at}; }
+  static Field real(const fmi2ValueReference& vr, RealAt at) {
+    return Field{&vr, 1, Layout::Consecutive, at};
+  }
   template <int N>
   static Field real(const fmi2ValueReference (&refs)[N], RealAt at) {
     return Field{refs, N, Layout::Consecutive, at};
@@ -68,7 +70,8 @@ class Binding {
     return f;
   }
 
-  Binding(const ModelInfo& info, std::initializer_list<Field> fields) : info_(info), fields_(fields) {}
+  Binding(const ModelInfo& info, std::initializer_list<Field> fields)
+      : info_(info), fields_(fields) {}
 
   void read(const ValueStore& values, S& s) const {
     for (const Field& f : fields_) {
@@ -90,7 +93,8 @@ class Binding {
       if (f.real != nullptr) {
         const double* first = f.real(fields);
         const int n = f.live != nullptr ? f.live(s) : f.size;
-        for (int k = 0; k < f.size; ++k) values.set_real(f.refs[k], k < n ? first[offset(f, k)] : 0.0);
+        for (int k = 0; k < f.size; ++k)
+          values.set_real(f.refs[k], k < n ? first[offset(f, k)] : 0.0);
       } else if (f.flag != nullptr) {
         values.set_boolean(f.refs[0], *f.flag(fields));
       } else {
@@ -150,7 +154,8 @@ void rethrow_named(const Binding<S>& binding, const S& s, F&& f) {
   } catch (const E& e) {
     const std::string name =
         e.field() != nullptr ? binding.name(s, e.field(), e.field_count()) : std::string();
-    const std::string also = e.see_also() != nullptr ? binding.name(s, e.see_also()) : std::string();
+    const std::string also =
+        e.see_also() != nullptr ? binding.name(s, e.see_also()) : std::string();
     if (name.empty() || (e.see_also() != nullptr && also.empty())) throw;
     throw std::invalid_argument(name + e.reason() + (also.empty() ? "" : " (see " + also + ")"));
   }

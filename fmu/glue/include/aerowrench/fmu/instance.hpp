@@ -27,8 +27,8 @@ inline constexpr int kCallStateCount = static_cast<int>(CallState::Fatal) + 1;
 struct VariableRecord {
   const VariableInfo* variable = nullptr;  // nullptr: no variable has this value reference
   VarType type = VarType::Real;
-  bool settable[kCallStateCount] = {};     // fmi2Set allowed in each CallState
-  double min = 0.0, max = 0.0;             // the numbers fmi2Set accepts
+  bool settable[kCallStateCount] = {};  // fmi2Set allowed in each CallState
+  double min = 0.0, max = 0.0;          // the numbers fmi2Set accepts
 };
 
 // The data behind an fmi2FMUstate: the serialised instance.

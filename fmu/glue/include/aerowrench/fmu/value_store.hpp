@@ -34,7 +34,7 @@ class ValueStore {
 
  private:
   const ModelInfo& info_;
-  std::vector<double> numbers_;       // Real, Integer (exact up to 2^53) and Boolean values
+  std::vector<double> numbers_;  // Real, Integer (exact up to 2^53) and Boolean values
   std::vector<std::string> strings_;
 };
 

@@ -37,8 +37,8 @@ struct ModelInfo {
   const char* guid;
   const VariableInfo* variables;
   std::size_t variable_count;
-  const int* index_of_vr;    // vr -> index into variables, -1 for an unused vr
-  std::size_t vr_count;      // max vr + 1
+  const int* index_of_vr;  // vr -> index into variables, -1 for an unused vr
+  std::size_t vr_count;    // max vr + 1
 };
 
 // The variable with this value reference, or nullptr.
