@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <type_traits>
 
 #include "aerowrench/fmu/resource_uri.hpp"
 
@@ -279,11 +280,31 @@ void Instance::restore(const SavedState& saved) {
   r.get_string();
   r.get_string();
   r.get_string();
-  const auto state = static_cast<CallState>(r.get<int>());
+  const int state_value = r.get<int>();
   const double start_time = r.get<double>();
   const double time = r.get<double>();
-  const bool built = r.get<bool>();
-  const auto last_step = r.get<fmi2Status>();
+  const auto built_byte = r.get<unsigned char>();
+  const auto last_step_value = r.get<std::underlying_type_t<fmi2Status>>();
+  // Only a state fmi2GetFMUstate can have saved: fmi2GetFMUstate is refused in Fatal, and a
+  // stepping state needs the model that was built.
+  if (state_value < 0 || state_value >= static_cast<int>(CallState::Fatal)) {
+    throw UsageError("FMU state: call state " + std::to_string(state_value) +
+                     " is not one to save");
+  }
+  const auto state = static_cast<CallState>(state_value);
+  if (built_byte > 1) throw UsageError("FMU state: the model-built flag is not a boolean");
+  const bool built = built_byte == 1;
+  const bool stepping = state == CallState::StepComplete || state == CallState::StepFailed ||
+                        state == CallState::Terminated;
+  if (stepping && !built) throw UsageError("FMU state: a stepping state without a built model");
+  if (!std::isfinite(start_time) || !std::isfinite(time)) {
+    throw UsageError("FMU state: a start time or time that is not finite");
+  }
+  if (last_step_value < fmi2OK || last_step_value > fmi2Pending) {
+    throw UsageError("FMU state: step status " + std::to_string(last_step_value) +
+                     " is not an fmi2Status");
+  }
+  const auto last_step = static_cast<fmi2Status>(last_step_value);
   std::vector<double> numbers = r.get_doubles();
   const auto n_strings = r.get<size_t>();
   if (numbers.size() != values_.numbers().size() || n_strings != values_.strings().size()) {

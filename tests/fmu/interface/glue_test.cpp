@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -493,6 +494,58 @@ TEST_F(Fmi2Api, FmuStateRoundTripAndSerialisation) {
   EXPECT_EQ(fmi2FreeFMUstate(c_, &state), fmi2OK);
   EXPECT_EQ(fmi2FreeFMUstate(c_, &copy), fmi2OK);
   EXPECT_EQ(state, nullptr);
+}
+
+// Serialised state: three strings (magic, model identifier, GUID) each as a size_t length and
+// its bytes, then the call state (int), start time, time (doubles), the built flag (one byte)
+// and the last step status (int). A patched field is refused at fmi2SetFMUstate, naming it,
+// and the instance keeps working.
+TEST_F(Fmi2Api, CraftedStateFieldsAreRefusedNamingThem) {
+  initialise();
+  ASSERT_EQ(fmi2DoStep(c_, 0.0, 0.1, fmi2True), fmi2OK);
+  fmi2FMUstate state = nullptr;
+  ASSERT_EQ(fmi2GetFMUstate(c_, &state), fmi2OK);
+  size_t size = 0;
+  ASSERT_EQ(fmi2SerializedFMUstateSize(c_, state, &size), fmi2OK);
+  std::vector<fmi2Byte> good(size);
+  ASSERT_EQ(fmi2SerializeFMUstate(c_, state, good.data(), size), fmi2OK);
+  size_t at = 0;
+  for (int i = 0; i < 3; ++i) {
+    size_t length = 0;
+    std::memcpy(&length, good.data() + at, sizeof length);
+    at += sizeof length + length;
+  }
+  const size_t call_state_at = at, start_at = at + sizeof(int), time_at = start_at + sizeof(double);
+  const size_t built_at = time_at + sizeof(double), status_at = built_at + 1;
+  const auto refused = [&](size_t offset, const void* value, size_t n, const std::string& cause) {
+    std::vector<fmi2Byte> bytes = good;
+    std::memcpy(bytes.data() + offset, value, n);
+    fmi2FMUstate crafted = nullptr;
+    ASSERT_EQ(fmi2DeSerializeFMUstate(c_, bytes.data(), size, &crafted), fmi2OK);
+    g_log.clear();
+    EXPECT_EQ(fmi2SetFMUstate(c_, crafted), fmi2Error) << cause;
+    EXPECT_TRUE(logged(cause)) << cause;
+    EXPECT_EQ(fmi2FreeFMUstate(c_, &crafted), fmi2OK);
+    ASSERT_EQ(fmi2Reset(c_), fmi2OK);
+    initialise();
+  };
+  for (const int s : {-1, 6, 99}) {
+    refused(call_state_at, &s, sizeof s, "call state " + std::to_string(s) + " is not one to save");
+  }
+  const unsigned char not_built = 0, two = 2;
+  refused(built_at, &not_built, 1, "a stepping state without a built model");
+  refused(built_at, &two, 1, "the model-built flag is not a boolean");
+  const double nan = std::nan("");
+  refused(time_at, &nan, sizeof nan, "a start time or time that is not finite");
+  refused(start_at, &nan, sizeof nan, "a start time or time that is not finite");
+  const int status = 77;
+  refused(status_at, &status, sizeof status, "step status 77 is not an fmi2Status");
+  fmi2FMUstate intact = nullptr;
+  ASSERT_EQ(fmi2DeSerializeFMUstate(c_, good.data(), size, &intact), fmi2OK);
+  EXPECT_EQ(fmi2SetFMUstate(c_, intact), fmi2OK);
+  EXPECT_EQ(fmi2DoStep(c_, 0.1, 0.1, fmi2True), fmi2OK);
+  EXPECT_EQ(fmi2FreeFMUstate(c_, &intact), fmi2OK);
+  EXPECT_EQ(fmi2FreeFMUstate(c_, &state), fmi2OK);
 }
 
 }  // namespace
