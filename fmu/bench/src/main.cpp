@@ -90,6 +90,7 @@ int main(int argc, char** argv) {
     if (options.csv) {
       aerowrench::cosim::CsvWriter csv(options.csv_file, loop.column_names());
       loop.run([&csv](double t, const double* values) { csv.write_row(t, values); });
+      csv.close();  // a failed last flush or close is an error, not a short file
     } else {
       loop.run(nullptr);
     }

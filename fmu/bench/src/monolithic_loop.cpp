@@ -127,8 +127,14 @@ MonolithicLoop::MonolithicLoop(const LoopOptions& options)
   }
   step_ = *system.step_size;
   if (!(step_ > 0.0) || !std::isfinite(step_)) throw std::invalid_argument("the step must be > 0");
+  if (!std::isfinite(start_) || !std::isfinite(*stop)) {
+    throw std::invalid_argument("the start and stop times must be finite");
+  }
   if (!(*stop >= start_)) throw std::invalid_argument("the stop time is before the start time");
   const double n = (*stop - start_) / step_;
+  if (!(n <= 9007199254740992.0)) {  // 2^53: step counts stay exact
+    throw std::invalid_argument("stop - start is more than 2^53 steps");
+  }
   steps_ = std::lround(n);
   if (std::fabs(n - static_cast<double>(steps_)) > 1e-9 * std::max(1.0, n)) {
     throw std::invalid_argument("stop - start is not a multiple of the step");

@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace aerowrench::bench {
@@ -57,6 +59,20 @@ TEST(MonolithicLoop, RefusesUnknownOutputs) {
     ADD_FAILURE() << "accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "the monolithic loop has no DronePlant output 'thrust_cmd[1]'");
+  }
+}
+
+TEST(MonolithicLoop, RefusesStopTimesThatAreNotFiniteOrTooManySteps) {
+  const std::pair<double, const char*> cases[] = {
+      {std::numeric_limits<double>::infinity(), "the start and stop times must be finite"},
+      {1e300, "stop - start is more than 2^53 steps"}};
+  for (const auto& [stop, message] : cases) {
+    try {
+      MonolithicLoop loop(pk_contact(stop));
+      ADD_FAILURE() << "accepted stop " << stop;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_STREQ(e.what(), message);
+    }
   }
 }
 
