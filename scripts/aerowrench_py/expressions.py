@@ -36,6 +36,10 @@ def _tokens(text):
             raise ExpressionError(f"unexpected '{text[pos:].strip()[0]}' at character {pos + 1}")
         pos = m.end()
         number, name, op = m.groups()
+        if number and not math.isfinite(float(number)):
+            raise ExpressionError(
+                f"the number {number} at character {m.start(1) + 1} is not finite"
+            )
         out.append(("num", float(number)) if number else ("name", name) if name else ("op", op))
     return out
 

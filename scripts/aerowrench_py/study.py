@@ -123,6 +123,14 @@ def check(study, label):
     for key in ("name", "system", "design", "axes", "set"):
         if key not in study:
             raise SweepError(f"{label}: missing key '{key}'")
+    name = study["name"]
+    if not isinstance(name, str) or not re.fullmatch(r"[\w.-]+", name) or name in (".", ".."):
+        raise SweepError(
+            f"{label}: name must be a plain file name (letters, digits, '_', '.', '-')"
+        )
+    seed_variable = study.get("seed_variable", "plant.seed")
+    if not isinstance(seed_variable, str) or not seed_variable or seed_variable.startswith("@"):
+        raise SweepError(f"{label}: seed_variable must be the name of an FMU variable")
     axes = study["axes"]
     if not isinstance(axes, list) or not 1 <= len(axes) <= 2:
         raise SweepError(f"{label}: a study sweeps one or two parameters ('axes')")

@@ -34,6 +34,7 @@ def test_values(text, value):
     [
         ("9**9**9**9", "is not a finite real number"),
         ("1e308*10", "not finite"),
+        ("1/1e999", "the number 1e999 at character 3 is not finite"),
         ("x/(y-0.5)", "division by zero"),
         ("(-8)**(1/3)", "is not a finite real number"),
         ("__import__('os')", "unexpected"),

@@ -199,6 +199,12 @@ def test_case_specifications():
     "change, message",
     [
         ({"seeds": 0}, "seeds must be an integer from 1 to"),
+        ({"name": 3}, "name must be a plain file name"),
+        ({"name": "../../x"}, "name must be a plain file name"),
+        ({"name": "a/b"}, "name must be a plain file name"),
+        ({"name": ".."}, "name must be a plain file name"),
+        ({"seed_variable": 5}, "seed_variable must be the name of an FMU variable"),
+        ({"seed_variable": "@step"}, "seed_variable must be the name of an FMU variable"),
         ({"stop": -1.0}, "stop must be positive"),
         ({"axes": []}, "one or two parameters"),
         ({"axes": [{"values": [float("nan")]}]}, "is not a finite number"),
