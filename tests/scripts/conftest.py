@@ -26,6 +26,25 @@ def built():
         pytest.fail(f"the master or the systems are not built under {BUILD} (run scripts/build)")
 
 
+def motor_lag_sweep(out, stop, cases, *extra):
+    """The arguments (text) of a tf_tracking sweep over `cases` motor time constants in
+    0.02..0.04 s."""
+    arguments = [
+        "--system",
+        "tf_tracking",
+        "--design",
+        DESIGN,
+        "--param",
+        f"plant.motor_time_constant=0.02:0.04:{cases}",
+        "--stop",
+        stop,
+        "--out",
+        out,
+        *extra,
+    ]
+    return [str(a) for a in arguments]
+
+
 def run_sweep(args, cwd, timeout=240, env=None, **kwargs):
     """scripts/sweep ARGS in `cwd`; CompletedProcess with text stdout/stderr."""
     full_env = dict(os.environ, AEROWRENCH_BUILD_DIR=str(BUILD), **(env or {}))

@@ -10,28 +10,11 @@ from pathlib import Path
 
 import pytest
 from aerowrench_py.loopback_cluster import LoopbackCluster
-from conftest import COSIM, DESIGN, SWEEP, run_sweep
+from conftest import COSIM, SWEEP, motor_lag_sweep, run_sweep
 
 
 def args(out, cases, stop, *extra):
-    return [
-        str(a)
-        for a in [
-            "--system",
-            "tf_tracking",
-            "--design",
-            DESIGN,
-            "--param",
-            f"plant.motor_time_constant=0.02:0.04:{cases}",
-            "--stop",
-            stop,
-            "--seeds",
-            2,
-            "--out",
-            out,
-            *extra,
-        ]
-    ]
+    return motor_lag_sweep(out, stop, cases, "--seeds", 2, *extra)
 
 
 @pytest.fixture

@@ -10,29 +10,11 @@ import sys
 import time
 
 import pytest
-from conftest import DESIGN, SWEEP, run_sweep
+from conftest import SWEEP, motor_lag_sweep, run_sweep
 
 
 def args(master, out, stop, jobs=1, cases=4):
-    return [
-        str(a)
-        for a in [
-            "--system",
-            "tf_tracking",
-            "--design",
-            DESIGN,
-            "--param",
-            f"plant.motor_time_constant=0.02:0.04:{cases}",
-            "--stop",
-            stop,
-            "--out",
-            out,
-            "--cosim",
-            master.path,
-            "--jobs",
-            jobs,
-        ]
-    ]
+    return motor_lag_sweep(out, stop, cases, "--cosim", master.path, "--jobs", jobs)
 
 
 def wait_for_runs(master, count, timeout=120):
