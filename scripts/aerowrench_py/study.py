@@ -131,6 +131,15 @@ def check(study, label):
     seed_variable = study.get("seed_variable", "plant.seed")
     if not isinstance(seed_variable, str) or not seed_variable or seed_variable.startswith("@"):
         raise SweepError(f"{label}: seed_variable must be the name of an FMU variable")
+    window = study.get("contact_window")
+    if window is not None:
+        if not isinstance(window, list) or len(window) != 2:
+            raise SweepError(f"{label}: contact_window must be [start_s, end_s]")
+        start, end = (_finite_number(t, f"{label}: contact_window") for t in window)
+        if not start < end:
+            raise SweepError(f"{label}: contact_window must start before it ends")
+    if study.get("contact_target_N") is not None:
+        _finite_number(study["contact_target_N"], f"{label}: contact_target_N")
     axes = study["axes"]
     if not isinstance(axes, list) or not 1 <= len(axes) <= 2:
         raise SweepError(f"{label}: a study sweeps one or two parameters ('axes')")
