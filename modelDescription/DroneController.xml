@@ -2,6 +2,8 @@
 <fmiModelDescription fmiVersion="2.0" modelName="DroneController" guid="{26ea319b-3bc4-546d-864e-c02c0c698360}"
   description="aerowrench flight controller: built-in or external reference, pose or hybrid wrench/pose controller, control allocation to rotor thrust commands; computes once per communication step from the inputs at its start"
   author="aerowrench" version="0.1.0" generationTool="aerowrench"
+  copyright="Copyright 2026 the aerowrench authors"
+  license="Apache-2.0: https://www.apache.org/licenses/LICENSE-2.0 (the LICENSE file of the aerowrench sources)"
   variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DroneController" needsExecutionTool="false"
     canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false"

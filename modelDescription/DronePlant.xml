@@ -2,6 +2,8 @@
 <fmiModelDescription fmiVersion="2.0" modelName="DronePlant" guid="{a3a613bf-6c32-543e-bee3-9204eaa4a70b}"
   description="aerowrench drone plant: ODE rigid body driven by rotor thrusts through the design's allocation matrix, rotor lag and delay, wall contact through a tool bar with a force/torque sensor, measurement noise and disturbance"
   author="aerowrench" version="0.1.0" generationTool="aerowrench"
+  copyright="Copyright 2026 the aerowrench authors"
+  license="Apache-2.0: https://www.apache.org/licenses/LICENSE-2.0 (the LICENSE file of the aerowrench sources)"
   variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DronePlant" needsExecutionTool="false"
     canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false"

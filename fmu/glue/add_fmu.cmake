@@ -3,7 +3,7 @@
 #                    [DOCUMENTATION_NOTES <HTML fragment>])
 # Builds binaries/linux64/<id>.so (only fmi2* exported, DT_RPATH $ORIGIN), generates the
 # value-reference header <id>_variables.hpp and the packed modelDescription.xml (with its
-# <ModelStructure>) from the XML source, and packs ${CMAKE_BINARY_DIR}/fmu/<id>.fmu with the
+# <ModelStructure> and generationDateAndTime) from the XML source, and packs ${CMAKE_BINARY_DIR}/fmu/<id>.fmu with the
 # RESOURCES and documentation/index.html (the variables, after DOCUMENTATION_NOTES).
 find_program(AEROWRENCH_PATCHELF patchelf REQUIRED)
 
@@ -17,10 +17,23 @@ function(aerowrench_add_fmu id)
     COMMAND ${Python3_EXECUTABLE} ${glue}/generate_variables.py ${ARG_XML} ${header}
     DEPENDS ${ARG_XML} ${glue}/generate_variables.py
     COMMENT "Generating ${id} value references from ${ARG_XML}" VERBATIM)
+  # generationDateAndTime: SOURCE_DATE_EPOCH when set, else the time of the sources' last commit
+  # (reproducible builds); left out for sources outside git.
+  if(DEFINED ENV{SOURCE_DATE_EPOCH})
+    set(generated_at $ENV{SOURCE_DATE_EPOCH})
+  else()
+    execute_process(COMMAND git -C ${CMAKE_SOURCE_DIR} log -1 --format=%ct
+      OUTPUT_VARIABLE generated_at OUTPUT_STRIP_TRAILING_WHITESPACE
+      RESULT_VARIABLE git_status ERROR_QUIET)
+    if(NOT git_status EQUAL 0)
+      set(generated_at "")
+    endif()
+  endif()
   set(packed_xml ${gen_dir}/modelDescription.xml)
   add_custom_command(OUTPUT ${packed_xml}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_dir}
     COMMAND ${Python3_EXECUTABLE} ${glue}/generate_model_description.py ${ARG_XML} ${packed_xml}
+      ${generated_at}
     DEPENDS ${ARG_XML} ${glue}/generate_model_description.py ${glue}/generate_variables.py
     COMMENT "Generating ${id}'s packed modelDescription.xml" VERBATIM)
 

@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
 """Writes the modelDescription.xml packed into an FMU from its source in modelDescription/.
 
-usage: generate_model_description.py SOURCE.xml OUTPUT.xml
+usage: generate_model_description.py SOURCE.xml OUTPUT.xml [GENERATED_AT]
 
 The source holds what a person decides (the variables and their attributes); this script adds
 what follows from them: a comment with the 1-based index before every ScalarVariable (the
-numbers <Unknown index> refers to) and <ModelStructure>. The source is checked by
+numbers <Unknown index> refers to), <ModelStructure>, and generationDateAndTime when
+GENERATED_AT (seconds since 1970, UTC: the build passes SOURCE_DATE_EPOCH or the time of the
+sources' last commit, so that builds are reproducible) is given. The source is checked by
 generate_variables.py's rules first.
 
 <ModelStructure> (FMI 2.0 Sec. 2.2.8): <Outputs> lists every output; <InitialUnknowns> the
@@ -14,6 +16,7 @@ outputs only in fmi2DoStep and while initialising, so no output depends directly
 within a step (dependencies=""); an initial unknown may depend on every known (no attribute).
 """
 
+import datetime
 import re
 import sys
 
@@ -43,11 +46,39 @@ def model_structure(variables, indent):
     return "\n".join(lines) + "\n"
 
 
-def complete(source_path):
-    """The packed text: the source with index comments and <ModelStructure>."""
+def generation_time(epoch_text, source_path):
+    """The xs:dateTime (UTC) of an epoch given in whole seconds."""
+    if not re.fullmatch(r"[0-9]{1,11}", epoch_text):
+        sys.exit(
+            f"generate_model_description.py: {source_path}: the generation time "
+            f"'{epoch_text}' is not a whole number of seconds since 1970"
+        )
+    moment = datetime.datetime.fromtimestamp(int(epoch_text), tz=datetime.timezone.utc)
+    return moment.strftime("%Y-%m-%dT%H:%M:%SZ")
+
+
+def with_generation_time(text, stamp, source_path):
+    """The root element's attributes followed by generationDateAndTime."""
+    root = re.search(r"<fmiModelDescription\b[^>]*?(\s*/?>)", text)
+    if root is None:
+        sys.exit(f"generate_model_description.py: {source_path}: no <fmiModelDescription> element")
+    if "generationDateAndTime" in root.group(0):
+        sys.exit(
+            f"generate_model_description.py: {source_path}: generationDateAndTime is "
+            "generated; remove it"
+        )
+    at = root.start(1)
+    return text[:at] + f'\n  generationDateAndTime="{stamp}"' + text[at:]
+
+
+def complete(source_path, generated_at=None):
+    """The packed text: the source with index comments, <ModelStructure> and, given an epoch,
+    generationDateAndTime."""
     _, _, variables, _ = read_model(source_path)
     with open(source_path) as f:
         text = f.read()
+    if generated_at is not None:
+        text = with_generation_time(text, generation_time(generated_at, source_path), source_path)
     if "<!--" in text[text.find("<ModelVariables") :]:
         sys.exit(
             f"generate_model_description.py: {source_path}: comments inside "
@@ -66,6 +97,6 @@ def complete(source_path):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
+    if len(sys.argv) not in (3, 4):
         sys.exit(__doc__)
-    write_if_changed(sys.argv[2], complete(sys.argv[1]))
+    write_if_changed(sys.argv[2], complete(sys.argv[1], *sys.argv[3:]))

@@ -148,3 +148,37 @@ def test_packed_description_refuses_hand_written_index_comments(tmp_path):
         text=True,
     )
     assert result.returncode != 0 and "are generated; remove them" in result.stderr
+
+
+def pack(tmp_path, source, *generated_at):
+    (tmp_path / "m.xml").write_text(source)
+    out = tmp_path / "packed.xml"
+    result = subprocess.run(
+        [sys.executable, str(PACKED), str(tmp_path / "m.xml"), str(out), *generated_at],
+        capture_output=True,
+        text=True,
+    )
+    return result, out
+
+
+def test_generation_time_is_the_given_epoch_in_utc(tmp_path):
+    # 1 700 000 000 s after 1970-01-01T00:00:00Z is 2023-11-14T22:13:20Z (19675 days + 80000 s).
+    result, out = pack(tmp_path, MINIMAL, "1700000000")
+    assert result.returncode == 0, result.stderr
+    root = ET.parse(out).getroot()
+    assert root.get("generationDateAndTime") == "2023-11-14T22:13:20Z"
+    assert root.get("guid") == "{g}" and root.get("variableNamingConvention") == "structured"
+    result, out = pack(tmp_path, MINIMAL)
+    assert result.returncode == 0 and ET.parse(out).getroot().get("generationDateAndTime") is None
+
+
+@pytest.mark.parametrize("epoch", ["", "-1", "1.5", "12x", "999999999999"])
+def test_generation_times_that_are_not_whole_seconds_are_refused(epoch, tmp_path):
+    result, _ = pack(tmp_path, MINIMAL, epoch)
+    assert result.returncode != 0 and "is not a whole number of seconds" in result.stderr
+
+
+def test_a_hand_written_generation_time_is_refused(tmp_path):
+    source = MINIMAL.replace('guid="{g}"', 'guid="{g}" generationDateAndTime="2020-01-01T00:00:00Z"')
+    result, _ = pack(tmp_path, source, "1700000000")
+    assert result.returncode != 0 and "generationDateAndTime is generated" in result.stderr

@@ -1,7 +1,9 @@
 """The .fmu archives: FMPy validation, contents, the modelDescription copy, exported symbols
 and the NEEDED entries of every shared object (only base-system libraries or bundled ones)."""
 
+import datetime
 import json
+import os
 import re
 import subprocess
 import sys
@@ -26,6 +28,22 @@ BASE_LIBRARIES = {
     "librt.so.1",
     "ld-linux-x86-64.so.2",
 }
+
+
+def generation_epoch(stamp):
+    """The epoch of a packed generationDateAndTime: one of the sources' commit times (or
+    SOURCE_DATE_EPOCH), None for sources outside git."""
+    commits = subprocess.run(
+        ["git", "-C", str(SOURCE_DIR), "log", "--format=%ct"], capture_output=True, text=True
+    )
+    if stamp is None:
+        assert commits.returncode != 0 and "SOURCE_DATE_EPOCH" not in os.environ
+        return None
+    moment = datetime.datetime.strptime(stamp, "%Y-%m-%dT%H:%M:%SZ")
+    epoch = str(int(moment.replace(tzinfo=datetime.timezone.utc).timestamp()))
+    assert epoch == os.environ.get("SOURCE_DATE_EPOCH", epoch)
+    assert "SOURCE_DATE_EPOCH" in os.environ or epoch in commits.stdout.split()
+    return epoch
 
 
 def dynamic_section(path):
@@ -54,8 +72,9 @@ def test_archive_layout_and_resources(name):
             "documentation/index.html",
         } <= names
         packaged = z.read("modelDescription.xml").decode()
-        # The source plus what follows from it (index comments, <ModelStructure>).
-        assert packaged == complete(SOURCE_DIR / "modelDescription" / f"{name}.xml")
+        # The source plus what follows from it (index comments, <ModelStructure>, the time).
+        epoch = generation_epoch(ET.fromstring(packaged).get("generationDateAndTime"))
+        assert packaged == complete(SOURCE_DIR / "modelDescription" / f"{name}.xml", epoch)
         assert json.loads(z.read("resources/design.json")) == json.loads(
             default_design().read_text()
         )
@@ -73,6 +92,9 @@ def test_model_description_declares_the_contract(name):
     assert cs.get("canGetAndSetFMUstate") == "true"
     assert cs.get("canSerializeFMUstate") == "true"
     assert cs.get("canBeInstantiatedOnlyOncePerProcess") == "false"
+    assert root.get("license").startswith("Apache-2.0")
+    assert "Apache License" in (SOURCE_DIR / "LICENSE").read_text()
+    assert root.get("copyright").startswith("Copyright ")
     experiment = root.find("DefaultExperiment")
     assert (
         float(experiment.get("startTime")),
