@@ -179,6 +179,8 @@ def test_generation_times_that_are_not_whole_seconds_are_refused(epoch, tmp_path
 
 
 def test_a_hand_written_generation_time_is_refused(tmp_path):
-    source = MINIMAL.replace('guid="{g}"', 'guid="{g}" generationDateAndTime="2020-01-01T00:00:00Z"')
+    source = MINIMAL.replace(
+        'guid="{g}"', 'guid="{g}" generationDateAndTime="2020-01-01T00:00:00Z"'
+    )
     result, _ = pack(tmp_path, source, "1700000000")
     assert result.returncode != 0 and "generationDateAndTime is generated" in result.stderr
