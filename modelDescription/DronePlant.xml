@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="2.0" modelName="DronePlant" guid="{a3a613bf-6c32-543e-bee3-9204eaa4a70b}"
-  description="aerowrench drone plant: ODE rigid body driven by rotor thrusts through the design's allocation matrix, rotor lag and delay, wall contact through a tool bar with a force/torque sensor, measurement noise and disturbance"
+  description="aerowrench drone plant: ODE rigid body driven by rotor thrusts through the design's allocation matrix, rotor lag and delay (on rotor speed or thrust), wall contact through a tool bar with a force/torque sensor, measurement noise and disturbance"
   author="aerowrench" version="0.1.0" generationTool="aerowrench"
   variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="DronePlant" needsExecutionTool="false"
@@ -124,6 +124,18 @@
     <ScalarVariable name="motor_delay" valueReference="21" causality="parameter" variability="fixed"
       description="rotor command transport delay, rounded to whole physics steps">
       <Real unit="s" start="0.0" min="0" max="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor_model" valueReference="122" causality="parameter" variability="fixed"
+      description="what motor_time_constant and motor_delay act on: 0 = the commanded rotor speed omega = sqrt(thrust_cmd / c_f), clipped to the thrust limits first, with thrust c_f omega^2 (Tognon &amp; Franchi tech. report Sec. D, E); 1 = the commanded thrust">
+      <Integer start="0" min="0" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="mass_scale" valueReference="123" causality="parameter" variability="fixed"
+      description="true body mass over the design's mass (a model error: the controller uses the design's)">
+      <Real unit="1" start="1.0" min="0.01" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="inertia_scale" valueReference="124" causality="parameter" variability="fixed"
+      description="true body inertia over the design's inertia (a model error: the controller uses the design's)">
+      <Real unit="1" start="1.0" min="0.01" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="wall_enabled" valueReference="22" causality="parameter" variability="fixed"
       description="a static wall is present">

@@ -69,7 +69,7 @@ struct Plant::Impl {
         params(p),
         allocation(allocation_matrix(d)),
         rotors(d, p.physics_step_s, p.motor_time_constant_s, p.motor_delay_s,
-               initial_thrust(d, p.initial)),
+               initial_thrust(d, p.initial), p.motor_model),
         ft_sensor(p.ft_sensor, p.physics_step_s),
         noise(p.noise),
         random(p.seed),
@@ -104,10 +104,10 @@ struct Plant::Impl {
     // rows, kept tiny so that static friction holds without creep.
     dWorldSetCFM(world, 1e-10);
     body = dBodyCreate(world);
-    const Eigen::Matrix3d& J = design.inertia_B_kgm2;
+    const Eigen::Matrix3d J = params.inertia_scale * design.inertia_B_kgm2;
     dMass mass;
-    dMassSetParameters(&mass, design.mass_kg, 0.0, 0.0, 0.0, J(0, 0), J(1, 1), J(2, 2), J(0, 1),
-                       J(0, 2), J(1, 2));
+    dMassSetParameters(&mass, params.mass_scale * design.mass_kg, 0.0, 0.0, 0.0, J(0, 0), J(1, 1),
+                       J(2, 2), J(0, 1), J(0, 2), J(1, 2));
     dBodySetMass(body, &mass);
     const InitialState& init = params.initial;
     const Eigen::Quaterniond q = init.q_WB.normalized();

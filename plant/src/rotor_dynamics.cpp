@@ -20,24 +20,25 @@ void check_rotor_timing(const double& physics_step_s, const double& time_constan
   }
 }
 
+void check_motor_model(MotorModel model) {
+  if (model != MotorModel::rotor_speed && model != MotorModel::thrust) {
+    throw PlantError("motor_model = " + std::to_string(static_cast<int>(model)) +
+                     " is not a motor model (0 = rotor_speed, 1 = thrust)");
+  }
+}
+
 RotorDynamics::RotorDynamics(const Design& design, double physics_step_s, double time_constant_s,
-                             double delay_s, const RotorVector& initial_thrust_N)
-    : step_s_(physics_step_s), time_constant_s_(time_constant_s) {
+                             double delay_s, const RotorVector& initial_thrust_N, MotorModel model)
+    : step_s_(physics_step_s), time_constant_s_(time_constant_s), model_(model) {
   check_rotor_timing(physics_step_s, time_constant_s, delay_s);
+  check_motor_model(model);
   const int n = design.rotor_count();
   if (initial_thrust_N.size() != n) {
     throw PlantError("initial.thrust_N has " + std::to_string(initial_thrust_N.size()) +
                      " entries, the design has " + std::to_string(n) + " rotors");
   }
   delay_steps_ = static_cast<int>(std::lround(delay_s / physics_step_s));
-  if (time_constant_s == 0.0) {
-    alpha_ = 1.0;
-    beta_ = 0.0;
-  } else {
-    const double decay = -std::expm1(-physics_step_s / time_constant_s);
-    alpha_ = decay;
-    beta_ = time_constant_s / physics_step_s * decay;
-  }
+  step_weights_ = weights(physics_step_s);
   thrust_min_N_.resize(n);
   thrust_max_N_.resize(n);
   thrust_coefficient_.resize(n);
@@ -47,6 +48,9 @@ RotorDynamics::RotorDynamics(const Design& design, double physics_step_s, double
     thrust_coefficient_[i] = design.rotors[i].thrust_coefficient;
   }
   state_.thrust_N = initial_thrust_N.cwiseMax(thrust_min_N_).cwiseMin(thrust_max_N_);
+  if (model_ == MotorModel::rotor_speed) {
+    state_.speed_radps = (state_.thrust_N.array() / thrust_coefficient_.array()).sqrt().matrix();
+  }
   state_.delay_line.resize(static_cast<std::size_t>(delay_steps_) * n);
   for (int k = 0; k < delay_steps_; ++k) {
     for (int i = 0; i < n; ++i) {
@@ -56,12 +60,19 @@ RotorDynamics::RotorDynamics(const Design& design, double physics_step_s, double
   applied_N_ = state_.thrust_N;
 }
 
-const RotorVector& RotorDynamics::step(const RotorVector& command_N, double dt_s, bool ends_step) {
-  double alpha = alpha_, beta = beta_;
-  if (dt_s != step_s_ && time_constant_s_ > 0.0) {
-    alpha = -std::expm1(-dt_s / time_constant_s_);
-    beta = time_constant_s_ / dt_s * alpha;
+RotorDynamics::LagWeights RotorDynamics::weights(double dt_s) const {
+  LagWeights w;
+  if (time_constant_s_ > 0.0) {
+    const double x = dt_s / time_constant_s_;
+    w.decay = std::exp(-x);
+    w.mean_1 = -std::expm1(-x) / x;
+    w.mean_2 = -std::expm1(-2.0 * x) / (2.0 * x);
   }
+  return w;
+}
+
+const RotorVector& RotorDynamics::step(const RotorVector& command_N, double dt_s, bool ends_step) {
+  const LagWeights w = dt_s == step_s_ ? step_weights_ : weights(dt_s);
   const int n = rotor_count();
   for (int i = 0; i < n; ++i) {
     double target = command_N[i];
@@ -70,11 +81,11 @@ const RotorVector& RotorDynamics::step(const RotorVector& command_N, double dt_s
       target = slot;
       if (ends_step) slot = command_N[i];
     }
-    const double start = state_.thrust_N[i];
-    const double mean = target - beta * (target - start);
-    const double end = start + alpha * (target - start);
-    applied_N_[i] = std::fmin(std::fmax(mean, thrust_min_N_[i]), thrust_max_N_[i]);
-    state_.thrust_N[i] = std::fmin(std::fmax(end, thrust_min_N_[i]), thrust_max_N_[i]);
+    if (model_ == MotorModel::rotor_speed) {
+      step_speed(i, target, w);
+    } else {
+      step_thrust(i, target, w);
+    }
   }
   if (delay_steps_ > 0 && ends_step) {
     state_.delay_head = (state_.delay_head + 1) % delay_steps_;
@@ -82,7 +93,34 @@ const RotorVector& RotorDynamics::step(const RotorVector& command_N, double dt_s
   return applied_N_;
 }
 
+// T(s) = u + (T0 - u) exp(-s / tau): the end value, and its mean over the step, both clipped.
+void RotorDynamics::step_thrust(int i, double target_N, const LagWeights& w) {
+  const double start = state_.thrust_N[i];
+  const double mean = target_N - w.mean_1 * (target_N - start);
+  const double end = target_N - w.decay * (target_N - start);
+  applied_N_[i] = std::fmin(std::fmax(mean, thrust_min_N_[i]), thrust_max_N_[i]);
+  state_.thrust_N[i] = std::fmin(std::fmax(end, thrust_min_N_[i]), thrust_max_N_[i]);
+}
+
+// omega(s) = a + b exp(-s / tau) with a = omega_cmd, b = omega0 - a, so
+// T(s) = c_f omega(s)^2 = T_cmd + c_f (2 a b exp(-s / tau) + b^2 exp(-2 s / tau)) and its mean
+// over the step replaces the exponentials by mean_1 and mean_2. T_cmd stands for c_f a^2, so
+// that tau = 0 gives T_cmd exactly. omega stays between omega0 and a, within the limits; the
+// clip only removes round-off.
+void RotorDynamics::step_speed(int i, double target_N, const LagWeights& w) {
+  const double c_f = thrust_coefficient_[i];
+  const double command_N = std::fmin(std::fmax(target_N, thrust_min_N_[i]), thrust_max_N_[i]);
+  const double a = std::sqrt(command_N / c_f);
+  const double b = state_.speed_radps[i] - a;
+  const double mean = command_N + c_f * b * (2.0 * a * w.mean_1 + b * w.mean_2);
+  const double end = command_N + c_f * b * w.decay * (2.0 * a + b * w.decay);
+  state_.speed_radps[i] = a + b * w.decay;
+  applied_N_[i] = std::fmin(std::fmax(mean, thrust_min_N_[i]), thrust_max_N_[i]);
+  state_.thrust_N[i] = std::fmin(std::fmax(end, thrust_min_N_[i]), thrust_max_N_[i]);
+}
+
 RotorVector RotorDynamics::rotor_speed_radps() const {
+  if (model_ == MotorModel::rotor_speed) return state_.speed_radps;
   return (state_.thrust_N.array() / thrust_coefficient_.array()).cwiseMax(0.0).sqrt().matrix();
 }
 
@@ -91,6 +129,9 @@ void RotorDynamics::set_state(const RotorDynamicsState& state) {
       state.delay_line.size() != state_.delay_line.size() || state.delay_head < 0 ||
       (delay_steps_ > 0 && state.delay_head >= delay_steps_)) {
     throw PlantError("rotor state does not fit this plant (rotor count or motor_delay_s differ)");
+  }
+  if (state.speed_radps.size() != state_.speed_radps.size()) {
+    throw PlantError("rotor state does not fit this plant (motor_model differs)");
   }
   state_ = state;
 }

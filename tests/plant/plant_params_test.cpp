@@ -47,6 +47,10 @@ TEST(PlantParams, InvalidParametersNameTheParameter) {
   expect_rejected([nan](PlantParams& p) { p.initial.p_W.x() = nan; }, "initial.p_W");
   expect_rejected([](PlantParams& p) { p.initial.q_WB.coeffs().setZero(); }, "initial.q_WB");
   expect_rejected([](PlantParams& p) { p.limits.max_distance_m = 0.0; }, "limits.max_distance_m");
+  expect_rejected([](PlantParams& p) { p.motor_model = static_cast<MotorModel>(-1); },
+                  "motor_model");
+  expect_rejected([](PlantParams& p) { p.mass_scale = 0.0; }, "mass_scale");
+  expect_rejected([nan](PlantParams& p) { p.inertia_scale = nan; }, "inertia_scale");
 }
 
 TEST(PlantParams, ValidateStandaloneAndAccessors) {

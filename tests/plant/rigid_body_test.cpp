@@ -1,4 +1,5 @@
-// Rigid body: free fall, torque-free spin, hover, F(design) columns, disturbance.
+// Rigid body: free fall, torque-free spin, hover, F(design) columns, disturbance, a true mass
+// and inertia that differ from the design's.
 #include "aerowrench/plant/plant.hpp"
 #include "plant_test_support.hpp"
 
@@ -133,6 +134,30 @@ void expect_columns(Design design) {
 TEST(RigidBody, UnitThrustGivesAllocationColumn) {
   expect_columns(reference_design("park_kim_table1"));
   expect_columns(reference_design("tognon_n7_paper"));
+}
+
+// With mass_scale = s_m and inertia_scale = s_J the unit thrust of rotor i for one step from
+// rest gives dv/dt = F_i^f / (s_m m) + g and domega/dt = (s_J J)^-1 F_i^tau.
+TEST(RigidBody, TrueMassAndInertiaAreTheDesignsScaled) {
+  Design design = reference_design("tognon_n7_paper");
+  for (auto& rotor : design.rotors) rotor.thrust_min_N = 0.0;
+  const int n = design.rotor_count();
+  PlantParams params = free_flight_params();
+  params.initial.thrust_N = RotorVector::Zero(n);
+  params.mass_scale = 1.05;
+  params.inertia_scale = 0.9;
+  Plant plant(design, params);
+  RotorVector command = RotorVector::Zero(n);
+  command[3] = 1.0;
+  plant.set_thrust_commands(command);
+  const double h = params.physics_step_s;
+  ASSERT_EQ(plant.advance_to(h), PlantStatus::ok);
+  const RigidBodyState& s = plant.outputs().truth;
+  const Eigen::Matrix<double, 6, 1> column = test::hand_column(design.rotors[3]);
+  const Eigen::Vector3d g_W(0.0, 0.0, -design.gravity_mps2);
+  EXPECT_LT((s.v_W / h - (column.head<3>() / (1.05 * design.mass_kg) + g_W)).norm(), 1e-9);
+  const Eigen::Vector3d alpha = (0.9 * design.inertia_B_kgm2).inverse() * column.tail<3>();
+  EXPECT_LT((s.omega_B / h - alpha).norm(), 1e-9 * alpha.norm());
 }
 
 TEST(RigidBody, DisturbanceActsInItsWindowAtTheBodyPoint) {

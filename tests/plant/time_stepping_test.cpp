@@ -17,11 +17,12 @@ constexpr double kTau = 0.03;
 constexpr double kDelay = 0.02;
 constexpr double kCommandN = 10.0;
 
-PlantParams lag_params(int rotors) {
+PlantParams lag_params(int rotors, MotorModel model = MotorModel::thrust) {
   PlantParams params;
   params.wall.enabled = false;
   params.motor_time_constant_s = kTau;
   params.motor_delay_s = kDelay;
+  params.motor_model = model;
   params.initial.thrust_N = RotorVector::Zero(rotors);
   return params;
 }
@@ -32,10 +33,16 @@ RotorVector command(int rotors) {
   return u;
 }
 
-// Rotor 3's thrust for the command applied from t = 0: delay, then the exact lag response.
+// Rotor 3's thrust for the command applied from t = 0: delay, then the exact lag response of
+// the thrust (MotorModel::thrust) or of the rotor speed (T = c_f omega^2, MotorModel::rotor_speed).
 double lagged_thrust(double t) {
   const double since = t - kDelay;
   return since <= 0.0 ? 0.0 : kCommandN * (1.0 - std::exp(-since / kTau));
+}
+double speed_lagged_thrust(double t) {
+  const double since = t - kDelay;
+  const double rise = since <= 0.0 ? 0.0 : 1.0 - std::exp(-since / kTau);
+  return kCommandN * rise * rise;  // c_f (omega_cmd rise)^2 with c_f omega_cmd^2 = kCommandN
 }
 
 }  // namespace
@@ -54,6 +61,18 @@ TEST(TimeStepping, AStepThatIsNotAMultipleEndsAtTheCommunicationPoint) {
     // Never frozen: the body keeps accelerating (it falls until the thrust builds up).
     EXPECT_NE(plant.outputs().truth.v_W.z(), last_v_z) << "step " << k;
     last_v_z = plant.outputs().truth.v_W.z();
+  }
+}
+
+TEST(TimeStepping, AStepThatIsNotAMultipleEndsAtTheCommunicationPointWithTheSpeedLag) {
+  const Design design = test::reference_design("park_kim_table1");
+  const int n = design.rotor_count();
+  Plant plant(design, lag_params(n, MotorModel::rotor_speed));
+  plant.set_thrust_commands(command(n));
+  const double h = 1.5e-3;  // physics step 1 ms
+  for (int k = 1; k <= 200; ++k) {
+    ASSERT_EQ(plant.advance_to(k * h), PlantStatus::ok) << plant.error_message();
+    EXPECT_NEAR(plant.outputs().thrust_N[2], speed_lagged_thrust(k * h), 1e-9) << "step " << k;
   }
 }
 
@@ -77,21 +96,24 @@ TEST(TimeStepping, PartsOfAStepMatchTheWholeStepForConstantAcceleration) {
 TEST(TimeStepping, ASnapshotInsideAPhysicsStepResumesBitForBit) {
   const Design design = test::reference_design("park_kim_table1");
   const int n = design.rotor_count();
-  Plant a(design, lag_params(n)), b(design, lag_params(n));
-  a.set_thrust_commands(command(n));
-  ASSERT_EQ(a.advance_by(2.5e-3), PlantStatus::ok);
-  b.restore_state(a.save_state());
-  EXPECT_EQ(b.time(), a.time());
-  for (int k = 0; k < 30; ++k) {
-    ASSERT_EQ(a.advance_by(0.7e-3), PlantStatus::ok);
-    ASSERT_EQ(b.advance_by(0.7e-3), PlantStatus::ok);
+  for (const MotorModel model : {MotorModel::thrust, MotorModel::rotor_speed}) {
+    Plant a(design, lag_params(n, model)), b(design, lag_params(n, model));
+    a.set_thrust_commands(command(n));
+    ASSERT_EQ(a.advance_by(2.5e-3), PlantStatus::ok);
+    b.restore_state(a.save_state());
+    EXPECT_EQ(b.time(), a.time());
+    for (int k = 0; k < 30; ++k) {
+      ASSERT_EQ(a.advance_by(0.7e-3), PlantStatus::ok);
+      ASSERT_EQ(b.advance_by(0.7e-3), PlantStatus::ok);
+    }
+    EXPECT_EQ(a.time(), b.time());
+    EXPECT_EQ(a.outputs().truth.p_W, b.outputs().truth.p_W);
+    EXPECT_EQ(a.outputs().thrust_N, b.outputs().thrust_N);
+    EXPECT_EQ(a.outputs().rotor_speed_radps, b.outputs().rotor_speed_radps);
+    PlantState bad = a.save_state();
+    bad.open_step_s = 2e-3;  // more than a physics step
+    EXPECT_THROW(b.restore_state(bad), PlantError);
   }
-  EXPECT_EQ(a.time(), b.time());
-  EXPECT_EQ(a.outputs().truth.p_W, b.outputs().truth.p_W);
-  EXPECT_EQ(a.outputs().thrust_N, b.outputs().thrust_N);
-  PlantState bad = a.save_state();
-  bad.open_step_s = 2e-3;  // more than a physics step
-  EXPECT_THROW(b.restore_state(bad), PlantError);
 }
 
 TEST(TimeStepping, StepsWhoseCountDoesNotFitAreRefused) {

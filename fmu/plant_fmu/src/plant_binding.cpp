@@ -23,6 +23,12 @@ void read_seed(const ValueStore& values, fmi2ValueReference ref, PlantParams& p)
 void write_seed(const PlantParams& p, fmi2ValueReference ref, ValueStore& values) {
   values.set_integer(ref, static_cast<int>(p.seed));
 }
+void read_motor_model(const ValueStore& values, fmi2ValueReference ref, PlantParams& p) {
+  p.motor_model = static_cast<MotorModel>(values.integer(ref));  // checked by the plant
+}
+void write_motor_model(const PlantParams& p, fmi2ValueReference ref, ValueStore& values) {
+  values.set_integer(ref, static_cast<int>(p.motor_model));
+}
 }  // namespace
 
 const Binding<PlantParams>& parameters() {
@@ -32,6 +38,9 @@ const Binding<PlantParams>& parameters() {
           P::real(vr::physics_step, [](PlantParams& p) { return &p.physics_step_s; }),
           P::real(vr::motor_time_constant, [](PlantParams& p) { return &p.motor_time_constant_s; }),
           P::real(vr::motor_delay, [](PlantParams& p) { return &p.motor_delay_s; }),
+          P::converted(vr::motor_model, read_motor_model, write_motor_model),
+          P::real(vr::mass_scale, [](PlantParams& p) { return &p.mass_scale; }),
+          P::real(vr::inertia_scale, [](PlantParams& p) { return &p.inertia_scale; }),
           P::boolean(vr::wall_enabled, [](PlantParams& p) { return &p.wall.enabled; }),
           P::real(vr::wall_distance, [](PlantParams& p) { return &p.wall.distance_m; }),
           P::real(vr::wall_normal_W, [](PlantParams& p) { return p.wall.normal_W.data(); }),

@@ -100,6 +100,9 @@ void write_plant_state(const PlantState& s, StateWriter& out) {
   put_matrix(out, o.tip_position_W_m);
   out.put(o.in_contact);
   out.put(o.penetration_m);
+
+  // The rotor-speed motor model's lag state (empty for the thrust model).
+  put_matrix(out, s.rotors.speed_radps);
 }
 
 PlantState read_plant_state(StateReader& in) {
@@ -140,6 +143,8 @@ PlantState read_plant_state(StateReader& in) {
   get_matrix(in, o.tip_position_W_m);
   o.in_contact = in.get<bool>();
   o.penetration_m = in.get<double>();
+
+  get_matrix(in, s.rotors.speed_radps);
   return s;
 }
 

@@ -26,7 +26,7 @@ NAMES = ["DronePlant", "DroneController"]
 # model descriptions declare.
 NON_NEGATIVE = re.compile(
     r"sigma|time_constant|delay|step|seed|stiffness|damping|friction|"
-    r"radius|duration|divergence_max|selection|(^|_)k[pdi]_"
+    r"radius|duration|divergence_max|selection|scale|(^|_)k[pdi]_"
 )
 
 
@@ -157,6 +157,8 @@ def test_values_just_outside_the_declared_range_are_refused(name, tmp_path):
                 "ft_filter_time_constant",
                 "noise_attitude_sigma",
                 "wall_stiffness",
+                "mass_scale",
+                "inertia_scale",
             },
         ),
         ("DroneController", {"pose_kp_position[1]", "hybrid_ki_force[3]", "tognon_duration"}),

@@ -4,6 +4,7 @@
 #include "aerowrench/design/allocation_matrix.hpp"
 #include "aerowrench/design/design.hpp"
 #include "aerowrench/design/parameter_error.hpp"
+#include "aerowrench/plant/rotor_dynamics.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -91,6 +92,11 @@ struct PlantParams {
   double physics_step_s = 1e-3;
   double motor_time_constant_s = 0.0;  // first-order lag, 0 = ideal motor
   double motor_delay_s = 0.0;          // transport delay, rounded to whole physics steps
+  MotorModel motor_model = MotorModel::rotor_speed;  // what the lag and the delay act on
+  // The true body's mass and inertia over the design's (a model error: a controller built from
+  // the design then misjudges them; Tognon tech. report Sec. B uses 5 %).
+  double mass_scale = 1.0;
+  double inertia_scale = 1.0;
   WallParams wall;
   ToolParams tool;
   FtSensorParams ft_sensor;
