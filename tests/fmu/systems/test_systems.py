@@ -18,10 +18,19 @@ sys.path.insert(0, str(SOURCE / "scripts"))
 sys.path.insert(0, str(SOURCE / "fmu/systems"))
 sys.path.insert(0, str(SOURCE / "tests/support"))
 import generate_ssd  # noqa: E402
+import summarise_runs  # noqa: E402
 from aerowrench_py import metrics  # noqa: E402
 from reference_designs import design  # noqa: E402
 
-NAMES = ["pk_contact", "pk_contact_isotropic", "tf_tracking", "tf_tracking_nonoptimised"]
+NAMES = [
+    "pk_contact",
+    "pk_contact_isotropic",
+    "pk_contact_realistic",
+    "tf_tracking",
+    "tf_tracking_nonoptimised",
+    "tf_tracking_nonideal",
+    "tf_tracking_realistic",
+]
 
 
 def run(system, tmp_path, *args):
@@ -113,4 +122,51 @@ def test_tognon_tracking_with_the_non_optimised_design_needs_more(tmp_path):
     print(
         f"tf_tracking_nonoptimised: rotor speed up to {speed.max():.2f} Hz, saturated "
         f"{metrics.integrate(saturated, cols['time']) / cols['time'][-1]:.3f} of the time"
+    )
+
+
+def test_realistic_contact_hits_the_wall_from_a_gap_and_saturates_often(tmp_path):
+    d = design("park_kim_optimised.json")
+    ideal = summarise_runs.contact_figures(run("pk_contact", tmp_path), d)
+    cols = run("pk_contact_realistic", tmp_path)
+    f = summarise_runs.contact_figures(cols, d)
+    # The tip starts 5 cm from the wall: it touches only once the force ramp (from 5 s) drives
+    # the vehicle forward, and hits with a force far above the one asked for then.
+    assert 5.0 < f["first_contact_s"] < 8.0, f
+    at_impact = cols["controller.ref_contact_force_W[1]"][cols["time"] >= f["first_contact_s"]][0]
+    assert at_impact < 5.0 and f["impact_peak_force_N"] > 10.0, (at_impact, f)
+    hold = summarise_runs.window_mask(cols["time"], summarise_runs.HOLD_S)
+    assert cols["plant.in_contact"][hold].min() == 1.0
+    assert abs(f["hold_force_mean_N"] - 45.0) < 0.05 * 45.0, f
+    # The optimised design has almost no thrust margin at the contact point: with the motor lag
+    # the allocator saturates for much of the run, more than in the ideal run.
+    assert f["saturated_fraction"] > 0.3 and f["saturated_fraction"] > ideal["saturated_fraction"]
+    print(
+        f"pk_contact_realistic: first contact {f['first_contact_s']:.3f} s, impact peak "
+        f"{f['impact_peak_force_N']:.2f} N, hold {f['hold_force_mean_N']:.3f} +- "
+        f"{f['hold_force_std_N']:.3f} N, saturated {f['saturated_fraction']:.3f} of the run "
+        f"(ideal {ideal['saturated_fraction']:.3f})"
+    )
+
+
+@pytest.mark.parametrize(
+    "system, max_position_error_m",
+    [("tf_tracking_nonideal", 0.05), ("tf_tracking_realistic", 0.01)],
+)
+def test_non_ideal_tracking_stays_close_without_larger_inputs(
+    system, max_position_error_m, tmp_path
+):
+    """Tech. report Sec. B: the tracking error stays small and the inputs do not increase
+    with respect to the ideal case (here: the peak rotor speed within 10 %)."""
+    d = design("tognon_n7_optimised.json")
+    ideal = summarise_runs.tracking_figures(run("tf_tracking", tmp_path), d)
+    f = summarise_runs.tracking_figures(run(system, tmp_path), d)
+    assert f["max_position_error_m"] < max_position_error_m, f
+    assert f["max_attitude_angle_deg"] < 3.0, f
+    assert f["saturated_fraction"] == 0.0
+    assert f["max_speed_Hz"] < 1.1 * ideal["max_speed_Hz"], (f, ideal)
+    print(
+        f"{system}: max |e_p| {f['max_position_error_m']:.3e} m, max attitude error "
+        f"{f['max_attitude_angle_deg']:.3f} deg, rotor speed {f['min_speed_Hz']:.2f}.."
+        f"{f['max_speed_Hz']:.2f} Hz (ideal ..{ideal['max_speed_Hz']:.2f} Hz)"
     )
