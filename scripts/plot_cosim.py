@@ -1,8 +1,14 @@
 #!/usr/bin/env python3
 """Plots a co-simulation CSV (columns `time` and `<component>.<variable>`).
 
-contact  : Park & Kim Fig. 8 - body force, body torque, rotor inputs with their bounds.
-tracking : Tognon & Franchi Fig. 5 - position, attitude error, rotor speeds with limits.
+contact  : Park & Kim Fig. 8 - desired and measured contact force, body force, body torque,
+           rotor inputs with their bounds; the scenario's phases shaded.
+tracking : Tognon & Franchi Fig. 5 - position with its reference, tracking errors, body z-axis,
+           rotor speeds with limits.
+
+Traces that coincide (Park & Kim's rotors come in pairs, y and z of the trajectory) are told
+apart by their line styles; a panel whose values are constant to round-off is drawn with a
+readable span and says so.
 """
 
 import argparse
@@ -15,6 +21,18 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.patches import Patch  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from aerowrench_py.attitude import rotation_angle_rad  # noqa: E402
+
+# Park & Kim Sec. IV-B: hover, quintic ramp of the contact wrench, hold.
+CONTACT_PHASES = [
+    (0, 5, "#fff3b0", "hover"),
+    (5, 15, "#d8f3dc", "ramp"),
+    (15, 25, "#dddddd", "hold"),
+]
+LINE_STYLES = ["-", "--", ":", "-."]
 
 
 def load(csv_path):
@@ -30,76 +48,145 @@ def channels(cols, prefix, count):
     return [cols[f"{prefix}[{i}]"] for i in range(1, count + 1) if f"{prefix}[{i}]" in cols]
 
 
-def live_rotors(design):
-    return len(design["rotors"])
+def line_style(i):
+    """Trace i: its colour, a line style, and a width that shrinks with i, so that a trace
+    drawn over an equal one leaves the earlier visible around it."""
+    return {
+        "color": f"C{i % 10}",
+        "ls": LINE_STYLES[i % len(LINE_STYLES)],
+        "lw": max(0.7, 2.8 - 0.35 * i),
+    }
 
 
-def shade_phases(ax):
-    for a, b, colour in [(0, 5, "#fff3b0"), (5, 15, "#d8f3dc"), (15, 25, "#dddddd")]:
+def plot_traces(ax, t, traces, labels):
+    for i, (y, label) in enumerate(zip(traces, labels)):
+        ax.plot(t, y, label=label, **line_style(i))
+
+
+def readable_span(ax, traces, min_span):
+    """Keeps a panel whose traces span less than min_span from being scaled to round-off:
+    the axis then spans min_span around the values and the panel says how flat they are."""
+    if not traces:
+        return
+    values = np.concatenate([np.asarray(y, float) for y in traces])
+    values = values[np.isfinite(values)]
+    if values.size == 0:
+        return
+    low, high = float(values.min()), float(values.max())
+    if high - low >= min_span:
+        return
+    middle = 0.5 * (low + high)
+    ax.set_ylim(middle - min_span, middle + min_span)
+    ax.text(
+        0.99,
+        0.04,
+        f"every value within {high - low:.1e} of every other (axis spans ±{min_span:g})",
+        transform=ax.transAxes,
+        ha="right",
+        fontsize=8,
+    )
+
+
+def shade_phases(ax, phases):
+    for a, b, colour, _ in phases:
         ax.axvspan(a, b, color=colour, alpha=0.5, lw=0)
+
+
+def phase_legend(fig, phases):
+    handles = [
+        Patch(color=colour, alpha=0.5, label=f"{name} {a:g}-{b:g} s")
+        for a, b, colour, name in phases
+    ]
+    fig.legend(handles=handles, loc="upper right", ncol=len(handles), fontsize=8, title="phase")
+
+
+def finish(fig, axes, title, out):
+    for ax in axes:
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+        ax.grid(alpha=0.3)
+    axes[-1].set_xlabel("time [s]")
+    fig.suptitle(title, x=0.02, ha="left")
+    fig.tight_layout(rect=(0, 0, 1, 0.95))
+    fig.savefig(out, dpi=120)
 
 
 def plot_contact(cols, design, out):
     t = cols["time"]
-    n = live_rotors(design)
-    fig, axes = plt.subplots(3, 1, figsize=(9, 9), sharex=True)
+    n = len(design["rotors"])
+    fig, axes = plt.subplots(4, 1, figsize=(10, 12), sharex=True)
     for ax in axes:
-        shade_phases(ax)
-    for i, f in enumerate(channels(cols, "plant.body_force_B", 3)):
-        axes[0].plot(t, f, label=["f_x", "f_y", "f_z"][i])
-    axes[0].set_ylabel("body force [N]")
-    for i, m in enumerate(channels(cols, "plant.body_torque_B", 3)):
-        axes[1].plot(t, m, label=["τ_x", "τ_y", "τ_z"][i])
-    axes[1].set_ylabel("body torque [N m]")
-    for i, u in enumerate(channels(cols, "plant.thrust", n)):
-        axes[2].plot(t, u, label=f"u_{i + 1}")
+        shade_phases(ax, CONTACT_PHASES)
+    force = [
+        cols[c] for c in ("controller.ref_contact_force_W[1]", "plant.ft_force_B[1]") if c in cols
+    ]
+    plot_traces(
+        axes[0], t, force, ["desired f_d,x (world)", "measured F/T f_x (body)"][: len(force)]
+    )
+    axes[0].set_ylabel("contact force [N]")
+    body_force = channels(cols, "plant.body_force_B", 3)
+    plot_traces(axes[1], t, body_force, ["f_x", "f_y", "f_z"])
+    readable_span(axes[1], body_force, 1e-3)
+    axes[1].set_ylabel("body force [N]")
+    body_torque = channels(cols, "plant.body_torque_B", 3)
+    plot_traces(axes[2], t, body_torque, ["τ_x", "τ_y", "τ_z"])
+    readable_span(axes[2], body_torque, 1e-3)
+    axes[2].set_ylabel("body torque [N m]")
+    thrust = channels(cols, "plant.thrust", n)
+    plot_traces(axes[3], t, thrust, [f"u_{i + 1}" for i in range(len(thrust))])
     umin = min(r["thrust_min"] for r in design["rotors"])
     umax = max(r["thrust_max"] for r in design["rotors"])
-    for bound in (umin, umax):
-        axes[2].axhline(bound, color="k", ls="--", lw=1)
-    axes[2].set_ylabel("rotor input [N]")
-    axes[2].set_xlabel("time [s]")
-    for ax in axes:
-        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
-        ax.grid(alpha=0.3)
-    fig.suptitle(f"Contact scenario: {design['name']}")
-    fig.tight_layout()
-    fig.savefig(out, dpi=120)
+    for bound, name in ((umin, "u_min"), (umax, "u_max")):
+        axes[3].axhline(bound, color="k", ls="--", lw=1, label=name)
+    axes[3].set_ylabel("rotor input [N]")
+    phase_legend(fig, CONTACT_PHASES)
+    finish(fig, axes, f"Contact scenario: {design['name']}", out)
 
 
 def plot_tracking(cols, design, out):
     t = cols["time"]
-    n = live_rotors(design)
-    fig, axes = plt.subplots(3, 1, figsize=(9, 9), sharex=True)
-    for i, p in enumerate(channels(cols, "plant.true_p_W", 3)):
-        axes[0].plot(t, p, label=["x", "y", "z"][i])
-    for i, p in enumerate(channels(cols, "controller.ref_p_W", 3)):
-        axes[0].plot(t, p, "--", color=f"C{i}", lw=1)
+    n = len(design["rotors"])
+    fig, axes = plt.subplots(5, 1, figsize=(10, 14), sharex=True)
+    position = channels(cols, "plant.true_p_W", 3)
+    reference = channels(cols, "controller.ref_p_W", 3)
+    plot_traces(axes[0], t, position, ["x", "y", "z"])
+    for i, r in enumerate(reference):
+        axes[0].plot(t, r, color="k", ls=LINE_STYLES[i], lw=0.8, label=f"{'xyz'[i]}_d")
     axes[0].set_ylabel("position [m]")
+    if len(position) == 3 and len(reference) == 3:
+        error = [r - p for r, p in zip(reference, position)]
+        plot_traces(axes[1], t, error, ["x_d - x", "y_d - y", "z_d - z"])
+        axes[1].plot(
+            t, np.linalg.norm(np.stack(error, axis=1), axis=1), color="k", lw=0.8, label="|p_d - p|"
+        )
+        readable_span(axes[1], error, 1e-6)
+    axes[1].set_ylabel("position error [m]")
     q = channels(cols, "plant.true_q_WB", 4)
+    q_d = channels(cols, "controller.ref_q_WB", 4)
+    if len(q) == 4 and len(q_d) == 4:
+        angle = np.degrees(rotation_angle_rad(np.stack(q, axis=1), np.stack(q_d, axis=1)))
+        plot_traces(axes[2], t, [angle], ["angle of R_d^T R"])
+        readable_span(axes[2], [angle], 1e-6)
+    axes[2].set_ylabel("attitude error [deg]")
     if len(q) == 4:
         w, x, y, z = q
         # z-axis of the body in the world frame: third column of R_WB.
-        axes[1].plot(t, 2 * (x * z + w * y), label="z_B·x_W")
-        axes[1].plot(t, 2 * (y * z - w * x), label="z_B·y_W")
-        axes[1].plot(t, 1 - 2 * (x * x + y * y), label="z_B·z_W")
-    axes[1].set_ylabel("body z-axis")
-    c_f = design["rotors"][0]["thrust_coefficient"]
-    for i, u in enumerate(channels(cols, "plant.thrust", n)):
-        axes[2].plot(t, np.sqrt(np.maximum(u, 0) / c_f) / (2 * np.pi), label=f"w_{i + 1}")
-    for r in design["rotors"][:1]:
-        for thrust in (r["thrust_min"], r["thrust_max"]):
-            axes[2].axhline(
-                np.sqrt(thrust / r["thrust_coefficient"]) / (2 * np.pi), color="k", ls="--", lw=1
-            )
-    axes[2].set_ylabel("rotor speed [Hz]")
-    axes[2].set_xlabel("time [s]")
-    for ax in axes:
-        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
-        ax.grid(alpha=0.3)
-    fig.suptitle(f"Tracking scenario: {design['name']}")
-    fig.tight_layout()
-    fig.savefig(out, dpi=120)
+        plot_traces(
+            axes[3],
+            t,
+            [2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)],
+            ["z_B·x_W", "z_B·y_W", "z_B·z_W"],
+        )
+    axes[3].set_ylabel("body z-axis")
+    c_f = np.array([r["thrust_coefficient"] for r in design["rotors"]])
+    thrust = channels(cols, "plant.thrust", n)
+    speed = [np.sqrt(np.maximum(u, 0) / c_f[i]) / (2 * np.pi) for i, u in enumerate(thrust)]
+    plot_traces(axes[4], t, speed, [f"w_{i + 1}" for i in range(len(speed))])
+    r = design["rotors"][0]
+    for thrust_limit, name in ((r["thrust_min"], "w_min"), (r["thrust_max"], "w_max")):
+        limit_hz = np.sqrt(thrust_limit / r["thrust_coefficient"]) / (2 * np.pi)
+        axes[4].axhline(limit_hz, color="k", ls="--", lw=1, label=name)
+    axes[4].set_ylabel("rotor speed [Hz]")
+    finish(fig, axes, f"Tracking scenario: {design['name']}", out)
 
 
 def main():
