@@ -170,3 +170,29 @@ def test_non_ideal_tracking_stays_close_without_larger_inputs(
         f"{f['max_attitude_angle_deg']:.3f} deg, rotor speed {f['min_speed_Hz']:.2f}.."
         f"{f['max_speed_Hz']:.2f} Hz (ideal ..{ideal['max_speed_Hz']:.2f} Hz)"
     )
+
+
+def run_failing(system, tmp_path, *args):
+    proc = subprocess.run(
+        [str(COSIM), str(SYSTEMS / f"{system}.ssp"), "-o", str(tmp_path / "x.csv"), "--no-progress"]
+        + list(args),
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    return proc.returncode, proc.stderr
+
+
+def test_the_bundled_master_sets_the_motor_model(tmp_path):
+    """tf_tracking_nonideal (noisy commands, tau = 0.08 s) with the thrust lag instead of the
+    default rotor-speed lag gives other thrusts; without lag the models give the same run."""
+    thrust = lambda cols: metrics.vector(cols, "plant.thrust", 7)  # noqa: E731
+    stop = ["--stop", "1.0"]
+    speed_model = run("tf_tracking_nonideal", tmp_path, *stop, "--set", "plant.motor_model=0")
+    thrust_model = run("tf_tracking_nonideal", tmp_path, *stop, "--set", "plant.motor_model=1")
+    assert np.abs(thrust(thrust_model) - thrust(speed_model)).max() > 0.01
+    ideal = run("tf_tracking", tmp_path, *stop)
+    ideal_thrust_model = run("tf_tracking", tmp_path, *stop, "--set", "plant.motor_model=1")
+    assert np.array_equal(thrust(ideal), thrust(ideal_thrust_model))
+    code, message = run_failing("tf_tracking", tmp_path, *stop, "--set", "plant.motor_model=2")
+    assert code != 0 and "motor_model" in message, message
