@@ -19,6 +19,8 @@ add_library(aerowrench_controller
   src/hybrid_controller.cpp
   src/controller_factory.cpp
   src/flight_controller.cpp
+  src/hover_linearisation.cpp
+  src/stability_margins.cpp
 )
 add_library(aerowrench::controller ALIAS aerowrench_controller)
 set_target_properties(aerowrench_controller PROPERTIES EXPORT_NAME controller OUTPUT_NAME aerowrench_controller)
@@ -30,6 +32,8 @@ target_link_libraries(aerowrench_controller PUBLIC aerowrench::design_model Eige
 install(TARGETS aerowrench_controller EXPORT aerowrenchTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/aerowrench/controller DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/aerowrench)
+
+add_subdirectory(margins)
 
 if(AEROWRENCH_BUILD_BENCHMARKS)
   add_subdirectory(bench)
