@@ -147,7 +147,9 @@ def measure(case, cols, design, returncode, message):
         "message": message,
     }
     if len(cols["time"]) > 1:
-        tracking = metrics.tracking_metrics(cols)
+        tracking = metrics.tracking_metrics(
+            cols, position_axes=case.get("position_axes") or (1, 2, 3)
+        )
         record.update(metrics.public(tracking))
         record.update(metrics.rotor_metrics(cols, design))
         if case.get("contact_window"):

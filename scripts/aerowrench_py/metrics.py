@@ -4,15 +4,25 @@ Tracking (Tognon & Franchi technical report, eq. 1):
   e_p(t) = ||p_d - p||^2,  e_R(t) = ||e_R||^2,  e_R = 1/2 (R_d^T R - R^T R_d)^vee,
   mean = (1/T) int e dt, std = sqrt((1/T) int (e - mean)^2 dt)  (trapezoidal rule on the CSV grid;
   the report prints the std without the square inside the integral, a typo).
+  e_p counts only the position-controlled world axes (`position_axes`, all three by default; a
+  contact task leaves out the force-controlled one). ||e_R|| = sin(angle) folds back past 90
+  degrees, so classes and plots use the rotation angle of R_d^T R instead,
+  angle = atan2(||e_R||, (tr(R_d^T R) - 1) / 2) in [0, pi]; eq. 1's value stays the report's metric.
 Rotor inputs: peak thrust [N] and speed [Hz], the fraction of time the allocator reported
 saturation. Contact: mean and RMS of (f_c - f_c,d) along x_W over a window.
-Classification:
-  diverged    the plant or controller ended the run (case_runner keeps only such failed runs),
-              it stopped early, a value is not finite, or ||p_d - p|| > 1 m;
-  oscillating not diverged, and over the last quarter of the run ||p_d - p|| exceeds 0.05 m or
-              ||e_R|| exceeds 0.1 (about 5.7 degrees) at some sample without decaying: the peak
-              over the last eighth is at least 0.7 of the peak over the eighth before it;
-  stable      otherwise.
+Growth: the envelope of ||p_d - p|| and of the angle is the peak over each of 20 windows of the
+last half of the run; its growth rate [1/s] is the least-squares slope of log(envelope).
+Classification, first match:
+  diverged     the plant or controller ended the run (case_runner keeps only such failed runs),
+               it stopped early, a value is not finite, or ||p_d - p|| > 1 m;
+  lost_control the attitude error angle exceeded 90 degrees (the vehicle turned over);
+  growing      an envelope grows by more than GROWTH_FACTOR over the last half of the run (a
+               growing oscillation, however small: the loop is unstable);
+  oscillating  over the last quarter ||p_d - p|| exceeds 0.05 m or the angle 0.1 rad (5.7
+               degrees) at some sample without decaying: the peak over the last eighth is at least
+               0.7 of the peak over the eighth before it (a sustained oscillation, e.g. a limit
+               cycle on the thrust bounds);
+  stable       otherwise.
 """
 
 import math
@@ -20,11 +30,16 @@ import math
 import numpy as np
 
 # Bumped whenever a definition below changes: saved sweep cases of another version are rerun.
-VERSION = 2
+VERSION = 3
+CLASSES = ["diverged", "lost_control", "growing", "oscillating", "stable"]  # worst first
 DIVERGED_POSITION_ERROR_M = 1.0
+LOST_CONTROL_ANGLE_RAD = math.pi / 2
 OSCILLATING_POSITION_ERROR_M = 0.05
-OSCILLATING_ATTITUDE_ERROR = 0.1
+OSCILLATING_ATTITUDE_ANGLE_RAD = 0.1
 DECAY_RATIO = 0.7
+GROWTH_WINDOWS = 20
+GROWTH_FACTOR = 1.5
+ENVELOPE_FLOOR = 1e-9  # m or rad: below this an envelope is round-off, not a mode
 
 
 def load_csv(path):
@@ -68,6 +83,29 @@ def attitude_error(R_d, R):
     return np.stack([E[:, 2, 1], E[:, 0, 2], E[:, 1, 0]], axis=1)
 
 
+def attitude_angle(R_d, R):
+    """The rotation angle of R_d^T R in [0, pi] (does not fold back past 90 degrees)."""
+    sin = np.linalg.norm(attitude_error(R_d, R), axis=1)
+    cos = 0.5 * (np.einsum("nji,nji->n", R_d, R) - 1.0)
+    return np.arctan2(sin, cos)
+
+
+def growth_rate(t, e, windows=GROWTH_WINDOWS):
+    """Least-squares slope [1/s] of log(peak |e|) over `windows` equal windows of the last half."""
+    t = np.asarray(t, dtype=float)
+    half = t >= t[0] + 0.5 * (t[-1] - t[0])
+    edges = np.linspace(t[half][0], t[-1], windows + 1)
+    centres, peaks = [], []
+    for a, b in zip(edges[:-1], edges[1:]):
+        inside = half & (t >= a) & (t <= b)
+        if inside.any():
+            centres.append(0.5 * (a + b))
+            peaks.append(max(float(np.max(np.abs(e[inside]))), ENVELOPE_FLOOR))
+    if len(centres) < 2:
+        return 0.0
+    return float(np.polyfit(centres, np.log(peaks), 1)[0])
+
+
 def integrate(y, t):
     """Trapezoidal rule (numpy's name for it changed between versions)."""
     y = np.asarray(y, dtype=float)
@@ -83,16 +121,22 @@ def time_mean_std(t, e):
     return float(mean), float(math.sqrt(max(var, 0.0)))
 
 
-def tracking_metrics(cols, plant="plant", controller="controller"):
+def tracking_metrics(cols, plant="plant", controller="controller", position_axes=(1, 2, 3)):
+    """`position_axes`: the 1-based world axes under position control, counted in e_p."""
+    axes = [int(a) - 1 for a in position_axes]
     t = cols["time"]
-    p = vector(cols, f"{plant}.true_p_W", 3)
-    p_d = vector(cols, f"{controller}.ref_p_W", 3)
+    p = vector(cols, f"{plant}.true_p_W", 3)[:, axes]
+    p_d = vector(cols, f"{controller}.ref_p_W", 3)[:, axes]
     R = rotation_matrices(vector(cols, f"{plant}.true_q_WB", 4))
     R_d = rotation_matrices(vector(cols, f"{controller}.ref_q_WB", 4))
     e_p_norm = np.linalg.norm(p_d - p, axis=1)
     e_R_norm = np.linalg.norm(attitude_error(R_d, R), axis=1)
+    angle = attitude_angle(R_d, R)
     ep_mean, ep_std = time_mean_std(t, e_p_norm**2)
     eR_mean, eR_std = time_mean_std(t, e_R_norm**2)
+    finite = np.isfinite(e_p_norm) & np.isfinite(angle)
+    grow_p = growth_rate(t[finite], e_p_norm[finite]) if finite.sum() > 1 else 0.0
+    grow_R = growth_rate(t[finite], angle[finite]) if finite.sum() > 1 else 0.0
     return {
         "e_p_mean_m2": ep_mean,
         "e_p_std_m2": ep_std,
@@ -100,8 +144,12 @@ def tracking_metrics(cols, plant="plant", controller="controller"):
         "e_R_std": eR_std,
         "max_position_error_m": float(e_p_norm.max()),
         "max_attitude_error": float(e_R_norm.max()),
+        "max_attitude_angle_deg": float(np.degrees(angle.max())),
+        "position_error_growth_per_s": grow_p,
+        "attitude_angle_growth_per_s": grow_R,
         "_e_p_norm": e_p_norm,
         "_e_R_norm": e_R_norm,
+        "_angle": angle,
     }
 
 
@@ -152,17 +200,28 @@ def classify(run_ok, stop_time, cols, tracking):
     last_good = float(t[good][-1]) if good.any() else None
     if not run_ok or not good.all() or t[-1] < stop_time - 1e-9:
         return "diverged", last_good
+    angle = tracking["_angle"]
+    if angle.max() > LOST_CONTROL_ANGLE_RAD:
+        return "lost_control", last_good
     span = t[-1] - t[0]
+    growth = max(tracking["position_error_growth_per_s"], tracking["attitude_angle_growth_per_s"])
+    if growth * 0.5 * span > math.log(GROWTH_FACTOR):
+        return "growing", last_good
     tail = t >= t[0] + 0.75 * span
     last = t >= t[0] + 0.875 * span
     before = tail & ~last
     for e, limit in (
         (e_p, OSCILLATING_POSITION_ERROR_M),
-        (tracking["_e_R_norm"], OSCILLATING_ATTITUDE_ERROR),
+        (angle, OSCILLATING_ATTITUDE_ANGLE_RAD),
     ):
         if e[tail].max() > limit and e[last].max() >= DECAY_RATIO * e[before].max():
             return "oscillating", last_good
     return "stable", last_good
+
+
+def worst(classes):
+    """The worst of some classes (CLASSES order)."""
+    return min(classes, key=CLASSES.index)
 
 
 def public(metrics):

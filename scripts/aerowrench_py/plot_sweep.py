@@ -10,7 +10,13 @@ import numpy as np  # noqa: E402
 
 from . import metrics  # noqa: E402
 
-MARKERS = {"stable": ("o", "C2"), "oscillating": ("s", "C1"), "diverged": ("x", "C3")}
+MARKERS = {
+    "stable": ("o", "C2"),
+    "oscillating": ("s", "C1"),
+    "growing": ("^", "C4"),
+    "lost_control": ("v", "C5"),
+    "diverged": ("x", "C3"),
+}
 
 
 def aggregate(records, key):
@@ -27,27 +33,27 @@ def aggregate(records, key):
         ]
         mean.append(float(np.mean(vals)) if vals else math.nan)
         std.append(float(np.mean(stds)) if stds else math.nan)
-        order = ["diverged", "oscillating", "stable"]
-        classes.append(min((r["class"] for r in rs), key=order.index))
+        classes.append(metrics.worst(r["class"] for r in rs))
     return np.array(xs), np.array(mean), np.array(std), classes
 
 
 def plot_time_series(study, records, cases_dir, path):
-    """For studies that keep their CSVs: ||p_d - p|| and ||e_R|| against time, one line per case."""
+    """For studies that keep their CSVs: ||p_d - p|| (position-controlled axes) and the attitude
+    error angle (metrics.attitude_angle) against time, one line per case."""
     name = study["axes"][0].get("label", "x")
     fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
     for record in records:
         cols = metrics.load_csv(cases_dir / f"{record['case']}.csv")
         if len(cols["time"]) < 2:
             continue
-        m = metrics.tracking_metrics(cols)
+        m = metrics.tracking_metrics(cols, position_axes=study.get("position_axes") or (1, 2, 3))
         label = f"{name} = {record['x']:g}" + (
             f", seed {record['seed']}" if study.get("seeds", 1) > 1 else ""
         )
         axes[0].plot(cols["time"], m["_e_p_norm"], label=label)
-        axes[1].plot(cols["time"], m["_e_R_norm"], label=label)
+        axes[1].plot(cols["time"], np.degrees(m["_angle"]), label=label)
     axes[0].set_ylabel("‖p_d − p‖ [m]")
-    axes[1].set_ylabel("‖e_R‖")
+    axes[1].set_ylabel("attitude error angle [°]")
     axes[1].set_xlabel("time [s]")
     for ax in axes:
         ax.grid(alpha=0.3)

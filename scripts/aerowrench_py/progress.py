@@ -5,7 +5,9 @@ import sys
 
 from tqdm import tqdm
 
-CLASSES = ("stable", "oscillating", "diverged")
+from .metrics import CLASSES as WORST_FIRST
+
+CLASSES = tuple(reversed(WORST_FIRST))
 
 
 class Progress:
@@ -34,7 +36,8 @@ class Progress:
         self.bar.close()
 
     def summary(self, records):
-        """'N cases (K from earlier runs): a stable, b oscillating, c diverged, d failed to run'."""
+        """'N cases (K from earlier runs): a stable, b oscillating, c growing, d lost_control,
+        e diverged, f failed to run'."""
         counts = {c: sum(r["class"] == c for r in records) for c in CLASSES}
         return (
             f"{self.total} cases ({self.cached} from earlier runs): "

@@ -31,15 +31,17 @@ def test_rotation_and_attitude_error_about_z():
     assert np.abs(e[:, :2]).max() == 0.0
 
 
-def synthetic(position_error):
-    t = np.linspace(0.0, 10.0, 1001)
+def synthetic(position_error, angle=lambda t: 0 * t, t_end=10.0, axis=0):
+    """Position error along world axis `axis`, attitude error `angle` [rad] about x."""
+    t = np.linspace(0.0, t_end, int(100 * t_end) + 1)
     cols = {"time": t}
     for i in range(3):
-        cols[f"plant.true_p_W[{i + 1}]"] = position_error(t) if i == 0 else 0 * t
+        cols[f"plant.true_p_W[{i + 1}]"] = position_error(t) if i == axis else 0 * t
         cols[f"controller.ref_p_W[{i + 1}]"] = 0 * t
-    for i, v in enumerate([1.0, 0.0, 0.0, 0.0]):
-        cols[f"plant.true_q_WB[{i + 1}]"] = v + 0 * t
-        cols[f"controller.ref_q_WB[{i + 1}]"] = v + 0 * t
+    a = angle(t)
+    for i, v in enumerate([np.cos(a / 2), np.sin(a / 2), 0 * t, 0 * t]):
+        cols[f"plant.true_q_WB[{i + 1}]"] = v
+        cols[f"controller.ref_q_WB[{i + 1}]"] = (1.0 if i == 0 else 0.0) + 0 * t
     return cols
 
 
@@ -66,6 +68,61 @@ def test_classification(error, ok, expected):
     assert cls == expected
     if expected == "diverged" and ok:
         assert last_good == pytest.approx(5.0, abs=0.011)  # exp(t - 5) <= 1 up to t = 5
+
+
+def test_growth_rate_of_an_exponential_envelope():
+    t = np.linspace(0.0, 40.0, 40001)
+    for rate in (0.1, -0.2, 0.0):
+        e = 1e-3 * np.exp(rate * t) * np.sin(11.5 * t)
+        # The peak of each 1 s window follows the envelope to within one period's phase.
+        assert metrics.growth_rate(t, e) == pytest.approx(rate, abs=0.01)
+
+
+@pytest.mark.parametrize(
+    "error, angle, expected",
+    [
+        # A growing oscillation far below the amplitude limits is unstable: not "stable".
+        (lambda t: 1e-4 * np.exp(0.1 * t) * np.sin(10 * t), lambda t: 0 * t, "growing"),
+        (lambda t: 0 * t, lambda t: 1e-4 * np.exp(0.1 * t) * np.sin(33 * t), "growing"),
+        # The same sinusoid decaying is stable, and a sustained one above the limits oscillates.
+        (lambda t: 0.04 * np.exp(-0.1 * t) * np.sin(10 * t), lambda t: 0 * t, "stable"),
+        (lambda t: 0 * t, lambda t: 0.2 * np.sin(20 * t), "oscillating"),
+        # Turned past 90 degrees and back within 1 m of the reference: lost control.
+        (
+            lambda t: 0.3 + 0 * t,
+            lambda t: np.radians(102.0) * np.exp(-((t - 20.0) ** 2)),
+            "lost_control",
+        ),
+    ],
+)
+def test_classes_by_growth_and_attitude_angle(error, angle, expected):
+    cols = synthetic(error, angle, t_end=40.0)
+    cls, _ = metrics.classify(True, 40.0, cols, metrics.tracking_metrics(cols))
+    assert cls == expected
+
+
+def test_attitude_angle_does_not_fold_past_90_degrees():
+    angles = np.radians([10.0, 80.0, 100.0, 170.0])
+    cols = synthetic(lambda t: 0 * t, lambda t: np.interp(t, [0, 1, 2, 3], angles), t_end=3.0)
+    m = metrics.tracking_metrics(cols)
+    at = [0, 100, 200, 300]
+    assert m["_angle"][at] == pytest.approx(angles, abs=1e-9)
+    assert m["_e_R_norm"][at] == pytest.approx(np.sin(angles), abs=1e-9)  # eq. 1 folds back
+    assert m["max_attitude_angle_deg"] == pytest.approx(170.0, abs=1e-6)
+    assert m["max_attitude_error"] == pytest.approx(1.0, abs=1e-4)  # sin 90 deg on the way
+
+
+def test_position_error_counts_only_the_position_axes():
+    cols = synthetic(lambda t: 0.2 + 0 * t, axis=0)  # 0.2 m along the force-controlled x_W
+    assert metrics.tracking_metrics(cols)["e_p_mean_m2"] == pytest.approx(0.04)
+    m = metrics.tracking_metrics(cols, position_axes=(2, 3))
+    assert m["e_p_mean_m2"] == 0.0
+    assert m["max_position_error_m"] == 0.0
+
+
+def test_worst_class():
+    assert metrics.worst(["stable", "growing", "oscillating"]) == "growing"
+    assert metrics.worst(["lost_control", "diverged"]) == "diverged"
 
 
 def test_rotor_and_contact_metrics():
