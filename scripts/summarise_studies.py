@@ -1,17 +1,29 @@
 #!/usr/bin/env python3
 """Markdown table of every study in a results folder: per parameter value the worst class over
-the seeds, the mean tracking errors, peak rotor input, saturation, and the first value that is
-not stable (the threshold the technical report quotes).
+the seeds (metrics.CLASSES), the report's mean tracking errors (eq. 1), the largest attitude
+error angle, the error envelopes' growth rates, peak rotor input and saturation; then the
+simulated threshold (between the last stable value and the first that is not) next to the one
+the margin tool predicts (aerowrench-margins, for studies with a "predicted" entry), and whether
+they agree within 10 %.
 
   summarise_studies.py RESULTS/studies
+
+The margin tool is $AEROWRENCH_BUILD_DIR/controller/margins/aerowrench-margins (default build/).
 """
 
 import csv
 import json
+import os
+import subprocess
 import sys
 from pathlib import Path
 
-ORDER = ["diverged", "oscillating", "stable"]
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "scripts"))
+from aerowrench_py.metrics import CLASSES, worst  # noqa: E402
+
+AGREEMENT = 0.10
+MARGIN_KEYS = {"delay": "delay_margin_s", "lag": "lag_margin_s"}
 
 
 def fmt(v, spec=".3g"):
@@ -26,40 +38,136 @@ def mean(rows, key):
     return sum(vals) / len(vals) if vals else None
 
 
+def margin_tool():
+    build = Path(os.environ.get("AEROWRENCH_BUILD_DIR", ROOT / "build"))
+    return build / "controller" / "margins" / "aerowrench-margins"
+
+
+def design_path(study, folder):
+    p = Path(study["design"])
+    for base in (Path.cwd(), ROOT, folder):
+        if (base / p).is_file():
+            return base / p
+    return p
+
+
+def predicted_margin(study, folder):
+    """(value in s, None) from aerowrench-margins, or (None, why not)."""
+    spec = study.get("predicted")
+    if not spec:
+        return None, None
+    if spec["margin"] == "none":
+        return None, spec["why"]
+    command = [str(margin_tool()), "--design", str(design_path(study, folder)), "--format", "json"]
+    for key, value in study.get("fixed", {}).items():
+        component, _, name = key.partition(".")
+        if component == "controller" and name.startswith("pose_k"):
+            command += ["--set", f"{name}={value}"]
+    command += ["--motor-time-constant", str(spec.get("motor_time_constant_s", 0.0))]
+    command += ["--delay", str(spec.get("delay_s", 0.0))]
+    try:
+        out = subprocess.run(command, capture_output=True, text=True, check=True).stdout
+    except (OSError, subprocess.CalledProcessError) as e:
+        return None, f"the margin tool failed ({getattr(e, 'stderr', '') or e})".strip()
+    value = json.loads(out)[MARGIN_KEYS[spec["margin"]]]
+    return (float("inf") if value is None else float(value)), None
+
+
+def simulated_threshold(xs, classes):
+    """(last stable x before the first non-stable one, first non-stable x, its class)."""
+    for i, (x, cls) in enumerate(zip(xs, classes)):
+        if cls != "stable":
+            return (xs[i - 1] if i > 0 else None), x, cls
+    return xs[-1], None, None
+
+
+def comparison(study, folder, xs, classes):
+    label = study["axes"][0].get("label", "x")
+    below, above, cls = simulated_threshold(xs, classes)
+    if above is None:
+        sim = f"Stable over the whole range of {label} (up to {below:g})."
+    elif below is None:
+        sim = f"Not stable from the first value, {label} = {above:g} ({cls})."
+    else:
+        sim = f"Simulated threshold: stable at {below:g}, {cls} at {above:g} ({label})."
+    lines = [sim]
+    predicted, why_not = predicted_margin(study, folder)
+    spec = study.get("predicted") or {}
+    if predicted is None:
+        lines.append(
+            f"Predicted: none, {why_not}"
+            if why_not
+            else "Predicted: none (the study names no margin to predict)."
+        )
+        return lines
+    lines.append(
+        f"Predicted {spec['margin']} margin (aerowrench-margins, linearised at hover): "
+        f"{predicted:.4g} s."
+    )
+    if above is None or below is None:
+        lines.append(
+            f"Agreement: not measurable, the sweep does not bracket the threshold. {spec.get('why', '')}".strip()
+        )
+        return lines
+    mid = 0.5 * (below + above)
+    inside = below <= predicted <= above
+    error = abs(mid - predicted) / predicted
+    if inside and (above - below) <= 2 * AGREEMENT * predicted:
+        verdict = f"agree within 10 % (the prediction lies in [{below:g}, {above:g}])"
+    elif error <= AGREEMENT:
+        verdict = f"agree within 10 % (midpoint {mid:g}, {100 * error:.1f} % off)"
+    else:
+        verdict = (
+            f"do NOT agree within 10 % (midpoint {mid:g}, {100 * error:.1f} % off). "
+            + spec.get("why", "No reason recorded in the study's predicted.why.")
+        )
+    lines.append(f"Predicted and simulated {verdict}.")
+    return lines
+
+
 def summarise(folder):
     study = json.loads((folder / "study.json").read_text())
     rows = list(csv.DictReader(open(folder / "metrics.csv")))
     xs = sorted({float(r["x"]) for r in rows})
     contact = any(r.get("contact_force_error_rms_N") for r in rows)
     print(f"### {study['name']}: {study.get('title', '')}\n")
-    head = ["x", "class", "ē_p [m²]", "ē_R", "peak speed [Hz]", "peak thrust [N]", "saturated"]
+    head = [
+        "x",
+        "class",
+        "ē_p [m²]",
+        "ē_R",
+        "max angle [°]",
+        "growth e_p, angle [1/s]",
+        "peak speed [Hz]",
+        "saturated",
+    ]
     if contact:
         head += ["contact error RMS [N]"]
     print("| " + " | ".join(head) + " |")
     print("|" + "---|" * len(head))
-    threshold = None
+    classes = []
     for x in xs:
         rs = [r for r in rows if float(r["x"]) == x]
-        cls = min((r["class"] for r in rs), key=ORDER.index)
-        if cls != "stable" and threshold is None:
-            threshold = (x, cls)
+        cls = worst(r["class"] for r in rs if r["class"] in CLASSES)
+        classes.append(cls)
         line = [
             fmt(x),
             cls,
             fmt(mean(rs, "e_p_mean_m2")),
             fmt(mean(rs, "e_R_mean")),
+            fmt(mean(rs, "max_attitude_angle_deg"), ".1f"),
+            f"{fmt(mean(rs, 'position_error_growth_per_s'), '.2f')}, "
+            f"{fmt(mean(rs, 'attitude_angle_growth_per_s'), '.2f')}",
             fmt(mean(rs, "peak_rotor_speed_Hz"), ".1f"),
-            fmt(mean(rs, "peak_thrust_N"), ".2f"),
             fmt(mean(rs, "saturated_time_fraction"), ".3f"),
         ]
         if contact:
             line.append(fmt(mean(rs, "contact_force_error_rms_N")))
         print("| " + " | ".join(line) + " |")
-    label = study["axes"][0].get("label", "x")
-    if threshold:
-        print(f"\nFirst value not stable: {label} = {threshold[0]:g} ({threshold[1]}).\n")
-    else:
-        print(f"\nStable over the whole range of {label}.\n")
+    print()
+    for line in comparison(study, folder, xs, classes):
+        print(line)
+    print()
 
 
 def main():

@@ -13,7 +13,7 @@ from pathlib import Path
 from .errors import SweepError
 
 # Keys of a study that only label the figures: changing them does not make another sweep.
-COSMETIC_KEYS = ("title",)
+COSMETIC_KEYS = ("title", "predicted", "parameter_sets")  # parameter sets are in "fixed"
 # Marks a study.json written with case identities; a folder of the runner before them has no
 # case with an identity, so it is taken over without reusing any of its cases.
 FORMAT_KEY, FORMAT = "sweep_format", "aerowrench-sweep/2"

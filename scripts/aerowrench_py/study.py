@@ -10,6 +10,7 @@ import itertools
 import json
 import math
 import re
+import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
@@ -117,6 +118,65 @@ def resolve_file(value, base, what):
     return str(path)
 
 
+PREDICTED_MARGINS = ("delay", "lag", "none")  # "none": no prediction, say why
+
+
+def read_parameter_set(path):
+    """{name: value} of an SSP parameter set (.ssv): Real, Integer, Boolean and String values."""
+    try:
+        root = ET.parse(path).getroot()
+    except OSError as e:
+        raise SweepError(f"parameter set {path}: {e.strerror}") from None
+    except ET.ParseError as e:
+        raise SweepError(f"parameter set {path}: not XML ({e})") from None
+    if root.tag.rpartition("}")[2] != "ParameterSet":
+        raise SweepError(f"parameter set {path}: the root element is not an ssv:ParameterSet")
+    values = {}
+    for p in root.iter():
+        if p.tag.rpartition("}")[2] != "Parameter":
+            continue
+        name = p.get("name")
+        value = next(iter(p), None)
+        kind = value.tag.rpartition("}")[2] if value is not None else None
+        text = value.get("value") if value is not None else None
+        if not name or text is None or kind not in ("Real", "Integer", "Boolean", "String"):
+            raise SweepError(
+                f"parameter set {path}: parameter '{name}' has no Real, Integer, "
+                "Boolean or String value"
+            )
+        try:
+            if kind == "Real":
+                values[name] = _finite_number(float(text), f"parameter set {path}: '{name}'")
+            elif kind == "Integer":
+                values[name] = int(text)
+            elif kind == "Boolean":
+                if text not in ("true", "false"):
+                    raise ValueError(text)
+                values[name] = text == "true"
+            else:
+                values[name] = text
+        except ValueError:
+            raise SweepError(f"parameter set {path}: '{name}' = '{text}' is not a {kind}") from None
+    return values
+
+
+def _check_predicted(predicted, label):
+    if not isinstance(predicted, dict) or predicted.get("margin") not in PREDICTED_MARGINS:
+        raise SweepError(f'{label}: predicted must be {{"margin": "delay", "lag" or "none", ...}}')
+    for key, value in predicted.items():
+        if key == "margin":
+            continue
+        if key not in ("motor_time_constant_s", "delay_s", "why"):
+            raise SweepError(f"{label}: predicted has an unknown key '{key}'")
+        if key == "why":
+            if not isinstance(value, str):
+                raise SweepError(f"{label}: predicted.why must be a text")
+        elif _finite_number(value, f"{label}: predicted.{key}") < 0:
+            raise SweepError(f"{label}: predicted.{key} must be >= 0")
+    if predicted["margin"] == "none" and not predicted.get("why"):
+        raise SweepError(f"{label}: predicted.margin 'none' needs a 'why'")
+
+
 def check(study, label):
     """Checks a study's keys and values (its expressions are checked per case by
     case_specifications); SweepError names the first problem."""
@@ -138,6 +198,27 @@ def check(study, label):
         start, end = (_finite_number(t, f"{label}: contact_window") for t in window)
         if not start < end:
             raise SweepError(f"{label}: contact_window must start before it ends")
+    axes_p = study.get("position_axes")
+    if axes_p is not None and (
+        not isinstance(axes_p, list)
+        or not axes_p
+        or any(isinstance(a, bool) or a not in (1, 2, 3) for a in axes_p)
+        or len(set(axes_p)) != len(axes_p)
+    ):
+        raise SweepError(
+            f"{label}: position_axes must list distinct world axes 1, 2, 3 (those under position control)"
+        )
+    if study.get("predicted") is not None:
+        _check_predicted(study["predicted"], label)
+    sets = study.get("parameter_sets", {})
+    if not isinstance(sets, dict) or not all(
+        isinstance(c, str)
+        and c
+        and isinstance(files, list)
+        and all(isinstance(f, str) for f in files)
+        for c, files in sets.items()
+    ):
+        raise SweepError(f"{label}: parameter_sets must map a component to a list of .ssv files")
     if study.get("contact_target_N") is not None:
         _finite_number(study["contact_target_N"], f"{label}: contact_target_N")
     axes = study["axes"]
@@ -186,7 +267,21 @@ def load_study_file(path, cwd, systems_dir):
     check(study, path)
     study["system"] = resolve_system(study["system"], file.parent, systems_dir)
     study["design"] = resolve_file(study["design"], file.parent, "design")
+    apply_parameter_sets(study, file.parent)
     return study
+
+
+def apply_parameter_sets(study, base):
+    """Puts the values of the study's parameter sets into its 'fixed' assignments (as
+    'component.name'); the study's own 'fixed' values win."""
+    from_sets = {}
+    for component, files in study.get("parameter_sets", {}).items():
+        for f in files:
+            path = resolve_file(f, base, "parameter set")
+            for name, value in read_parameter_set(path).items():
+                from_sets[f"{component}.{name}"] = value
+    if from_sets:
+        study["fixed"] = {**from_sets, **study.get("fixed", {})}
 
 
 def adhoc_study(system, design, params, cwd, systems_dir):
@@ -250,6 +345,7 @@ def case_specifications(study, design_components):
                 "master_arguments": master_arguments(assignments),
                 "contact_window": study.get("contact_window"),
                 "contact_target_N": study.get("contact_target_N"),
+                "position_axes": study.get("position_axes"),
                 "keep_csv": bool(study.get("keep_csv", False)),
             }
         )
