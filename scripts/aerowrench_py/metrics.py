@@ -18,6 +18,8 @@ Classification, first match:
   lost_control the attitude error angle exceeded 90 degrees (the vehicle turned over);
   growing      an envelope grows by more than GROWTH_FACTOR over the last half of the run (a
                growing oscillation, however small: the loop is unstable);
+  saturated    the allocator reported saturation over more than half of the last quarter: what
+               holds the errors is the thrust bounds, not the loop (a limit cycle on the bounds);
   oscillating  over the last quarter ||p_d - p|| exceeds 0.05 m or the angle 0.1 rad (5.7
                degrees) at some sample without decaying: the peak over the last eighth is at least
                0.7 of the peak over the eighth before it (a sustained oscillation, e.g. a limit
@@ -31,12 +33,20 @@ import numpy as np
 
 # Bumped whenever a definition below changes: saved sweep cases of another version are rerun.
 VERSION = 3
-CLASSES = ["diverged", "lost_control", "growing", "oscillating", "stable"]  # worst first
+CLASSES = [
+    "diverged",
+    "lost_control",
+    "growing",
+    "saturated",
+    "oscillating",
+    "stable",
+]  # worst first
 DIVERGED_POSITION_ERROR_M = 1.0
 LOST_CONTROL_ANGLE_RAD = math.pi / 2
 OSCILLATING_POSITION_ERROR_M = 0.05
 OSCILLATING_ATTITUDE_ANGLE_RAD = 0.1
 DECAY_RATIO = 0.7
+SATURATED_FRACTION = 0.5
 GROWTH_WINDOWS = 20
 GROWTH_FACTOR = 1.5
 ENVELOPE_FLOOR = 1e-9  # m or rad: below this an envelope is round-off, not a mode
@@ -208,6 +218,9 @@ def classify(run_ok, stop_time, cols, tracking):
     if growth * 0.5 * span > math.log(GROWTH_FACTOR):
         return "growing", last_good
     tail = t >= t[0] + 0.75 * span
+    sat = cols.get("controller.saturated")
+    if sat is not None and np.mean(sat[tail] > 0.5) > SATURATED_FRACTION:
+        return "saturated", last_good
     last = t >= t[0] + 0.875 * span
     before = tail & ~last
     for e, limit in (

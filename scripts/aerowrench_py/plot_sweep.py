@@ -13,6 +13,7 @@ from . import metrics  # noqa: E402
 MARKERS = {
     "stable": ("o", "C2"),
     "oscillating": ("s", "C1"),
+    "saturated": ("D", "C6"),
     "growing": ("^", "C4"),
     "lost_control": ("v", "C5"),
     "diverged": ("x", "C3"),

@@ -36,8 +36,8 @@ class Progress:
         self.bar.close()
 
     def summary(self, records):
-        """'N cases (K from earlier runs): a stable, b oscillating, c growing, d lost_control,
-        e diverged, f failed to run'."""
+        """'N cases (K from earlier runs): a stable, b oscillating, c saturated, d growing,
+        e lost_control, f diverged, g failed to run'."""
         counts = {c: sum(r["class"] == c for r in records) for c in CLASSES}
         return (
             f"{self.total} cases ({self.cached} from earlier runs): "

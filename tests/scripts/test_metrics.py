@@ -101,6 +101,16 @@ def test_classes_by_growth_and_attitude_angle(error, angle, expected):
     assert cls == expected
 
 
+def test_a_sustained_oscillation_held_by_the_thrust_bounds_is_saturated():
+    cols = synthetic(lambda t: 0 * t, lambda t: 0.5 * np.sin(20 * t), t_end=40.0)
+    cols["controller.saturated"] = (np.sin(20 * cols["time"]) ** 2 > 0.2).astype(float)
+    cls, _ = metrics.classify(True, 40.0, cols, metrics.tracking_metrics(cols))
+    assert cls == "saturated"
+    cols["controller.saturated"] = 0 * cols["time"]
+    cls, _ = metrics.classify(True, 40.0, cols, metrics.tracking_metrics(cols))
+    assert cls == "oscillating"
+
+
 def test_attitude_angle_does_not_fold_past_90_degrees():
     angles = np.radians([10.0, 80.0, 100.0, 170.0])
     cols = synthetic(lambda t: 0 * t, lambda t: np.interp(t, [0, 1, 2, 3], angles), t_end=3.0)

@@ -287,7 +287,7 @@ def test_run_the_plant_ended_is_diverged_and_stored(built, master, tmp_path):
     (tmp_path / "div.json").write_text(json.dumps(study))
     proc = ok(run_sweep(["--study", "div.json", "--out", "out", "--cosim", master.path], tmp_path))
     assert (
-        "0 stable, 0 oscillating, 0 growing, 0 lost_control, 1 diverged, 0 failed to run"
+        "0 stable, 0 oscillating, 0 saturated, 0 growing, 0 lost_control, 1 diverged, 0 failed to run"
         in proc.stdout
     )
     record = json.loads((tmp_path / "out" / "cases" / "x000_s1.json").read_text())
@@ -375,7 +375,7 @@ def test_progress_bar_with_eta_on_a_terminal(built, master, tmp_path):
     assert proc.returncode == 0, screen
     assert "3/3 [" in screen and "<00:00" in screen  # tqdm: done/total [elapsed<remaining
     assert (
-        "3 cases (0 from earlier runs): 3 stable, 0 oscillating, 0 growing, 0 lost_control, 0 diverged, "
+        "3 cases (0 from earlier runs): 3 stable, 0 oscillating, 0 saturated, 0 growing, 0 lost_control, 0 diverged, "
         "0 failed to run" in screen
     )
 
