@@ -11,13 +11,16 @@ Tracking (Tognon & Franchi technical report, eq. 1):
 Rotor inputs: peak thrust [N] and speed [Hz], the fraction of time the allocator reported
 saturation. Contact: mean and RMS of (f_c - f_c,d) along x_W over a window.
 Growth: the envelope of ||p_d - p|| and of the angle is the peak over each of 20 windows of the
-last half of the run; its growth rate [1/s] is the least-squares slope of log(envelope).
+last half of the run; its growth rate [1/s] is the least-squares slope of log(envelope). The
+reference's demand grows at the larger rate of its speed's and its angular speed's envelopes: a
+tracking error growing no faster than that is the loop following a faster reference.
 Classification, first match:
   diverged     the plant or controller ended the run (case_runner keeps only such failed runs),
                it stopped early, a value is not finite, or ||p_d - p|| > 1 m;
   lost_control the attitude error angle exceeded 90 degrees (the vehicle turned over);
-  growing      an envelope grows by more than GROWTH_FACTOR over the last half of the run (a
-               growing oscillation, however small: the loop is unstable);
+  growing      an envelope grows by more than GROWTH_FACTOR over the last half of the run beyond
+               the growth of the reference's demand (a growing oscillation, however small: the
+               loop is unstable);
   saturated    the allocator reported saturation over more than half of the last quarter: what
                holds the errors is the thrust bounds, not the loop (a limit cycle on the bounds);
   oscillating  over the last quarter ||p_d - p|| exceeds 0.05 m or the angle 0.1 rad (5.7
@@ -147,6 +150,11 @@ def tracking_metrics(cols, plant="plant", controller="controller", position_axes
     finite = np.isfinite(e_p_norm) & np.isfinite(angle)
     grow_p = growth_rate(t[finite], e_p_norm[finite]) if finite.sum() > 1 else 0.0
     grow_R = growth_rate(t[finite], angle[finite]) if finite.sum() > 1 else 0.0
+    demand = 0.0
+    if len(t) > 2 and np.all(np.diff(t) > 0):
+        speed = np.linalg.norm(np.diff(p_d, axis=0), axis=1) / np.diff(t)
+        rate = attitude_angle(R_d[:-1], R_d[1:]) / np.diff(t)
+        demand = max(growth_rate(t[1:], speed), growth_rate(t[1:], rate))
     return {
         "e_p_mean_m2": ep_mean,
         "e_p_std_m2": ep_std,
@@ -157,6 +165,7 @@ def tracking_metrics(cols, plant="plant", controller="controller", position_axes
         "max_attitude_angle_deg": float(np.degrees(angle.max())),
         "position_error_growth_per_s": grow_p,
         "attitude_angle_growth_per_s": grow_R,
+        "reference_demand_growth_per_s": demand,
         "_e_p_norm": e_p_norm,
         "_e_R_norm": e_R_norm,
         "_angle": angle,
@@ -214,7 +223,9 @@ def classify(run_ok, stop_time, cols, tracking):
     if angle.max() > LOST_CONTROL_ANGLE_RAD:
         return "lost_control", last_good
     span = t[-1] - t[0]
-    growth = max(tracking["position_error_growth_per_s"], tracking["attitude_angle_growth_per_s"])
+    growth = max(
+        tracking["position_error_growth_per_s"], tracking["attitude_angle_growth_per_s"]
+    ) - max(tracking["reference_demand_growth_per_s"], 0.0)
     if growth * 0.5 * span > math.log(GROWTH_FACTOR):
         return "growing", last_good
     tail = t >= t[0] + 0.75 * span

@@ -101,6 +101,23 @@ def test_classes_by_growth_and_attitude_angle(error, angle, expected):
     assert cls == expected
 
 
+def test_an_error_growing_with_the_reference_is_not_growing():
+    # The reference accelerates over the last half: p_d = t^3 / 300 along y, the vehicle lags it
+    # by 1 % of the reference speed (0.01 t^2 / 100, growing as fast as the demand).
+    cols = synthetic(lambda t: 1e-4 * t**2, t_end=20.0)
+    cols["controller.ref_p_W[2]"] = cols["time"] ** 3 / 300.0
+    cols["plant.true_p_W[2]"] = cols["controller.ref_p_W[2]"]
+    m = metrics.tracking_metrics(cols)
+    assert m["position_error_growth_per_s"] > 0.05
+    assert m["reference_demand_growth_per_s"] == pytest.approx(
+        m["position_error_growth_per_s"], rel=0.02
+    )
+    assert metrics.classify(True, 20.0, cols, m)[0] == "stable"
+    cols["controller.ref_p_W[2]"] = 0 * cols["time"]  # the same error with a reference at rest
+    cols["plant.true_p_W[2]"] = 0 * cols["time"]
+    assert metrics.classify(True, 20.0, cols, metrics.tracking_metrics(cols))[0] == "growing"
+
+
 def test_a_sustained_oscillation_held_by_the_thrust_bounds_is_saturated():
     cols = synthetic(lambda t: 0 * t, lambda t: 0.5 * np.sin(20 * t), t_end=40.0)
     cols["controller.saturated"] = (np.sin(20 * cols["time"]) ** 2 > 0.2).astype(float)

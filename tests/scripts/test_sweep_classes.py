@@ -31,8 +31,9 @@ def sweep(tmp_path, name, parameter, values, parameter_sets=None):
 def test_classes_on_both_sides_of_the_predicted_margins(built, tmp_path):
     # report_gains: lag margin 0.100 s. At 0.09 the loop is stable; at 0.105 its growth rate is
     # about +0.13 1/s (a growing oscillation that stays far from any amplitude limit for a while).
-    lag = sweep(tmp_path, "lag", "plant.motor_time_constant", [0.09, 0.105],
-                {"controller": [str(PRESET)]})
+    lag = sweep(
+        tmp_path, "lag", "plant.motor_time_constant", [0.09, 0.105], {"controller": [str(PRESET)]}
+    )
     assert lag[0.09]["class"] == "stable"
     assert lag[0.105]["class"] == "growing"
     assert float(lag[0.105]["attitude_angle_growth_per_s"]) > 0.1
