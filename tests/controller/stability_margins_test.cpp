@@ -188,6 +188,20 @@ TEST(StabilityMargins, VehicleAtDefaultGainsIsLimitedByItsAttitudeLoop) {
   }
 }
 
+TEST(StabilityMargins, HoverAttitudeDoesNotChangeTheMarginsOfAnIsotropicVehicle) {
+  // The omniplus design hovers on its side; with J = 0.03 I and the gains equal on every axis the
+  // decoupled loops are the same, only the gravity coupling term rotates.
+  const Design d = aerowrench::test::reference_design("tognon_n7_optimised");
+  FlightControllerParams p;
+  p.allocator = AllocatorKind::kNullSpaceShift;
+  const StabilityMargins upright = interface_margins(linearise_hover(d, p));
+  const StabilityMargins side = interface_margins(linearise_hover(
+      d, p, Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()))));
+  ASSERT_TRUE(side.stable);
+  EXPECT_NEAR(side.delay_margin_s, upright.delay_margin_s, 1e-6);
+  EXPECT_NEAR(side.lag_margin_s, upright.lag_margin_s, 1e-6);
+}
+
 TEST(StabilityMargins, IntegratorsWithoutGainAreLeftOut) {
   const Design d = aerowrench::test::reference_design("tognon_n7_optimised");
   FlightControllerParams p;
