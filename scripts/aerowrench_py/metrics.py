@@ -19,8 +19,9 @@ Classification, first match:
                it stopped early, a value is not finite, or ||p_d - p|| > 1 m;
   lost_control the attitude error angle exceeded 90 degrees (the vehicle turned over);
   growing      an envelope grows by more than GROWTH_FACTOR over the last half of the run beyond
-               the growth of the reference's demand (a growing oscillation, however small: the
-               loop is unstable);
+               the growth of the reference's demand, and is largest at the end (a growing
+               oscillation, however small: the loop is unstable; a transient that rose early in
+               the last half and decays since is not);
   saturated    the allocator reported saturation over more than half of the last quarter: what
                holds the errors is the thrust bounds, not the loop (a limit cycle on the bounds);
   oscillating  over the last quarter ||p_d - p|| exceeds 0.05 m or the angle 0.1 rad (5.7
@@ -103,8 +104,8 @@ def attitude_angle(R_d, R):
     return np.arctan2(sin, cos)
 
 
-def growth_rate(t, e, windows=GROWTH_WINDOWS):
-    """Least-squares slope [1/s] of log(peak |e|) over `windows` equal windows of the last half."""
+def envelope(t, e, windows=GROWTH_WINDOWS):
+    """(window centres, peak |e| per window) over `windows` equal windows of the last half."""
     t = np.asarray(t, dtype=float)
     half = t >= t[0] + 0.5 * (t[-1] - t[0])
     edges = np.linspace(t[half][0], t[-1], windows + 1)
@@ -114,9 +115,22 @@ def growth_rate(t, e, windows=GROWTH_WINDOWS):
         if inside.any():
             centres.append(0.5 * (a + b))
             peaks.append(max(float(np.max(np.abs(e[inside]))), ENVELOPE_FLOOR))
+    return np.array(centres), np.array(peaks)
+
+
+def growth_rate(t, e, windows=GROWTH_WINDOWS):
+    """Least-squares slope [1/s] of log(peak |e|) over `windows` equal windows of the last half."""
+    centres, peaks = envelope(t, e, windows)
     if len(centres) < 2:
         return 0.0
     return float(np.polyfit(centres, np.log(peaks), 1)[0])
+
+
+def still_growing(t, e, windows=GROWTH_WINDOWS):
+    """True when the last window's peak is the envelope's largest (within 10 %): a growing mode
+    is largest at the end, a transient that rose and is decaying is not."""
+    _, peaks = envelope(t, e, windows)
+    return bool(len(peaks) > 0 and peaks[-1] >= 0.9 * peaks.max())
 
 
 def integrate(y, t):
@@ -150,6 +164,11 @@ def tracking_metrics(cols, plant="plant", controller="controller", position_axes
     finite = np.isfinite(e_p_norm) & np.isfinite(angle)
     grow_p = growth_rate(t[finite], e_p_norm[finite]) if finite.sum() > 1 else 0.0
     grow_R = growth_rate(t[finite], angle[finite]) if finite.sum() > 1 else 0.0
+    enough = finite.sum() > 1
+    at_end = (
+        enough and still_growing(t[finite], e_p_norm[finite]),
+        enough and still_growing(t[finite], angle[finite]),
+    )
     demand = 0.0
     if len(t) > 2 and np.all(np.diff(t) > 0):
         speed = np.linalg.norm(np.diff(p_d, axis=0), axis=1) / np.diff(t)
@@ -166,6 +185,7 @@ def tracking_metrics(cols, plant="plant", controller="controller", position_axes
         "position_error_growth_per_s": grow_p,
         "attitude_angle_growth_per_s": grow_R,
         "reference_demand_growth_per_s": demand,
+        "_largest_at_end": at_end,  # (position, angle)
         "_e_p_norm": e_p_norm,
         "_e_R_norm": e_R_norm,
         "_angle": angle,
@@ -223,11 +243,11 @@ def classify(run_ok, stop_time, cols, tracking):
     if angle.max() > LOST_CONTROL_ANGLE_RAD:
         return "lost_control", last_good
     span = t[-1] - t[0]
-    growth = max(
-        tracking["position_error_growth_per_s"], tracking["attitude_angle_growth_per_s"]
-    ) - max(tracking["reference_demand_growth_per_s"], 0.0)
-    if growth * 0.5 * span > math.log(GROWTH_FACTOR):
-        return "growing", last_good
+    demand = max(tracking["reference_demand_growth_per_s"], 0.0)
+    rates = (tracking["position_error_growth_per_s"], tracking["attitude_angle_growth_per_s"])
+    for rate, at_end in zip(rates, tracking["_largest_at_end"]):
+        if (rate - demand) * 0.5 * span > math.log(GROWTH_FACTOR) and at_end:
+            return "growing", last_good
     tail = t >= t[0] + 0.75 * span
     sat = cols.get("controller.saturated")
     if sat is not None and np.mean(sat[tail] > 0.5) > SATURATED_FRACTION:

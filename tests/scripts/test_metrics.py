@@ -118,6 +118,22 @@ def test_an_error_growing_with_the_reference_is_not_growing():
     assert metrics.classify(True, 20.0, cols, metrics.tracking_metrics(cols))[0] == "growing"
 
 
+def test_a_transient_that_rose_and_decays_is_not_growing():
+    # A response to a reference ramp ending at 15 s in a 25 s run: it rises over 12.5-15 s, then
+    # decays; the fitted slope over the last half is positive, the envelope is not largest at the end.
+    def error(t):
+        return (
+            1e-5
+            * np.sin(20 * t)
+            * np.where(t < 15.0, np.exp(2.0 * (t - 15.0)), np.exp(-0.1 * (t - 15.0)))
+        )
+
+    cols = synthetic(error, t_end=25.0)
+    m = metrics.tracking_metrics(cols)
+    assert m["position_error_growth_per_s"] > 0.04
+    assert metrics.classify(True, 25.0, cols, m)[0] == "stable"
+
+
 def test_a_sustained_oscillation_held_by_the_thrust_bounds_is_saturated():
     cols = synthetic(lambda t: 0 * t, lambda t: 0.5 * np.sin(20 * t), t_end=40.0)
     cols["controller.saturated"] = (np.sin(20 * cols["time"]) ** 2 > 0.2).astype(float)
