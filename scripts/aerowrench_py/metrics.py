@@ -121,7 +121,7 @@ def envelope(t, e, windows=GROWTH_WINDOWS):
 def growth_rate(t, e, windows=GROWTH_WINDOWS):
     """Least-squares slope [1/s] of log(peak |e|) over `windows` equal windows of the last half."""
     centres, peaks = envelope(t, e, windows)
-    if len(centres) < 2:
+    if len(np.unique(centres)) < 2:
         return 0.0
     return float(np.polyfit(centres, np.log(peaks), 1)[0])
 
@@ -258,6 +258,8 @@ def classify(run_ok, stop_time, cols, tracking):
         (e_p, OSCILLATING_POSITION_ERROR_M),
         (angle, OSCILLATING_ATTITUDE_ANGLE_RAD),
     ):
+        if not (before.any() and last.any()):
+            break
         if e[tail].max() > limit and e[last].max() >= DECAY_RATIO * e[before].max():
             return "oscillating", last_good
     return "stable", last_good

@@ -163,6 +163,14 @@ def test_position_error_counts_only_the_position_axes():
     assert m["max_position_error_m"] == 0.0
 
 
+@pytest.mark.parametrize("samples", [2, 3, 5])
+def test_runs_of_a_few_samples_are_classified(samples):
+    cols = synthetic(lambda t: 0.01 + 0 * t, t_end=0.01 * (samples - 1))
+    m = metrics.tracking_metrics(cols)
+    assert m["position_error_growth_per_s"] == 0.0 or samples > 2
+    assert metrics.classify(True, cols["time"][-1], cols, m)[0] == "stable"
+
+
 def test_worst_class():
     assert metrics.worst(["stable", "growing", "oscillating"]) == "growing"
     assert metrics.worst(["lost_control", "diverged"]) == "diverged"
