@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <functional>
@@ -136,42 +137,47 @@ std::string limiting_channel(const InterfaceLoop& loop, const CMatrix& L, Comple
   return loop.channels[channel];
 }
 
-// Smallest T with an eigenvalue of L(jw) g(jw) at e^{jwT}.
-Critical delay_margin(const InterfaceLoop& loop, const Response& L, const std::vector<double>& w) {
-  Critical c;
-  auto outside = [](const CMatrix& l) {
-    return static_cast<int>((eigenvalues(l).array().abs() > 1.0).count());
+// The smallest margin over the frequencies where an eigenvalue of L(jw) crosses a boundary:
+// `side(lambda)` is true on the unstable side of it, `distance(lambda)` is how far lambda is from
+// it and `margin(lambda, w)` the margin a crossing at w gives (not positive: none).
+template <class Side, class Distance, class Margin>
+Critical smallest_margin(const InterfaceLoop& loop, const Response& L, const std::vector<double>& w,
+                         Side side, Distance distance, Margin margin) {
+  auto count = [&](const CMatrix& l) {
+    const Eigen::VectorXcd lambda = eigenvalues(l);
+    return static_cast<int>(std::count_if(lambda.data(), lambda.data() + lambda.size(), side));
   };
-  const std::vector<int> at_grid = counts(on_grid(L, w), outside);
-  for (double omega : crossings(w, at_grid, [&](double o) { return outside(L(o)); })) {
+  Critical c;
+  const std::vector<int> at_grid = counts(on_grid(L, w), count);
+  for (double omega : crossings(w, at_grid, [&](double o) { return count(L(o)); })) {
     const CMatrix Lw = L(omega);
     const Eigen::VectorXcd lambda = eigenvalues(Lw);
     Eigen::Index i = 0;
-    (lambda.array().abs() - 1.0).abs().minCoeff(&i);
-    double phase = std::arg(lambda(i));
-    if (phase < 0.0) phase += kTwoPi;
-    const double T = phase / omega;
-    if (T < c.value) c = {T, omega, limiting_channel(loop, Lw, lambda(i))};
+    for (Eigen::Index k = 1; k < lambda.size(); ++k)
+      if (distance(lambda(k)) < distance(lambda(i))) i = k;
+    const double value = margin(lambda(i), omega);
+    if (value > 0.0 && value < c.value) c = {value, omega, limiting_channel(loop, Lw, lambda(i))};
   }
   return c;
 }
 
+// Smallest T with an eigenvalue of L(jw) g(jw) at e^{jwT}.
+Critical delay_margin(const InterfaceLoop& loop, const Response& L, const std::vector<double>& w) {
+  return smallest_margin(
+      loop, L, w, [](Complex l) { return std::abs(l) > 1.0; },
+      [](Complex l) { return std::abs(std::abs(l) - 1.0); },
+      [](Complex l, double omega) {
+        const double phase = std::arg(l);
+        return (phase < 0.0 ? phase + kTwoPi : phase) / omega;
+      });
+}
+
 // Smallest tau > 0 with an eigenvalue of L(jw) e^{-jwT0} at 1 + j w tau.
 Critical lag_margin(const InterfaceLoop& loop, const Response& L, const std::vector<double>& w) {
-  Critical c;
-  auto right = [](const CMatrix& l) {
-    return static_cast<int>((eigenvalues(l).array().real() > 1.0).count());
-  };
-  const std::vector<int> at_grid = counts(on_grid(L, w), right);
-  for (double omega : crossings(w, at_grid, [&](double o) { return right(L(o)); })) {
-    const CMatrix Lw = L(omega);
-    const Eigen::VectorXcd lambda = eigenvalues(Lw);
-    Eigen::Index i = 0;
-    (lambda.array().real() - 1.0).abs().minCoeff(&i);
-    const double tau = lambda(i).imag() / omega;
-    if (tau > 0.0 && tau < c.value) c = {tau, omega, limiting_channel(loop, Lw, lambda(i))};
-  }
-  return c;
+  return smallest_margin(
+      loop, L, w, [](Complex l) { return l.real() > 1.0; },
+      [](Complex l) { return std::abs(l.real() - 1.0); },
+      [](Complex l, double omega) { return l.imag() / omega; });
 }
 
 // L_j = L_jj + L_jo (I - L_oo)^-1 L_oj: channel j cut, the others closed.
