@@ -35,6 +35,8 @@ import math
 
 import numpy as np
 
+from .attitude import rotation_angle_rad
+
 # Bumped whenever a definition below changes: saved sweep cases of another version are rerun.
 VERSION = 3
 CLASSES = [
@@ -97,13 +99,6 @@ def attitude_error(R_d, R):
     return np.stack([E[:, 2, 1], E[:, 0, 2], E[:, 1, 0]], axis=1)
 
 
-def attitude_angle(R_d, R):
-    """The rotation angle of R_d^T R in [0, pi] (does not fold back past 90 degrees)."""
-    sin = np.linalg.norm(attitude_error(R_d, R), axis=1)
-    cos = 0.5 * (np.einsum("nji,nji->n", R_d, R) - 1.0)
-    return np.arctan2(sin, cos)
-
-
 def envelope(t, e, windows=GROWTH_WINDOWS):
     """(window centres, peak |e| per window) over `windows` equal windows of the last half."""
     t = np.asarray(t, dtype=float)
@@ -154,11 +149,12 @@ def tracking_metrics(cols, plant="plant", controller="controller", position_axes
     t = cols["time"]
     p = vector(cols, f"{plant}.true_p_W", 3)[:, axes]
     p_d = vector(cols, f"{controller}.ref_p_W", 3)[:, axes]
-    R = rotation_matrices(vector(cols, f"{plant}.true_q_WB", 4))
-    R_d = rotation_matrices(vector(cols, f"{controller}.ref_q_WB", 4))
+    q = vector(cols, f"{plant}.true_q_WB", 4)
+    q_d = vector(cols, f"{controller}.ref_q_WB", 4)
+    R, R_d = rotation_matrices(q), rotation_matrices(q_d)
     e_p_norm = np.linalg.norm(p_d - p, axis=1)
     e_R_norm = np.linalg.norm(attitude_error(R_d, R), axis=1)
-    angle = attitude_angle(R_d, R)
+    angle = rotation_angle_rad(q, q_d)
     ep_mean, ep_std = time_mean_std(t, e_p_norm**2)
     eR_mean, eR_std = time_mean_std(t, e_R_norm**2)
     finite = np.isfinite(e_p_norm) & np.isfinite(angle)
@@ -172,7 +168,7 @@ def tracking_metrics(cols, plant="plant", controller="controller", position_axes
     demand = 0.0
     if len(t) > 2 and np.all(np.diff(t) > 0):
         speed = np.linalg.norm(np.diff(p_d, axis=0), axis=1) / np.diff(t)
-        rate = attitude_angle(R_d[:-1], R_d[1:]) / np.diff(t)
+        rate = rotation_angle_rad(q_d[:-1], q_d[1:]) / np.diff(t)
         demand = max(growth_rate(t[1:], speed), growth_rate(t[1:], rate))
     return {
         "e_p_mean_m2": ep_mean,

@@ -40,7 +40,7 @@ def aggregate(records, key):
 
 def plot_time_series(study, records, cases_dir, path):
     """For studies that keep their CSVs: ||p_d - p|| (position-controlled axes) and the attitude
-    error angle (metrics.attitude_angle) against time, one line per case."""
+    error angle (attitude.rotation_angle_rad) against time, one line per case."""
     name = study["axes"][0].get("label", "x")
     fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
     for record in records:
