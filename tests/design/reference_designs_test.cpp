@@ -30,13 +30,23 @@ TEST(ParkKimTableOne, HoverThrustAndEfficienciesMatchThePaper) {
   EXPECT_NEAR(d.rotors[0].drag_ratio_m, 3.5765e-7 / 2.2718e-5, 1e-15);
 }
 
-TEST(TognonPrintedDesign, IsOmniplusButTwoDecimalsCostConditioning) {
+TEST(TognonPrintedDesign, PrintedVectorsGiveThePapersConditionNumber) {
   const Design d = read_design(source_path("design/designs/tognon_n7_paper.json"));
   const AllocationMatrix F = allocation_matrix(d);
-  // The printed two-decimal vectors give cond(F) = 4.07, not the optimum 3.59 the paper
-  // reports, and F 1 != 0: the rounding breaks the balance.
-  EXPECT_NEAR(condition_number(F), 4.0747, 1e-4);
-  EXPECT_NEAR((F * Eigen::VectorXd::Ones(7)).norm(), 0.0750, 1e-4);
+  // The two-decimal vectors on arms d_i = 0.4 R_z(2 pi i / 7) e_1 with c_1 = +1 give the
+  // paper's cond(F) = 3.59 (Sec. VII, Fig. 4); the rounding leaves |F 1| = 0.013.
+  for (int i = 0; i < 7; ++i) {
+    const double psi = 2.0 * M_PI * (i + 1) / 7.0;
+    EXPECT_NEAR((d.rotors[i].position_B_m - 0.4 * Eigen::Vector3d(std::cos(psi), std::sin(psi), 0))
+                    .norm(),
+                0.0, 1e-12);
+    EXPECT_EQ(d.rotors[i].spin, i % 2 == 0 ? 1 : -1);
+  }
+  // Singular values from the eigenvalues of F F^T, not the SVD condition_number uses.
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(F * F.transpose());
+  EXPECT_NEAR(std::sqrt(eig.eigenvalues()(5) / eig.eigenvalues()(0)), 3.5960, 1e-4);
+  EXPECT_NEAR(condition_number(F), 3.5960, 1e-4);
+  EXPECT_NEAR((F * Eigen::VectorXd::Ones(7)).norm(), 0.0132, 1e-4);
   EXPECT_FALSE(is_balanced(F, 1e-3));
   const OmniplusReport report = check_omniplus(F);
   EXPECT_TRUE(report.omniplus) << report.reason;
