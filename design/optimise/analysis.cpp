@@ -79,22 +79,20 @@ nlohmann::json analyse_design(const Design& design, const std::optional<Required
   a["force_extent_AW_f_N"] = extent;
   a["max_force_zero_torque_N"] = reach;
   if (task) {
-    const HyperplaneSet aw = hyperplane_shifting(F, design.thrust_min_N(), design.thrust_max_N());
-    const double margin = containment_margin(aw, *task);
-    a["containment_margin_N"] =
-        std::isfinite(margin) ? nlohmann::json(margin) : nlohmann::json("-inf");
-    a["facets"] = aw.C.rows();
-    a["dependent_subsets"] = aw.dependent_subsets;
+    const VerificationReport v = verify_design(design, *task, options);
+    a["containment_margin_N"] = std::isfinite(v.containment_margin_N)
+                                    ? nlohmann::json(v.containment_margin_N)
+                                    : nlohmann::json("-inf");
+    a["facets"] = v.facets;
+    a["dependent_subsets"] = v.dependent_subsets;
     nlohmann::json contacts = nlohmann::json::array();
     for (const auto& w : task->contacts) contacts.push_back(efficiency_json(design, w.head<3>()));
     a["contact"] = contacts;
-    const VerificationReport v = verify_design(design, *task, options);
     a["verification"] = {{"passed", v.passed},
                          {"rank", v.rank},
                          {"points", v.points},
                          {"failed_points", v.failed_points},
                          {"min_lp_thrust_margin_N", v.min_thrust_margin_N},
-                         {"exact_containment_margin_N", v.containment_margin_N},
                          {"reason", v.reason}};
     a["task"] = task_to_json(*task);
   }

@@ -6,6 +6,10 @@
 
 namespace aerowrench::optimise {
 
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 int restart_worker_count(int requested, int restarts) {
   const int workers = requested > 0 ? requested : std::min(default_worker_count(), kMaxWorkers);
   return std::max(1, std::min(workers, restarts));

@@ -21,10 +21,6 @@ namespace {
 
 double hover_cost(const Eigen::VectorXd& u) { return u.array().max(0.0).pow(1.5).sum(); }
 
-double elapsed(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 // Hover thrust of least total thrust (exact LP, box_lp.hpp); for n = 6 the unique F^-1 w.
 Eigen::VectorXd hover_allocation(const Design& design, const RequiredWrenchSet& rw,
                                  bool& feasible) {
@@ -58,7 +54,7 @@ RestartRun run_restart(const Design& base, const RotorGeometry& geometry,
       run.solution = fine->solution();
     }
   }
-  run.finished_s = elapsed(start);
+  run.finished_s = seconds_since(start);
   return run;
 }
 
@@ -155,7 +151,7 @@ OptimisationResult optimise_park_kim(const Design& base, const RequiredWrenchSet
         << "(the task is probably infeasible for these rotors)";
     result.message = why.str();
   }
-  result.seconds = elapsed(start);
+  result.seconds = seconds_since(start);
   return result;
 }
 
@@ -230,7 +226,7 @@ IsotropicResult optimise_isotropic(const Design& base, const RequiredWrenchSet& 
   }
   if (!result.found)
     result.message = "no common tilt makes the isotropic hexarotor contain RW_total";
-  result.seconds = elapsed(start);
+  result.seconds = seconds_since(start);
   return result;
 }
 

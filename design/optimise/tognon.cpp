@@ -50,10 +50,6 @@ double cond_of(const RotorGeometry& geometry, const Eigen::VectorXd& v) {
   return condition_number(allocation_from(geometry, v));
 }
 
-double since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 // The epigraph problem (TognonEigenNlp) from `run`'s solution. Its final point and its best
 // near-feasible point, each landed exactly on the constraints by Gauss-Newton, replace the
 // solution when they have a lower cond(F) (the iterates need not descend monotonically).
@@ -92,7 +88,7 @@ RestartRun run_restart(const Design& base, const RotorGeometry& geometry,
   run.solution = polish(base, run.converged ? nlp->best() : v0, settings.balance_tolerance);
   run.objective = cond_of(geometry, run.solution);
   improve_by_epigraph(base, geometry, settings, settings.epigraph_ipopt, run);
-  run.finished_s = since(start);
+  run.finished_s = seconds_since(start);
   return run;
 }
 
@@ -164,7 +160,7 @@ TognonResult optimise_tognon(const Design& base, const TognonSettings& settings)
         RestartRun run = runs[static_cast<std::size_t>(order[static_cast<std::size_t>(j)])];
         if (run.converged)
           improve_by_epigraph(base, geometry, settings, settings.polish_ipopt, run);
-        run.finished_s = since(start);
+        run.finished_s = seconds_since(start);
         return run;
       });
   for (std::size_t j = 0; j < order.size(); ++j)
@@ -209,7 +205,7 @@ TognonResult optimise_tognon(const Design& base, const TognonSettings& settings)
     result.nonoptimised.hover_thrust_N = tognon_hover_thrust(result.nonoptimised, hover_ok);
     if (!hover_ok) result.nonoptimised.hover_thrust_N.resize(0);
   }
-  best.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  best.seconds = seconds_since(start);
   return result;
 }
 

@@ -61,6 +61,10 @@ VerificationReport verify_design(const Design& design, const RequiredWrenchSet& 
   const Eigen::MatrixXd F = allocation_matrix(design);
   report.rank = matrix_rank(F);
   report.cond_F = condition_number(F);
+  const HyperplaneSet aw = hyperplane_shifting(F, design.thrust_min_N(), design.thrust_max_N());
+  report.containment_margin_N = containment_margin(aw, rw);
+  report.facets = static_cast<int>(aw.C.rows());
+  report.dependent_subsets = aw.dependent_subsets;
   if (report.rank < 6 || !(report.cond_F <= options.max_condition)) {
     std::ostringstream why;
     why << "rank check failed: rank " << report.rank << ", cond(F) " << report.cond_F;
@@ -75,8 +79,6 @@ VerificationReport verify_design(const Design& design, const RequiredWrenchSet& 
     if (t < -options.thrust_tolerance_N) ++report.failed_points;
     report.min_thrust_margin_N = std::min(report.min_thrust_margin_N, t);
   }
-  const HyperplaneSet aw = hyperplane_shifting(F, design.thrust_min_N(), design.thrust_max_N());
-  report.containment_margin_N = containment_margin(aw, rw);
   std::ostringstream why;
   if (aw.dependent_subsets > 0)
     why << "exact containment check impossible: " << aw.dependent_subsets

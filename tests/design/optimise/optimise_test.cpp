@@ -16,6 +16,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <coin/IpReturnCodes.hpp>
 #include <cstdio>
@@ -34,6 +35,27 @@ std::string slurp(const std::string& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// The exact containment margin of RW_total in AW for n = 6, by hand: AW = F [lo, hi] is a
+// parallelepiped whose facets are the rows r_i of F^-1 (lo_i <= r_i w <= hi_i); the distance of
+// facet i beyond RW_total is (hi_i - max r_i w) / |r_i| and (min r_i w - lo_i) / |r_i|, with the
+// ball's extremes r_i w_hover +- F_h |r_i,force|. Independent of hyperplane shifting.
+double parallelepiped_containment_margin(const Design& d, const RequiredWrenchSet& rw) {
+  const Eigen::MatrixXd R = allocation_matrix(d).inverse();
+  double margin = INFINITY;
+  for (int i = 0; i < 6; ++i) {
+    const Eigen::Matrix<double, 1, 6> r = R.row(i);
+    double top = r.dot(rw.hover) + rw.ball_radius_N * r.head<3>().norm();
+    double bottom = r.dot(rw.hover) - rw.ball_radius_N * r.head<3>().norm();
+    for (const auto& w : rw.contacts) {
+      top = std::max(top, r.dot(w));
+      bottom = std::min(bottom, r.dot(w));
+    }
+    margin = std::min({margin, (d.rotors[i].thrust_max_N - top) / r.norm(),
+                       (bottom - d.rotors[i].thrust_min_N) / r.norm()});
+  }
+  return margin;
 }
 
 }  // namespace
@@ -418,9 +440,9 @@ TEST(Tool, AnalyzeTaskChecksContainmentOfADesignWithoutATask) {
   const nlohmann::json a = nlohmann::json::parse(slurp(out));
   const Design d = read_design(source_path("design/designs/park_kim_table1.json"));
   const ParkKimConfig c = table1_config();
-  const double exact = containment_margin(
-      hyperplane_shifting(allocation_matrix(d), d.thrust_min_N(), d.thrust_max_N()), c.task);
-  EXPECT_NEAR(a.at("containment_margin_N").get<double>(), exact, 1e-12);
+  EXPECT_NEAR(a.at("containment_margin_N").get<double>(),
+              parallelepiped_containment_margin(d, c.task), 1e-9);
+  EXPECT_FALSE(a.at("verification").contains("exact_containment_margin_N"));  // one key
   EXPECT_EQ(a.at("task").at("hover_force_radius_N").get<double>(), 10.0);
   const ToolRun wrong =
       run_tool("analyze " + source_path("design/designs/tognon_n7_optimised.json") + " --task " +
@@ -450,9 +472,8 @@ TEST(ParkKim, VerificationIsExactAndTheMarginIsBelow1e4N) {
   const Design d = read_design(source_path("design/designs/park_kim_optimised.json"));
   const VerificationReport v = verify_design(d, c.task, c.settings.verification);
   EXPECT_TRUE(v.passed) << v.reason;
-  const double exact = containment_margin(
-      hyperplane_shifting(allocation_matrix(d), d.thrust_min_N(), d.thrust_max_N()), c.task);
-  EXPECT_EQ(v.containment_margin_N, exact);
+  const double exact = parallelepiped_containment_margin(d, c.task);
+  EXPECT_NEAR(v.containment_margin_N, exact, 1e-9);
   EXPECT_GE(exact, 0.0);
   EXPECT_LE(exact, 1e-4);
   RequiredWrenchSet tighter = c.task;

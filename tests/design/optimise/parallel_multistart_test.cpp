@@ -18,6 +18,7 @@
 #include <coin/IpReturnCodes.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <fstream>
@@ -225,6 +226,16 @@ TEST(ForkedWorkers, DefaultCountFollowsTheCpuAffinity) {
   int status = 1;
   waitpid(child, &status, 0);
   EXPECT_EQ(status, 0);
+}
+
+// The clock the multi-starts report: a 50 ms sleep takes at least 50 ms of it.
+TEST(MapRestarts, SecondsSinceMeasuresTheSteadyClock) {
+  const auto start = std::chrono::steady_clock::now();
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  const double s = seconds_since(start);
+  EXPECT_GE(s, 0.050);
+  EXPECT_LT(s, 5.0);
+  EXPECT_GE(seconds_since(start), s);  // monotonic
 }
 
 TEST(MapRestarts, RunsEveryRestartOnceInIndexOrderAndRerunsTheOnesWhoseWorkerDied) {

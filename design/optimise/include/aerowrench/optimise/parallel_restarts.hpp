@@ -12,6 +12,9 @@
 
 namespace aerowrench::optimise {
 
+// Seconds of the steady clock from `start` to now (RestartRun::finished_s, a multi-start's time).
+double seconds_since(std::chrono::steady_clock::time_point start);
+
 // The worker count a multi-start uses for `requested` (0: one per core) and `restarts`.
 int restart_worker_count(int requested, int restarts);
 

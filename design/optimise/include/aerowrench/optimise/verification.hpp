@@ -26,7 +26,9 @@ struct VerificationReport {
   int points = 0;
   int failed_points = 0;
   double min_thrust_margin_N = 0.0;   // min over points of max_t {F u = w, lo + t <= u <= hi - t}
-  double containment_margin_N = 0.0;  // exact: min_j d_j - max_{w in RW_total} c_j^T w
+  double containment_margin_N = 0.0;  // exact: min_j d_j - max_{w in RW_total} c_j^T w (-inf: rank < 6)
+  int facets = 0;                     // facets of AW (hyperplane shifting) ...
+  int dependent_subsets = 0;          // ... and its linearly dependent column subsets
   std::string reason;                 // empty when passed
 };
 
@@ -46,6 +48,8 @@ class ThrustMarginLp {
 double thrust_margin(const Eigen::MatrixXd& F, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
                      const Eigen::Matrix<double, 6, 1>& w);
 
+// The containment margin and facet counts are always computed; the LP points only when the rank
+// check passes.
 VerificationReport verify_design(const Design& design, const RequiredWrenchSet& rw,
                                  const VerificationOptions& options);
 
