@@ -119,6 +119,16 @@ IpoptSettings ipopt_settings(const Reader& r, IpoptSettings s) {
   return s;
 }
 
+// An epigraph run's settings: those of ipopt_settings and "hessian", "exact" or "limited-memory".
+IpoptSettings epigraph_settings(const Reader& r, IpoptSettings s) {
+  s = ipopt_settings(r, s);
+  const nlohmann::json& h = r.at("hessian");
+  if (!h.is_string() || (h != "exact" && h != "limited-memory"))
+    r.fail("hessian", "must be \"exact\" or \"limited-memory\"");
+  s.hessian = h.get<std::string>();
+  return s;
+}
+
 std::uint64_t seed_of(const Reader& r) {
   return static_cast<std::uint64_t>(r.integer("seed", 0, 2147483647));
 }
@@ -175,11 +185,15 @@ TognonConfig parse_tognon_config(const nlohmann::json& j, const std::string& sou
   c.settings.seed = seed_of(r);
   c.settings.balance_tolerance = r.positive("balance_tolerance");
   c.settings.stall_iterations = r.integer("stall_iterations", 1, 1000000);
+  const nlohmann::json& symmetric = r.at("symmetric_starts");
+  if (!symmetric.is_boolean()) r.fail("symmetric_starts", "must be true or false");
+  c.settings.symmetric_starts = symmetric.get<bool>();
   c.settings.ipopt = ipopt_settings(r.object("ipopt"), c.settings.ipopt);
-  c.settings.epigraph_ipopt = ipopt_settings(r.object("epigraph_ipopt"), c.settings.epigraph_ipopt);
+  c.settings.epigraph_ipopt =
+      epigraph_settings(r.object("epigraph_ipopt"), c.settings.epigraph_ipopt);
   const Reader polish = r.object("polish");
   c.settings.polish_count = polish.integer("restarts", 0, kMaxRestarts);
-  c.settings.polish_ipopt = ipopt_settings(polish.object("ipopt"), c.settings.polish_ipopt);
+  c.settings.polish_ipopt = epigraph_settings(polish.object("ipopt"), c.settings.polish_ipopt);
   return c;
 }
 

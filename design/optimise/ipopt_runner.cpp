@@ -32,7 +32,7 @@ IpoptOutcome run_ipopt(const Ipopt::SmartPtr<Ipopt::TNLP>& problem, const IpoptS
   app->Options()->SetNumericValue("tol", settings.tol);
   app->Options()->SetNumericValue("acceptable_tol", settings.acceptable_tol);
   app->Options()->SetIntegerValue("max_iter", settings.max_iter);
-  app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+  app->Options()->SetStringValue("hessian_approximation", settings.hessian);
   app->Options()->SetIntegerValue("limited_memory_max_history", settings.lbfgs_history);
   app->Options()->SetStringValue("limited_memory_aug_solver", settings.lbfgs_aug_solver);
   app->Options()->SetIntegerValue("min_refinement_steps", settings.min_refinement_steps);

@@ -9,6 +9,8 @@
 #include <Eigen/QR>
 #include <algorithm>
 #include <chrono>
+#include <numeric>
+#include <Eigen/Geometry>
 #include <random>
 #include <sstream>
 
@@ -45,6 +47,34 @@ Eigen::VectorXd polish(const Design& base, Eigen::VectorXd v, double tolerance) 
   for (int i = 0; i < n; ++i) v.segment<3>(3 * i).normalize();
   return v;
 }
+
+}  // namespace
+
+Eigen::Matrix3d symmetry_rotation(const Design& base, int shift) {
+  const Eigen::Vector3d& r0 = base.rotors[0].position_B_m;
+  const Eigen::Vector3d& rs = base.rotors[static_cast<std::size_t>(shift)].position_B_m;
+  const double angle = std::atan2(rs.y(), rs.x()) - std::atan2(r0.y(), r0.x());
+  return Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+
+int symmetry_shift(const Design& base) {
+  const int n = base.rotor_count();
+  for (int s = 1; s < n; ++s) {
+    const Eigen::Matrix3d R = symmetry_rotation(base, s);
+    bool symmetric = true;
+    for (int i = 0; i < n && symmetric; ++i) {
+      const Rotor& a = base.rotors[static_cast<std::size_t>(i)];
+      const Rotor& b = base.rotors[static_cast<std::size_t>((i + s) % n)];
+      symmetric =
+          (b.position_B_m - R * a.position_B_m).norm() <= 1e-9 * (1.0 + a.position_B_m.norm()) &&
+          a.spin == b.spin && a.drag_ratio_m == b.drag_ratio_m;
+    }
+    if (symmetric) return s;
+  }
+  return 0;
+}
+
+namespace {
 
 double cond_of(const RotorGeometry& geometry, const Eigen::VectorXd& v) {
   return condition_number(allocation_from(geometry, v));
@@ -132,8 +162,16 @@ Eigen::VectorXd tognon_hover_thrust(const Design& design, bool& feasible) {
 
 Eigen::VectorXd tognon_start(const Design& base, const TognonSettings& settings, int restart) {
   std::mt19937_64 rng(settings.seed * 1000003ULL + static_cast<std::uint64_t>(restart));
-  return newton_raphson_projection(base, random_directions(base.rotor_count(), rng),
-                                   settings.newton_iterations);
+  Eigen::VectorXd v = random_directions(base.rotor_count(), rng);
+  const int shift = symmetry_shift(base);
+  if (settings.symmetric_starts && shift > 0 && restart % 2 == 1) {
+    const int n = base.rotor_count();
+    const double sign = (n / std::gcd(n, shift)) % 2 == 0 && restart % 4 == 3 ? -1.0 : 1.0;
+    const Eigen::Matrix3d R = symmetry_rotation(base, shift);
+    for (int i = shift; i < n; ++i)
+      v.segment<3>(3 * i) = sign * R * v.segment<3>(3 * (i - shift));
+  }
+  return newton_raphson_projection(base, v, settings.newton_iterations);
 }
 
 TognonResult optimise_tognon(const Design& base, const TognonSettings& settings) {

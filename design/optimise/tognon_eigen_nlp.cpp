@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace aerowrench::optimise {
 
@@ -33,7 +34,7 @@ bool TognonEigenNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index
   n = 3 * n_ + 2;
   m = n_ + 6 + 12;
   nnz_jac_g = 3 * n_ + 6 * 3 * n_ + 12 * (3 * n_ + 1);
-  nnz_h_lag = 0;
+  nnz_h_lag = 3 * n_ * (3 * n_ + 1) / 2 + 2;  // the v block's lower triangle, then (a, a), (b, b)
   index_style = C_STYLE;
   return true;
 }
@@ -138,6 +139,59 @@ bool TognonEigenNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipop
     }
     values[e++] = r < 6 ? 1.0 : -1.0;
   }
+  return true;
+}
+
+bool TognonEigenNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor,
+                            Ipopt::Index, const Ipopt::Number* lambda, bool, Ipopt::Index,
+                            Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) {
+  const int nv = 3 * n_;
+  if (values == nullptr) {
+    int e = 0;
+    for (int r = 0; r < nv; ++r)
+      for (int c = 0; c <= r; ++c, ++e) {
+        iRow[e] = r;
+        jCol[e] = c;
+      }
+    iRow[e] = jCol[e] = nv;
+    ++e;
+    iRow[e] = jCol[e] = nv + 1;
+    return true;
+  }
+  const Eigen::Map<const Eigen::VectorXd> v(x, nv);
+  const Eigen::MatrixXd F = allocation_from(geometry_, v);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(F * F.transpose());
+  const Eigen::VectorXd& ev = eig.eigenvalues();
+  const Eigen::MatrixXd& Q = eig.eigenvectors();
+  const Eigen::MatrixXd FtQ = F.transpose() * Q;  // (i, k): a_i^T q_k
+  // m[i] column k: M_i^T q_k.
+  std::vector<Eigen::Matrix<double, 3, 6>> m(static_cast<std::size_t>(n_));
+  for (int i = 0; i < n_; ++i)
+    m[static_cast<std::size_t>(i)] = geometry_.M[static_cast<std::size_t>(i)].transpose() * Q;
+  Eigen::Matrix<double, 6, 1> w;  // lambda_k - b >= 0 minus a - lambda_k >= 0
+  for (int k = 0; k < 6; ++k) w(k) = lambda[n_ + 12 + k] - lambda[n_ + 6 + k];
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(nv, nv);
+  for (int i = 0; i < n_; ++i) {
+    const Eigen::Matrix<double, 3, 6>& mi = m[static_cast<std::size_t>(i)];
+    H.block<3, 3>(3 * i, 3 * i) = 2.0 * lambda[i] * Eigen::Matrix3d::Identity() +
+                                  2.0 * mi * w.asDiagonal() * mi.transpose();
+  }
+  const double scale = std::max(std::abs(ev(5)), 1.0);
+  for (int k = 0; k < 6; ++k)
+    for (int j = 0; j < k; ++j) {
+      const double gap = ev(k) - ev(j);
+      if (std::abs(gap) <= kClusterGap * scale) continue;
+      Eigen::VectorXd g(nv);
+      for (int i = 0; i < n_; ++i)
+        g.segment<3>(3 * i) = FtQ(i, k) * m[static_cast<std::size_t>(i)].col(j) +
+                              FtQ(i, j) * m[static_cast<std::size_t>(i)].col(k);
+      H.noalias() += (2.0 * (w(k) - w(j)) / gap) * g * g.transpose();
+    }
+  int e = 0;
+  for (int r = 0; r < nv; ++r)
+    for (int c = 0; c <= r; ++c) values[e++] = H(r, c);
+  values[e++] = -obj_factor / (x[nv] * x[nv]);
+  values[e] = obj_factor / (x[nv + 1] * x[nv + 1]);
   return true;
 }
 

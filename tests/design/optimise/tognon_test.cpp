@@ -8,12 +8,17 @@
 
 #include <gtest/gtest.h>
 #include <unistd.h>
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <vector>
 
 using namespace aerowrench;
 using namespace aerowrench::optimise;
@@ -59,6 +64,108 @@ TEST(TognonEigenNlp, IpoptDerivativeCheckerFindsNoErrors) {
   EXPECT_NE(text.find("Starting derivative checker"), std::string::npos);
   EXPECT_NE(text.find("No errors detected by derivative checker"), std::string::npos)
       << text.substr(0, 4000);
+}
+
+TEST(TognonEigenNlp, IpoptSecondOrderDerivativeCheckerFindsNoErrors) {
+  const TognonConfig c = config("tognon_n8.json");
+  std::mt19937_64 rng(6);
+  Ipopt::SmartPtr<TognonEigenNlp> nlp =
+      new TognonEigenNlp(rotor_geometry(c.base), random_directions(8, rng));
+  const std::string journal =
+      testing::TempDir() + "tognon_hessian_check_" + std::to_string(getpid()) + ".txt";
+  IpoptSettings s;
+  s.hessian = "exact";
+  s.derivative_test = "second-order";
+  s.max_iter = 1;
+  s.output_file = journal;
+  run_ipopt(nlp, s);
+  std::ifstream in(journal);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::remove(journal.c_str());
+  EXPECT_NE(text.str().find("Starting derivative checker for second derivatives"),
+            std::string::npos);
+  EXPECT_NE(text.str().find("No errors detected by derivative checker"), std::string::npos)
+      << text.str().substr(0, 4000);
+}
+
+// The exact Hessian of the Lagrangian against central differences of its gradient, built from
+// eval_grad_f and eval_jac_g, with random multipliers at a random point.
+TEST(TognonEigenNlp, HessianMatchesFiniteDifferencesOfTheLagrangianGradient) {
+  const TognonConfig c = config("tognon_n7.json");
+  std::mt19937_64 rng(9);
+  const Eigen::VectorXd v = random_directions(7, rng);
+  Ipopt::SmartPtr<TognonEigenNlp> nlp = new TognonEigenNlp(rotor_geometry(c.base), v);
+  Ipopt::Index n = 0, m = 0, nnz_jac = 0, nnz_h = 0;
+  Ipopt::TNLP::IndexStyleEnum style;
+  nlp->get_nlp_info(n, m, nnz_jac, nnz_h, style);
+  Eigen::VectorXd x(n);
+  nlp->get_starting_point(n, true, x.data(), false, nullptr, nullptr, m, false, nullptr);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const Eigen::VectorXd lambda = Eigen::VectorXd::NullaryExpr(m, [&] { return normal(rng); });
+  const double sigma = 0.7;
+  std::vector<Ipopt::Index> jr(static_cast<std::size_t>(nnz_jac)),
+      jc(static_cast<std::size_t>(nnz_jac));
+  nlp->eval_jac_g(n, x.data(), true, m, nnz_jac, jr.data(), jc.data(), nullptr);
+  auto lagrangian_gradient = [&](const Eigen::VectorXd& y) {
+    Eigen::VectorXd g(n), values(nnz_jac);
+    nlp->eval_grad_f(n, y.data(), true, g.data());
+    g *= sigma;
+    nlp->eval_jac_g(n, y.data(), true, m, nnz_jac, nullptr, nullptr, values.data());
+    for (int e = 0; e < nnz_jac; ++e) g(jc[e]) += lambda(jr[e]) * values(e);
+    return g;
+  };
+  Eigen::MatrixXd fd(n, n);
+  for (int j = 0; j < n; ++j) {
+    const double h = 1e-6 * std::max(1.0, std::abs(x(j)));
+    Eigen::VectorXd up = x, down = x;
+    up(j) += h;
+    down(j) -= h;
+    fd.col(j) = (lagrangian_gradient(up) - lagrangian_gradient(down)) / (2.0 * h);
+  }
+  std::vector<Ipopt::Index> hr(static_cast<std::size_t>(nnz_h)), hc(static_cast<std::size_t>(nnz_h));
+  Eigen::VectorXd hv(nnz_h);
+  nlp->eval_h(n, x.data(), true, sigma, m, lambda.data(), true, nnz_h, hr.data(), hc.data(),
+              nullptr);
+  nlp->eval_h(n, x.data(), true, sigma, m, lambda.data(), true, nnz_h, nullptr, nullptr,
+              hv.data());
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
+  for (int e = 0; e < nnz_h; ++e) {
+    EXPECT_GE(hr[e], hc[e]);  // lower triangle
+    H(hr[e], hc[e]) = H(hc[e], hr[e]) = hv(e);
+  }
+  EXPECT_LT((H - fd).cwiseAbs().maxCoeff(), 1e-5 * std::max(1.0, fd.cwiseAbs().maxCoeff()))
+      << "max |H - FD| = " << (H - fd).cwiseAbs().maxCoeff();
+}
+
+TEST(Tognon, TheStarWithAlternatingSpinsIsSymmetricUnderAShiftOfTwoForEvenN) {
+  EXPECT_EQ(symmetry_shift(config("tognon_n8.json").base), 2);
+  EXPECT_EQ(symmetry_shift(config("tognon_n7.json").base), 0);  // c_7 = c_1 breaks it
+  const Design base = config("tognon_n8.json").base;
+  const Eigen::Matrix3d R = symmetry_rotation(base, 2);
+  EXPECT_NEAR((R * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), 0.0, 1e-12);
+  Design moved = base;
+  moved.rotors[3].spin = -moved.rotors[3].spin;
+  EXPECT_EQ(symmetry_shift(moved), 0);
+}
+
+// Odd restarts start symmetric: v_{i+2} = e R_z(pi/2) v_i, e = +1 for k = 1, -1 for k = 3; even
+// restarts are plain random vectoring. Checked before the Newton-Raphson steps.
+TEST(Tognon, OddRestartsStartSymmetric) {
+  TognonConfig c = config("tognon_n8.json");
+  c.settings.newton_iterations = 0;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  auto error = [&](const Eigen::VectorXd& v, double e) {
+    double worst = 0.0;
+    for (int i = 0; i + 2 < 8; ++i)
+      worst = std::max(worst, (v.segment<3>(3 * (i + 2)) - e * R * v.segment<3>(3 * i)).norm());
+    return worst;
+  };
+  EXPECT_LT(error(tognon_start(c.base, c.settings, 1), 1.0), 1e-12);
+  EXPECT_LT(error(tognon_start(c.base, c.settings, 3), -1.0), 1e-12);
+  EXPECT_GT(error(tognon_start(c.base, c.settings, 2), 1.0), 0.1);
+  c.settings.symmetric_starts = false;
+  EXPECT_GT(error(tognon_start(c.base, c.settings, 1), 1.0), 0.1);
 }
 
 // best() is a near-feasible point of lower cond(F) than the start (recomputed here by SVD).
@@ -107,13 +214,19 @@ TEST(Tognon, SevenRotorsReachTheBestKnownConditionNumber) {
     EXPECT_NEAR(rotor.direction_B.norm(), 1.0, 1e-12);
 }
 
-TEST(Tognon, EightRotorsReachNearTheBestKnownConditionNumber) {
-  const TognonConfig c = config("tognon_n8.json");
-  const TognonResult r = optimise_tognon(c.base, c.settings);
-  ASSERT_TRUE(r.optimised.found);
-  const Eigen::MatrixXd F = allocation_matrix(r.optimised.design);
-  EXPECT_LE(condition_number(F), 3.3109);
-  EXPECT_TRUE(check_omniplus(F).omniplus);
+// 3.310790 is the best known optimum for n = 8 (arm 0.4 m); every seed 1-5 reaches it.
+TEST(Tognon, EightRotorsReachTheBestKnownConditionNumberForSeeds1To5) {
+  TognonConfig c = config("tognon_n8.json");
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    c.settings.seed = seed;
+    const TognonResult r = optimise_tognon(c.base, c.settings);
+    ASSERT_TRUE(r.optimised.found) << "seed " << seed;
+    const Eigen::MatrixXd F = allocation_matrix(r.optimised.design);
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(F * F.transpose());
+    EXPECT_LE(std::sqrt(eig.eigenvalues()(5) / eig.eigenvalues()(0)), 3.3108) << "seed " << seed;
+    EXPECT_LE((F * Eigen::VectorXd::Ones(8)).norm(), 1e-9);
+    EXPECT_TRUE(check_omniplus(F).omniplus);
+  }
 }
 
 TEST(Tognon, AConfigWithFewerThanSevenRotorsIsABadConfig) {

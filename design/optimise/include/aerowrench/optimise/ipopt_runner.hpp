@@ -11,6 +11,8 @@ struct IpoptSettings {
   double acceptable_tol = 1e-6;
   int max_iter = 300;
   int print_level = 0;
+  // hessian_approximation: "limited-memory" (L-BFGS), or "exact" for a TNLP with eval_h.
+  std::string hessian = "limited-memory";
   int lbfgs_history = 6;  // limited_memory_max_history (each pair costs KKT back-solves)
   // limited_memory_aug_solver: "sherman-morrison" back-solves the KKT matrix once per L-BFGS update
   // column at every factorisation; "extended" puts the update into the KKT matrix (same step, one
@@ -19,7 +21,8 @@ struct IpoptSettings {
   // Iterative refinement steps every KKT solve makes; 0 refines only when the residual ratio
   // exceeds Ipopt's residual_ratio_max (1e-10).
   int min_refinement_steps = 0;
-  std::string derivative_test = "none";  // "first-order" runs Ipopt's derivative checker
+  // "first-order" runs Ipopt's derivative checker; "second-order" checks the Hessian too.
+  std::string derivative_test = "none";
   std::string output_file;               // empty: no journal file
 };
 

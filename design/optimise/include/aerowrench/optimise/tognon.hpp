@@ -20,6 +20,7 @@ struct TognonSettings {
   std::uint64_t seed = 1;
   double balance_tolerance = 1e-9;  // |F 1| of an accepted design
   int stall_iterations = 1000000;   // stop a run once its best cond(F) has not improved this long
+  bool symmetric_starts = false;    // odd restarts start symmetric (tognon_start)
   int workers =
       0;  // processes sharing the restarts (0: one per core); the result does not depend on it
   IpoptSettings ipopt;           // the run on cond(F)
@@ -35,7 +36,18 @@ std::string tognon_refusal(const Design& base);
 Eigen::VectorXd newton_raphson_projection(const Design& base, const Eigen::VectorXd& v,
                                           int iterations);
 
-// Algorithm 1 lines 2-6 for restart k: seeded random directions, then Newton-Raphson.
+// The least s in 1..n-1 such that rotor i + s (mod n) is rotor i turned about z by one angle
+// (symmetry_rotation) with the same spin and drag, for every i; 0 when there is none. For the
+// star of Sec. VII with c_i = (-1)^i: s = 2 for even n, none for odd n.
+int symmetry_shift(const Design& base);
+// R_z of the angle from rotor 0's arm to rotor `shift`'s.
+Eigen::Matrix3d symmetry_rotation(const Design& base, int shift);
+
+// Algorithm 1 lines 2-6 for restart k: seeded random directions, then Newton-Raphson. With
+// symmetric_starts and a symmetry shift s, an odd restart draws only the first s directions and
+// sets v_{i+s} = e R v_i (R = symmetry_rotation); e = -1 for k = 3 mod 4 when the orbit length
+// n / gcd(n, s) is even (cond(F) does not change with a column's sign), else +1. Such starts reach
+// the basins of symmetric optima (the n = 8 optimum is one) that random vectoring rarely finds.
 Eigen::VectorXd tognon_start(const Design& base, const TognonSettings& settings, int restart);
 
 struct TognonResult {
