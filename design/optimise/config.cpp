@@ -161,8 +161,16 @@ ParkKimConfig parse_park_kim_config(const nlohmann::json& j, const std::string& 
     r.fail("final_smoothing_epsilon", "must not exceed smoothing_epsilon");
   c.settings.restarts = r.integer("restarts", 1, kMaxRestarts);
   c.settings.seed = seed_of(r);
+  const double half_span = 0.5 * (c.base.rotors[0].thrust_max_N - c.base.rotors[0].thrust_min_N);
+  c.settings.thrust_margin_N = r.number("thrust_margin_N", 0.0, 1e6);
+  if (!(c.settings.thrust_margin_N < half_span)) {
+    std::ostringstream why;
+    why << "must be below half the thrust range, " << half_span << " N";
+    r.fail("thrust_margin_N", why.str());
+  }
   c.settings.ipopt = ipopt_settings(r.object("ipopt"), c.settings.ipopt);
   const Reader v = r.object("verification");
+  c.settings.verification.thrust_margin_N = c.settings.thrust_margin_N;
   c.settings.verification.ball_samples = v.integer("ball_samples", 1, 1000000);
   c.settings.verification.thrust_tolerance_N = v.positive("thrust_tolerance_N");
   return c;

@@ -110,7 +110,9 @@ OptimisationResult optimise_park_kim(const Design& base, const RequiredWrenchSet
   OptimisationResult result;
   result.message = park_kim_task_infeasibility(base, rw);
   if (!result.message.empty()) return result;
-  const RotorGeometry geometry = rotor_geometry(base);
+  RotorGeometry geometry = rotor_geometry(base);
+  geometry.lo.array() += settings.thrust_margin_N;
+  geometry.hi.array() -= settings.thrust_margin_N;
   const int n = base.rotor_count();
   const std::vector<RestartRun> runs = map_restarts(
       settings.restarts, settings.workers,
@@ -178,8 +180,9 @@ IsotropicResult optimise_isotropic(const Design& base, const RequiredWrenchSet& 
   if (!result.message.empty()) return result;
   auto margin = [&](double alpha, int sign) {
     const Design d = with_directions(base, isotropic_directions(base, alpha, sign));
+    const Eigen::VectorXd m = Eigen::VectorXd::Constant(d.rotor_count(), options.thrust_margin_N);
     const HyperplaneSet aw =
-        hyperplane_shifting(allocation_matrix(d), d.thrust_min_N(), d.thrust_max_N());
+        hyperplane_shifting(allocation_matrix(d), d.thrust_min_N() + m, d.thrust_max_N() - m);
     return containment_margin(aw, rw);
   };
   const double step = 0.05 * M_PI / 180.0, top = 89.9 * M_PI / 180.0;

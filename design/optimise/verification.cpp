@@ -61,7 +61,9 @@ VerificationReport verify_design(const Design& design, const RequiredWrenchSet& 
   const Eigen::MatrixXd F = allocation_matrix(design);
   report.rank = matrix_rank(F);
   report.cond_F = condition_number(F);
-  const HyperplaneSet aw = hyperplane_shifting(F, design.thrust_min_N(), design.thrust_max_N());
+  const Eigen::VectorXd margin = Eigen::VectorXd::Constant(F.cols(), options.thrust_margin_N);
+  const HyperplaneSet aw =
+      hyperplane_shifting(F, design.thrust_min_N() + margin, design.thrust_max_N() - margin);
   report.containment_margin_N = containment_margin(aw, rw);
   report.facets = static_cast<int>(aw.C.rows());
   report.dependent_subsets = aw.dependent_subsets;
@@ -76,7 +78,7 @@ VerificationReport verify_design(const Design& design, const RequiredWrenchSet& 
   for (const auto& w : sample_required_set(rw, options.ball_samples)) {
     const double t = lp.margin(w);
     ++report.points;
-    if (t < -options.thrust_tolerance_N) ++report.failed_points;
+    if (t < options.thrust_margin_N - options.thrust_tolerance_N) ++report.failed_points;
     report.min_thrust_margin_N = std::min(report.min_thrust_margin_N, t);
   }
   std::ostringstream why;
@@ -84,12 +86,12 @@ VerificationReport verify_design(const Design& design, const RequiredWrenchSet& 
     why << "exact containment check impossible: " << aw.dependent_subsets
         << " column subsets are linearly dependent";
   else if (!(report.containment_margin_N >= -options.margin_tolerance_N))
-    why << "RW_total is not inside AW: exact containment margin " << report.containment_margin_N
-        << " N";
+    why << "RW_total is not inside AW" << (options.thrust_margin_N > 0.0 ? " with the thrust margin" : "")
+        << ": exact containment margin " << report.containment_margin_N << " N";
   else if (report.failed_points > 0)
     why << report.failed_points << " of " << report.points
         << " required wrenches are outside AW (LP thrust margin " << report.min_thrust_margin_N
-        << " N)";
+        << " N, required " << options.thrust_margin_N << " N)";
   report.reason = why.str();
   report.passed = report.reason.empty();
   return report;

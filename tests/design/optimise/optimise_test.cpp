@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <coin/IpReturnCodes.hpp>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <random>
@@ -209,6 +210,68 @@ TEST(ParkKim, OptimisedDesignMeetsTheAcceptanceNumbers) {
   EXPECT_LT(
       (allocation_matrix(r.design) * r.design.hover_thrust_N - r.design.hover_wrench_B()).norm(),
       1e-6);
+}
+
+// With a thrust margin m every rotor's thrust over all of RW_total stays m inside its limits,
+// checked by hand for n = 6 (u = F^-1 w; a linear function's extremes over the hull of the F_h
+// ball and the contact point: r_i w_hover +- F_h |r_i,force| and r_i w_contact), and the hover
+// cost rises with m.
+TEST(ParkKim, ThrustMarginKeepsEveryRotorInsideItsLimitsAndTheCostRisesWithIt) {
+  ParkKimConfig c = table1_config();
+  double previous = -INFINITY;
+  for (const double m : {0.0, 0.5, 1.5}) {
+    c.settings.thrust_margin_N = m;
+    c.settings.verification.thrust_margin_N = m;
+    const OptimisationResult r = optimise_park_kim(c.base, c.task, c.settings);
+    ASSERT_TRUE(r.found) << "m = " << m << ": " << r.message;
+    EXPECT_TRUE(r.verification.passed) << r.verification.reason;
+    const Eigen::MatrixXd R = allocation_matrix(r.design).inverse();
+    double least_slack = INFINITY;
+    for (int i = 0; i < 6; ++i) {
+      const Eigen::Matrix<double, 1, 6> row = R.row(i);
+      const double ball = c.task.ball_radius_N * row.head<3>().norm();
+      const double contact = row.dot(c.task.contacts[0]);
+      const double top = std::max(row.dot(c.task.hover) + ball, contact);
+      const double bottom = std::min(row.dot(c.task.hover) - ball, contact);
+      const double lo = r.design.rotors[i].thrust_min_N, hi = r.design.rotors[i].thrust_max_N;
+      least_slack = std::min({least_slack, hi - top, bottom - lo});
+      EXPECT_GE(r.design.hover_thrust_N(i), lo + m - 1e-6) << "m = " << m << ", rotor " << i;
+      EXPECT_LE(r.design.hover_thrust_N(i), hi - m + 1e-6) << "m = " << m << ", rotor " << i;
+    }
+    EXPECT_GE(least_slack, m - 1e-6) << "m = " << m;
+    EXPECT_LE(least_slack, m + 0.05) << "m = " << m;  // the margin is what limits the design
+    EXPECT_GT(r.objective, previous) << "m = " << m;
+    previous = r.objective;
+  }
+}
+
+// The best known Table I optimum is 125.992-125.994; every seed 1-5 reaches it, verified.
+TEST(ParkKim, Seeds1To5ReachTheBestKnownCost) {
+  ParkKimConfig c = table1_config();
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    c.settings.seed = seed;
+    const OptimisationResult r = optimise_park_kim(c.base, c.task, c.settings);
+    ASSERT_TRUE(r.found) << "seed " << seed << ": " << r.message;
+    EXPECT_TRUE(r.verification.passed) << r.verification.reason;
+    const Eigen::VectorXd u = r.design.hover_thrust_N;
+    EXPECT_LE(u.array().pow(1.5).sum(), 125.995) << "seed " << seed;
+    EXPECT_GE(parallelepiped_containment_margin(r.design, c.task), 0.0) << "seed " << seed;
+  }
+}
+
+TEST(Config, AThrustMarginOfHalfTheThrustRangeIsRefused) {
+  nlohmann::json j = table1_config().json;
+  j["thrust_margin_N"] = 0.5 * 25.3095;
+  try {
+    parse_park_kim_config(j, "margin.json");
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("margin.json: key 'thrust_margin_N': must be below half"),
+              std::string::npos)
+        << e.what();
+  }
+  j["thrust_margin_N"] = -0.1;
+  EXPECT_THROW(parse_park_kim_config(j, "margin.json"), ConfigError);
 }
 
 TEST(ParkKim, IsotropicBaselineNeedsTiltNear69DegreesWithTheRightSign) {

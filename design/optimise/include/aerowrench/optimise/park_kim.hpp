@@ -20,6 +20,9 @@ struct ParkKimSettings {
       // margin the smoothing costs is (n - 5) sqrt(eps) / 2 (5e-5 N for n = 6)
   int restarts = 20;
   std::uint64_t seed = 1;
+  // Design margin m, N: RW_total inside AW of [lo + m, hi - m], so every rotor's thrust at every
+  // required wrench stays m inside its limits; u_h too. Verified with verification.thrust_margin_N.
+  double thrust_margin_N = 0.0;
   int workers =
       0;  // processes sharing the restarts (0: one per core); the result does not depend on it
   IpoptSettings ipopt;

@@ -17,6 +17,9 @@ struct VerificationOptions {
   double thrust_tolerance_N = 1e-6;  // allowed LP thrust-margin deficit
   double max_condition = 1e6;        // rank check: cond(F) above this counts as rank loss
   double margin_tolerance_N = 1e-9;  // allowed exact containment-margin deficit
+  // Design margin m: every rotor's thrust at every required wrench must stay m inside its limits,
+  // i.e. RW_total inside AW of the shrunk box [lo + m, hi - m].
+  double thrust_margin_N = 0.0;
 };
 
 struct VerificationReport {
@@ -26,8 +29,10 @@ struct VerificationReport {
   int points = 0;
   int failed_points = 0;
   double min_thrust_margin_N = 0.0;   // min over points of max_t {F u = w, lo + t <= u <= hi - t}
-  double containment_margin_N = 0.0;  // exact: min_j d_j - max_{w in RW_total} c_j^T w (-inf: rank < 6)
-  int facets = 0;                     // facets of AW (hyperplane shifting) ...
+  // Exact, for AW of the box shrunk by thrust_margin_N: min_j d_j - max_{w in RW_total} c_j^T w
+  // (-inf: rank < 6).
+  double containment_margin_N = 0.0;
+  int facets = 0;                     // facets of that AW (hyperplane shifting) ...
   int dependent_subsets = 0;          // ... and its linearly dependent column subsets
   std::string reason;                 // empty when passed
 };
