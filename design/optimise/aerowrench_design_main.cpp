@@ -30,7 +30,8 @@ using namespace aerowrench::optimise;
 
 namespace {
 
-constexpr const char* kSolver = "Ipopt 3.11.9 (MUMPS, limited-memory Hessian), Clp LP verification";
+constexpr const char* kSolver =
+    "Ipopt 3.11.9 (MUMPS; limited-memory or exact Hessian as configured), Clp LP verification";
 
 struct Args {
   std::string command, input;

@@ -30,12 +30,15 @@ TognonConfig config(const std::string& name) {
   return parse_tognon_config(read_config_file(path), path);
 }
 
-// The journal of one Ipopt iteration with the first-order derivative checker on.
-std::string derivative_check_journal(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp) {
+// The journal of one Ipopt iteration with the derivative checker on ("first-order", or
+// "second-order" with the exact Hessian).
+std::string derivative_check_journal(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp,
+                                     const std::string& test = "first-order") {
   const std::string journal =
       testing::TempDir() + "tognon_derivative_check_" + std::to_string(getpid()) + ".txt";
   IpoptSettings s;
-  s.derivative_test = "first-order";
+  s.derivative_test = test;
+  if (test == "second-order") s.hessian = "exact";
   s.max_iter = 1;
   s.output_file = journal;
   run_ipopt(nlp, s);
@@ -69,24 +72,11 @@ TEST(TognonEigenNlp, IpoptDerivativeCheckerFindsNoErrors) {
 TEST(TognonEigenNlp, IpoptSecondOrderDerivativeCheckerFindsNoErrors) {
   const TognonConfig c = config("tognon_n8.json");
   std::mt19937_64 rng(6);
-  Ipopt::SmartPtr<TognonEigenNlp> nlp =
-      new TognonEigenNlp(rotor_geometry(c.base), random_directions(8, rng));
-  const std::string journal =
-      testing::TempDir() + "tognon_hessian_check_" + std::to_string(getpid()) + ".txt";
-  IpoptSettings s;
-  s.hessian = "exact";
-  s.derivative_test = "second-order";
-  s.max_iter = 1;
-  s.output_file = journal;
-  run_ipopt(nlp, s);
-  std::ifstream in(journal);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::remove(journal.c_str());
-  EXPECT_NE(text.str().find("Starting derivative checker for second derivatives"),
-            std::string::npos);
-  EXPECT_NE(text.str().find("No errors detected by derivative checker"), std::string::npos)
-      << text.str().substr(0, 4000);
+  const std::string text = derivative_check_journal(
+      new TognonEigenNlp(rotor_geometry(c.base), random_directions(8, rng)), "second-order");
+  EXPECT_NE(text.find("Starting derivative checker for second derivatives"), std::string::npos);
+  EXPECT_NE(text.find("No errors detected by derivative checker"), std::string::npos)
+      << text.substr(0, 4000);
 }
 
 // The exact Hessian of the Lagrangian against central differences of its gradient, built from
