@@ -6,11 +6,11 @@
 #include "aerowrench/optimise/tognon_eigen_nlp.hpp"
 #include "aerowrench/optimise/tognon_nlp.hpp"
 
+#include <Eigen/Geometry>
 #include <Eigen/QR>
 #include <algorithm>
 #include <chrono>
 #include <numeric>
-#include <Eigen/Geometry>
 #include <random>
 #include <sstream>
 
@@ -168,8 +168,7 @@ Eigen::VectorXd tognon_start(const Design& base, const TognonSettings& settings,
     const int n = base.rotor_count();
     const double sign = (n / std::gcd(n, shift)) % 2 == 0 && restart % 4 == 3 ? -1.0 : 1.0;
     const Eigen::Matrix3d R = symmetry_rotation(base, shift);
-    for (int i = shift; i < n; ++i)
-      v.segment<3>(3 * i) = sign * R * v.segment<3>(3 * (i - shift));
+    for (int i = shift; i < n; ++i) v.segment<3>(3 * i) = sign * R * v.segment<3>(3 * (i - shift));
   }
   return newton_raphson_projection(base, v, settings.newton_iterations);
 }

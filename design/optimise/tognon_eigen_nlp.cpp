@@ -173,8 +173,8 @@ bool TognonEigenNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::N
   Eigen::MatrixXd H = Eigen::MatrixXd::Zero(nv, nv);
   for (int i = 0; i < n_; ++i) {
     const Eigen::Matrix<double, 3, 6>& mi = m[static_cast<std::size_t>(i)];
-    H.block<3, 3>(3 * i, 3 * i) = 2.0 * lambda[i] * Eigen::Matrix3d::Identity() +
-                                  2.0 * mi * w.asDiagonal() * mi.transpose();
+    H.block<3, 3>(3 * i, 3 * i) =
+        2.0 * lambda[i] * Eigen::Matrix3d::Identity() + 2.0 * mi * w.asDiagonal() * mi.transpose();
   }
   const double scale = std::max(std::abs(ev(5)), 1.0);
   for (int k = 0; k < 6; ++k)

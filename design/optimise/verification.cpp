@@ -86,7 +86,8 @@ VerificationReport verify_design(const Design& design, const RequiredWrenchSet& 
     why << "exact containment check impossible: " << aw.dependent_subsets
         << " column subsets are linearly dependent";
   else if (!(report.containment_margin_N >= -options.margin_tolerance_N))
-    why << "RW_total is not inside AW" << (options.thrust_margin_N > 0.0 ? " with the thrust margin" : "")
+    why << "RW_total is not inside AW"
+        << (options.thrust_margin_N > 0.0 ? " with the thrust margin" : "")
         << ": exact containment margin " << report.containment_margin_N << " N";
   else if (report.failed_points > 0)
     why << report.failed_points << " of " << report.points

@@ -37,9 +37,9 @@ TEST(TognonPrintedDesign, PrintedVectorsGiveThePapersConditionNumber) {
   // paper's cond(F) = 3.59 (Sec. VII, Fig. 4); the rounding leaves |F 1| = 0.013.
   for (int i = 0; i < 7; ++i) {
     const double psi = 2.0 * M_PI * (i + 1) / 7.0;
-    EXPECT_NEAR((d.rotors[i].position_B_m - 0.4 * Eigen::Vector3d(std::cos(psi), std::sin(psi), 0))
-                    .norm(),
-                0.0, 1e-12);
+    EXPECT_NEAR(
+        (d.rotors[i].position_B_m - 0.4 * Eigen::Vector3d(std::cos(psi), std::sin(psi), 0)).norm(),
+        0.0, 1e-12);
     EXPECT_EQ(d.rotors[i].spin, i % 2 == 0 ? 1 : -1);
   }
   // Singular values from the eigenvalues of F F^T, not the SVD condition_number uses.

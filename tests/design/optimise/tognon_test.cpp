@@ -113,12 +113,12 @@ TEST(TognonEigenNlp, HessianMatchesFiniteDifferencesOfTheLagrangianGradient) {
     down(j) -= h;
     fd.col(j) = (lagrangian_gradient(up) - lagrangian_gradient(down)) / (2.0 * h);
   }
-  std::vector<Ipopt::Index> hr(static_cast<std::size_t>(nnz_h)), hc(static_cast<std::size_t>(nnz_h));
+  std::vector<Ipopt::Index> hr(static_cast<std::size_t>(nnz_h)),
+      hc(static_cast<std::size_t>(nnz_h));
   Eigen::VectorXd hv(nnz_h);
   nlp->eval_h(n, x.data(), true, sigma, m, lambda.data(), true, nnz_h, hr.data(), hc.data(),
               nullptr);
-  nlp->eval_h(n, x.data(), true, sigma, m, lambda.data(), true, nnz_h, nullptr, nullptr,
-              hv.data());
+  nlp->eval_h(n, x.data(), true, sigma, m, lambda.data(), true, nnz_h, nullptr, nullptr, hv.data());
   Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
   for (int e = 0; e < nnz_h; ++e) {
     EXPECT_GE(hr[e], hc[e]);  // lower triangle
@@ -144,7 +144,8 @@ TEST(Tognon, TheStarWithAlternatingSpinsIsSymmetricUnderAShiftOfTwoForEvenN) {
 TEST(Tognon, OddRestartsStartSymmetric) {
   TognonConfig c = config("tognon_n8.json");
   c.settings.newton_iterations = 0;
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   auto error = [&](const Eigen::VectorXd& v, double e) {
     double worst = 0.0;
     for (int i = 0; i + 2 < 8; ++i)

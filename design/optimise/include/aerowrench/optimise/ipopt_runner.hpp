@@ -23,7 +23,7 @@ struct IpoptSettings {
   int min_refinement_steps = 0;
   // "first-order" runs Ipopt's derivative checker; "second-order" checks the Hessian too.
   std::string derivative_test = "none";
-  std::string output_file;               // empty: no journal file
+  std::string output_file;  // empty: no journal file
 };
 
 struct IpoptOutcome {

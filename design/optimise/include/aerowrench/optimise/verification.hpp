@@ -28,13 +28,13 @@ struct VerificationReport {
   double cond_F = 0.0;
   int points = 0;
   int failed_points = 0;
-  double min_thrust_margin_N = 0.0;   // min over points of max_t {F u = w, lo + t <= u <= hi - t}
+  double min_thrust_margin_N = 0.0;  // min over points of max_t {F u = w, lo + t <= u <= hi - t}
   // Exact, for AW of the box shrunk by thrust_margin_N: min_j d_j - max_{w in RW_total} c_j^T w
   // (-inf: rank < 6).
   double containment_margin_N = 0.0;
-  int facets = 0;                     // facets of that AW (hyperplane shifting) ...
-  int dependent_subsets = 0;          // ... and its linearly dependent column subsets
-  std::string reason;                 // empty when passed
+  int facets = 0;             // facets of that AW (hyperplane shifting) ...
+  int dependent_subsets = 0;  // ... and its linearly dependent column subsets
+  std::string reason;         // empty when passed
 };
 
 // LP thrust margin of a wrench: max t s.t. F u = w, lo + t <= u <= hi - t (negative: outside AW;
