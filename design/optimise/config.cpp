@@ -119,6 +119,16 @@ IpoptSettings ipopt_settings(const Reader& r, IpoptSettings s) {
   return s;
 }
 
+// An epigraph run's settings: those of ipopt_settings and "hessian", "exact" or "limited-memory".
+IpoptSettings epigraph_settings(const Reader& r, IpoptSettings s) {
+  s = ipopt_settings(r, s);
+  const nlohmann::json& h = r.at("hessian");
+  if (!h.is_string() || (h != "exact" && h != "limited-memory"))
+    r.fail("hessian", "must be \"exact\" or \"limited-memory\"");
+  s.hessian = h.get<std::string>();
+  return s;
+}
+
 std::uint64_t seed_of(const Reader& r) {
   return static_cast<std::uint64_t>(r.integer("seed", 0, 2147483647));
 }
@@ -151,8 +161,16 @@ ParkKimConfig parse_park_kim_config(const nlohmann::json& j, const std::string& 
     r.fail("final_smoothing_epsilon", "must not exceed smoothing_epsilon");
   c.settings.restarts = r.integer("restarts", 1, kMaxRestarts);
   c.settings.seed = seed_of(r);
+  const double half_span = 0.5 * (c.base.rotors[0].thrust_max_N - c.base.rotors[0].thrust_min_N);
+  c.settings.thrust_margin_N = r.number("thrust_margin_N", 0.0, 1e6);
+  if (!(c.settings.thrust_margin_N < half_span)) {
+    std::ostringstream why;
+    why << "must be below half the thrust range, " << half_span << " N";
+    r.fail("thrust_margin_N", why.str());
+  }
   c.settings.ipopt = ipopt_settings(r.object("ipopt"), c.settings.ipopt);
   const Reader v = r.object("verification");
+  c.settings.verification.thrust_margin_N = c.settings.thrust_margin_N;
   c.settings.verification.ball_samples = v.integer("ball_samples", 1, 1000000);
   c.settings.verification.thrust_tolerance_N = v.positive("thrust_tolerance_N");
   return c;
@@ -175,11 +193,15 @@ TognonConfig parse_tognon_config(const nlohmann::json& j, const std::string& sou
   c.settings.seed = seed_of(r);
   c.settings.balance_tolerance = r.positive("balance_tolerance");
   c.settings.stall_iterations = r.integer("stall_iterations", 1, 1000000);
+  const nlohmann::json& symmetric = r.at("symmetric_starts");
+  if (!symmetric.is_boolean()) r.fail("symmetric_starts", "must be true or false");
+  c.settings.symmetric_starts = symmetric.get<bool>();
   c.settings.ipopt = ipopt_settings(r.object("ipopt"), c.settings.ipopt);
-  c.settings.epigraph_ipopt = ipopt_settings(r.object("epigraph_ipopt"), c.settings.epigraph_ipopt);
+  c.settings.epigraph_ipopt =
+      epigraph_settings(r.object("epigraph_ipopt"), c.settings.epigraph_ipopt);
   const Reader polish = r.object("polish");
   c.settings.polish_count = polish.integer("restarts", 0, kMaxRestarts);
-  c.settings.polish_ipopt = ipopt_settings(polish.object("ipopt"), c.settings.polish_ipopt);
+  c.settings.polish_ipopt = epigraph_settings(polish.object("ipopt"), c.settings.polish_ipopt);
   return c;
 }
 

@@ -21,10 +21,6 @@ namespace {
 
 double hover_cost(const Eigen::VectorXd& u) { return u.array().max(0.0).pow(1.5).sum(); }
 
-double elapsed(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 // Hover thrust of least total thrust (exact LP, box_lp.hpp); for n = 6 the unique F^-1 w.
 Eigen::VectorXd hover_allocation(const Design& design, const RequiredWrenchSet& rw,
                                  bool& feasible) {
@@ -58,7 +54,7 @@ RestartRun run_restart(const Design& base, const RotorGeometry& geometry,
       run.solution = fine->solution();
     }
   }
-  run.finished_s = elapsed(start);
+  run.finished_s = seconds_since(start);
   return run;
 }
 
@@ -114,7 +110,9 @@ OptimisationResult optimise_park_kim(const Design& base, const RequiredWrenchSet
   OptimisationResult result;
   result.message = park_kim_task_infeasibility(base, rw);
   if (!result.message.empty()) return result;
-  const RotorGeometry geometry = rotor_geometry(base);
+  RotorGeometry geometry = rotor_geometry(base);
+  geometry.lo.array() += settings.thrust_margin_N;
+  geometry.hi.array() -= settings.thrust_margin_N;
   const int n = base.rotor_count();
   const std::vector<RestartRun> runs = map_restarts(
       settings.restarts, settings.workers,
@@ -155,7 +153,7 @@ OptimisationResult optimise_park_kim(const Design& base, const RequiredWrenchSet
         << "(the task is probably infeasible for these rotors)";
     result.message = why.str();
   }
-  result.seconds = elapsed(start);
+  result.seconds = seconds_since(start);
   return result;
 }
 
@@ -182,8 +180,9 @@ IsotropicResult optimise_isotropic(const Design& base, const RequiredWrenchSet& 
   if (!result.message.empty()) return result;
   auto margin = [&](double alpha, int sign) {
     const Design d = with_directions(base, isotropic_directions(base, alpha, sign));
+    const Eigen::VectorXd m = Eigen::VectorXd::Constant(d.rotor_count(), options.thrust_margin_N);
     const HyperplaneSet aw =
-        hyperplane_shifting(allocation_matrix(d), d.thrust_min_N(), d.thrust_max_N());
+        hyperplane_shifting(allocation_matrix(d), d.thrust_min_N() + m, d.thrust_max_N() - m);
     return containment_margin(aw, rw);
   };
   const double step = 0.05 * M_PI / 180.0, top = 89.9 * M_PI / 180.0;
@@ -230,7 +229,7 @@ IsotropicResult optimise_isotropic(const Design& base, const RequiredWrenchSet& 
   }
   if (!result.found)
     result.message = "no common tilt makes the isotropic hexarotor contain RW_total";
-  result.seconds = elapsed(start);
+  result.seconds = seconds_since(start);
   return result;
 }
 

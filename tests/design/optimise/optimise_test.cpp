@@ -16,8 +16,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <coin/IpReturnCodes.hpp>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <random>
@@ -34,6 +36,27 @@ std::string slurp(const std::string& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// The exact containment margin of RW_total in AW for n = 6, by hand: AW = F [lo, hi] is a
+// parallelepiped whose facets are the rows r_i of F^-1 (lo_i <= r_i w <= hi_i); the distance of
+// facet i beyond RW_total is (hi_i - max r_i w) / |r_i| and (min r_i w - lo_i) / |r_i|, with the
+// ball's extremes r_i w_hover +- F_h |r_i,force|. Independent of hyperplane shifting.
+double parallelepiped_containment_margin(const Design& d, const RequiredWrenchSet& rw) {
+  const Eigen::MatrixXd R = allocation_matrix(d).inverse();
+  double margin = INFINITY;
+  for (int i = 0; i < 6; ++i) {
+    const Eigen::Matrix<double, 1, 6> r = R.row(i);
+    double top = r.dot(rw.hover) + rw.ball_radius_N * r.head<3>().norm();
+    double bottom = r.dot(rw.hover) - rw.ball_radius_N * r.head<3>().norm();
+    for (const auto& w : rw.contacts) {
+      top = std::max(top, r.dot(w));
+      bottom = std::min(bottom, r.dot(w));
+    }
+    margin = std::min({margin, (d.rotors[i].thrust_max_N - top) / r.norm(),
+                       (bottom - d.rotors[i].thrust_min_N) / r.norm()});
+  }
+  return margin;
 }
 
 }  // namespace
@@ -187,6 +210,68 @@ TEST(ParkKim, OptimisedDesignMeetsTheAcceptanceNumbers) {
   EXPECT_LT(
       (allocation_matrix(r.design) * r.design.hover_thrust_N - r.design.hover_wrench_B()).norm(),
       1e-6);
+}
+
+// With a thrust margin m every rotor's thrust over all of RW_total stays m inside its limits,
+// checked by hand for n = 6 (u = F^-1 w; a linear function's extremes over the hull of the F_h
+// ball and the contact point: r_i w_hover +- F_h |r_i,force| and r_i w_contact), and the hover
+// cost rises with m.
+TEST(ParkKim, ThrustMarginKeepsEveryRotorInsideItsLimitsAndTheCostRisesWithIt) {
+  ParkKimConfig c = table1_config();
+  double previous = -INFINITY;
+  for (const double m : {0.0, 0.5, 1.5}) {
+    c.settings.thrust_margin_N = m;
+    c.settings.verification.thrust_margin_N = m;
+    const OptimisationResult r = optimise_park_kim(c.base, c.task, c.settings);
+    ASSERT_TRUE(r.found) << "m = " << m << ": " << r.message;
+    EXPECT_TRUE(r.verification.passed) << r.verification.reason;
+    const Eigen::MatrixXd R = allocation_matrix(r.design).inverse();
+    double least_slack = INFINITY;
+    for (int i = 0; i < 6; ++i) {
+      const Eigen::Matrix<double, 1, 6> row = R.row(i);
+      const double ball = c.task.ball_radius_N * row.head<3>().norm();
+      const double contact = row.dot(c.task.contacts[0]);
+      const double top = std::max(row.dot(c.task.hover) + ball, contact);
+      const double bottom = std::min(row.dot(c.task.hover) - ball, contact);
+      const double lo = r.design.rotors[i].thrust_min_N, hi = r.design.rotors[i].thrust_max_N;
+      least_slack = std::min({least_slack, hi - top, bottom - lo});
+      EXPECT_GE(r.design.hover_thrust_N(i), lo + m - 1e-6) << "m = " << m << ", rotor " << i;
+      EXPECT_LE(r.design.hover_thrust_N(i), hi - m + 1e-6) << "m = " << m << ", rotor " << i;
+    }
+    EXPECT_GE(least_slack, m - 1e-6) << "m = " << m;
+    EXPECT_LE(least_slack, m + 0.05) << "m = " << m;  // the margin is what limits the design
+    EXPECT_GT(r.objective, previous) << "m = " << m;
+    previous = r.objective;
+  }
+}
+
+// The best known Table I optimum is 125.992-125.994; every seed 1-5 reaches it, verified.
+TEST(ParkKim, Seeds1To5ReachTheBestKnownCost) {
+  ParkKimConfig c = table1_config();
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    c.settings.seed = seed;
+    const OptimisationResult r = optimise_park_kim(c.base, c.task, c.settings);
+    ASSERT_TRUE(r.found) << "seed " << seed << ": " << r.message;
+    EXPECT_TRUE(r.verification.passed) << r.verification.reason;
+    const Eigen::VectorXd u = r.design.hover_thrust_N;
+    EXPECT_LE(u.array().pow(1.5).sum(), 125.995) << "seed " << seed;
+    EXPECT_GE(parallelepiped_containment_margin(r.design, c.task), 0.0) << "seed " << seed;
+  }
+}
+
+TEST(Config, AThrustMarginOfHalfTheThrustRangeIsRefused) {
+  nlohmann::json j = table1_config().json;
+  j["thrust_margin_N"] = 0.5 * 25.3095;
+  try {
+    parse_park_kim_config(j, "margin.json");
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("margin.json: key 'thrust_margin_N': must be below half"),
+              std::string::npos)
+        << e.what();
+  }
+  j["thrust_margin_N"] = -0.1;
+  EXPECT_THROW(parse_park_kim_config(j, "margin.json"), ConfigError);
 }
 
 TEST(ParkKim, IsotropicBaselineNeedsTiltNear69DegreesWithTheRightSign) {
@@ -418,9 +503,9 @@ TEST(Tool, AnalyzeTaskChecksContainmentOfADesignWithoutATask) {
   const nlohmann::json a = nlohmann::json::parse(slurp(out));
   const Design d = read_design(source_path("design/designs/park_kim_table1.json"));
   const ParkKimConfig c = table1_config();
-  const double exact = containment_margin(
-      hyperplane_shifting(allocation_matrix(d), d.thrust_min_N(), d.thrust_max_N()), c.task);
-  EXPECT_NEAR(a.at("containment_margin_N").get<double>(), exact, 1e-12);
+  EXPECT_NEAR(a.at("containment_margin_N").get<double>(),
+              parallelepiped_containment_margin(d, c.task), 1e-9);
+  EXPECT_FALSE(a.at("verification").contains("exact_containment_margin_N"));  // one key
   EXPECT_EQ(a.at("task").at("hover_force_radius_N").get<double>(), 10.0);
   const ToolRun wrong =
       run_tool("analyze " + source_path("design/designs/tognon_n7_optimised.json") + " --task " +
@@ -450,9 +535,8 @@ TEST(ParkKim, VerificationIsExactAndTheMarginIsBelow1e4N) {
   const Design d = read_design(source_path("design/designs/park_kim_optimised.json"));
   const VerificationReport v = verify_design(d, c.task, c.settings.verification);
   EXPECT_TRUE(v.passed) << v.reason;
-  const double exact = containment_margin(
-      hyperplane_shifting(allocation_matrix(d), d.thrust_min_N(), d.thrust_max_N()), c.task);
-  EXPECT_EQ(v.containment_margin_N, exact);
+  const double exact = parallelepiped_containment_margin(d, c.task);
+  EXPECT_NEAR(v.containment_margin_N, exact, 1e-9);
   EXPECT_GE(exact, 0.0);
   EXPECT_LE(exact, 1e-4);
   RequiredWrenchSet tighter = c.task;
