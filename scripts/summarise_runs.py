@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Prints the figures of the demo's runs next to the papers' claims: each task's ideal run,
-its realistic variant and (tracking) the tech. report's standard non-ideal case side by side.
+its realistic variant and (tracking) the tech. report's standard non-ideal case and the n = 8
+design (tech. report Fig. 8) side by side.
 
 summarise_runs.py RESULTS_DIR
 """
@@ -29,6 +30,7 @@ TRACKING_RUNS = [
     ("tf_tracking", "tognon_n7_optimised.json", "ideal"),
     ("tf_tracking_realistic", "tognon_n7_optimised.json", "realistic"),
     ("tf_tracking_nonideal", "tognon_n7_optimised.json", "report Sec. B"),
+    ("tf_tracking_n8", "tognon_n8_optimised.json", "n = 8, ideal"),
 ]
 
 CONTACT_ROWS = [

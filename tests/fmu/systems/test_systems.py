@@ -30,6 +30,7 @@ NAMES = [
     "tf_tracking_nonoptimised",
     "tf_tracking_nonideal",
     "tf_tracking_realistic",
+    "tf_tracking_n8",
 ]
 
 
@@ -108,6 +109,28 @@ def test_tognon_tracking_with_the_optimised_design(tmp_path):
     print(
         f"tf_tracking: rotor speed {speed.min():.2f}..{speed.max():.2f} Hz, max |e_p| "
         f"{m['max_position_error_m']:.2e} m, max |e_R| {m['max_attitude_error']:.2e}"
+    )
+
+
+def test_tognon_tracking_with_the_n8_design_as_well_as_n7(tmp_path):
+    """Tech. report Fig. 8: the n = 8 design flies the same trajectory as well as n = 7. Bounds:
+    within the rotor limits and unsaturated, and each error below twice the n = 7 run's (itself
+    below the n = 7 test's 0.01 m and sin 1 deg)."""
+    n7 = summarise_runs.tracking_figures(
+        run("tf_tracking", tmp_path), design("tognon_n7_optimised.json")
+    )
+    d = design("tognon_n8_optimised.json")
+    cols = run("tf_tracking_n8", tmp_path)
+    f = summarise_runs.tracking_figures(cols, d)
+    speed = rotor_speeds_hz(cols, d)
+    assert speed.min() >= 16.0 - 1e-6 and speed.max() <= 130.0 + 1e-6, (speed.min(), speed.max())
+    assert f["saturated_fraction"] == 0.0
+    for key in ("max_position_error_m", "max_attitude_error", "e_p_mean_m2", "e_R_mean"):
+        assert f[key] < 2.0 * n7[key], (key, f[key], n7[key])
+    print(
+        f"tf_tracking_n8: rotor speed {speed.min():.2f}..{speed.max():.2f} Hz, max |e_p| "
+        f"{f['max_position_error_m']:.2e} m (n = 7: {n7['max_position_error_m']:.2e}), max |e_R| "
+        f"{f['max_attitude_error']:.2e} (n = 7: {n7['max_attitude_error']:.2e})"
     )
 
 
