@@ -13,7 +13,7 @@ namespace aerowrench::fmu {
 
 namespace {
 
-constexpr char kStateMagic[] = "aerowrench-fmu-state/3";
+constexpr char kStateMagic[] = "aerowrench-fmu-state/4";
 
 constexpr CallState kCallStates[] = {CallState::Instantiated, CallState::InitializationMode,
                                      CallState::StepComplete, CallState::StepFailed,
@@ -71,6 +71,40 @@ long invalid_utf8(const unsigned char* s) {
     p += more + 1;
   }
   return -1;
+}
+
+// The values of a saved state are ones fmi2Set and the model could have left: Reals finite,
+// Booleans 0 or 1, Integers whole, inputs within their declared ranges (fmi2Set checks them),
+// parameters too once the model was built from them, strings UTF-8. Throws naming the variable.
+void check_saved_values(const ModelInfo& info, const std::vector<double>& numbers,
+                        const std::vector<std::string>& strings, bool built) {
+  for (size_t i = 0; i < info.variable_count; ++i) {
+    const VariableInfo& v = info.variables[i];
+    const double x = numbers[v.vr];
+    const auto refuse = [&](const std::string& why) {
+      throw UsageError("FMU state: " + describe(v) + " = " + number_text(x) + " " + why);
+    };
+    if (v.type == VarType::String) {
+      if (invalid_utf8(reinterpret_cast<const unsigned char*>(strings[v.vr].c_str())) >= 0 ||
+          strings[v.vr].find('\0') != std::string::npos) {
+        throw UsageError("FMU state: " + describe(v) + " is not a UTF-8 string");
+      }
+      continue;
+    }
+    if (!std::isfinite(x)) refuse("is not finite");
+    if (v.type == VarType::Boolean && x != 0.0 && x != 1.0) refuse("is not a Boolean (0 or 1)");
+    if (v.type == VarType::Integer &&
+        (x != std::trunc(x) || x < std::numeric_limits<fmi2Integer>::min() ||
+         x > std::numeric_limits<fmi2Integer>::max())) {
+      refuse("is not an Integer");
+    }
+    const bool checked =
+        v.causality == Causality::Input || (built && v.causality == Causality::Parameter);
+    if (checked && !(x >= v.min && x <= v.max)) {
+      refuse("is outside its declared range [" + number_text(v.min) + ", " + number_text(v.max) +
+             "]");
+    }
+  }
 }
 
 }  // namespace
@@ -261,12 +295,13 @@ SavedState Instance::save() const {
   w.put(values_.strings().size());
   for (const auto& s : values_.strings()) w.put_string(s);
   if (built_) model_->save(w);
+  w.seal();
   return SavedState{std::move(w.bytes())};
 }
 
 void Instance::check_serialised(const char* bytes, size_t size) const {
   const ModelInfo& info = values_.info();
-  StateReader r(bytes, size);
+  StateReader r(bytes, checked_state_size(bytes, size));
   if (r.get_string() != kStateMagic) throw UsageError("FMU state: not an aerowrench FMU state");
   if (r.get_string() != info.model_identifier || r.get_string() != info.guid) {
     throw UsageError(std::string("FMU state: saved by another FMU than ") + info.model_identifier +
@@ -276,7 +311,7 @@ void Instance::check_serialised(const char* bytes, size_t size) const {
 
 void Instance::restore(const SavedState& saved) {
   check_serialised(saved.bytes.data(), saved.bytes.size());
-  StateReader r(saved.bytes.data(), saved.bytes.size());
+  StateReader r(saved.bytes.data(), saved.bytes.size() - kStateChecksumSize);
   r.get_string();
   r.get_string();
   r.get_string();
@@ -312,6 +347,7 @@ void Instance::restore(const SavedState& saved) {
   }
   std::vector<std::string> strings(n_strings);
   for (auto& s : strings) s = r.get_string();
+  check_saved_values(values_.info(), numbers, strings, built);
 
   values_.strings() = strings;
   values_.numbers() = numbers;

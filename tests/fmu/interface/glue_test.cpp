@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -496,10 +497,62 @@ TEST_F(Fmi2Api, FmuStateRoundTripAndSerialisation) {
   EXPECT_EQ(state, nullptr);
 }
 
+// FNV-1a 64 against the test vectors of its authors' reference (draft-eastlake-fnv).
+TEST(StateChecksum, IsFnv1a64) {
+  EXPECT_EQ(state_checksum("", 0), 0xcbf29ce484222325ull);
+  EXPECT_EQ(state_checksum("a", 1), 0xaf63dc4c8601ec8cull);
+  EXPECT_EQ(state_checksum("foobar", 6), 0x85944171f73967e8ull);
+}
+
+std::vector<fmi2Byte> serialised(fmi2Component c, fmi2FMUstate state) {
+  size_t size = 0;
+  EXPECT_EQ(fmi2SerializedFMUstateSize(c, state, &size), fmi2OK);
+  std::vector<fmi2Byte> bytes(size);
+  EXPECT_EQ(fmi2SerializeFMUstate(c, state, bytes.data(), size), fmi2OK);
+  return bytes;
+}
+
+// A crafted state with a valid checksum: the one over every byte but the last 8.
+void reseal(std::vector<fmi2Byte>& bytes) {
+  const size_t body = bytes.size() - kStateChecksumSize;
+  const std::uint64_t sum = state_checksum(bytes.data(), body);
+  std::memcpy(bytes.data() + body, &sum, sizeof sum);
+}
+
+// Every single flipped byte, the checksum's own included, is refused at deserialisation as
+// corrupted; the intact bytes still restore.
+TEST_F(Fmi2Api, SerialisedStateWithAnyByteChangedIsRefusedAsCorrupted) {
+  initialise();
+  ASSERT_EQ(set(kX, 1.5), fmi2OK);
+  ASSERT_EQ(fmi2DoStep(c_, 0.0, 0.1, fmi2True), fmi2OK);
+  fmi2FMUstate state = nullptr;
+  ASSERT_EQ(fmi2GetFMUstate(c_, &state), fmi2OK);
+  const std::vector<fmi2Byte> good = serialised(c_, state);
+  for (size_t at = 0; at < good.size(); ++at) {
+    for (const unsigned char flip : {0x01, 0x80, 0xFF}) {
+      std::vector<fmi2Byte> bytes = good;
+      bytes[at] = static_cast<fmi2Byte>(bytes[at] ^ flip);
+      fmi2FMUstate crafted = nullptr;
+      g_log.clear();
+      EXPECT_EQ(fmi2DeSerializeFMUstate(c_, bytes.data(), bytes.size(), &crafted), fmi2Error)
+          << "byte " << at;
+      EXPECT_EQ(crafted, nullptr);
+      EXPECT_TRUE(logged("FMU state is corrupted: its checksum does not match")) << "byte " << at;
+    }
+  }
+  fmi2FMUstate intact = nullptr;
+  ASSERT_EQ(fmi2DeSerializeFMUstate(c_, good.data(), good.size(), &intact), fmi2OK);
+  EXPECT_EQ(fmi2SetFMUstate(c_, intact), fmi2OK);
+  EXPECT_DOUBLE_EQ(get(kY1), 2.0 * 1.5 * 0.1);
+  EXPECT_EQ(fmi2DoStep(c_, 0.1, 0.1, fmi2True), fmi2OK);
+  EXPECT_EQ(fmi2FreeFMUstate(c_, &intact), fmi2OK);
+  EXPECT_EQ(fmi2FreeFMUstate(c_, &state), fmi2OK);
+}
+
 // Serialised state: three strings (magic, model identifier, GUID) each as a size_t length and
 // its bytes, then the call state (int), start time, time (doubles), the built flag (one byte)
-// and the last step status (int). A patched field is refused at fmi2SetFMUstate, naming it,
-// and the instance keeps working.
+// and the last step status (int), ..., and the checksum. A patched field (resealed) is refused
+// at fmi2SetFMUstate, naming it, and the instance keeps working.
 TEST_F(Fmi2Api, CraftedStateFieldsAreRefusedNamingThem) {
   initialise();
   ASSERT_EQ(fmi2DoStep(c_, 0.0, 0.1, fmi2True), fmi2OK);
@@ -520,6 +573,7 @@ TEST_F(Fmi2Api, CraftedStateFieldsAreRefusedNamingThem) {
   const auto refused = [&](size_t offset, const void* value, size_t n, const std::string& cause) {
     std::vector<fmi2Byte> bytes = good;
     std::memcpy(bytes.data() + offset, value, n);
+    reseal(bytes);
     fmi2FMUstate crafted = nullptr;
     ASSERT_EQ(fmi2DeSerializeFMUstate(c_, bytes.data(), size, &crafted), fmi2OK);
     g_log.clear();
@@ -540,6 +594,17 @@ TEST_F(Fmi2Api, CraftedStateFieldsAreRefusedNamingThem) {
   refused(start_at, &nan, sizeof nan, "a start time or time that is not finite");
   const int status = 77;
   refused(status_at, &status, sizeof status, "step status 77 is not an fmi2Status");
+  // The variable values follow as a size_t count and one double per value reference.
+  const auto value_at = [&](fmi2ValueReference vr) {
+    return status_at + sizeof(int) + sizeof(size_t) + vr * sizeof(double);
+  };
+  const double two_d = 2.0, half = 3.5, eleven = 11.0;
+  refused(value_at(kEnabled), &two_d, sizeof two_d,
+          "'enabled' (vr 5) = 2 is not a Boolean (0 or 1)");
+  refused(value_at(kCount), &half, sizeof half, "'count' (vr 4) = 3.5 is not an Integer");
+  refused(value_at(kCount), &eleven, sizeof eleven,
+          "'count' (vr 4) = 11 is outside its declared range [0, 10]");
+  refused(value_at(kX), &nan, sizeof nan, "'x' (vr 0) = nan is not finite");
   fmi2FMUstate intact = nullptr;
   ASSERT_EQ(fmi2DeSerializeFMUstate(c_, good.data(), size, &intact), fmi2OK);
   EXPECT_EQ(fmi2SetFMUstate(c_, intact), fmi2OK);

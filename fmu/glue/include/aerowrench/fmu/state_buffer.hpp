@@ -1,7 +1,9 @@
 // Byte buffers for FMU states (fmi2GetFMUstate / fmi2SerializeFMUstate): plain values appended
-// in order, read back in the same order with bounds checks.
+// in order, read back in the same order with bounds checks. A serialised state ends with
+// state_checksum() of every byte before it (8 bytes, native byte order).
 #pragma once
 
+#include <cstdint>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -9,6 +11,31 @@
 #include <vector>
 
 namespace aerowrench::fmu {
+
+// FNV-1a 64 (offset basis 14695981039346656037, prime 1099511628211): every step is a
+// bijection of the running value, so any change of a single byte changes the result.
+inline std::uint64_t state_checksum(const char* data, std::size_t size) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (std::size_t i = 0; i < size; ++i) {
+    h ^= static_cast<unsigned char>(data[i]);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+inline constexpr std::size_t kStateChecksumSize = sizeof(std::uint64_t);
+
+// The size of the state in front of its checksum; throws when the checksum does not match.
+inline std::size_t checked_state_size(const char* data, std::size_t size) {
+  std::uint64_t stored = 0;
+  if (size < kStateChecksumSize) throw std::runtime_error("FMU state is truncated or corrupt");
+  const std::size_t body = size - kStateChecksumSize;
+  std::memcpy(&stored, data + body, kStateChecksumSize);
+  if (stored != state_checksum(data, body)) {
+    throw std::runtime_error("FMU state is corrupted: its checksum does not match its bytes");
+  }
+  return body;
+}
 
 class StateWriter {
  public:
@@ -27,6 +54,8 @@ class StateWriter {
     for (double x : v) put(x);
   }
   std::vector<char>& bytes() { return bytes_; }
+  // Appends the checksum of everything written: the last put.
+  void seal() { put(state_checksum(bytes_.data(), bytes_.size())); }
 
  private:
   std::vector<char> bytes_;
