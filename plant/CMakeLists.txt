@@ -10,6 +10,7 @@ add_library(aerowrench_plant
   src/ft_sensor.cpp
   src/wall_contact.cpp
   src/ode_library.cpp
+  src/plant_state_checks.cpp
   src/plant.cpp
 )
 add_library(aerowrench::plant ALIAS aerowrench_plant)

@@ -95,7 +95,7 @@ void FlightController::reset() { controller_->reset(); }
 IntegratorState FlightController::integrators() const { return controller_->integrators(); }
 
 void FlightController::set_integrators(const IntegratorState& integrators) {
-  require_finite_input(integrators, "integrators");
+  if (!integrators.allFinite()) throw ControllerError("integrators are not finite");
   controller_->set_integrators(integrators);
 }
 

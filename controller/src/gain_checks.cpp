@@ -27,6 +27,16 @@ void require_finite_vector(const Eigen::Ref<const Eigen::VectorXd>& value,
                    std::numeric_limits<double>::max());
 }
 
+void require_within_limit(const Eigen::Vector3d& v, const Eigen::Vector3d& limit,
+                          const std::string& name) {
+  for (Eigen::Index i = 0; i < 3; ++i) {
+    if (!(std::abs(v[i]) <= limit[i])) {
+      throw ControllerError(name + "[" + std::to_string(i) + "] = " + std::to_string(v[i]) +
+                            " is outside its anti-windup limit +-" + std::to_string(limit[i]));
+    }
+  }
+}
+
 void clamp_symmetric(Eigen::Vector3d& v, const Eigen::Vector3d& limit) {
   v = v.cwiseMax(-limit).cwiseMin(limit);
 }

@@ -17,6 +17,10 @@ const Gains& validated(const Gains& gains) {
   validate(gains);
   return gains;
 }
+// A restored integrator: ControllerError "<name>[i] ..." unless every |v_i| <= limit_i (what
+// clamp_symmetric leaves).
+void require_within_limit(const Eigen::Vector3d& v, const Eigen::Vector3d& limit,
+                          const std::string& name);
 // Clamp each entry of v to +-limit.
 void clamp_symmetric(Eigen::Vector3d& v, const Eigen::Vector3d& limit);
 

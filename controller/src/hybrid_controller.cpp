@@ -41,6 +41,8 @@ IntegratorState HybridController::integrators() const {
 }
 
 void HybridController::set_integrators(const IntegratorState& x) {
+  require_within_limit(x.head<3>(), gains_.integral_limit_force, "integral_force");
+  require_within_limit(x.tail<3>(), gains_.integral_limit_moment, "integral_moment");
   state_.integral_force = x.head<3>();
   state_.integral_moment = x.tail<3>();
 }

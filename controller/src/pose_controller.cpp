@@ -35,6 +35,8 @@ IntegratorState PoseController::integrators() const {
 }
 
 void PoseController::set_integrators(const IntegratorState& x) {
+  require_within_limit(x.head<3>(), gains_.integral_limit_position, "integral_position");
+  require_within_limit(x.tail<3>(), gains_.integral_limit_attitude, "integral_attitude");
   state_.integral_position = x.head<3>();
   state_.integral_attitude = x.tail<3>();
 }

@@ -4,6 +4,7 @@
 #include "aerowrench/plant/wall_contact.hpp"
 #include "checks.hpp"
 #include "ode_library.hpp"
+#include "plant_state_checks.hpp"
 
 #include <ode/ode.h>
 #include <algorithm>
@@ -230,7 +231,13 @@ struct Plant::Impl {
       dJointAttach(joint, body, nullptr);
       dJointSetFeedback(joint, &feedback);
     }
-    dWorldStep(world, dt_s);
+    try {
+      dWorldStep(world, dt_s);
+    } catch (const OdeComplaint& complaint) {  // the body may be half stepped: stop here
+      dJointGroupEmpty(contact_group);
+      fail(complaint.what());
+      return;
+    }
     ToolWrench tool;
     double contact_force_N = 0.0;
     if (contacts > 0) {
@@ -374,6 +381,7 @@ void Plant::restore_state(const PlantState& s) {
     throw PlantError("restore_state: the snapshot's time (step " + std::to_string(s.step_index) +
                      " + " + number_text(s.open_step_s) + " s) is not a time of this plant");
   }
+  check_plant_state(s);  // before ODE sees a quaternion it would abort on
   p.rotors.set_state(s.rotors);
   p.step_index = s.step_index;
   p.open_step_s = s.open_step_s;

@@ -6,6 +6,29 @@
 #include <string>
 
 namespace aerowrench {
+namespace {
+
+// A restored rotor state's values: commands finite, the lag state within the design's limits
+// (step() keeps it there). Throws PlantError naming the entry.
+void check_rotor_state_values(const RotorDynamicsState& state, const RotorVector& thrust_min_N,
+                              const RotorVector& thrust_max_N) {
+  for (std::size_t k = 0; k < state.delay_line.size(); ++k) {
+    if (!std::isfinite(state.delay_line[k])) {
+      throw PlantError("rotor state: delay_line[" + std::to_string(k) +
+                       "] = " + number_text(state.delay_line[k]) + " is not finite");
+    }
+  }
+  for (Eigen::Index i = 0; i < state.thrust_N.size(); ++i) {
+    const double T = state.thrust_N[i];
+    if (!(T >= thrust_min_N[i] && T <= thrust_max_N[i])) {
+      throw PlantError("rotor state: thrust_N[" + std::to_string(i) + "] = " + number_text(T) +
+                       " N is outside the rotor's limits [" + number_text(thrust_min_N[i]) + ", " +
+                       number_text(thrust_max_N[i]) + "] N");
+    }
+  }
+}
+
+}  // namespace
 
 void check_rotor_timing(const double& physics_step_s, const double& time_constant_s,
                         const double& delay_s) {
@@ -92,6 +115,7 @@ void RotorDynamics::set_state(const RotorDynamicsState& state) {
       (delay_steps_ > 0 && state.delay_head >= delay_steps_)) {
     throw PlantError("rotor state does not fit this plant (rotor count or motor_delay_s differ)");
   }
+  check_rotor_state_values(state, thrust_min_N_, thrust_max_N_);
   state_ = state;
 }
 

@@ -79,6 +79,32 @@ TEST(IntegratorState, NonFiniteIntegratorsAreRejectedAndLeaveTheStateAlone) {
   EXPECT_EQ(fc.integrators(), x);
 }
 
+// A saved state holds integrators within +-limit (the anti-windup clamp): one beyond is refused,
+// naming it, the limit itself is accepted.
+TEST(IntegratorState, IntegratorsBeyondTheirAntiWindupLimitAreRejected) {
+  const FlightControllerParams p;
+  FlightController fc(test::tognon_n7(), p);
+  IntegratorState x = IntegratorState::Zero();
+  x[1] = p.pose_gains.integral_limit_position[1];
+  x[5] = -p.pose_gains.integral_limit_attitude[2];
+  fc.set_integrators(x);
+  EXPECT_EQ(fc.integrators(), x);
+  for (const int i : {1, 5}) {
+    IntegratorState beyond = x;
+    beyond[i] *= 1.0 + 1e-12;
+    try {
+      fc.set_integrators(beyond);
+      FAIL() << "entry " << i << " beyond its limit accepted";
+    } catch (const ControllerError& e) {
+      const std::string name = i == 1 ? "integral_position[1]" : "integral_attitude[2]";
+      EXPECT_NE(std::string(e.what()).find(name + " = "), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("anti-windup limit +-1.0"), std::string::npos)
+          << e.what();
+    }
+    EXPECT_EQ(fc.integrators(), x);
+  }
+}
+
 // An ideal spring wall x = x_m touched by the tool at tool_B; stiffness 0: no wall.
 struct Wall {
   double stiffness_N_per_m = 0.0;

@@ -1,5 +1,6 @@
 // DronePlant adapter: the plant_binding.hpp tables <-> aerowrench::Plant. The FMU's times are
 // absolute, the plant's start at 0 at the start time: the disturbance window is shifted.
+#include <cmath>
 #include <optional>
 #include <stdexcept>
 
@@ -66,9 +67,12 @@ class PlantModel final : public Model {
   }
 
   void restore(StateReader& in) override {
-    start_time_ = in.get<double>();
+    const double start_time = in.get<double>();
+    if (!std::isfinite(start_time))
+      throw std::runtime_error("FMU state: the plant's start time is not finite");
     const PlantState state = read_plant_state(in);
     plant_->restore_state(state);
+    start_time_ = start_time;
     inputs_.disturbance = state.disturbance;
   }
 

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace aerowrench::fmu::drone_plant {
 
@@ -26,6 +27,31 @@ Limit limit_at(int index) {
     throw std::runtime_error("FMU state: divergence limit index " + std::to_string(index) +
                              " is not one of the plant's limits");
   return index < 0 ? nullptr : kLimits[index];
+}
+
+// A bool as one byte 0 or 1 and the random generator field by field: a crafted byte never
+// becomes a bool that is neither (the plant checks the status' range itself).
+bool get_bool(StateReader& in, const char* field) {
+  const auto byte = in.get<unsigned char>();
+  if (byte > 1) {
+    throw std::runtime_error(std::string("FMU state: ") + field + " = " + std::to_string(byte) +
+                             " is not a boolean (0 or 1)");
+  }
+  return byte == 1;
+}
+
+void put_random(StateWriter& out, const RandomState& r) {
+  for (const std::uint64_t word : r.s) out.put(word);
+  out.put(r.spare_normal);
+  out.put(static_cast<unsigned char>(r.has_spare));
+}
+
+RandomState get_random(StateReader& in) {
+  RandomState r;
+  for (std::uint64_t& word : r.s) word = in.get<std::uint64_t>();
+  r.spare_normal = in.get<double>();
+  r.has_spare = get_bool(in, "random.has_spare");
+  return r;
 }
 
 template <class Derived>
@@ -76,12 +102,12 @@ void write_plant_state(const PlantState& s, StateWriter& out) {
   put_matrix(out, s.command_N);
   put_matrix(out, s.ft_sensor.force_B_N);
   put_matrix(out, s.ft_sensor.torque_B_Nm);
-  out.put(s.random);
+  put_random(out, s.random);
   put_matrix(out, s.disturbance.force_W_N);
   put_matrix(out, s.disturbance.point_B_m);
   out.put(s.disturbance.start_s);
   out.put(s.disturbance.end_s);
-  out.put(s.status);
+  out.put(static_cast<std::underlying_type_t<PlantStatus>>(s.status));
   out.put_string(s.error_message);
   out.put(s.divergence.t_s);
   out.put_string(s.divergence.reason);
@@ -98,7 +124,7 @@ void write_plant_state(const PlantState& s, StateWriter& out) {
   put_matrix(out, o.body_force_B_N);
   put_matrix(out, o.body_torque_B_Nm);
   put_matrix(out, o.tip_position_W_m);
-  out.put(o.in_contact);
+  out.put(static_cast<unsigned char>(o.in_contact));
   out.put(o.penetration_m);
 }
 
@@ -116,12 +142,12 @@ PlantState read_plant_state(StateReader& in) {
   get_matrix(in, s.command_N);
   get_matrix(in, s.ft_sensor.force_B_N);
   get_matrix(in, s.ft_sensor.torque_B_Nm);
-  s.random = in.get<RandomState>();
+  s.random = get_random(in);
   get_matrix(in, s.disturbance.force_W_N);
   get_matrix(in, s.disturbance.point_B_m);
   s.disturbance.start_s = in.get<double>();
   s.disturbance.end_s = in.get<double>();
-  s.status = in.get<PlantStatus>();
+  s.status = static_cast<PlantStatus>(in.get<std::underlying_type_t<PlantStatus>>());
   s.error_message = in.get_string();
   s.divergence.t_s = in.get<double>();
   s.divergence.reason = in.get_string();
@@ -138,7 +164,7 @@ PlantState read_plant_state(StateReader& in) {
   get_matrix(in, o.body_force_B_N);
   get_matrix(in, o.body_torque_B_Nm);
   get_matrix(in, o.tip_position_W_m);
-  o.in_contact = in.get<bool>();
+  o.in_contact = get_bool(in, "outputs.in_contact");
   o.penetration_m = in.get<double>();
   return s;
 }

@@ -61,7 +61,7 @@ class FlightController {
                          const ExternalReference& external = ExternalReference());
   void reset();  // clears the integrators
   // The whole mutable state (FMI get/set FMU state): the controller's integrators. Setting throws
-  // ControllerError when an entry is not finite.
+  // ControllerError when an entry is not finite or beyond its anti-windup limit.
   IntegratorState integrators() const;
   void set_integrators(const IntegratorState& integrators);
 
