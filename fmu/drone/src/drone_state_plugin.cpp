@@ -1,6 +1,7 @@
 // The --lcm-drone option of aerowrench-cosim: publishes aerowrench.drone_state_t on
 // <prefix>DRONE_STATE from a plant and (optionally) a controller component. Linked into the
 // master's executable as a telemetry plug-in (fmu/master/src/telemetry_plugin.hpp).
+#include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -18,6 +19,33 @@ class DroneStateExtension : public cosim::TelemetryExtension {
  public:
   explicit DroneStateExtension(std::vector<std::string> components)
       : components_(std::move(components)) {}
+
+  // Every variable drone_state_sources reads must be an output of the component in that role,
+  // but of the rotor channels (kMaxRotors of them, a design may have fewer) only the first.
+  void check(const cosim::CausalityLookup& causality) override {
+    std::vector<std::pair<size_t, std::string>> wanted;      // role index, variable name
+    std::map<std::pair<size_t, std::string>, int> elements;  // role index, array name -> count
+    drone_state_sources([&](const std::string& role, const std::string& name) -> const double* {
+      const size_t which = role == "plant" ? 0 : 1;
+      const size_t bracket = name.find('[');
+      if (which < components_.size() && bracket != std::string::npos) {
+        wanted.emplace_back(which, name);
+        ++elements[{which, name.substr(0, bracket)}];
+      }
+      return nullptr;
+    });
+    for (const auto& [which, name] : wanted) {
+      const std::string array = name.substr(0, name.find('['));
+      if (elements[{which, array}] == kMaxRotors && name != array + "[1]") continue;
+      const std::string found = causality(components_[which], name);
+      if (found != "output") {
+        throw std::invalid_argument(
+            "--lcm-drone: component '" + components_[which] + "' (the " +
+            (which == 0 ? "plant" : "controller") + ") has no output '" + name + "'" +
+            (found.empty() ? std::string() : " ('" + name + "' is its " + found + ")"));
+      }
+    }
+  }
 
   void bind(const cosim::VariableLookup& find) override {
     sources_ = drone_state_sources([&](const std::string& role, const std::string& name) {
@@ -53,7 +81,7 @@ const bool registered = cosim::register_telemetry_plugin(
     {"--lcm-drone", "PLANT[,CTRL]",
      "also publish aerowrench.drone_state_t on P DRONE_STATE from\n"
      "these components (plant and controller variable names)",
-     make_extension});
+     make_extension, true});
 
 }  // namespace
 }  // namespace aerowrench::drone

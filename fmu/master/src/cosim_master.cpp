@@ -280,7 +280,10 @@ struct CoSimulation::Impl {
   // Observes what the telemetry extensions read (before sealing).
   void observe_extensions() {
     if (!options.lcm_url) return;
-    for (const TelemetryOption& t : options.telemetry) t.extension->bind(lookup(t.option, false));
+    for (const TelemetryOption& t : options.telemetry) {
+      t.extension->check(causality_lookup(t.option));
+      t.extension->bind(lookup(t.option, false));
+    }
   }
 
   void seal_system() {
@@ -355,6 +358,15 @@ struct CoSimulation::Impl {
       if (v == nullptr || v->type == VarType::String) return nullptr;
       const Slot slot = observe(c, *v);
       return sealed ? c.observed.address(slot) : nullptr;
+    };
+  }
+
+  CausalityLookup causality_lookup(const std::string& option) const {
+    return [this, option](const std::string& component, const std::string& name) -> std::string {
+      const Component& c = coupled.components[component_index(component, option)];
+      const ScalarVariable* v = c.instance->model().find(name);
+      if (v == nullptr || v->type == VarType::String) return "";
+      return causality_name(v->causality);
     };
   }
 

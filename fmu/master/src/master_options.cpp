@@ -130,6 +130,11 @@ std::optional<MasterOptions> parse_command_line(int argc, const char* const* arg
     } else if (arg == "--lcm-prefix") {
       o.lcm_prefix = value();
     } else if (const TelemetryPlugin* plugin = plugin_of(arg)) {
+      for (const TelemetryOption& given : o.telemetry) {
+        if (plugin->at_most_once && given.option == arg) {
+          throw std::invalid_argument(arg + " is given twice");
+        }
+      }
       o.telemetry.push_back({arg, plugin->make(value())});
     } else if (arg == "--no-progress") {
       o.progress = false;

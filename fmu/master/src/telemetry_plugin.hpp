@@ -20,9 +20,18 @@ namespace aerowrench::cosim {
 using VariableLookup =
     std::function<const double*(const std::string& component, const std::string& variable)>;
 
+// The causality of `variable` of `component` as its modelDescription declares it ("output",
+// "input", "calculatedParameter", ...), or "" when the component has no numeric variable of
+// that name. Throws std::invalid_argument naming the option when there is no such component.
+using CausalityLookup =
+    std::function<std::string(const std::string& component, const std::string& variable)>;
+
 class TelemetryExtension {
  public:
   virtual ~TelemetryExtension() = default;
+  // Called once, before bind: throws std::invalid_argument naming the component and the
+  // variable when a component lacks a variable (or its causality) that the extension needs.
+  virtual void check(const CausalityLookup& causality) = 0;
   // Called twice with the same lookups: before the system is sealed `find` only marks the
   // variables as observed and returns nullptr; once sealed it returns the addresses to keep.
   virtual void bind(const VariableLookup& find) = 0;
@@ -36,6 +45,7 @@ struct TelemetryPlugin {
   // Makes the extension from the option's value; throws std::invalid_argument naming the
   // option when the value is bad.
   std::function<std::shared_ptr<TelemetryExtension>(const std::string& value)> make;
+  bool at_most_once = false;  // the option given twice is an error
 };
 
 // An extension made from a plug-in's option (named in error messages).

@@ -78,6 +78,49 @@ def test_an_unknown_component_is_refused_naming_the_option(tmp_path):
     assert "--lcm-drone: no component named 'pilot'" in result.stderr
 
 
+def run_with_drone_roles(tmp_path, *drone_args):
+    log = tmp_path / "run.lcmlog"
+    result = cosim(
+        SSP,
+        "-o",
+        tmp_path / "r.csv",
+        "--no-progress",
+        "--stop",
+        "0.01",
+        "--lcm",
+        f"file://{log}?mode=w",
+        *drone_args,
+    )
+    return result, log
+
+
+@pytest.mark.parametrize(
+    "roles, message",
+    [
+        ("controller,plant", "component 'controller' (the plant) has no output 'true_p_W[1]'"),
+        ("controller", "component 'controller' (the plant) has no output 'true_p_W[1]'"),
+        (
+            "plant,plant",
+            "component 'plant' (the controller) has no output 'thrust_cmd[1]' "
+            "('thrust_cmd[1]' is its input)",
+        ),
+    ],
+)
+def test_a_component_without_the_outputs_of_its_role_is_refused(tmp_path, roles, message):
+    result, log = run_with_drone_roles(tmp_path, "--lcm-drone", roles)
+    assert result.returncode == 2, result.stderr
+    assert f"--lcm-drone: {message}" in result.stderr
+    assert not log.exists() or log.stat().st_size == 0  # nothing published
+
+
+def test_the_option_given_twice_is_refused(tmp_path):
+    result, _ = run_with_drone_roles(
+        tmp_path, "--lcm-drone", "plant,controller", "--lcm-drone", "plant"
+    )
+    assert result.returncode == 2
+    assert "--lcm-drone is given twice" in result.stderr
+
+
 def test_drone_state_messages_carry_the_plant_and_controller_values(tmp_path):
     log, out = tmp_path / "run.lcmlog", tmp_path / "run.csv"
     result = cosim(

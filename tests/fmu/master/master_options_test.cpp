@@ -70,6 +70,7 @@ namespace {
 class RecordingExtension : public TelemetryExtension {
  public:
   explicit RecordingExtension(std::string value) : value(std::move(value)) {}
+  void check(const CausalityLookup&) override {}
   void bind(const VariableLookup&) override {}
   void publish(lcm_t*, const std::string&, double) override {}
   std::string value;
@@ -80,7 +81,12 @@ const std::vector<TelemetryPlugin> kPlugins = {
      [](const std::string& value) -> std::shared_ptr<TelemetryExtension> {
        if (value.empty()) throw std::invalid_argument("--lcm-extra needs a component");
        return std::make_shared<RecordingExtension>(value);
-     }}};
+     }},
+    {"--lcm-once", "COMPONENT", "publish a message once per run",
+     [](const std::string& value) -> std::shared_ptr<TelemetryExtension> {
+       return std::make_shared<RecordingExtension>(value);
+     },
+     true}};
 
 std::optional<MasterOptions> parse_with_plugins(std::vector<const char*> args) {
   args.insert(args.begin(), "aerowrench-cosim");
@@ -111,4 +117,17 @@ TEST(MasterOptions, PluginOptionsMakeTheirExtensionsAndNeedLcm) {
             std::string::npos)
       << text;
   EXPECT_EQ(usage().find("--lcm-extra"), std::string::npos);
+}
+
+TEST(MasterOptions, APluginOptionAllowedOnceIsRefusedTwice) {
+  const auto once =
+      parse_with_plugins({"sys.ssp", "--lcm", "memq://", "--lcm-once", "a", "--lcm-extra", "b"});
+  ASSERT_TRUE(once);
+  EXPECT_EQ(once->telemetry.size(), 2u);
+  try {
+    parse_with_plugins({"sys.ssp", "--lcm", "memq://", "--lcm-once", "a", "--lcm-once", "a"});
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "--lcm-once is given twice");
+  }
 }
