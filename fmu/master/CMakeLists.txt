@@ -42,6 +42,7 @@ add_library(aerowrench_cosim STATIC
   src/csv_writer.cpp
   src/lcm_log_file.cpp
   src/elf_check.cpp
+  src/library_probe.cpp
   src/interrupt_signals.cpp
   src/progress_bar.cpp
   src/lcm_telemetry.cpp

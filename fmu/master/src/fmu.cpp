@@ -1,6 +1,7 @@
 #include "fmu.hpp"
 
 #include "elf_check.hpp"
+#include "library_probe.hpp"
 #include "zip_archive.hpp"
 
 #include "aerowrench/fmi2/status.hpp"
@@ -87,6 +88,7 @@ Fmu::Fmu(const std::filesystem::path& fmu_file) : file_(fmu_file), unzipped_("ae
                              model_.co_simulation.model_identifier + ".so");
   }
   check_shared_library(binary);
+  probe_load(binary);
   library_ = dlopen(binary.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (library_ == nullptr) {
     throw std::runtime_error("cannot load " + binary.string() + ": " + dlerror());

@@ -27,6 +27,9 @@ add_custom_command(
   DEPENDS ${aw_test_fmu} ${CMAKE_CURRENT_SOURCE_DIR}/two_lags.ssd
   COMMENT "packaging two_lags.ssp"
   VERBATIM)
+add_library(AwLoaderCrash MODULE fmu/aw_loader_crash.c)
+set_target_properties(AwLoaderCrash PROPERTIES PREFIX "")
+
 add_custom_target(aw_master_test_packages ALL DEPENDS ${aw_test_ssp} ${aw_test_ssd})
 
 add_executable(master_unit_tests
@@ -53,4 +56,4 @@ gtest_discover_tests(master_unit_tests TEST_PREFIX "master." PROPERTIES TIMEOUT 
 add_test(NAME master.cosim_pytest
   COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_cosim.py)
 set_tests_properties(master.cosim_pytest PROPERTIES TIMEOUT 300 ENVIRONMENT
-  "AW_COSIM=$<TARGET_FILE:aerowrench-cosim>;AW_LCM2CSV=$<TARGET_FILE:aerowrench-lcm2csv>;AW_TEST_SSP=${aw_test_ssp};AW_TEST_SSD=${aw_test_ssd}")
+  "AW_COSIM=$<TARGET_FILE:aerowrench-cosim>;AW_LCM2CSV=$<TARGET_FILE:aerowrench-lcm2csv>;AW_TEST_SSP=${aw_test_ssp};AW_TEST_SSD=${aw_test_ssd};AW_LOADER_CRASH=$<TARGET_FILE:AwLoaderCrash>")

@@ -7,6 +7,7 @@ the environment (set by CTest): AW_COSIM, AW_LCM2CSV, AW_TEST_SSP, AW_TEST_SSD.
 
 import math
 import os
+import pathlib
 import pty
 import re
 import signal
@@ -688,6 +689,30 @@ def test_truncated_shared_library_is_an_error_not_sigbus(tmp_path, keep_fraction
     )
     assert "cannot load " in proc.stderr and "AwTestLag.so" in proc.stderr
     assert "beyond the end of the file" in proc.stderr or "program header" in proc.stderr
+    assert list(scratch.iterdir()) == []
+
+
+def test_a_library_that_crashes_the_loader_is_an_error_and_leaves_no_folders(tmp_path):
+    """AwTestLag.fmu with a shared library that passes the ELF checks but raises SIGBUS inside
+    dlopen (from its constructor): the trial load in a child sees the signal."""
+    import zipfile
+
+    fmu = os.path.join(os.path.dirname(SSD), "resources", "AwTestLag.fmu")
+    crashing = tmp_path / "Crash.fmu"
+    with zipfile.ZipFile(fmu) as src, zipfile.ZipFile(crashing, "w") as dst:
+        for item in src.infolist():
+            data = src.read(item)
+            if item.filename.endswith(".so"):
+                data = pathlib.Path(os.environ["AW_LOADER_CRASH"]).read_bytes()
+            dst.writestr(item, data)
+    ssd = tmp_path / "crash.ssd"
+    ssd.write_text(one_lag_ssd(tmp_path).read_text().replace(fmu, str(crashing)))
+    scratch = tmp_path / "tmp"
+    scratch.mkdir()
+    _, proc = run(
+        tmp_path, "--step", "0.01", system=ssd, expect=2, env=dict(os.environ, TMPDIR=str(scratch))
+    )
+    assert "AwTestLag.so: the FMU's shared library crashed the loader (SIGBUS)" in proc.stderr
     assert list(scratch.iterdir()) == []
 
 
