@@ -61,23 +61,6 @@ def test_the_option_is_offered_and_needs_lcm():
     assert result.returncode == 2 and "--lcm-drone takes PLANT or PLANT,CONTROLLER" in result.stderr
 
 
-def test_an_unknown_component_is_refused_naming_the_option(tmp_path):
-    result = cosim(
-        SSP,
-        "-o",
-        tmp_path / "r.csv",
-        "--no-progress",
-        "--stop",
-        "0.01",
-        "--lcm",
-        "memq://",
-        "--lcm-drone",
-        "plant,pilot",
-    )
-    assert result.returncode == 2
-    assert "--lcm-drone: no component named 'pilot'" in result.stderr
-
-
 def run_with_drone_roles(tmp_path, *drone_args):
     log = tmp_path / "run.lcmlog"
     result = cosim(
@@ -92,6 +75,12 @@ def run_with_drone_roles(tmp_path, *drone_args):
         *drone_args,
     )
     return result, log
+
+
+def test_an_unknown_component_is_refused_naming_the_option(tmp_path):
+    result, _ = run_with_drone_roles(tmp_path, "--lcm-drone", "plant,pilot")
+    assert result.returncode == 2
+    assert "--lcm-drone: no component named 'pilot'" in result.stderr
 
 
 @pytest.mark.parametrize(

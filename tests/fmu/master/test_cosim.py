@@ -662,21 +662,27 @@ def test_hangup_pipe_and_term_stop_like_sigint(tmp_path, signal_number):
     assert list(scratch.iterdir()) == []
 
 
-def truncated_fmu_ssd(tmp_path, keep_fraction):
-    """A copy of AwTestLag.fmu whose shared library is cut to keep_fraction of its size."""
+def library_replaced_ssd(tmp_path, name, library):
+    """A one-component system of a copy of AwTestLag.fmu whose shared library is library(its
+    bytes)."""
     import zipfile
 
     fmu = os.path.join(os.path.dirname(SSD), "resources", "AwTestLag.fmu")
-    cut = tmp_path / "Cut.fmu"
-    with zipfile.ZipFile(fmu) as src, zipfile.ZipFile(cut, "w") as dst:
+    copy = tmp_path / f"{name}.fmu"
+    with zipfile.ZipFile(fmu) as src, zipfile.ZipFile(copy, "w") as dst:
         for item in src.infolist():
             data = src.read(item)
-            if item.filename.endswith(".so"):
-                data = data[: int(len(data) * keep_fraction)]
-            dst.writestr(item, data)
-    ssd = tmp_path / "cut.ssd"
-    ssd.write_text(one_lag_ssd(tmp_path).read_text().replace(fmu, str(cut)))
+            dst.writestr(item, library(data) if item.filename.endswith(".so") else data)
+    ssd = tmp_path / f"{name}.ssd"
+    ssd.write_text(one_lag_ssd(tmp_path).read_text().replace(fmu, str(copy)))
     return ssd
+
+
+def truncated_fmu_ssd(tmp_path, keep_fraction):
+    """A copy of AwTestLag.fmu whose shared library is cut to keep_fraction of its size."""
+    return library_replaced_ssd(
+        tmp_path, "Cut", lambda data: data[: int(len(data) * keep_fraction)]
+    )
 
 
 @pytest.mark.parametrize("keep_fraction", [0.02, 0.5, 0.97])
@@ -695,18 +701,8 @@ def test_truncated_shared_library_is_an_error_not_sigbus(tmp_path, keep_fraction
 def test_a_library_that_crashes_the_loader_is_an_error_and_leaves_no_folders(tmp_path):
     """AwTestLag.fmu with a shared library that passes the ELF checks but raises SIGBUS inside
     dlopen (from its constructor): the trial load in a child sees the signal."""
-    import zipfile
-
-    fmu = os.path.join(os.path.dirname(SSD), "resources", "AwTestLag.fmu")
-    crashing = tmp_path / "Crash.fmu"
-    with zipfile.ZipFile(fmu) as src, zipfile.ZipFile(crashing, "w") as dst:
-        for item in src.infolist():
-            data = src.read(item)
-            if item.filename.endswith(".so"):
-                data = pathlib.Path(os.environ["AW_LOADER_CRASH"]).read_bytes()
-            dst.writestr(item, data)
-    ssd = tmp_path / "crash.ssd"
-    ssd.write_text(one_lag_ssd(tmp_path).read_text().replace(fmu, str(crashing)))
+    crashing = pathlib.Path(os.environ["AW_LOADER_CRASH"]).read_bytes()
+    ssd = library_replaced_ssd(tmp_path, "Crash", lambda _: crashing)
     scratch = tmp_path / "tmp"
     scratch.mkdir()
     _, proc = run(
