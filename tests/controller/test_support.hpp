@@ -28,7 +28,11 @@ inline Design random_omniplus(int n, unsigned seed = 1) {
       Rotor& r = d.rotors[i];
       r.position_B_m = 0.4 * (Eigen::AngleAxisd(2.0 * M_PI * i / n, Eigen::Vector3d::UnitZ()) *
                               Eigen::Vector3d::UnitX());
-      r.direction_B = Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+      // One draw per statement, z first (constructor arguments are evaluated in an unspecified
+      // order: GCC and clang differ, and would build different designs from one seed).
+      const double z = normal(rng);
+      const double y = normal(rng);
+      r.direction_B = Eigen::Vector3d(normal(rng), y, z).normalized();
       r.spin = (i % 2 == 0) ? -1 : 1;  // (-1)^i with i = 1..n
     }
     d.hover_thrust_N.resize(0);

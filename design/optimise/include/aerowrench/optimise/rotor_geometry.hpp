@@ -39,7 +39,12 @@ Eigen::VectorXd aerowrench::optimise::random_directions(int n, Rng& rng) {
   for (int i = 0; i < n; ++i) {
     Eigen::Vector3d x;
     do {
-      x = Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
+      // One draw per statement, z first: C++ leaves the order of constructor arguments
+      // unspecified (GCC evaluates the last first, clang the first), and a seed must give the
+      // same directions whichever compiler built the optimiser.
+      const double z = normal(rng);
+      const double y = normal(rng);
+      x = Eigen::Vector3d(normal(rng), y, z);
     } while (x.norm() < 1e-6);
     v.segment<3>(3 * i) = x.normalized();
   }
