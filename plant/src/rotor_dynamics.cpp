@@ -6,6 +6,42 @@
 #include <string>
 
 namespace aerowrench {
+namespace {
+
+// A restored rotor state's values: commands finite, the lag states (thrust and, for the
+// rotor-speed model, speed) within the design's limits (step() keeps them there; the speed, a
+// convex combination of speeds within them, up to rounding: 1e-9 relative). Throws PlantError
+// naming the entry.
+void check_rotor_state_values(const RotorDynamicsState& state, const RotorVector& thrust_min_N,
+                              const RotorVector& thrust_max_N,
+                              const RotorVector& thrust_coefficient) {
+  for (std::size_t k = 0; k < state.delay_line.size(); ++k) {
+    if (!std::isfinite(state.delay_line[k])) {
+      throw PlantError("rotor state: delay_line[" + std::to_string(k) +
+                       "] = " + number_text(state.delay_line[k]) + " is not finite");
+    }
+  }
+  for (Eigen::Index i = 0; i < state.thrust_N.size(); ++i) {
+    const double T = state.thrust_N[i];
+    if (!(T >= thrust_min_N[i] && T <= thrust_max_N[i])) {
+      throw PlantError("rotor state: thrust_N[" + std::to_string(i) + "] = " + number_text(T) +
+                       " N is outside the rotor's limits [" + number_text(thrust_min_N[i]) + ", " +
+                       number_text(thrust_max_N[i]) + "] N");
+    }
+  }
+  for (Eigen::Index i = 0; i < state.speed_radps.size(); ++i) {
+    const double w = state.speed_radps[i];
+    const double w_min = std::sqrt(thrust_min_N[i] / thrust_coefficient[i]) * (1.0 - 1e-9);
+    const double w_max = std::sqrt(thrust_max_N[i] / thrust_coefficient[i]) * (1.0 + 1e-9);
+    if (!(w >= w_min && w <= w_max)) {
+      throw PlantError("rotor state: speed_radps[" + std::to_string(i) + "] = " + number_text(w) +
+                       " rad/s is outside the rotor's limits [" + number_text(w_min) + ", " +
+                       number_text(w_max) + "] rad/s");
+    }
+  }
+}
+
+}  // namespace
 
 void check_rotor_timing(const double& physics_step_s, const double& time_constant_s,
                         const double& delay_s) {
@@ -133,6 +169,7 @@ void RotorDynamics::set_state(const RotorDynamicsState& state) {
   if (state.speed_radps.size() != state_.speed_radps.size()) {
     throw PlantError("rotor state does not fit this plant (motor_model differs)");
   }
+  check_rotor_state_values(state, thrust_min_N_, thrust_max_N_, thrust_coefficient_);
   state_ = state;
 }
 
