@@ -128,6 +128,22 @@ TEST(PlantStateChecks, RotorThrustOutsideTheDesignLimitsAndNonFiniteCommandsAreR
             "rotor state: delay_line[4] = nan is not finite");
 }
 
+TEST(PlantStateChecks, RotorSpeedOutsideTheDesignLimitsIsRefused) {
+  Fixture f;
+  ASSERT_EQ(f.params.motor_model, MotorModel::rotor_speed);
+  const Rotor& rotor = f.design.rotors[2];
+  const double w_max = std::sqrt(rotor.thrust_max_N / rotor.thrust_coefficient);
+  expect_in(refusal([&](PlantState& s) { s.rotors.speed_radps[2] = w_max * (1.0 + 1e-6); }),
+            "rotor state: speed_radps[2] = ");
+  expect_in(refusal([&](PlantState& s) { s.rotors.speed_radps[2] = w_max * (1.0 + 1e-6); }),
+            " rad/s is outside the rotor's limits [0, ");
+  expect_in(refusal([](PlantState& s) { s.rotors.speed_radps[0] = -1.0; }),
+            "speed_radps[0] = -1 rad/s is outside");
+  expect_in(refusal([](PlantState& s) { s.rotors.speed_radps[5] = kNaN; }),
+            "speed_radps[5] = nan rad/s is outside");
+  EXPECT_EQ(refusal([&](PlantState& s) { s.rotors.speed_radps[2] = w_max; }), "");
+}
+
 TEST(PlantStateChecks, RingBufferHeadOutsideTheDelayLineIsRefused) {
   for (const int head : {-1, 3, 1000}) {
     SCOPED_TRACE(head);
