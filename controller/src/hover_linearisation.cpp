@@ -7,7 +7,9 @@
 #include "aerowrench/controller/stability_margins.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <string>
+#include <vector>
 
 namespace aerowrench::controller {
 namespace {
@@ -90,11 +92,16 @@ InterfaceLoop linearise_hover(const Design& design, const FlightControllerParams
     K_x.col(j) = (hover.wrench(x0 + h, xi0) - hover.wrench(x0 - h, xi0)) / (2.0 * kStep);
     E.col(j) = (hover.integrator_rate(x0 + h) - hover.integrator_rate(x0 - h)) / (2.0 * kStep);
   }
+  // An integrator whose anti-windup limit is 0 is held at 0: it is not a state of the loop.
+  IntegratorState limit;
+  limit << params.pose_gains.integral_limit_position, params.pose_gains.integral_limit_attitude;
   std::vector<int> live;  // integrators the wrench depends on
-  Eigen::Matrix<double, 6, kIntegrators> K_xi;
+  Eigen::Matrix<double, 6, kIntegrators> K_xi = Eigen::Matrix<double, 6, kIntegrators>::Zero();
   for (int j = 0; j < kIntegrators; ++j) {
-    const IntegratorState h = IntegratorState::Unit(j) * kStep;
-    K_xi.col(j) = (hover.wrench(x0, xi0 + h) - hover.wrench(x0, xi0 - h)) / (2.0 * kStep);
+    if (!(limit[j] > 0.0)) continue;
+    const double step = std::min(kStep, limit[j]);
+    const IntegratorState h = IntegratorState::Unit(j) * step;
+    K_xi.col(j) = (hover.wrench(x0, xi0 + h) - hover.wrench(x0, xi0 - h)) / (2.0 * step);
     if (K_xi.col(j).norm() > 1e-9) live.push_back(j);
   }
 

@@ -71,8 +71,12 @@ def parse_values(spec):
 
 
 def format_value(value):
+    """The master's text for a value: a whole number without a fraction (an Integer or
+    Enumeration parameter refuses '1.0'; a Real takes '1'), any other float exactly."""
     if isinstance(value, bool):
         return "true" if value else "false"
+    if isinstance(value, float) and value.is_integer() and abs(value) < 2**53:
+        return str(int(value))
     return repr(float(value)) if isinstance(value, float) else str(value)
 
 

@@ -229,3 +229,10 @@ def test_sweep_helpers():
     ]
     with pytest.raises(SweepError):
         study.master_arguments({"@bogus": 1.0})
+    # An expression's whole-number result reaches the master without a fraction: an Integer
+    # parameter (plant.motor_model) refuses "1.0". Other floats keep every digit.
+    assert study.master_arguments({"plant.motor_model": 1.0}) == ["--set", "plant.motor_model=1"]
+    assert study.format_value(-3.0) == "-3"
+    assert study.format_value(0.1 + 0.2) == "0.30000000000000004"
+    assert study.format_value(2.0**53) == "9007199254740992.0"
+    assert study.format_value(True) == "true"

@@ -99,6 +99,7 @@ void write_plant_state(const PlantState& s, StateWriter& out) {
   out.put_doubles(s.rotors.delay_line);
   out.put(s.rotors.delay_head);
   put_matrix(out, s.rotors.thrust_N);
+  put_matrix(out, s.rotors.speed_radps);  // the rotor-speed model's lag state (empty otherwise)
   put_matrix(out, s.command_N);
   put_matrix(out, s.ft_sensor.force_B_N);
   put_matrix(out, s.ft_sensor.torque_B_Nm);
@@ -126,9 +127,6 @@ void write_plant_state(const PlantState& s, StateWriter& out) {
   put_matrix(out, o.tip_position_W_m);
   out.put(static_cast<unsigned char>(o.in_contact));
   out.put(o.penetration_m);
-
-  // The rotor-speed motor model's lag state (empty for the thrust model).
-  put_matrix(out, s.rotors.speed_radps);
 }
 
 PlantState read_plant_state(StateReader& in) {
@@ -142,6 +140,7 @@ PlantState read_plant_state(StateReader& in) {
   s.rotors.delay_line = in.get_doubles();
   s.rotors.delay_head = in.get<int>();
   get_matrix(in, s.rotors.thrust_N);
+  get_matrix(in, s.rotors.speed_radps);
   get_matrix(in, s.command_N);
   get_matrix(in, s.ft_sensor.force_B_N);
   get_matrix(in, s.ft_sensor.torque_B_Nm);
@@ -169,8 +168,6 @@ PlantState read_plant_state(StateReader& in) {
   get_matrix(in, o.tip_position_W_m);
   o.in_contact = get_bool(in, "outputs.in_contact");
   o.penetration_m = in.get<double>();
-
-  get_matrix(in, s.rotors.speed_radps);
   return s;
 }
 

@@ -88,6 +88,8 @@ def plant_cases(unit, good):
     (delay_length,) = struct.unpack_from("<Q", good, delay_at)
     head_at = delay_at + 8 + 8 * delay_length
     thrust_at = head_at + 4 + 8  # after the head (int) and the vector's size (int64)
+    (rotors,) = struct.unpack_from("<q", good, thrust_at - 8)
+    speed_at = thrust_at + 8 * rotors + 8  # the rotor-speed model's lag state
     in_contact_at = len(good) - 8 - 8 - 1  # before penetration_m and the checksum
     return {
         "zero quaternion": patched(good, q_at, "<4d", 0.0, 0.0, 0.0, 0.0),
@@ -98,6 +100,7 @@ def plant_cases(unit, good):
         "NaN rate": patched(good, omega_at + 16, "<d", NAN),
         "thrust above the limit": patched(good, thrust_at + 8 * 2, "<d", 1e3),
         "negative thrust": patched(good, thrust_at, "<d", -1.0),
+        "rotor speed above the limit": patched(good, speed_at + 8 * 3, "<d", 1e4),
         "delay head past the line": patched(good, head_at, "<i", 3),
         "in_contact byte 2": patched(good, in_contact_at, "<B", 2),
         "wall_enabled 2": patched(good, layout.value_at(unit.vr["wall_enabled"]), "<d", 2.0),
@@ -116,6 +119,7 @@ EXPECTED_PLANT = {
     "NaN rate": "restore_state: body_omega_W[2] = nan is not finite",
     "thrust above the limit": "rotor state: thrust_N[2] = 1000 N is outside the rotor's limits",
     "negative thrust": "rotor state: thrust_N[0] = -1 N is outside the rotor's limits",
+    "rotor speed above the limit": "rotor state: speed_radps[3] = 10000 rad/s is outside",
     "delay head past the line": "rotor state does not fit this plant",
     "in_contact byte 2": "FMU state: outputs.in_contact = 2 is not a boolean (0 or 1)",
     "wall_enabled 2": "FMU state: 'wall_enabled' (vr 22) = 2 is not a Boolean (0 or 1)",
