@@ -18,6 +18,7 @@ add_library(aerowrench_optimise
   tognon_nlp.cpp
   tognon_eigen_nlp.cpp
   tognon.cpp
+  rotor_failures.cpp
   analysis.cpp
   config.cpp
 )

@@ -41,7 +41,7 @@ int matrix_rank(const Eigen::MatrixXd& F, double relative_tolerance) {
 
 double condition_number(const Eigen::MatrixXd& F) {
   const Eigen::VectorXd s = singular_values(F);
-  if (s.size() < 6 || !(s[5] > 0.0)) return std::numeric_limits<double>::infinity();
+  if (s.size() < 6 || matrix_rank(F) < 6) return std::numeric_limits<double>::infinity();
   return s[0] / s[5];
 }
 

@@ -4,6 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
+#include <cmath>
 #include <random>
 
 namespace aerowrench {
@@ -65,6 +66,31 @@ TEST(AllocationMatrix, RankConditionAndNullSpaceOfKnownMatrix) {
   EXPECT_EQ(matrix_rank(deficient), 5);
   EXPECT_TRUE(std::isinf(condition_number(deficient)));
   EXPECT_TRUE(std::isinf(condition_number(Eigen::MatrixXd::Identity(6, 5))));
+}
+
+// A flat hexarotor (v_i = e_3 at r_i = 0.4 R_z(pi (2i - 1) / 6) e_1, alternating spins) spans
+// only f_z and the three torques. Its non-zero rows are orthogonal, so the singular values are their
+// norms: sqrt(6) (f_z), 0.4 sqrt(3) twice (tau_x, tau_y), k sqrt(6) (tau_z); rank 4, whatever
+// rounding leaves in sigma_5 and sigma_6.
+TEST(AllocationMatrix, FlatHexarotorHasRankFourAndInfiniteCondition) {
+  Design d;
+  for (int i = 1; i <= 6; ++i) {
+    Rotor r;
+    const double psi = M_PI * (2 * i - 1) / 6.0;
+    r.position_B_m = {0.4 * std::cos(psi), 0.4 * std::sin(psi), 0.0};
+    r.spin = i % 2 == 0 ? 1 : -1;
+    r.drag_ratio_m = 0.01574;
+    d.rotors.push_back(r);
+  }
+  const Eigen::MatrixXd F = allocation_matrix(d);
+  const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(F).singularValues();
+  EXPECT_NEAR(s(0), std::sqrt(6.0), 1e-12);
+  EXPECT_NEAR(s(1), 0.4 * std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR(s(2), 0.4 * std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR(s(3), 0.01574 * std::sqrt(6.0), 1e-12);
+  EXPECT_LT(s(4), 1e-12 * s(0));
+  EXPECT_EQ(matrix_rank(F), 4);
+  EXPECT_TRUE(std::isinf(condition_number(F)));
 }
 
 TEST(AllocationMatrix, ConditionNumberAgreesWithSvdOnRandomMatrices) {

@@ -21,7 +21,7 @@ AllocationMatrix allocation_matrix(const Design& design);
 
 // Numerical rank by SVD: singular values above tol * sigma_max.
 int matrix_rank(const Eigen::MatrixXd& F, double relative_tolerance = 1e-9);
-// sigma_max / sigma_min over the 6 singular values; +inf when F loses rank.
+// sigma_max / sigma_min over the 6 singular values; +inf when matrix_rank(F) < 6.
 double condition_number(const Eigen::MatrixXd& F);
 // Orthonormal basis of null(F) (n x (n - rank)).
 Eigen::MatrixXd null_space(const Eigen::MatrixXd& F, double relative_tolerance = 1e-9);

@@ -1,6 +1,7 @@
-// The `analysis` object of a design file: cond F, balance, omniplus test, force efficiencies
-// (Park & Kim eq. 24), AW_f extents and zero-torque reach (Figs. 5-7) and, when a task is
-// given, the containment margin and the LP verification of RW_total inside AW.
+// The `analysis` object of a design file: cond F, balance, omniplus test, hover feasibility (an LP
+// at the eq. 15 wrench, valid for any rank of F), force efficiencies (Park & Kim eq. 24), AW_f
+// extents and zero-torque reach (Figs. 5-7), single and double rotor failures (rotor_failures.hpp)
+// and, when a task is given, the containment margin and the LP verification of RW_total inside AW.
 #pragma once
 
 #include "aerowrench/design/design.hpp"
