@@ -12,8 +12,7 @@ namespace aerowrench::optimise {
 namespace {
 
 RotorFailure analyse_failure(const Design& design, const std::vector<int>& failed,
-                             const std::optional<RequiredWrenchSet>& task,
-                             double thrust_margin_N) {
+                             const std::optional<RequiredWrenchSet>& task, double thrust_margin_N) {
   const Design remaining = without_rotors(design, failed);
   const Eigen::MatrixXd F = allocation_matrix(remaining);
   const OmniplusReport omni = check_omniplus(F);

@@ -19,8 +19,8 @@ namespace {
 // The analysis the tool prints on stdout for `arguments` (the report on stderr is dropped).
 nlohmann::json analyze(const std::string& arguments) {
   const std::string out = testing::TempDir() + "analyze_" + std::to_string(getpid()) + ".json";
-  const std::string cmd = std::string(AEROWRENCH_DESIGN_TOOL) + " analyze " + arguments + " > " +
-                          out + " 2> /dev/null";
+  const std::string cmd =
+      std::string(AEROWRENCH_DESIGN_TOOL) + " analyze " + arguments + " > " + out + " 2> /dev/null";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
   std::ifstream in(out);
   return nlohmann::json::parse(in);

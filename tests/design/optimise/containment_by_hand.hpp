@@ -29,4 +29,3 @@ inline double parallelepiped_containment_margin(const aerowrench::Design& d,
   }
   return margin;
 }
-
