@@ -1,6 +1,7 @@
 # The design model: Eigen + JSON only (no Ipopt). Used by controller/, plant/ and fmu/.
 add_library(aerowrench_design_model
   src/design_io.cpp
+  src/design_fingerprint.cpp
   src/design_validation.cpp
   src/allocation_matrix.cpp
   src/positive_null_vector.cpp

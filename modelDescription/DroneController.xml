@@ -219,6 +219,10 @@
       description="external desired contact torque on the environment, body frame, component 3">
       <Real unit="N.m" start="0.0" min="-1e6" max="1e6"/>
     </ScalarVariable>
+    <ScalarVariable name="design_fingerprint" valueReference="183" causality="input" variability="discrete"
+      description="the plant's design fingerprint (DronePlant design_fingerprint); 0, the start value, is not checked; any other value that differs from the fingerprint of this controller's design makes fmi2DoStep return fmi2Error">
+      <Integer start="0" min="0" max="2147483647"/>
+    </ScalarVariable>
     <ScalarVariable name="design" valueReference="45" causality="parameter" variability="fixed"
       description="design JSON path: empty = resources/design.json; relative paths are relative to resources/ (e.g. designs/tognon_n7_paper.json)">
       <String start=""/>

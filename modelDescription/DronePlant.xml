@@ -255,6 +255,10 @@
       description="number of rotors of the design (live thrust channels)">
       <Integer/>
     </ScalarVariable>
+    <ScalarVariable name="design_fingerprint" valueReference="125" causality="output" variability="discrete"
+      description="fingerprint of the design's physical content (n, mass, gravity, inertia, rotor positions, directions, spins, drag ratios, thrust limits and coefficients; design_fingerprint.hpp), in [1, 2^31 - 1], constant over the run: connect it to the controller's design_fingerprint">
+      <Integer/>
+    </ScalarVariable>
     <ScalarVariable name="p_W[1]" valueReference="51" causality="output" variability="continuous"
       description="measured position of the centre of mass, world frame, component 1">
       <Real unit="m"/>

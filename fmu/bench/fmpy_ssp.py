@@ -11,7 +11,8 @@ With these, its outputs equal `aerowrench-cosim --algorithm jacobi` shifted by o
 labels the outputs after the step [t_i, t_i+1] with t_i).
 
 gauss_seidel_loop(): a plain Python loop over fmpy's FMU2Slave in the master's Gauss-Seidel
-order (SSD component order), exchanging only the connected values and recording nothing.
+order (SSD component order), exchanging only the connected (Real and Integer) values and
+recording nothing.
 """
 
 import contextlib
@@ -38,10 +39,6 @@ def bindings(ssp):
             for p in parameter_set.parameters:
                 values[f"{binding.prefix or ''}{p.name}"] = p.value
     return values
-
-
-def parameter_set(ssp):
-    return ParameterSet(parameters=[Parameter(name=n, value=v) for n, v in bindings(ssp).items()])
 
 
 def _boolean(value):
@@ -98,12 +95,18 @@ def _bridged_simulate_ssp():
         fmpy_ssp.set_value, fmpy_ssp.get_connections, fmpy_ssp.instantiate_fmu = original
 
 
-def simulate(ssp, stop_time, step_size):
-    """simulate_ssp on `ssp` with its bindings; a numpy record array (see the module docstring)."""
+def simulate(ssp, stop_time, step_size, overrides=None):
+    """simulate_ssp on `ssp` with its bindings, then `overrides` ({"<component>.<variable>":
+    value}, which win); a numpy record array (see the module docstring)."""
+    values = {**bindings(ssp), **(overrides or {})}
+    parameters = ParameterSet(parameters=[Parameter(name=n, value=v) for n, v in values.items()])
     with _bridged_simulate_ssp():
         return fmpy_ssp.simulate_ssp(
-            str(ssp), stop_time=stop_time, step_size=step_size, parameter_set=parameter_set(ssp)
+            str(ssp), stop_time=stop_time, step_size=step_size, parameter_set=parameters
         )
+
+
+ACCESSORS = {"Real": ("getReal", "setReal"), "Integer": ("getInteger", "setInteger")}
 
 
 class _Component:
@@ -134,21 +137,23 @@ def gauss_seidel_loop(ssp, stop_time, step_size):
             for e in ssd.system.elements
         ]
         index = {c.name: i for i, c in enumerate(components)}
-        # Per target component: the connected (source component, source vrs, target vrs), Reals only.
+        # Per target component: the connected {(source component, type): (source vrs, target
+        # vrs)}, Real and Integer.
         links = {c.name: {} for c in components}
         for k in ssd.system.connections:
             source, target = components[index[k.startElement]], components[index[k.endElement]]
-            if source.variables[k.startConnector].type != "Real":
-                raise ValueError(f"{k.startElement}.{k.startConnector}: only Real connections")
-            group = links[target.name].setdefault(source.name, ([], []))
+            kind = source.variables[k.startConnector].type
+            if kind not in ACCESSORS:
+                raise ValueError(f"{k.startElement}.{k.startConnector}: a {kind} connection")
+            group = links[target.name].setdefault((source.name, kind), ([], []))
             group[0].append(source.vr(k.startConnector))
             group[1].append(target.vr(k.endConnector))
 
         def send(target):
-            for source_name, (source_vrs, target_vrs) in links[target.name].items():
-                target.fmu.setReal(
-                    target_vrs, components[index[source_name]].fmu.getReal(source_vrs)
-                )
+            for (source_name, kind), (source_vrs, target_vrs) in links[target.name].items():
+                get, set_ = ACCESSORS[kind]
+                source = components[index[source_name]]
+                getattr(target.fmu, set_)(target_vrs, getattr(source.fmu, get)(source_vrs))
 
         for c in components:
             c.fmu.instantiate()
@@ -171,14 +176,11 @@ def gauss_seidel_loop(ssp, stop_time, step_size):
                 c.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step_size)
         final = {}
         for target in components:
-            for source_name, (source_vrs, _) in links[target.name].items():
+            for (source_name, kind), (source_vrs, _) in links[target.name].items():
                 source = components[index[source_name]]
-                names = {
-                    v.valueReference: v.name
-                    for v in source.model.modelVariables
-                    if v.type == "Real"
-                }
-                for vr, value in zip(source_vrs, source.fmu.getReal(source_vrs)):
+                names = {v.valueReference: v.name for v in source.model.modelVariables}
+                values = getattr(source.fmu, ACCESSORS[kind][0])(source_vrs)
+                for vr, value in zip(source_vrs, values):
                     final[f"{source.name}.{names[vr]}"] = value
         for c in components:
             c.fmu.terminate()

@@ -1,6 +1,6 @@
 # The drone parts of fmu/: what the generic glue and master must not know. Linked only by the
-# two FMU adapters (design parameter, packaging), the master's executable (drone telemetry)
-# and the benchmark host.
+# two FMU adapters (design parameter, packaging), the master's executable (drone telemetry,
+# the --design option) and the benchmark host.
 
 # The `design` parameter of both FMUs (path resolution against resources/, loading, checks).
 add_library(aerowrench_fmu_design STATIC src/design_parameter.cpp)
@@ -43,3 +43,8 @@ target_link_libraries(aerowrench_drone_telemetry
 add_library(aerowrench_drone_state_plugin OBJECT src/drone_state_plugin.cpp)
 target_link_libraries(aerowrench_drone_state_plugin PUBLIC aerowrench_drone_telemetry aerowrench_cosim)
 target_link_libraries(aerowrench-cosim PRIVATE aerowrench_drone_state_plugin)
+
+# The --design option, plugged into the master's executable the same way.
+add_library(aerowrench_design_option OBJECT src/design_option.cpp)
+target_link_libraries(aerowrench_design_option PUBLIC aerowrench_cosim)
+target_link_libraries(aerowrench-cosim PRIVATE aerowrench_design_option)

@@ -52,7 +52,8 @@ add_library(aerowrench_cosim STATIC
   src/start_value.cpp
   src/cosim_master.cpp
   src/lcm_log_reader.cpp
-  src/telemetry_plugin.cpp)
+  src/telemetry_plugin.cpp
+  src/file_parameter.cpp)
 target_include_directories(aerowrench_cosim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(aerowrench_cosim
   PUBLIC aerowrench_fmi2_headers aerowrench_lcmtypes

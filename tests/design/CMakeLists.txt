@@ -1,5 +1,6 @@
 add_executable(design_model_tests
   design_io_test.cpp
+  design_fingerprint_test.cpp
   allocation_matrix_test.cpp
   reference_designs_test.cpp
 )

@@ -3,7 +3,7 @@
 // (controller_model.cpp) and the in-process benchmark host (fmu/bench) read and write the
 // controller only through these tables, and library errors are named with the FMU's names
 // through them. Not in a table: `design` (the design file, loaded by the adapter),
-// `rotor_count` (the design's, calculated at initialisation) and `time`.
+// `rotor_count` (the design's, calculated at initialisation), `design_fingerprint` (the plant's, checked by the adapter against its design) and `time`.
 #pragma once
 
 #include "aerowrench/controller/error.hpp"

@@ -6,9 +6,13 @@
 // FMU states: the controller's integrators are its whole mutable state (flight_controller.hpp);
 // the glue saves the time and every variable value (the last outputs included), so the adapter
 // saves just the integrators: a fixed-size state, nothing recorded in the control loop.
+// Design check: every control step (the first included) refuses a design_fingerprint input
+// other than 0 (its start value: nothing connected yet) and this design's own fingerprint.
 #include <optional>
+#include <stdexcept>
 
 #include "DroneController_variables.hpp"
+#include "aerowrench/design/design_fingerprint.hpp"
 #include "aerowrench/drone/design_parameter.hpp"
 #include "controller_binding.hpp"
 #include "drone_controller.hpp"
@@ -31,10 +35,11 @@ class ControllerModel final : public Model {
     const Design& design = designs_.load(values.string(vr::design), resource_dir_);
     controller::FlightControllerParams params;
     parameters().read(values, params);
+    design_ = design_summary(values.string(vr::design), resource_dir_, design);
+    fingerprint_ = design_fingerprint(design);
     logger_.log(fmi2OK, LogCategory::Events,
-                design_summary(values.string(vr::design), resource_dir_, design) + ", controller " +
-                    values.string(vr::controller) + ", allocator " + values.string(vr::allocator) +
-                    ", reference " + values.string(vr::reference));
+                design_ + ", controller " + values.string(vr::controller) + ", allocator " +
+                    values.string(vr::allocator) + ", reference " + values.string(vr::reference));
     rethrow_named<controller::ControllerError>(parameters(), params,
                                                [&] { controller_.emplace(design, params); });
     values.set_integer(vr::rotor_count, controller_->rotor_count());
@@ -58,15 +63,26 @@ class ControllerModel final : public Model {
  private:
   // A refused input (a quaternion far from unit norm) is named with the FMU's name.
   void step(ValueStore& values, double t, double dt) {
+    check_plant_design(values.integer(vr::design_fingerprint));
     inputs().read(values, inputs_);
     rethrow_named<controller::ControllerError>(inputs(), inputs_, [&] {
       outputs().write(controller_->step(t, dt, inputs_.sensors, inputs_.external), values);
     });
   }
 
+  void check_plant_design(int plant_fingerprint) const {
+    if (plant_fingerprint == 0 || plant_fingerprint == fingerprint_) return;
+    throw std::runtime_error("design_fingerprint: the plant's design has fingerprint " +
+                             std::to_string(plant_fingerprint) + ", this controller's " + design_ +
+                             " has fingerprint " + std::to_string(fingerprint_) +
+                             ": plant and controller must load the same design");
+  }
+
   std::string resource_dir_;
   const Logger& logger_;
   DesignCache designs_;
+  std::string design_;  // design_summary() of the loaded design
+  std::int32_t fingerprint_ = 0;
   std::optional<controller::FlightController> controller_;
   ControllerInputs inputs_;
 };

@@ -45,7 +45,7 @@ struct CoSimulation::Impl {
   double start = 0.0, stop = 0.0, step = 0.0;
   long steps = 0;
   Algorithm algorithm = Algorithm::GaussSeidel;
-  std::vector<StartValue> start_values;  // SSD bindings, then --set (later ones win)
+  std::vector<StartValue> start_values;  // SSD bindings, file options, --set (later ones win)
   std::map<std::string, std::shared_ptr<Fmu>> fmus;
   CoupledSystem coupled;
   std::unique_ptr<SteppingScheme> scheme;
@@ -269,11 +269,33 @@ struct CoSimulation::Impl {
                                                "parameter binding"));
       start_values.back().component = ci;
     }
+    for (const FileSetting& f : options.file_settings) set_everywhere(f);
     for (const Assignment& a : options.overrides) {
       const size_t ci = component_index(a.component, "--set");
       start_values.push_back(parse_start_value(coupled.components[ci].instance->model(),
                                                a.component, a.variable, a.value, "--set"));
       start_values.back().component = ci;
+    }
+  }
+
+  // A file-parameter option: its variable on every component with a String parameter of that
+  // name (before the --set values, which may override it per component).
+  void set_everywhere(const FileSetting& f) {
+    bool used = false;
+    for (size_t ci = 0; ci < coupled.components.size(); ++ci) {
+      const ScalarVariable* v = coupled.components[ci].instance->model().find(f.variable);
+      if (v == nullptr || v->type != VarType::String || v->causality != Causality::Parameter) {
+        continue;
+      }
+      start_values.push_back(parse_start_value(coupled.components[ci].instance->model(),
+                                               coupled.components[ci].name, f.variable, f.path,
+                                               f.option));
+      start_values.back().component = ci;
+      used = true;
+    }
+    if (!used) {
+      throw std::invalid_argument(f.option + ": no component of " + options.system_file.string() +
+                                  " has a String parameter '" + f.variable + "'");
     }
   }
 

@@ -1,9 +1,11 @@
 // aerowrench-cosim: runs an SSP system of FMI 2.0 co-simulation FMUs (see cosim_master.hpp).
 // Exit status: 0 done, 1 an FMU call or an output failed (the complete rows so far kept),
 // 2 bad input, 130 interrupted by SIGINT, SIGTERM, SIGHUP or SIGPIPE (rows so far kept, FMUs
-// terminated, temporary files removed). The options of the telemetry plug-ins linked into the
-// executable (telemetry_plugin.hpp) are offered besides the master's own.
+// terminated, temporary files removed). The options of the telemetry and file-parameter
+// plug-ins linked into the executable (telemetry_plugin.hpp, file_parameter.hpp) are offered
+// besides the master's own.
 #include "cosim_master.hpp"
+#include "file_parameter.hpp"
 #include "interrupt_signals.hpp"
 #include "telemetry_plugin.hpp"
 
@@ -17,11 +19,12 @@ int main(int argc, char** argv) {
   using namespace aerowrench::cosim;
   std::optional<MasterOptions> options;
   try {
-    options = parse_command_line(argc, argv, registered_telemetry_plugins());
+    options = parse_command_line(argc, argv, registered_telemetry_plugins(),
+                                 registered_file_parameters());
     if (!options) return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "aerowrench-cosim: %s\n%s", e.what(),
-                 usage(registered_telemetry_plugins()).c_str());
+                 usage(registered_telemetry_plugins(), registered_file_parameters()).c_str());
     return 2;
   }
   const auto warn = [](const std::string& w) {

@@ -39,9 +39,21 @@ std::vector<std::string> split(const std::string& text, char separator) {
   return out;
 }
 
+// "  OPTION VALUE" padded to the help column, then the help with its lines indented.
+std::string plugin_usage(const std::string& option, const std::string& value_name,
+                         std::string help) {
+  std::string head = "  " + option + " " + value_name;
+  head.resize(std::max<size_t>(head.size() + 1, 27), ' ');
+  for (size_t at = help.find('\n'); at != std::string::npos; at = help.find('\n', at + 28)) {
+    help.insert(at + 1, 27, ' ');
+  }
+  return head + help + "\n";
+}
+
 }  // namespace
 
-std::string usage(const std::vector<TelemetryPlugin>& plugins) {
+std::string usage(const std::vector<TelemetryPlugin>& plugins,
+                  const std::vector<FileParameterPlugin>& files) {
   std::string text =
       "usage: aerowrench-cosim SYSTEM.ssp|SYSTEM.ssd [options]\n"
       "  -o, --output-file FILE   CSV results (default results.csv)\n"
@@ -63,15 +75,8 @@ std::string usage(const std::vector<TelemetryPlugin>& plugins) {
       "  --lcm-prefix P           channel prefix (default AEROWRENCH_), channel = P<component>\n"
       "  --no-progress            no progress bar (it is drawn only on a terminal anyway)\n"
       "  -v, --verbose            print every FMU log message (warnings and errors always print)\n";
-  for (const TelemetryPlugin& p : plugins) {
-    std::string head = "  " + p.option + " " + p.value_name;
-    head.resize(std::max<size_t>(head.size() + 1, 27), ' ');
-    std::string help = p.help;
-    for (size_t at = help.find('\n'); at != std::string::npos; at = help.find('\n', at + 28)) {
-      help.insert(at + 1, 27, ' ');
-    }
-    text += head + help + "\n";
-  }
+  for (const FileParameterPlugin& f : files) text += plugin_usage(f.option, f.value_name, f.help);
+  for (const TelemetryPlugin& p : plugins) text += plugin_usage(p.option, p.value_name, p.help);
   return text;
 }
 
@@ -84,8 +89,21 @@ Algorithm parse_algorithm(const std::string& text) {
 }
 
 std::optional<MasterOptions> parse_command_line(int argc, const char* const* argv,
-                                                const std::vector<TelemetryPlugin>& plugins) {
+                                                const std::vector<TelemetryPlugin>& plugins,
+                                                const std::vector<FileParameterPlugin>& files) {
   MasterOptions o;
+  const auto file_option = [&](const std::string& arg) -> const FileParameterPlugin* {
+    for (const FileParameterPlugin& f : files) {
+      if (f.option == arg) return &f;
+    }
+    return nullptr;
+  };
+  const auto names_file = [&](const Assignment& a) {
+    for (const FileParameterPlugin& f : files) {
+      if (f.variable == a.variable) return true;
+    }
+    return false;
+  };
   const auto plugin_of = [&](const std::string& arg) -> const TelemetryPlugin* {
     for (const TelemetryPlugin& p : plugins) {
       if (p.option == arg) return &p;
@@ -100,7 +118,7 @@ std::optional<MasterOptions> parse_command_line(int argc, const char* const* arg
       return argv[++i];
     };
     if (arg == "-h" || arg == "--help") {
-      std::fputs(usage(plugins).c_str(), stdout);
+      std::fputs(usage(plugins, files).c_str(), stdout);
       return std::nullopt;
     } else if (arg == "-o" || arg == "--output-file") {
       o.csv_file = value();
@@ -115,7 +133,14 @@ std::optional<MasterOptions> parse_command_line(int argc, const char* const* arg
     } else if (arg == "--order") {
       o.order = split(value(), ',');
     } else if (arg == "--set") {
-      o.overrides.push_back(assignment(value(), arg));
+      Assignment a = assignment(value(), arg);
+      if (names_file(a)) a.value = user_path(a.value);
+      o.overrides.push_back(std::move(a));
+    } else if (const FileParameterPlugin* file = file_option(arg)) {
+      for (const FileSetting& given : o.file_settings) {
+        if (given.option == arg) throw std::invalid_argument(arg + " is given twice");
+      }
+      o.file_settings.push_back({arg, file->variable, user_path(value())});
     } else if (arg == "--delay") {
       o.delays.push_back(assignment(value(), arg));
     } else if (arg == "--output") {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "file_parameter.hpp"
 #include "telemetry_plugin.hpp"
 
 namespace aerowrench::cosim {
@@ -21,11 +22,12 @@ struct MasterOptions {
   std::filesystem::path system_file;  // .ssp or .ssd
   std::filesystem::path csv_file = "results.csv";
   std::optional<double> start_time, stop_time, step_size;
-  std::optional<Algorithm> algorithm;  // default: the SSD's, else Gauss-Seidel
-  std::vector<std::string> order;      // Gauss-Seidel order (component names)
-  std::vector<Assignment> overrides;   // --set comp.var=value
-  std::vector<Assignment> delays;      // --delay comp.input=seconds
-  std::vector<std::string> outputs;    // --output comp.var | comp.* ; empty: all outputs
+  std::optional<Algorithm> algorithm;      // default: the SSD's, else Gauss-Seidel
+  std::vector<std::string> order;          // Gauss-Seidel order (component names)
+  std::vector<FileSetting> file_settings;  // from the file-parameter plug-ins' options
+  std::vector<Assignment> overrides;       // --set comp.var=value, after file_settings
+  std::vector<Assignment> delays;          // --delay comp.input=seconds
+  std::vector<std::string> outputs;        // --output comp.var | comp.* ; empty: all outputs
   std::optional<std::string> lcm_url;
   double lcm_rate_hz = 50.0;
   std::string lcm_prefix = "AEROWRENCH_";
@@ -34,12 +36,15 @@ struct MasterOptions {
   bool progress = true;
 };
 
-// Parses argv, with the options of `plugins` besides the master's own; throws
+// Parses argv, with the options of `plugins` and `files` besides the master's own; throws
 // std::invalid_argument with a message naming the bad option. Returns std::nullopt after
-// printing the usage for --help.
+// printing the usage for --help. The paths of `files` options and of `--set` on their
+// variables are made absolute by user_path() (file_parameter.hpp).
 std::optional<MasterOptions> parse_command_line(int argc, const char* const* argv,
-                                                const std::vector<TelemetryPlugin>& plugins = {});
+                                                const std::vector<TelemetryPlugin>& plugins = {},
+                                                const std::vector<FileParameterPlugin>& files = {});
 Algorithm parse_algorithm(const std::string& text);
-std::string usage(const std::vector<TelemetryPlugin>& plugins = {});
+std::string usage(const std::vector<TelemetryPlugin>& plugins = {},
+                  const std::vector<FileParameterPlugin>& files = {});
 
 }  // namespace aerowrench::cosim

@@ -3,7 +3,7 @@
 // (plant_model.cpp) and the in-process benchmark host (fmu/bench) read and write the plant
 // only through these tables, and library errors are named with the FMU's names through them.
 // Not in a table: `design` (the design file, loaded by the adapter), `rotor_count` (the
-// design's, calculated at initialisation) and `time`.
+// design's, calculated at initialisation), `design_fingerprint` (the design's, design_fingerprint.hpp) and `time`.
 #pragma once
 
 #include "aerowrench/fmu/binding.hpp"

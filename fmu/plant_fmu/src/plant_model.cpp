@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "DronePlant_variables.hpp"
+#include "aerowrench/design/design_fingerprint.hpp"
 #include "aerowrench/drone/design_parameter.hpp"
 #include "drone_plant.hpp"
 #include "plant_binding.hpp"
@@ -47,6 +48,7 @@ class PlantModel final : public Model {
     params.disturbance = inputs_.disturbance;
     rethrow_named<PlantError>(parameters(), params, [&] { plant_.emplace(design, params); });
     values.set_integer(vr::rotor_count, plant_->rotor_count());
+    values.set_integer(vr::design_fingerprint, design_fingerprint(design));
     outputs().write(plant_->outputs(), values);
   }
 

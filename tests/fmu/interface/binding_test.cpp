@@ -54,12 +54,14 @@ TEST(Bindings, EveryVariableIsInExactlyOneTable) {
   collect(plant::parameters(), seen);
   collect(plant::inputs(), seen);
   collect(plant::outputs(), seen);
-  expect_every_variable_bound_once(plant::info(), seen, {"design", "rotor_count", "time"});
+  expect_every_variable_bound_once(plant::info(), seen,
+                                   {"design", "rotor_count", "design_fingerprint", "time"});
   seen.clear();
   collect(ctrl::parameters(), seen);
   collect(ctrl::inputs(), seen);
   collect(ctrl::outputs(), seen);
-  expect_every_variable_bound_once(ctrl::info(), seen, {"design", "rotor_count", "time"});
+  expect_every_variable_bound_once(ctrl::info(), seen,
+                                   {"design", "rotor_count", "design_fingerprint", "time"});
 }
 
 // The library defaults written through the binding equal the XML start values, except the

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -130,4 +131,40 @@ TEST(MasterOptions, APluginOptionAllowedOnceIsRefusedTwice) {
   } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()), "--lcm-once is given twice");
   }
+}
+
+namespace {
+const std::vector<FileParameterPlugin> kFiles = {
+    {"--model-file", "model_file", "FILE", "the model file of every component\nwith one"}};
+
+std::optional<MasterOptions> parse_with_files(std::vector<const char*> args) {
+  args.insert(args.begin(), "aerowrench-cosim");
+  return parse_command_line(static_cast<int>(args.size()), args.data(), {}, kFiles);
+}
+}  // namespace
+
+TEST(MasterOptions, FileParametersFromTheCommandLineAreAbsoluteAgainstTheWorkingFolder) {
+  const std::string cwd = std::filesystem::current_path().string();
+  const auto o = parse_with_files({"sys.ssp", "--model-file", "a/../m.json", "--set",
+                                   "c.model_file=/abs/x.json", "--set", "d.model_file=rel.json",
+                                   "--set", "e.model_file=", "--set", "c.other=rel.json"});
+  ASSERT_TRUE(o);
+  ASSERT_EQ(o->file_settings.size(), 1u);
+  EXPECT_EQ(o->file_settings[0].option, "--model-file");
+  EXPECT_EQ(o->file_settings[0].variable, "model_file");
+  EXPECT_EQ(o->file_settings[0].path, cwd + "/m.json");
+  ASSERT_EQ(o->overrides.size(), 4u);
+  EXPECT_EQ(o->overrides[0].value, "/abs/x.json");
+  EXPECT_EQ(o->overrides[1].value, cwd + "/rel.json");
+  EXPECT_EQ(o->overrides[2].value, "");          // the FMU's default
+  EXPECT_EQ(o->overrides[3].value, "rel.json");  // not a file parameter
+  EXPECT_EQ(parse({"sys.ssp", "--set", "d.model_file=rel.json"})->overrides[0].value, "rel.json");
+  EXPECT_THROW(parse_with_files({"sys.ssp", "--model-file", "a", "--model-file", "b"}),
+               std::invalid_argument);
+  EXPECT_THROW(parse({"sys.ssp", "--model-file", "a"}), std::invalid_argument);  // not offered
+  const std::string text = usage({}, kFiles);
+  EXPECT_NE(text.find("  --model-file FILE        the model file of every component\n"
+                      "                           with one\n"),
+            std::string::npos)
+      << text;
 }
