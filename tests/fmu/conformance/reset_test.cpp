@@ -53,11 +53,11 @@ class Loop {
         controller_fmu_(BuiltFmu::get("DroneController")),
         plant_(plant_fmu_, "plant"),
         controller_(controller_fmu_, "controller") {
-    std::vector<std::string> sensors, commands;
+    std::vector<std::string> sensors, commands;  // the Real sensors (not the design fingerprint)
     for (const cosim::ScalarVariable& v : controller_fmu_.model().variables) {
       const cosim::ScalarVariable* source = plant_fmu_.model().find(v.name);
-      if (v.causality == cosim::Causality::Input && source != nullptr &&
-          source->causality == cosim::Causality::Output) {
+      if (v.causality == cosim::Causality::Input && v.type == cosim::VarType::Real &&
+          source != nullptr && source->causality == cosim::Causality::Output) {
         sensors.push_back(v.name);
       }
     }

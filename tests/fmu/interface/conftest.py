@@ -99,27 +99,36 @@ class Unit:
 
 
 class CoSimulation:
-    """A fixed-step master: plant sensors -> controller inputs (matched by name), controller
-    thrust_cmd -> plant; both step from the same communication point (Jacobi)."""
+    """A fixed-step master: plant outputs -> controller inputs (matched by name: the sensors
+    and the design fingerprint), controller thrust_cmd -> plant; both step from the same
+    communication point (Jacobi)."""
 
     def __init__(self, plant_unit, plant, controller_unit, controller):
         self.plant, self.controller = plant, controller
-        names = [
-            v.name
-            for v in controller_unit.md.modelVariables
-            if v.causality == "input"
-            and v.name in plant_unit.vr
-            and plant_unit.variables[v.name].causality == "output"
-        ]
-        self.connected = names
+
+        def connected(kind):
+            return [
+                v.name
+                for v in controller_unit.md.modelVariables
+                if v.causality == "input"
+                and v.type == kind
+                and v.name in plant_unit.vr
+                and plant_unit.variables[v.name].causality == "output"
+            ]
+
+        names, integers = connected("Real"), connected("Integer")
+        self.connected = names + integers
         self.sensor_out = plant_unit.refs(*names)
         self.sensor_in = controller_unit.refs(*names)
+        self.integer_out = plant_unit.refs(*integers)
+        self.integer_in = controller_unit.refs(*integers)
         self.cmd_out = controller_unit.array("thrust_cmd", 12)
         self.cmd_in = plant_unit.array("thrust_cmd", 12)
         self.t = 0.0
 
     def step(self, h):
         self.controller.setReal(self.sensor_in, self.plant.getReal(self.sensor_out))
+        self.controller.setInteger(self.integer_in, self.plant.getInteger(self.integer_out))
         self.plant.setReal(self.cmd_in, self.controller.getReal(self.cmd_out))
         self.plant.doStep(self.t, h)
         self.controller.doStep(self.t, h)
