@@ -17,6 +17,7 @@ from pathlib import Path
 
 import pytest
 from fmpy import extract, read_model_description
+from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 
 SOURCE = Path(__file__).resolve().parents[3]
@@ -169,7 +170,7 @@ def test_design_without_a_component_that_loads_one_is_refused(tmp_path):
 @pytest.mark.parametrize("plant, controller", [(N8, N7), (N7_OTHER, N7)])
 def test_a_mismatch_fails_in_fmpy_simulate_ssp(plant, controller, capsys):
     designs = {"plant.design": str(plant), "controller.design": str(controller)}
-    with pytest.raises(Exception):
+    with pytest.raises(FMICallException):
         fmpy_ssp.simulate(SYSTEMS / "tf_tracking.ssp", 0.01, 0.001, overrides=designs)
     assert_names_both_designs(capsys.readouterr().out, plant, controller, str(controller))
     same = {"plant.design": str(N7), "controller.design": str(N7)}
@@ -218,7 +219,7 @@ def test_a_master_that_starts_the_input_at_0_fails_at_the_second_step(
         controller.fmu.setReal(real_in, plant.fmu.getReal(real_out))
         try:
             controller.fmu.doStep(k * h, h)
-        except Exception:
+        except FMICallException:
             failed_at = k
             break
         plant.fmu.doStep(k * h, h)
