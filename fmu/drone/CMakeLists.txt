@@ -10,11 +10,16 @@ target_link_libraries(aerowrench_fmu_design PUBLIC aerowrench::design_model)
 set_target_properties(aerowrench_fmu_design PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
-# aerowrench_add_drone_fmu(<id> XML <xml> SOURCES <sources> LIBRARIES <libraries>): a drone FMU
-# (aerowrench_add_fmu) with every reference design packed for its design parameter:
-# resources/designs/*.json, and the optimised Park & Kim design as resources/design.json.
+# aerowrench_add_drone_fmu(<id> XML <xml> SOURCES <sources> LIBRARIES <libraries>
+#                          [INITIAL_OUTPUTS_READ_INPUTS]): a drone FMU (aerowrench_add_fmu) with
+# every reference design packed for its design parameter: resources/designs/*.json, and the
+# optimised Park & Kim design as resources/design.json.
 function(aerowrench_add_drone_fmu id)
-  cmake_parse_arguments(ARG "" "XML" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "INITIAL_OUTPUTS_READ_INPUTS" "XML" "SOURCES;LIBRARIES" ${ARGN})
+  set(initial_dependencies)
+  if(ARG_INITIAL_OUTPUTS_READ_INPUTS)
+    set(initial_dependencies INITIAL_OUTPUTS_READ_INPUTS)
+  endif()
   set(default_design ${PROJECT_SOURCE_DIR}/design/designs/park_kim_optimised.json)
   file(GLOB designs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/design/designs/*.json)
   set(resources design.json=${default_design})
@@ -27,7 +32,7 @@ function(aerowrench_add_drone_fmu id)
   configure_file(${CMAKE_CURRENT_FUNCTION_LIST_DIR}/documentation_notes.html.in ${notes} @ONLY)
   aerowrench_add_fmu(${id} XML ${ARG_XML} SOURCES ${ARG_SOURCES}
     LIBRARIES ${ARG_LIBRARIES}
-    RESOURCES ${resources} DOCUMENTATION_NOTES ${notes})
+    RESOURCES ${resources} DOCUMENTATION_NOTES ${notes} ${initial_dependencies})
 endfunction()
 
 # Drone telemetry: aerowrench.drone_state_t (lcm/drone_state_t.lcm) assembled from the plant's

@@ -1,14 +1,17 @@
 # aerowrench_add_fmu(<modelIdentifier> XML <modelDescription.xml> SOURCES <adapter sources>
 #                    LIBRARIES <libraries> [RESOURCES <path in resources/>=<file> ...]
-#                    [DOCUMENTATION_NOTES <HTML fragment>])
+#                    [DOCUMENTATION_NOTES <HTML fragment>] [INITIAL_OUTPUTS_READ_INPUTS])
 # Builds binaries/linux64/<id>.so (only fmi2* exported, DT_RPATH $ORIGIN), generates the
 # value-reference header <id>_variables.hpp and the packed modelDescription.xml (with its
 # <ModelStructure> and generationDateAndTime) from the XML source, and packs ${CMAKE_BINARY_DIR}/fmu/<id>.fmu with the
 # RESOURCES and documentation/index.html (the variables, after DOCUMENTATION_NOTES).
+# INITIAL_OUTPUTS_READ_INPUTS: the adapter computes its first outputs from its inputs (the
+# outputs' initial dependencies list the inputs; generate_model_description.py).
 find_program(AEROWRENCH_PATCHELF patchelf REQUIRED)
 
 function(aerowrench_add_fmu id)
-  cmake_parse_arguments(ARG "" "XML;DOCUMENTATION_NOTES" "SOURCES;LIBRARIES;RESOURCES" ${ARGN})
+  cmake_parse_arguments(ARG "INITIAL_OUTPUTS_READ_INPUTS" "XML;DOCUMENTATION_NOTES"
+    "SOURCES;LIBRARIES;RESOURCES" ${ARGN})
   set(glue ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
   set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
   set(header ${gen_dir}/${id}_variables.hpp)
@@ -30,10 +33,14 @@ function(aerowrench_add_fmu id)
     endif()
   endif()
   set(packed_xml ${gen_dir}/modelDescription.xml)
+  set(initial_dependencies)
+  if(ARG_INITIAL_OUTPUTS_READ_INPUTS)
+    set(initial_dependencies --initial-outputs-read-inputs)
+  endif()
   add_custom_command(OUTPUT ${packed_xml}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_dir}
     COMMAND ${Python3_EXECUTABLE} ${glue}/generate_model_description.py ${ARG_XML} ${packed_xml}
-      ${generated_at}
+      ${generated_at} ${initial_dependencies}
     DEPENDS ${ARG_XML} ${glue}/generate_model_description.py ${glue}/generate_variables.py
     COMMENT "Generating ${id}'s packed modelDescription.xml" VERBATIM)
 

@@ -2,6 +2,7 @@
 """Writes the modelDescription.xml packed into an FMU from its source in modelDescription/.
 
 usage: generate_model_description.py SOURCE.xml OUTPUT.xml [GENERATED_AT]
+           [--initial-outputs-read-inputs]
 
 The source holds what a person decides (the variables and their attributes); this script adds
 what follows from them: a comment with the 1-based index before every ScalarVariable (the
@@ -13,9 +14,15 @@ generate_variables.py's rules first.
 <ModelStructure> (FMI 2.0 Sec. 2.2.8): <Outputs> lists every output; <InitialUnknowns> the
 outputs with initial approx or calculated and the calculated parameters. The glue computes
 outputs only in fmi2DoStep and while initialising, so no output depends directly on an input
-within a step (dependencies=""); an initial unknown may depend on every known (no attribute).
+within a step (dependencies=""). While initialising, the adapter computes its initial unknowns
+from the parameters and, with --initial-outputs-read-inputs (an adapter whose first outputs
+are computed from its inputs), its outputs also from every input; a calculated parameter
+depends on the parameters only. Every Unknown carries its dependencies: without the attribute
+a master must assume that an output depends on every input, and the coupled FMUs form an
+algebraic loop at initialisation.
 """
 
+import argparse
 import datetime
 import re
 import sys
@@ -25,14 +32,27 @@ from generate_variables import read_model, write_if_changed
 SCALAR = re.compile(r"^([ \t]*)<ScalarVariable\b", re.MULTILINE)
 
 
-def model_structure(variables, indent):
+def indices(variables, *causalities):
+    """The indices of the variables of the given causalities, in ascending order."""
+    return " ".join(str(v["index"]) for v in variables if v["causality"] in causalities)
+
+
+def initial_unknowns(variables, outputs_read_inputs):
+    """[(index, dependencies)] of the initial unknowns (module docstring)."""
+    parameters = indices(variables, "parameter")
+    outputs_from = indices(variables, "parameter", "input") if outputs_read_inputs else parameters
+    unknowns = []
+    for v in variables:
+        if v["causality"] == "output" and v["initial"] in ("approx", "calculated"):
+            unknowns.append((v["index"], outputs_from))
+        elif v["causality"] == "calculatedParameter":
+            unknowns.append((v["index"], parameters))
+    return unknowns
+
+
+def model_structure(variables, indent, outputs_read_inputs):
     outputs = [v["index"] for v in variables if v["causality"] == "output"]
-    initial = [
-        v["index"]
-        for v in variables
-        if (v["causality"] == "output" and v["initial"] in ("approx", "calculated"))
-        or v["causality"] == "calculatedParameter"
-    ]
+    initial = initial_unknowns(variables, outputs_read_inputs)
     lines = [f"{indent}<ModelStructure>"]
     if outputs:
         lines.append(f"{indent}  <Outputs>")
@@ -40,7 +60,7 @@ def model_structure(variables, indent):
         lines.append(f"{indent}  </Outputs>")
     if initial:
         lines.append(f"{indent}  <InitialUnknowns>")
-        lines += [f'{indent}    <Unknown index="{i}"/>' for i in initial]
+        lines += [f'{indent}    <Unknown index="{i}" dependencies="{d}"/>' for i, d in initial]
         lines.append(f"{indent}  </InitialUnknowns>")
     lines.append(f"{indent}</ModelStructure>")
     return "\n".join(lines) + "\n"
@@ -71,7 +91,7 @@ def with_generation_time(text, stamp, source_path):
     return text[:at] + f'\n  generationDateAndTime="{stamp}"' + text[at:]
 
 
-def complete(source_path, generated_at=None):
+def complete(source_path, generated_at=None, outputs_read_inputs=False):
     """The packed text: the source with index comments, <ModelStructure> and, given an epoch,
     generationDateAndTime."""
     _, _, variables, _ = read_model(source_path)
@@ -93,10 +113,19 @@ def complete(source_path, generated_at=None):
         )
     end = text.rindex("</fmiModelDescription>")
     indent = re.search(r"^([ \t]*)</ModelVariables>", text, re.MULTILINE).group(1)
-    return text[:end] + model_structure(variables, indent) + text[end:]
+    return text[:end] + model_structure(variables, indent, outputs_read_inputs) + text[end:]
+
+
+def main():
+    parser = argparse.ArgumentParser(usage=__doc__)
+    parser.add_argument("source")
+    parser.add_argument("output")
+    parser.add_argument("generated_at", nargs="?")
+    parser.add_argument("--initial-outputs-read-inputs", action="store_true")
+    args = parser.parse_args()
+    text = complete(args.source, args.generated_at, args.initial_outputs_read_inputs)
+    write_if_changed(args.output, text)
 
 
 if __name__ == "__main__":
-    if len(sys.argv) not in (3, 4):
-        sys.exit(__doc__)
-    write_if_changed(sys.argv[2], complete(sys.argv[1], *sys.argv[3:]))
+    main()

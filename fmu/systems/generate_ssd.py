@@ -5,6 +5,8 @@ The spec (fmu/systems/<name>.system.json) holds the experiment and the parameter
 component; the connections are derived: every controller input is fed by the plant output of the
 same name and every plant input by the controller output of the same name, as declared in
 modelDescription/*.xml. The checked-in <name>.ssd files are this script's output (a test checks).
+The system carries OMSimulator's fixed-step master annotation (org.openmodelica, the spec's step)
+beside the aerowrench one, so that OMSimulator runs the system with the same step.
 
   generate_ssd.py SPEC.json MODEL_DIR OUT.ssd
 """
@@ -16,6 +18,7 @@ from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 COMPONENTS = [("controller", "DroneController"), ("plant", "DronePlant")]  # Gauss-Seidel order
+OMS_NAMESPACE = "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"
 
 
 def variables(model_xml):
@@ -59,7 +62,8 @@ def generate(spec, model_dir):
         f'<ssd:SystemStructureDescription version="1.0" name="{spec["name"]}"',
         '    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"',
         '    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"',
-        '    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues">',
+        '    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"',
+        f'    xmlns:oms="{OMS_NAMESPACE}">',
         f'  <ssd:System name="{spec["name"]}">',
         "    <ssd:Elements>",
     ]
@@ -107,6 +111,15 @@ def generate(spec, model_dir):
         )
     lines += [
         "    </ssd:Connections>",
+        "    <ssd:Annotations>",
+        '      <ssc:Annotation type="org.openmodelica">',
+        "        <oms:Annotations>",
+        "          <oms:SimulationInformation>",
+        f'            <oms:FixedStepMaster description="oms-ma" stepSize="{spec["step"]!r}"/>',
+        "          </oms:SimulationInformation>",
+        "        </oms:Annotations>",
+        "      </ssc:Annotation>",
+        "    </ssd:Annotations>",
         "  </ssd:System>",
         f'  <ssd:DefaultExperiment startTime="0" stopTime="{spec["stop"]!r}">',
         "    <ssd:Annotations>",

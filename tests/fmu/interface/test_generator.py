@@ -103,21 +103,17 @@ def test_broken_descriptions_are_refused_with_the_reason(case, tmp_path):
 
 
 def test_packed_description_adds_index_comments_and_the_model_structure(tmp_path):
-    (tmp_path / "m.xml").write_text(
-        MINIMAL.replace(
-            "</ModelVariables>",
-            '  <ScalarVariable name="n" valueReference="3" causality="calculatedParameter"'
-            ' variability="fixed" description="count"><Integer/></ScalarVariable>\n'
-            '    <ScalarVariable name="z" valueReference="4" causality="output" initial="exact"'
-            ' description="z"><Real unit="1" start="1"/></ScalarVariable>\n  </ModelVariables>',
-        )
+    source = MINIMAL.replace(
+        "</ModelVariables>",
+        '  <ScalarVariable name="n" valueReference="3" causality="calculatedParameter"'
+        ' variability="fixed" description="count"><Integer/></ScalarVariable>\n'
+        '    <ScalarVariable name="z" valueReference="4" causality="output" initial="exact"'
+        ' description="z"><Real unit="1" start="1"/></ScalarVariable>\n'
+        '    <ScalarVariable name="k" valueReference="5" causality="parameter"'
+        ' variability="fixed" description="gain"><Real unit="1" start="2"/></ScalarVariable>\n'
+        "  </ModelVariables>",
     )
-    out = tmp_path / "packed.xml"
-    result = subprocess.run(
-        [sys.executable, str(PACKED), str(tmp_path / "m.xml"), str(out)],
-        capture_output=True,
-        text=True,
-    )
+    result, out = pack(tmp_path, source)
     assert result.returncode == 0, result.stderr
     text = out.read_text()
     assert re.findall(r"<!-- (\d+) -->\s*<ScalarVariable name=\"([^\"]+)\"", text) == [
@@ -126,6 +122,7 @@ def test_packed_description_adds_index_comments_and_the_model_structure(tmp_path
         ("3", "y"),
         ("4", "n"),
         ("5", "z"),
+        ("6", "k"),
     ]
     structure = ET.fromstring(text).find("ModelStructure")
     # Outputs: y and z (indices 3, 5) without direct feedthrough. Initial unknowns: the
@@ -134,8 +131,17 @@ def test_packed_description_adds_index_comments_and_the_model_structure(tmp_path
         ("3", ""),
         ("5", ""),
     ]
-    assert [u.get("index") for u in structure.find("InitialUnknowns")] == ["3", "4"]
-    assert all(u.get("dependencies") is None for u in structure.find("InitialUnknowns"))
+    # They depend on the parameter k (index 6), not on the inputs a[1], a[2] (indices 1, 2),
+    # unless the adapter computes its first outputs from its inputs; n never does.
+    assert initial_dependencies(text) == [("3", "6"), ("4", "6")]
+    result, out = pack(tmp_path, source, "--initial-outputs-read-inputs")
+    assert result.returncode == 0, result.stderr
+    assert initial_dependencies(out.read_text()) == [("3", "1 2 6"), ("4", "6")]
+
+
+def initial_dependencies(text):
+    unknowns = ET.fromstring(text).find("ModelStructure").find("InitialUnknowns")
+    return [(u.get("index"), u.get("dependencies")) for u in unknowns]
 
 
 def test_packed_description_refuses_hand_written_index_comments(tmp_path):
@@ -150,11 +156,11 @@ def test_packed_description_refuses_hand_written_index_comments(tmp_path):
     assert result.returncode != 0 and "are generated; remove them" in result.stderr
 
 
-def pack(tmp_path, source, *generated_at):
+def pack(tmp_path, source, *arguments):
     (tmp_path / "m.xml").write_text(source)
     out = tmp_path / "packed.xml"
     result = subprocess.run(
-        [sys.executable, str(PACKED), str(tmp_path / "m.xml"), str(out), *generated_at],
+        [sys.executable, str(PACKED), str(tmp_path / "m.xml"), str(out), *arguments],
         capture_output=True,
         text=True,
     )

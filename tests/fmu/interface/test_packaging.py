@@ -18,6 +18,9 @@ sys.path.insert(0, str(SOURCE_DIR / "fmu" / "glue"))
 from generate_model_description import complete  # noqa: E402
 
 NAMES = ["DronePlant", "DroneController"]
+# The FMUs whose first outputs are computed from their inputs (aerowrench_add_fmu's
+# INITIAL_OUTPUTS_READ_INPUTS).
+INITIAL_OUTPUTS_READ_INPUTS = {"DronePlant": False, "DroneController": True}
 BASE_LIBRARIES = {
     "libc.so.6",
     "libm.so.6",
@@ -74,7 +77,8 @@ def test_archive_layout_and_resources(name):
         packaged = z.read("modelDescription.xml").decode()
         # The source plus what follows from it (index comments, <ModelStructure>, the time).
         epoch = generation_epoch(ET.fromstring(packaged).get("generationDateAndTime"))
-        assert packaged == complete(SOURCE_DIR / "modelDescription" / f"{name}.xml", epoch)
+        source = SOURCE_DIR / "modelDescription" / f"{name}.xml"
+        assert packaged == complete(source, epoch, INITIAL_OUTPUTS_READ_INPUTS[name])
         assert json.loads(z.read("resources/design.json")) == json.loads(
             default_design().read_text()
         )
