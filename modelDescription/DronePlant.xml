@@ -131,6 +131,86 @@
       description="what motor_time_constant and motor_delay act on: 0 = the commanded rotor speed omega = sqrt(thrust_cmd / c_f), clipped to the thrust limits first, with thrust c_f omega^2 (Tognon &amp; Franchi tech. report Sec. D, E); 1 = the commanded thrust">
       <Integer start="0" min="0" max="1"/>
     </ScalarVariable>
+    <ScalarVariable name="fault_rotor[1]" valueReference="126" causality="parameter" variability="fixed"
+      description="rotor the fault slot acts on (1..rotor_count; 0 = slot unused), component 1">
+      <Integer start="0" min="0" max="12"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault_rotor[2]" valueReference="127" causality="parameter" variability="fixed"
+      description="rotor the fault slot acts on (1..rotor_count; 0 = slot unused), component 2">
+      <Integer start="0" min="0" max="12"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault_rotor[3]" valueReference="128" causality="parameter" variability="fixed"
+      description="rotor the fault slot acts on (1..rotor_count; 0 = slot unused), component 3">
+      <Integer start="0" min="0" max="12"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault_rotor[4]" valueReference="129" causality="parameter" variability="fixed"
+      description="rotor the fault slot acts on (1..rotor_count; 0 = slot unused), component 4">
+      <Integer start="0" min="0" max="12"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault_start[1]" valueReference="130" causality="parameter" variability="fixed"
+      description="simulation time from which the fault slot's fault acts: on every physics step that starts at or after it (a time before the start time acts from the start), component 1">
+      <Real unit="s" start="0.0" min="0" max="1e30"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault_start[2]" valueReference="131" causality="parameter" variability="fixed"
+      description="simulation time from which the fault slot's fault acts: on every physics step that starts at or after it (a time before the start time acts from the start), component 2">
+      <Real unit="s" start="0.0" min="0" max="1e30"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault_start[3]" valueReference="132" causality="parameter" variability="fixed"
+      description="simulation time from which the fault slot's fault acts: on every physics step that starts at or after it (a time before the start time acts from the start), component 3">
+      <Real unit="s" start="0.0" min="0" max="1e30"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault_start[4]" valueReference="133" causality="parameter" variability="fixed"
+      description="simulation time from which the fault slot's fault acts: on every physics step that starts at or after it (a time before the start time acts from the start), component 4">
+      <Real unit="s" start="0.0" min="0" max="1e30"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault_kind[1]" valueReference="134" causality="parameter" variability="fixed"
+      description="kind of the fault slot's fault: 0 = none, 1 = stopped (thrust and rotor speed 0), 2 = stuck at fault_stuck_thrust whatever the command, 3 = loss of effectiveness (thrust = fault_effectiveness x the healthy thrust), component 1">
+      <Integer start="0" min="0" max="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault_kind[2]" valueReference="135" causality="parameter" variability="fixed"
+      description="kind of the fault slot's fault: 0 = none, 1 = stopped (thrust and rotor speed 0), 2 = stuck at fault_stuck_thrust whatever the command, 3 = loss of effectiveness (thrust = fault_effectiveness x the healthy thrust), component 2">
+      <Integer start="0" min="0" max="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault_kind[3]" valueReference="136" causality="parameter" variability="fixed"
+      description="kind of the fault slot's fault: 0 = none, 1 = stopped (thrust and rotor speed 0), 2 = stuck at fault_stuck_thrust whatever the command, 3 = loss of effectiveness (thrust = fault_effectiveness x the healthy thrust), component 3">
+      <Integer start="0" min="0" max="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault_kind[4]" valueReference="137" causality="parameter" variability="fixed"
+      description="kind of the fault slot's fault: 0 = none, 1 = stopped (thrust and rotor speed 0), 2 = stuck at fault_stuck_thrust whatever the command, 3 = loss of effectiveness (thrust = fault_effectiveness x the healthy thrust), component 4">
+      <Integer start="0" min="0" max="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault_stuck_thrust[1]" valueReference="138" causality="parameter" variability="fixed"
+      description="thrust of a stuck rotor (fault_kind 2), within the rotor's thrust limits, component 1">
+      <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault_stuck_thrust[2]" valueReference="139" causality="parameter" variability="fixed"
+      description="thrust of a stuck rotor (fault_kind 2), within the rotor's thrust limits, component 2">
+      <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault_stuck_thrust[3]" valueReference="140" causality="parameter" variability="fixed"
+      description="thrust of a stuck rotor (fault_kind 2), within the rotor's thrust limits, component 3">
+      <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault_stuck_thrust[4]" valueReference="141" causality="parameter" variability="fixed"
+      description="thrust of a stuck rotor (fault_kind 2), within the rotor's thrust limits, component 4">
+      <Real unit="N" start="0.0" min="-1e5" max="1e5"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault_effectiveness[1]" valueReference="142" causality="parameter" variability="fixed"
+      description="thrust over the healthy thrust of a rotor with a loss of effectiveness (fault_kind 3), component 1">
+      <Real unit="1" start="1.0" min="0" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault_effectiveness[2]" valueReference="143" causality="parameter" variability="fixed"
+      description="thrust over the healthy thrust of a rotor with a loss of effectiveness (fault_kind 3), component 2">
+      <Real unit="1" start="1.0" min="0" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault_effectiveness[3]" valueReference="144" causality="parameter" variability="fixed"
+      description="thrust over the healthy thrust of a rotor with a loss of effectiveness (fault_kind 3), component 3">
+      <Real unit="1" start="1.0" min="0" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault_effectiveness[4]" valueReference="145" causality="parameter" variability="fixed"
+      description="thrust over the healthy thrust of a rotor with a loss of effectiveness (fault_kind 3), component 4">
+      <Real unit="1" start="1.0" min="0" max="1"/>
+    </ScalarVariable>
     <ScalarVariable name="mass_scale" valueReference="123" causality="parameter" variability="fixed"
       description="true body mass over the design's mass (a model error: the controller uses the design's)">
       <Real unit="1" start="1.0" min="0.01" max="100"/>
@@ -482,6 +562,54 @@
     <ScalarVariable name="rotor_speed[12]" valueReference="106" causality="output" variability="continuous"
       description="rotor speed from T = c_f omega^2 (0 beyond the rotor count), component 12">
       <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_health[1]" valueReference="146" causality="output" variability="continuous"
+      description="true rotor health: 1 healthy, 0 stopped or stuck, fault_effectiveness for a loss of effectiveness (0 beyond the rotor count), component 1">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_health[2]" valueReference="147" causality="output" variability="continuous"
+      description="true rotor health: 1 healthy, 0 stopped or stuck, fault_effectiveness for a loss of effectiveness (0 beyond the rotor count), component 2">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_health[3]" valueReference="148" causality="output" variability="continuous"
+      description="true rotor health: 1 healthy, 0 stopped or stuck, fault_effectiveness for a loss of effectiveness (0 beyond the rotor count), component 3">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_health[4]" valueReference="149" causality="output" variability="continuous"
+      description="true rotor health: 1 healthy, 0 stopped or stuck, fault_effectiveness for a loss of effectiveness (0 beyond the rotor count), component 4">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_health[5]" valueReference="150" causality="output" variability="continuous"
+      description="true rotor health: 1 healthy, 0 stopped or stuck, fault_effectiveness for a loss of effectiveness (0 beyond the rotor count), component 5">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_health[6]" valueReference="151" causality="output" variability="continuous"
+      description="true rotor health: 1 healthy, 0 stopped or stuck, fault_effectiveness for a loss of effectiveness (0 beyond the rotor count), component 6">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_health[7]" valueReference="152" causality="output" variability="continuous"
+      description="true rotor health: 1 healthy, 0 stopped or stuck, fault_effectiveness for a loss of effectiveness (0 beyond the rotor count), component 7">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_health[8]" valueReference="153" causality="output" variability="continuous"
+      description="true rotor health: 1 healthy, 0 stopped or stuck, fault_effectiveness for a loss of effectiveness (0 beyond the rotor count), component 8">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_health[9]" valueReference="154" causality="output" variability="continuous"
+      description="true rotor health: 1 healthy, 0 stopped or stuck, fault_effectiveness for a loss of effectiveness (0 beyond the rotor count), component 9">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_health[10]" valueReference="155" causality="output" variability="continuous"
+      description="true rotor health: 1 healthy, 0 stopped or stuck, fault_effectiveness for a loss of effectiveness (0 beyond the rotor count), component 10">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_health[11]" valueReference="156" causality="output" variability="continuous"
+      description="true rotor health: 1 healthy, 0 stopped or stuck, fault_effectiveness for a loss of effectiveness (0 beyond the rotor count), component 11">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_health[12]" valueReference="157" causality="output" variability="continuous"
+      description="true rotor health: 1 healthy, 0 stopped or stuck, fault_effectiveness for a loss of effectiveness (0 beyond the rotor count), component 12">
+      <Real unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="body_force_B[1]" valueReference="107" causality="output" variability="continuous"
       description="rotor force F_1 T over the last physics step, body frame, component 1">

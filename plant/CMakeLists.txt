@@ -6,6 +6,7 @@ add_library(aerowrench_plant
   src/plant_params.cpp
   src/random.cpp
   src/rotor_dynamics.cpp
+  src/rotor_faults.cpp
   src/measurement_noise.cpp
   src/ft_sensor.cpp
   src/wall_contact.cpp

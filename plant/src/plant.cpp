@@ -38,6 +38,8 @@ struct Plant::Impl {
   PlantParams params;
   AllocationMatrix allocation;
   RotorDynamics rotors;
+  RotorFaults faults;
+  RotorVector produced_N;  // the rotors' thrust over the last physics step, faults applied
   FtSensor ft_sensor;
   MeasurementNoise noise;
   GaussianRandom random;
@@ -71,6 +73,8 @@ struct Plant::Impl {
         allocation(allocation_matrix(d)),
         rotors(d, p.physics_step_s, p.motor_time_constant_s, p.motor_delay_s,
                initial_thrust(d, p.initial), p.motor_model),
+        faults(d, p.faults, p.physics_step_s),
+        produced_N(rotors.applied_thrust_N()),
         ft_sensor(p.ft_sensor, p.physics_step_s),
         noise(p.noise),
         random(p.seed),
@@ -81,7 +85,8 @@ struct Plant::Impl {
       wall.emplace(p.wall, p.initial.p_W);
     }
     create_world();
-    update_outputs(rotors.applied_thrust_N(), false, 0.0, ToolWrench{});
+    faults.apply_thrust(0.0, produced_N);
+    update_outputs(produced_N, false, 0.0, ToolWrench{});
   }
 
   ~Impl() {
@@ -158,8 +163,12 @@ struct Plant::Impl {
     outputs.ft_torque_B_Nm = ft_sensor.torque_B_Nm();
     outputs.ft_true_force_B_N = tool.force_B_N;
     outputs.ft_true_torque_B_Nm = tool.torque_B_Nm;
+    const double t_s = static_cast<double>(step_index) * step_s + open_step_s;
     outputs.thrust_N = rotors.thrust_N();
+    faults.apply_thrust(t_s, outputs.thrust_N);
     outputs.rotor_speed_radps = rotors.rotor_speed_radps();
+    faults.apply_speed(t_s, outputs.thrust_N, outputs.rotor_speed_radps);
+    faults.health(t_s, outputs.rotor_health);
     const Wrench w = allocation * applied_N;
     outputs.body_force_B_N = w.head<3>();
     outputs.body_torque_B_Nm = w.tail<3>();
@@ -207,11 +216,12 @@ struct Plant::Impl {
   // dt_s of a physics step (all of it, or a part): rotors, rotor wrench, disturbance,
   // contact, dWorldStep, F/T sensor. ends_step: the part reaches the next grid point.
   void step_part(double dt_s, bool ends_step) {
-    const RotorVector& applied_N = rotors.step(command_N, dt_s, ends_step);
-    const Wrench w = allocation * applied_N;
+    const double t_s = static_cast<double>(step_index) * step_s + open_step_s;
+    produced_N = rotors.step(command_N, dt_s, ends_step);
+    faults.apply_thrust(t_s, produced_N);
+    const Wrench w = allocation * produced_N;
     dBodyAddRelForce(body, w[0], w[1], w[2]);
     dBodyAddRelTorque(body, w[3], w[4], w[5]);
-    const double t_s = static_cast<double>(step_index) * step_s + open_step_s;
     if (t_s >= disturbance.start_s && t_s < disturbance.end_s) {
       const Eigen::Vector3d& f = disturbance.force_W_N;
       const Eigen::Vector3d& r = disturbance.point_B_m;
@@ -322,8 +332,7 @@ PlantStatus Plant::advance_by(double h_s) {
   if (rest_s > tolerance_s && p.status == PlantStatus::ok) {
     p.step_part(rest_s, false);
   }
-  p.update_outputs(p.rotors.applied_thrust_N(), p.last_in_contact, p.last_penetration_m,
-                   p.last_tool);
+  p.update_outputs(p.produced_N, p.last_in_contact, p.last_penetration_m, p.last_tool);
   return p.status;
 }
 
@@ -376,6 +385,11 @@ void Plant::restore_state(const PlantState& s) {
   if (s.command_N.size() != rotor_count()) {
     throw PlantError("restore_state: the snapshot has " + std::to_string(s.command_N.size()) +
                      " rotors, this plant " + std::to_string(rotor_count()));
+  }
+  if (s.outputs.rotor_health.size() != rotor_count()) {
+    throw PlantError(
+        "restore_state: the snapshot has " + std::to_string(s.outputs.rotor_health.size()) +
+        " rotor health values, this plant " + std::to_string(rotor_count()) + " rotors");
   }
   if (!(s.open_step_s >= 0.0 && s.open_step_s < p.step_s) || s.step_index < 0) {
     throw PlantError("restore_state: the snapshot's time (step " + std::to_string(s.step_index) +

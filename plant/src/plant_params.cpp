@@ -27,6 +27,7 @@ void validate_plant_params(const Design& design, const PlantParams& params) {
       initial.thrust_N.size() > 0 ? initial.thrust_N : RotorVector::Zero(design.rotor_count());
   const RotorDynamics rotors(design, params.physics_step_s, params.motor_time_constant_s,
                              params.motor_delay_s, initial_thrust_N, params.motor_model);
+  const RotorFaults faults(design, params.faults, params.physics_step_s);
   require_positive(params.mass_scale, "mass_scale");
   require_positive(params.inertia_scale, "inertia_scale");
   const FtSensor ft_sensor(params.ft_sensor, params.physics_step_s);

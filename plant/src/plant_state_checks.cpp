@@ -83,6 +83,12 @@ void check_plant_state(const PlantState& s) {
   finite(o.body_torque_B_Nm, "outputs.body_torque_B_Nm");
   finite(o.tip_position_W_m, "outputs.tip_position_W_m");
   finite(o.penetration_m, "outputs.penetration_m");
+  for (Eigen::Index i = 0; i < o.rotor_health.size(); ++i) {
+    if (!(o.rotor_health[i] >= 0.0 && o.rotor_health[i] <= 1.0)) {
+      refuse("outputs.rotor_health[" + std::to_string(i) + "]",
+             "= " + number_text(o.rotor_health[i]) + " is not in [0, 1]");
+    }
+  }
 }
 
 }  // namespace aerowrench

@@ -2,6 +2,7 @@ find_package(Threads REQUIRED)
 add_executable(plant_tests
   rigid_body_test.cpp
   rotor_dynamics_test.cpp
+  rotor_faults_test.cpp
   contact_test.cpp
   noise_test.cpp
   determinism_test.cpp

@@ -16,6 +16,7 @@ using O = Binding<PlantOutputs>;
 int live_commands(const PlantInputs& in) { return static_cast<int>(in.thrust_cmd_N.size()); }
 int live_thrusts(const PlantOutputs& o) { return static_cast<int>(o.thrust_N.size()); }
 int live_speeds(const PlantOutputs& o) { return static_cast<int>(o.rotor_speed_radps.size()); }
+int live_health(const PlantOutputs& o) { return static_cast<int>(o.rotor_health.size()); }
 
 void read_seed(const ValueStore& values, fmi2ValueReference ref, PlantParams& p) {
   p.seed = static_cast<std::uint64_t>(values.integer(ref));  // declared range [0, 2^31 - 1]
@@ -29,6 +30,37 @@ void read_motor_model(const ValueStore& values, fmi2ValueReference ref, PlantPar
 void write_motor_model(const PlantParams& p, fmi2ValueReference ref, ValueStore& values) {
   values.set_integer(ref, static_cast<int>(p.motor_model));
 }
+
+// Fault slot K (0-based) of PlantParams::faults as fault_rotor[K + 1] ... fault_effectiveness[K + 1].
+template <int K>
+void read_fault_rotor(const ValueStore& values, fmi2ValueReference ref, PlantParams& p) {
+  p.faults[K].rotor = values.integer(ref);  // declared range [0, 12], the design's by the plant
+}
+template <int K>
+void write_fault_rotor(const PlantParams& p, fmi2ValueReference ref, ValueStore& values) {
+  values.set_integer(ref, p.faults[K].rotor);
+}
+template <int K>
+void read_fault_kind(const ValueStore& values, fmi2ValueReference ref, PlantParams& p) {
+  p.faults[K].kind = static_cast<RotorFaultKind>(values.integer(ref));  // checked by the plant
+}
+template <int K>
+void write_fault_kind(const PlantParams& p, fmi2ValueReference ref, ValueStore& values) {
+  values.set_integer(ref, static_cast<int>(p.faults[K].kind));
+}
+template <int K>
+double* fault_start(PlantParams& p) {
+  return &p.faults[K].start_s;
+}
+template <int K>
+double* fault_stuck_thrust(PlantParams& p) {
+  return &p.faults[K].stuck_thrust_N;
+}
+template <int K>
+double* fault_effectiveness(PlantParams& p) {
+  return &p.faults[K].effectiveness;
+}
+
 }  // namespace
 
 const Binding<PlantParams>& parameters() {
@@ -41,6 +73,26 @@ const Binding<PlantParams>& parameters() {
           P::converted(vr::motor_model, read_motor_model, write_motor_model),
           P::real(vr::mass_scale, [](PlantParams& p) { return &p.mass_scale; }),
           P::real(vr::inertia_scale, [](PlantParams& p) { return &p.inertia_scale; }),
+          P::converted(vr::fault_rotor[0], read_fault_rotor<0>, write_fault_rotor<0>),
+          P::real(vr::fault_start[0], fault_start<0>),
+          P::converted(vr::fault_kind[0], read_fault_kind<0>, write_fault_kind<0>),
+          P::real(vr::fault_stuck_thrust[0], fault_stuck_thrust<0>),
+          P::real(vr::fault_effectiveness[0], fault_effectiveness<0>),
+          P::converted(vr::fault_rotor[1], read_fault_rotor<1>, write_fault_rotor<1>),
+          P::real(vr::fault_start[1], fault_start<1>),
+          P::converted(vr::fault_kind[1], read_fault_kind<1>, write_fault_kind<1>),
+          P::real(vr::fault_stuck_thrust[1], fault_stuck_thrust<1>),
+          P::real(vr::fault_effectiveness[1], fault_effectiveness<1>),
+          P::converted(vr::fault_rotor[2], read_fault_rotor<2>, write_fault_rotor<2>),
+          P::real(vr::fault_start[2], fault_start<2>),
+          P::converted(vr::fault_kind[2], read_fault_kind<2>, write_fault_kind<2>),
+          P::real(vr::fault_stuck_thrust[2], fault_stuck_thrust<2>),
+          P::real(vr::fault_effectiveness[2], fault_effectiveness<2>),
+          P::converted(vr::fault_rotor[3], read_fault_rotor<3>, write_fault_rotor<3>),
+          P::real(vr::fault_start[3], fault_start<3>),
+          P::converted(vr::fault_kind[3], read_fault_kind<3>, write_fault_kind<3>),
+          P::real(vr::fault_stuck_thrust[3], fault_stuck_thrust<3>),
+          P::real(vr::fault_effectiveness[3], fault_effectiveness<3>),
           P::boolean(vr::wall_enabled, [](PlantParams& p) { return &p.wall.enabled; }),
           P::real(vr::wall_distance, [](PlantParams& p) { return &p.wall.distance_m; }),
           P::real(vr::wall_normal_W, [](PlantParams& p) { return p.wall.normal_W.data(); }),
@@ -114,6 +166,8 @@ const Binding<PlantOutputs>& outputs() {
           O::channels(
               vr::rotor_speed, [](PlantOutputs& o) { return o.rotor_speed_radps.data(); },
               live_speeds),
+          O::channels(
+              vr::rotor_health, [](PlantOutputs& o) { return o.rotor_health.data(); }, live_health),
           O::real(vr::body_force_B, [](PlantOutputs& o) { return o.body_force_B_N.data(); }),
           O::real(vr::body_torque_B, [](PlantOutputs& o) { return o.body_torque_B_Nm.data(); }),
           O::boolean(vr::in_contact, [](PlantOutputs& o) { return &o.in_contact; }),

@@ -1,5 +1,6 @@
 // DronePlant adapter: the plant_binding.hpp tables <-> aerowrench::Plant. The FMU's times are
-// absolute, the plant's start at 0 at the start time: the disturbance window is shifted.
+// absolute, the plant's start at 0 at the start time: the disturbance window and the fault
+// starts are shifted (a fault start before the start time acts from the start).
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -42,6 +43,9 @@ class PlantModel final : public Model {
     }
     params.disturbance.start_s -= start_time;
     params.disturbance.end_s -= start_time;
+    for (RotorFault& fault : params.faults) {
+      fault.start_s = std::fmax(0.0, fault.start_s - start_time);
+    }
     inputs_.thrust_cmd_N.setZero(design.rotor_count());
     inputs_.disturbance = params.disturbance;
     inputs().read(values, inputs_);

@@ -127,6 +127,7 @@ void write_plant_state(const PlantState& s, StateWriter& out) {
   put_matrix(out, o.tip_position_W_m);
   out.put(static_cast<unsigned char>(o.in_contact));
   out.put(o.penetration_m);
+  put_matrix(out, o.rotor_health);
 }
 
 PlantState read_plant_state(StateReader& in) {
@@ -168,6 +169,7 @@ PlantState read_plant_state(StateReader& in) {
   get_matrix(in, o.tip_position_W_m);
   o.in_contact = get_bool(in, "outputs.in_contact");
   o.penetration_m = in.get<double>();
+  get_matrix(in, o.rotor_health);
   return s;
 }
 

@@ -24,7 +24,7 @@ LoopOptions pk_contact(double stop) {
 TEST(MonolithicLoop, ColumnsAreEveryOutputOfEveryComponentInOrder) {
   MonolithicLoop loop(pk_contact(0.002));
   const std::vector<std::string>& names = loop.column_names();
-  ASSERT_EQ(names.size(), 108u);  // 44 controller outputs, then 64 plant outputs
+  ASSERT_EQ(names.size(), 120u);  // 44 controller outputs, then 76 plant outputs
   EXPECT_EQ(names.front(), "controller.thrust_cmd[1]");
   EXPECT_EQ(names[44], "plant.design_fingerprint");
   EXPECT_EQ(names[45], "plant.p_W[1]");

@@ -181,6 +181,18 @@ TEST(Bindings, PlantErrorsNameTheFmuVariable) {
               set(v, "disturbance_end", 2.0);
             }),
             "disturbance_end must not be before disturbance_start");
+  auto fault = [](int kind, const char* value, double x) {
+    return [=](ValueStore& v) {
+      v.set_integer(by_name(v.info(), "fault_rotor[2]")->vr, 3);
+      v.set_integer(by_name(v.info(), "fault_kind[2]")->vr, kind);
+      set(v, value, x);
+    };
+  };
+  EXPECT_EQ(error(fault(3, "fault_effectiveness[2]", 1.5)),
+            "fault_effectiveness[2] = 1.5 is not in [0, 1]");
+  EXPECT_EQ(error(fault(2, "fault_stuck_thrust[2]", 40.0)),
+            "fault_stuck_thrust[2] = 40 N is outside rotor 3's limits [0, 25.3095] N");
+  EXPECT_EQ(error(fault(1, "fault_start[2]", 0.5)), "");
 }
 
 TEST(Bindings, ControllerErrorsNameTheFmuVariableOneBased) {

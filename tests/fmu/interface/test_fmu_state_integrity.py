@@ -90,7 +90,8 @@ def plant_cases(unit, good):
     thrust_at = head_at + 4 + 8  # after the head (int) and the vector's size (int64)
     (rotors,) = struct.unpack_from("<q", good, thrust_at - 8)
     speed_at = thrust_at + 8 * rotors + 8  # the rotor-speed model's lag state
-    in_contact_at = len(good) - 8 - 8 - 1  # before penetration_m and the checksum
+    health_at = len(good) - 8 - 8 * rotors  # outputs.rotor_health, last before the checksum
+    in_contact_at = health_at - 8 - 8 - 1  # before penetration_m and the health's size
     return {
         "zero quaternion": patched(good, q_at, "<4d", 0.0, 0.0, 0.0, 0.0),
         "NaN quaternion": patched(good, q_at, "<4d", NAN, 0.0, 0.0, 0.0),
@@ -103,6 +104,7 @@ def plant_cases(unit, good):
         "rotor speed above the limit": patched(good, speed_at + 8 * 3, "<d", 1e4),
         "delay head past the line": patched(good, head_at, "<i", 3),
         "in_contact byte 2": patched(good, in_contact_at, "<B", 2),
+        "rotor health 2": patched(good, health_at + 8, "<d", 2.0),
         "wall_enabled 2": patched(good, layout.value_at(unit.vr["wall_enabled"]), "<d", 2.0),
         "seed 1.5": patched(good, layout.value_at(unit.vr["seed"]), "<d", 1.5),
         "motor_delay 11 s": patched(good, layout.value_at(unit.vr["motor_delay"]), "<d", 11.0),
@@ -122,6 +124,7 @@ EXPECTED_PLANT = {
     "rotor speed above the limit": "rotor state: speed_radps[3] = 10000 rad/s is outside",
     "delay head past the line": "rotor state does not fit this plant",
     "in_contact byte 2": "FMU state: outputs.in_contact = 2 is not a boolean (0 or 1)",
+    "rotor health 2": "restore_state: outputs.rotor_health[1] = 2 is not in [0, 1]",
     "wall_enabled 2": "FMU state: 'wall_enabled' (vr 22) = 2 is not a Boolean (0 or 1)",
     "seed 1.5": "FMU state: 'seed' (vr 42) = 1.5 is not an Integer",
     "motor_delay 11 s": "'motor_delay' (vr 21) = 11 is outside its declared range [0, 10]",

@@ -1,6 +1,6 @@
 // The drone plant: an ODE rigid body (design mass and inertia, gravity along -z_W) driven by
 // the rotor wrench w = F(design) T (Park & Kim eqs. 1-4; F from aerowrench::allocation_column),
-// rotor dynamics, a wall touched by a tool bar with a force/torque sensor, measurement noise
+// rotor dynamics and rotor faults, a wall touched by a tool bar with a force/torque sensor, measurement noise
 // and an external disturbance. No global state: several plants may step in one process, each
 // on any thread (one thread at a time per plant). Same parameters, seed and call sequence give
 // bit-identical outputs.
@@ -13,6 +13,7 @@
 #include "aerowrench/plant/random.hpp"
 #include "aerowrench/plant/rigid_body_state.hpp"
 #include "aerowrench/plant/rotor_dynamics.hpp"
+#include "aerowrench/plant/rotor_faults.hpp"
 
 #include <cstdint>
 #include <memory>
@@ -30,8 +31,9 @@ struct PlantOutputs {
       Eigen::Vector3d::Zero();  // the wall, about the bar root, body frame
   Eigen::Vector3d ft_true_force_B_N = Eigen::Vector3d::Zero();  // the same without noise/filter
   Eigen::Vector3d ft_true_torque_B_Nm = Eigen::Vector3d::Zero();
-  RotorVector thrust_N;                                        // rotor thrust at the current time
-  RotorVector rotor_speed_radps;                               // from T = c_f omega^2
+  RotorVector thrust_N;           // rotor thrust at the current time, faults applied
+  RotorVector rotor_speed_radps;  // from T = c_f omega^2
+  RotorVector rotor_health;  // 1 healthy, 0 stopped or stuck, the effectiveness (rotor_faults.hpp)
   Eigen::Vector3d body_force_B_N = Eigen::Vector3d::Zero();    // rotor wrench F T applied over
   Eigen::Vector3d body_torque_B_Nm = Eigen::Vector3d::Zero();  // the last physics step
   Eigen::Vector3d tip_position_W_m = Eigen::Vector3d::Zero();  // centre of the tool tip sphere

@@ -5,6 +5,7 @@
 #include "aerowrench/design/design.hpp"
 #include "aerowrench/design/parameter_error.hpp"
 #include "aerowrench/plant/rotor_dynamics.hpp"
+#include "aerowrench/plant/rotor_faults.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -103,6 +104,7 @@ struct PlantParams {
   NoiseParams noise;
   InitialState initial;
   DisturbanceParams disturbance;
+  RotorFaultSlots faults;  // rotor fault injection (rotor_faults.hpp), all slots unused by default
   DivergenceLimits limits;
   std::uint64_t seed = 1;
 };
