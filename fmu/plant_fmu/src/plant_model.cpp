@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 #include <stdexcept>
+#include <string>
 
 #include "DronePlant_variables.hpp"
 #include "aerowrench/design/design_fingerprint.hpp"
@@ -21,6 +22,19 @@ namespace vr = DronePlant::vr;
 bool same(const DisturbanceParams& a, const DisturbanceParams& b) {
   return a.force_W_N == b.force_W_N && a.point_B_m == b.point_B_m && a.start_s == b.start_s &&
          a.end_s == b.end_s;
+}
+
+// The plant checks the same; this names the FMU's Integer, which the binding cannot point at.
+void check_fault_rotors(const Design& design, const PlantParams& params) {
+  for (int k = 0; k < kRotorFaultSlots; ++k) {
+    const int rotor = params.faults[k].rotor;
+    if (rotor > design.rotor_count()) {
+      throw std::invalid_argument("fault_rotor[" + std::to_string(k + 1) +
+                                  "] = " + std::to_string(rotor) + " is not a rotor of design '" +
+                                  design.name + "' (1.." + std::to_string(design.rotor_count()) +
+                                  ", 0 = unused)");
+    }
+  }
 }
 
 class PlantModel final : public Model {
@@ -43,6 +57,7 @@ class PlantModel final : public Model {
     }
     params.disturbance.start_s -= start_time;
     params.disturbance.end_s -= start_time;
+    check_fault_rotors(design, params);
     for (RotorFault& fault : params.faults) {
       fault.start_s = std::fmax(0.0, fault.start_s - start_time);
     }
