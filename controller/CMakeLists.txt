@@ -11,6 +11,7 @@ add_library(aerowrench_controller
   src/weighted_least_squares_allocator.cpp
   src/bounded_min_norm_allocator.cpp
   src/allocator_factory.cpp
+  src/fault_tolerant_allocator.cpp
   src/so3.cpp
   src/model_feedforward.cpp
   src/quintic.cpp

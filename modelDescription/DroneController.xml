@@ -223,6 +223,54 @@
       description="the plant's design fingerprint (DronePlant design_fingerprint); 0, the start value, is not checked; any other value that differs from the fingerprint of this controller's design makes fmi2DoStep return fmi2Error">
       <Integer start="0" min="0" max="2147483647"/>
     </ScalarVariable>
+    <ScalarVariable name="rotor_health[1]" valueReference="184" causality="input" variability="discrete"
+      description="health of rotor 1 (1 healthy, 0 failed): it produces rotor_health times its commanded thrust; the allocation runs over the rotors with health above 0 (ignored beyond the rotor count), component 1">
+      <Real unit="1" start="1.0" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_health[2]" valueReference="185" causality="input" variability="discrete"
+      description="health of rotor 2 (1 healthy, 0 failed): it produces rotor_health times its commanded thrust; the allocation runs over the rotors with health above 0 (ignored beyond the rotor count), component 2">
+      <Real unit="1" start="1.0" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_health[3]" valueReference="186" causality="input" variability="discrete"
+      description="health of rotor 3 (1 healthy, 0 failed): it produces rotor_health times its commanded thrust; the allocation runs over the rotors with health above 0 (ignored beyond the rotor count), component 3">
+      <Real unit="1" start="1.0" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_health[4]" valueReference="187" causality="input" variability="discrete"
+      description="health of rotor 4 (1 healthy, 0 failed): it produces rotor_health times its commanded thrust; the allocation runs over the rotors with health above 0 (ignored beyond the rotor count), component 4">
+      <Real unit="1" start="1.0" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_health[5]" valueReference="188" causality="input" variability="discrete"
+      description="health of rotor 5 (1 healthy, 0 failed): it produces rotor_health times its commanded thrust; the allocation runs over the rotors with health above 0 (ignored beyond the rotor count), component 5">
+      <Real unit="1" start="1.0" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_health[6]" valueReference="189" causality="input" variability="discrete"
+      description="health of rotor 6 (1 healthy, 0 failed): it produces rotor_health times its commanded thrust; the allocation runs over the rotors with health above 0 (ignored beyond the rotor count), component 6">
+      <Real unit="1" start="1.0" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_health[7]" valueReference="190" causality="input" variability="discrete"
+      description="health of rotor 7 (1 healthy, 0 failed): it produces rotor_health times its commanded thrust; the allocation runs over the rotors with health above 0 (ignored beyond the rotor count), component 7">
+      <Real unit="1" start="1.0" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_health[8]" valueReference="191" causality="input" variability="discrete"
+      description="health of rotor 8 (1 healthy, 0 failed): it produces rotor_health times its commanded thrust; the allocation runs over the rotors with health above 0 (ignored beyond the rotor count), component 8">
+      <Real unit="1" start="1.0" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_health[9]" valueReference="192" causality="input" variability="discrete"
+      description="health of rotor 9 (1 healthy, 0 failed): it produces rotor_health times its commanded thrust; the allocation runs over the rotors with health above 0 (ignored beyond the rotor count), component 9">
+      <Real unit="1" start="1.0" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_health[10]" valueReference="193" causality="input" variability="discrete"
+      description="health of rotor 10 (1 healthy, 0 failed): it produces rotor_health times its commanded thrust; the allocation runs over the rotors with health above 0 (ignored beyond the rotor count), component 10">
+      <Real unit="1" start="1.0" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_health[11]" valueReference="194" causality="input" variability="discrete"
+      description="health of rotor 11 (1 healthy, 0 failed): it produces rotor_health times its commanded thrust; the allocation runs over the rotors with health above 0 (ignored beyond the rotor count), component 11">
+      <Real unit="1" start="1.0" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_health[12]" valueReference="195" causality="input" variability="discrete"
+      description="health of rotor 12 (1 healthy, 0 failed): it produces rotor_health times its commanded thrust; the allocation runs over the rotors with health above 0 (ignored beyond the rotor count), component 12">
+      <Real unit="1" start="1.0" min="0.0" max="1.0"/>
+    </ScalarVariable>
     <ScalarVariable name="design" valueReference="45" causality="parameter" variability="fixed"
       description="design JSON path: empty = resources/design.json; relative paths are relative to resources/ (e.g. designs/tognon_n7_paper.json)">
       <String start=""/>
@@ -694,6 +742,10 @@
     <ScalarVariable name="saturated" valueReference="162" causality="output" variability="discrete"
       description="the allocator could not produce wrench_cmd exactly">
       <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="actuation_state" valueReference="196" causality="output" variability="discrete"
+      description="what the healthy rotors (rotor_health above 0) can actuate: 0 full (rank 6 and a strictly positive null vector); 1 not fully actuated: wrench_cmd is produced exactly when the healthy rotors can reach it (saturated false), else force and roll/pitch torque are kept and yaw torque is given up; 2 no healthy rotor (every command at its thrust minimum)">
+      <Integer/>
     </ScalarVariable>
     <ScalarVariable name="ref_p_W[1]" valueReference="163" causality="output" variability="discrete"
       description="reference position in use, world frame, component 1">

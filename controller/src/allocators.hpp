@@ -43,6 +43,9 @@ class WeightedLeastSquaresAllocator final : public Allocator {
  public:
   static constexpr double kExactTolerance = 1e-6;
   WeightedLeastSquaresAllocator(const Design& design, const AllocatorParams& params);
+  // The same with one weight per wrench axis (>= 0; a zero weight gives that axis up).
+  WeightedLeastSquaresAllocator(const Design& design, const Wrench& axis_weight,
+                                double regularisation);
   void allocate(const Wrench& w_B, AllocationResult& out) override;
   AllocatorKind kind() const override { return AllocatorKind::kWeightedLeastSquares; }
   // The same solve with the status forced (used as the fallback of the bounded allocator).
@@ -62,6 +65,9 @@ class WeightedLeastSquaresAllocator final : public Allocator {
 class BoundedMinNormAllocator final : public Allocator {
  public:
   BoundedMinNormAllocator(const Design& design, const AllocatorParams& params);
+  // The same with the fallback's per-axis weights (WeightedLeastSquaresAllocator).
+  BoundedMinNormAllocator(const Design& design, const Wrench& fallback_weight,
+                          double regularisation);
   void allocate(const Wrench& w_B, AllocationResult& out) override;
   AllocatorKind kind() const override { return AllocatorKind::kBoundedMinNorm; }
 
@@ -71,5 +77,11 @@ class BoundedMinNormAllocator final : public Allocator {
   MinNormQp qp_;
   WeightedLeastSquaresAllocator fallback_;
 };
+
+// The degraded allocation of FaultTolerantAllocator (fault_tolerant_allocator.hpp): with rank 6
+// and at least 7 rotors the bounded minimum-norm allocation, exact when w is reachable; otherwise,
+// or with fewer rotors, the weighted least squares of params with the yaw weight 0.
+std::unique_ptr<Allocator> make_degraded_allocator(const Design& design,
+                                                   const AllocatorParams& params);
 
 }  // namespace aerowrench::controller

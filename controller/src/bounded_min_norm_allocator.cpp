@@ -9,6 +9,14 @@ BoundedMinNormAllocator::BoundedMinNormAllocator(const Design& design,
       qp_(N_),
       fallback_(design, params) {}
 
+BoundedMinNormAllocator::BoundedMinNormAllocator(const Design& design,
+                                                 const Wrench& fallback_weight,
+                                                 double regularisation)
+    : data_(make_allocation_data(design)),
+      N_(null_basis_rank6(data_, "bounded_min_norm")),
+      qp_(N_),
+      fallback_(design, fallback_weight, regularisation) {}
+
 void BoundedMinNormAllocator::allocate(const Wrench& w_B, AllocationResult& out) {
   if (!w_B.allFinite()) return reject_non_finite(data_, out);
   out.thrust_N.noalias() = data_.F_pinv * w_B;  // u*

@@ -66,7 +66,7 @@ FlightController::FlightController(const Design& design, const FlightControllerP
       reference_(make_reference(params.reference)),
       controller_(make_wrench_controller(params.controller, design_, params.pose_gains,
                                          params.hybrid_gains)),
-      allocator_(make_allocator(design_, params.allocator, params.allocator_params)) {}
+      allocator_(design_, params.allocator, params.allocator_params) {}
 
 ControllerCommand FlightController::step(double t_s, double dt_s, const ControllerSensors& sensors,
                                          const ExternalReference& external) {
@@ -83,10 +83,11 @@ ControllerCommand FlightController::step(double t_s, double dt_s, const Controll
     reference_->evaluate(t_s, command.reference);
   }
   command.wrench_cmd_B = controller_->update(command.reference, state, dt_s);
-  allocator_->allocate(command.wrench_cmd_B, allocation_);
+  allocator_.allocate(command.wrench_cmd_B, allocation_);
   command.thrust_cmd_N = allocation_.thrust_N;
   command.wrench_alloc_B = allocation_.wrench_B;
   command.saturated = allocation_.status == AllocationStatus::kSaturated;
+  command.actuation = allocator_.actuation_state();
   return command;
 }
 

@@ -19,18 +19,26 @@ const AllocatorParams& checked(const AllocatorParams& params) {
   return params;
 }
 
+Wrench axis_weights(const AllocatorParams& params) {
+  Wrench w;
+  w << Eigen::Vector3d::Constant(params.force_weight),
+      Eigen::Vector3d::Constant(params.torque_weight);
+  return w;
+}
+
 }  // namespace
 
 WeightedLeastSquaresAllocator::WeightedLeastSquaresAllocator(const Design& design,
                                                              const AllocatorParams& params)
+    : WeightedLeastSquaresAllocator(design, axis_weights(checked(params)), params.regularisation) {}
+
+WeightedLeastSquaresAllocator::WeightedLeastSquaresAllocator(const Design& design,
+                                                             const Wrench& axis_weight,
+                                                             double regularisation)
     : data_(make_allocation_data(design)), qp_(data_.n) {
-  checked(params);
-  Wrench w2;
-  w2 << Eigen::Vector3d::Constant(params.force_weight * params.force_weight),
-      Eigen::Vector3d::Constant(params.torque_weight * params.torque_weight);
-  FtW2_ = data_.F.transpose() * w2.asDiagonal();
+  FtW2_ = data_.F.transpose() * axis_weight.cwiseAbs2().asDiagonal();
   H_ = FtW2_ * data_.F;
-  const double eps = params.regularisation * H_.trace();
+  const double eps = regularisation * H_.trace();
   H_.diagonal().array() += eps;
 }
 
@@ -48,6 +56,15 @@ void WeightedLeastSquaresAllocator::allocate(const Wrench& w_B, AllocationResult
   if ((out.wrench_B - w_B).cwiseAbs().maxCoeff() <=
       kExactTolerance * (1.0 + w_B.cwiseAbs().maxCoeff()))
     out.status = AllocationStatus::kExact;
+}
+
+std::unique_ptr<Allocator> make_degraded_allocator(const Design& design,
+                                                   const AllocatorParams& params) {
+  Wrench weight = axis_weights(checked(params));
+  weight[5] = 0.0;
+  if (design.rotor_count() > 6 && matrix_rank(allocation_matrix(design)) == 6)
+    return std::make_unique<BoundedMinNormAllocator>(design, weight, params.regularisation);
+  return std::make_unique<WeightedLeastSquaresAllocator>(design, weight, params.regularisation);
 }
 
 }  // namespace aerowrench::controller

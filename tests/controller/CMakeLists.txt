@@ -8,6 +8,7 @@ add_executable(controller_tests
   closed_loop_test.cpp
   min_norm_qp_test.cpp
   stability_margins_test.cpp
+  fault_tolerant_allocator_test.cpp
 )
 target_link_libraries(controller_tests PRIVATE aerowrench::controller aerowrench_allocation_counter
   GTest::gtest_main)

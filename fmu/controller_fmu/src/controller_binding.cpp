@@ -158,6 +158,7 @@ const Binding<ControllerInputs>& inputs() {
                   [](ControllerInputs& in) {
                     return in.external.reference.contact_wrench_d.data() + 3;
                   }),
+          I::real(vr::rotor_health, [](ControllerInputs& in) { return in.rotor_health.data(); }),
       });
   return binding;
 }

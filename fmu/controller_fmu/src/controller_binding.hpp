@@ -3,7 +3,8 @@
 // (controller_model.cpp) and the in-process benchmark host (fmu/bench) read and write the
 // controller only through these tables, and library errors are named with the FMU's names
 // through them. Not in a table: `design` (the design file, loaded by the adapter),
-// `rotor_count` (the design's, calculated at initialisation), `design_fingerprint` (the plant's, checked by the adapter against its design) and `time`.
+// `rotor_count` (the design's, calculated at initialisation), `design_fingerprint` (the plant's, checked by the adapter against its design), `actuation_state` (an Integer output the
+// adapter writes from ControllerCommand::actuation) and `time`.
 #pragma once
 
 #include "aerowrench/controller/error.hpp"
@@ -12,10 +13,12 @@
 
 namespace aerowrench::fmu::drone_controller {
 
-// The controller's inputs; the external reference is used when external.use is true.
+// The controller's inputs; the external reference is used when external.use is true;
+// rotor_health has an entry for every rotor channel, the design's rotor count of them are used.
 struct ControllerInputs {
   controller::ControllerSensors sensors;
   controller::ExternalReference external;
+  Eigen::Matrix<double, kMaxRotors, 1> rotor_health = Eigen::Matrix<double, kMaxRotors, 1>::Ones();
 };
 
 const Binding<controller::FlightControllerParams>& parameters();

@@ -6,6 +6,8 @@
 // FMU states: the controller's integrators are its whole mutable state (flight_controller.hpp);
 // the glue saves the time and every variable value (the last outputs included), so the adapter
 // saves just the integrators: a fixed-size state, nothing recorded in the control loop.
+// Rotor health: every control step hands rotor_health[1..rotor_count] to the controller, which
+// re-plans its allocation only when the health changed (fault_tolerant_allocator.hpp).
 // Design check: every control step (the first included) refuses a design_fingerprint input
 // other than 0 (its start value: nothing connected yet) and this design's own fingerprint.
 #include <optional>
@@ -66,7 +68,11 @@ class ControllerModel final : public Model {
     check_plant_design(values.integer(vr::design_fingerprint));
     inputs().read(values, inputs_);
     rethrow_named<controller::ControllerError>(inputs(), inputs_, [&] {
-      outputs().write(controller_->step(t, dt, inputs_.sensors, inputs_.external), values);
+      controller_->set_rotor_health(inputs_.rotor_health.head(controller_->rotor_count()));
+      const controller::ControllerCommand command =
+          controller_->step(t, dt, inputs_.sensors, inputs_.external);
+      outputs().write(command, values);
+      values.set_integer(vr::actuation_state, static_cast<int>(command.actuation));
     });
   }
 

@@ -24,10 +24,11 @@ LoopOptions pk_contact(double stop) {
 TEST(MonolithicLoop, ColumnsAreEveryOutputOfEveryComponentInOrder) {
   MonolithicLoop loop(pk_contact(0.002));
   const std::vector<std::string>& names = loop.column_names();
-  ASSERT_EQ(names.size(), 108u);  // 44 controller outputs, then 64 plant outputs
+  ASSERT_EQ(names.size(), 109u);  // 45 controller outputs, then 64 plant outputs
   EXPECT_EQ(names.front(), "controller.thrust_cmd[1]");
-  EXPECT_EQ(names[44], "plant.design_fingerprint");
-  EXPECT_EQ(names[45], "plant.p_W[1]");
+  EXPECT_EQ(names[25], "controller.actuation_state");
+  EXPECT_EQ(names[45], "plant.design_fingerprint");
+  EXPECT_EQ(names[46], "plant.p_W[1]");
   EXPECT_EQ(names.back(), "plant.in_contact");
   EXPECT_EQ(loop.step_count(), 2);
 }

@@ -37,6 +37,8 @@ constexpr Expected kTable[] = {
     {"DroneController", "p_W[1]", "Real input", true, true, true},
     {"DroneController", "use_external_reference", "Boolean input", true, true, true},
     {"DroneController", "design_fingerprint", "Integer input", true, true, true},
+    {"DroneController", "rotor_health[1]", "Real input", true, true, true},
+    {"DroneController", "actuation_state", "Integer output", false, false, false},
     {"DroneController", "pose_kp_position[1]", "fixed Real parameter", true, true, false},
     {"DroneController", "controller", "fixed String parameter", true, true, false},
     {"DroneController", "thrust_cmd[1]", "Real output", false, false, false},

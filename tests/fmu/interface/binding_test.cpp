@@ -60,8 +60,9 @@ TEST(Bindings, EveryVariableIsInExactlyOneTable) {
   collect(ctrl::parameters(), seen);
   collect(ctrl::inputs(), seen);
   collect(ctrl::outputs(), seen);
-  expect_every_variable_bound_once(ctrl::info(), seen,
-                                   {"design", "rotor_count", "design_fingerprint", "time"});
+  expect_every_variable_bound_once(
+      ctrl::info(), seen,
+      {"design", "rotor_count", "design_fingerprint", "actuation_state", "time"});
 }
 
 // The library defaults written through the binding equal the XML start values, except the

@@ -4,6 +4,7 @@
 
 #include "aerowrench/controller/allocator.hpp"
 #include "aerowrench/controller/controller_factory.hpp"
+#include "aerowrench/controller/fault_tolerant_allocator.hpp"
 #include "aerowrench/controller/reference.hpp"
 #include "aerowrench/design/design.hpp"
 
@@ -36,7 +37,8 @@ struct ControllerCommand {
   Wrench wrench_cmd_B;       // the wrench the controller asked for, [f_B; tau_B]
   Wrench wrench_alloc_B;     // the wrench the thrusts produce, F u
   bool saturated = false;    // the allocator could not produce wrench_cmd_B exactly
-  Reference reference;       // the reference used at this step
+  ActuationState actuation = ActuationState::kFull;  // of the rotors' health (set_rotor_health)
+  Reference reference;                               // the reference used at this step
 };
 
 struct FlightControllerParams {
@@ -60,6 +62,10 @@ class FlightController {
   ControllerCommand step(double t_s, double dt_s, const ControllerSensors& sensors,
                          const ExternalReference& external = ExternalReference());
   void reset();  // clears the integrators
+  // Per-rotor health in [0, 1] for the following steps (fault_tolerant_allocator.hpp: the model,
+  // the degradation priority and the ControllerError naming rotor_health[i]). Starts all 1.
+  void set_rotor_health(const RotorVector& health) { allocator_.set_rotor_health(health); }
+  const RotorVector& rotor_health() const { return allocator_.rotor_health(); }
   // The whole mutable state (FMI get/set FMU state): the controller's integrators. Setting throws
   // ControllerError when an entry is not finite or beyond its anti-windup limit.
   IntegratorState integrators() const;
@@ -74,7 +80,7 @@ class FlightController {
   const FlightControllerParams params_;
   std::unique_ptr<ReferenceGenerator> reference_;
   std::unique_ptr<WrenchController> controller_;
-  std::unique_ptr<Allocator> allocator_;
+  FaultTolerantAllocator allocator_;
   AllocationResult allocation_;
 };
 
