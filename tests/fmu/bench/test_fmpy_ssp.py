@@ -40,8 +40,8 @@ def test_pk_contact_in_fmpy_simulate_ssp(tmp_path):
     master = np.loadtxt(out, delimiter=",", skiprows=1)
     # FMPy records every connector; the master's default columns are the outputs.
     outputs = [name for name in result.dtype.names[1:] if name in header]
-    # the plant's sensors and design fingerprint, the controller's thrust commands
-    assert len(outputs) == 20 + 12
+    # the plant's sensors, rotor healths and design fingerprint, the controller's thrust commands
+    assert len(outputs) == 20 + 12 + 12
     # Bit for bit while the reference does not depend on time (hover, before 5 s); after that
     # FMPy's time (repeated additions of h) and the master's k h differ in the last bits, and so
     # do the controller's reference and everything downstream, by ~1e-12 relative.

@@ -150,7 +150,8 @@ bool bitwise_equal(const Trajectory& a, const Trajectory& b) {
 
 TEST(ResetRerun, ReproducesTheFirstRunBitForBit) {
   Loop loop;
-  ASSERT_EQ(loop.connected(), 19u);  // p_W, v_W, q_WB, omega_B, ft_force_B, ft_torque_B
+  ASSERT_EQ(loop.connected(),
+            31u);  // p_W, v_W, q_WB, omega_B, ft_force_B, ft_torque_B, rotor_health
   const Trajectory first = loop.run(kPlantParameters);
 
   loop.for_both(&Fmi2::fmi2Reset, "fmi2Reset from stepComplete");

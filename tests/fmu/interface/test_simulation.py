@@ -86,7 +86,7 @@ def test_park_kim_design_hovers_5_s_within_1_mm(design_name, motor, plant_unit, 
     plant = plant_unit.slave("plant", parameters={"design": name, **motor})
     controller = controller_unit.slave("controller", parameters={"design": name})
     sim = CoSimulation(plant_unit, plant, controller_unit, controller)
-    assert len(sim.connected) == 20  # 19 sensors and the design fingerprint
+    assert len(sim.connected) == 32  # 19 sensors, 12 rotor healths and the design fingerprint
     p_true = plant_unit.array("true_p_W", 3)
     worst = 0.0
     for _ in range(5000):
