@@ -5,6 +5,7 @@ add_library(aerowrench_design_model
   src/design_validation.cpp
   src/allocation_matrix.cpp
   src/positive_null_vector.cpp
+  src/rotor_subset.cpp
   src/output_file.cpp
 )
 add_library(aerowrench::design_model ALIAS aerowrench_design_model)

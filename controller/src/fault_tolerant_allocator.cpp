@@ -1,11 +1,13 @@
 #include "aerowrench/controller/fault_tolerant_allocator.hpp"
 
 #include "aerowrench/controller/error.hpp"
+#include "aerowrench/design/rotor_subset.hpp"
 #include "allocators.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace aerowrench::controller {
 namespace {
@@ -23,15 +25,14 @@ void check_health(const RotorVector& health, int n) {
 
 // The healthy rotors as a design of their own, with the actual-thrust limits h_i [u_min, u_max].
 Design healthy_design(const Design& design, const RotorVector& health) {
-  Design reduced = design;
-  reduced.rotors.clear();
-  reduced.hover_thrust_N.resize(0);
-  for (int i = 0; i < design.rotor_count(); ++i) {
+  std::vector<int> failed;
+  for (int i = 0; i < design.rotor_count(); ++i)
+    if (health[i] == 0.0) failed.push_back(i);
+  Design reduced = without_rotors(design, failed);
+  for (int i = 0, k = 0; i < design.rotor_count(); ++i) {
     if (health[i] == 0.0) continue;
-    Rotor rotor = design.rotors[i];
-    rotor.thrust_min_N *= health[i];
-    rotor.thrust_max_N *= health[i];
-    reduced.rotors.push_back(rotor);
+    reduced.rotors[k].thrust_min_N *= health[i];
+    reduced.rotors[k++].thrust_max_N *= health[i];
   }
   return reduced;
 }

@@ -7,6 +7,7 @@
 
 #include "aerowrench/design/design.hpp"
 #include "aerowrench/design/required_wrench.hpp"
+#include "aerowrench/design/rotor_subset.hpp"
 
 #include <optional>
 #include <vector>
@@ -23,10 +24,6 @@ struct RotorFailure {
   // box shrunk by the thrust margin (>= 0: RW_total inside AW; -inf when rank < 6).
   std::optional<double> containment_margin_N;
 };
-
-// The design without the rotors `failed` (indices into design.rotors; hover_thrust dropped).
-// Throws std::invalid_argument for an index out of range or repeated.
-Design without_rotors(const Design& design, const std::vector<int>& failed);
 
 // Every set of `failed_count` rotors, in lexicographic order of the indices. Throws
 // std::invalid_argument unless 1 <= failed_count < rotor count.
