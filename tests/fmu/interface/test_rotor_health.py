@@ -79,8 +79,10 @@ def test_a_failed_rotor_on_n7_gives_up_yaw_and_keeps_force_and_roll_pitch(contro
     healthy = h > 0
     lo = np.array([r["thrust_min"] for r in d["rotors"]])[healthy]
     hi = np.array([r["thrust_max"] for r in d["rotors"]])[healthy]
-    if reachable_without_yaw(F[:, healthy], w_cmd, lo, hi):
-        np.testing.assert_allclose(w_alloc[:5], w_cmd[:5], atol=1e-6)
+    # Hover without yaw is reachable by the six others (independent interval check), so force
+    # and roll/pitch must be exact.
+    assert reachable_without_yaw(F[:, healthy], w_cmd, lo, hi)
+    np.testing.assert_allclose(w_alloc[:5], w_cmd[:5], atol=1e-6)
     controller_unit.set(fmu, f"rotor_health[{failed}]", 1.0)
     fmu.doStep(H, H)
     assert read(controller_unit, fmu, 7)[3] == 0
