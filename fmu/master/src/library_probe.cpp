@@ -5,11 +5,17 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <stdexcept>
 #include <string>
 
 namespace aerowrench::cosim {
+
+namespace {
+constexpr int kLoaded = 0;
+constexpr int kNotLoaded = 1;
+}  // namespace
 
 void probe_load(const std::filesystem::path& library) {
   const pid_t child = fork();
@@ -17,7 +23,12 @@ void probe_load(const std::filesystem::path& library) {
     throw std::runtime_error("cannot load " + library.string() +
                              ": fork for a trial load failed: " + std::strerror(errno));
   }
-  if (child == 0) _exit(dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL) != nullptr ? 0 : 1);
+  if (child == 0) {
+    // The default actions, so that a fault ends the child by its signal even when a handler
+    // (a sanitizer's, the host's) would turn it into an exit code.
+    for (const int fault : {SIGBUS, SIGSEGV, SIGILL, SIGFPE, SIGABRT}) std::signal(fault, SIG_DFL);
+    _exit(dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL) != nullptr ? kLoaded : kNotLoaded);
+  }
   int status = 0;
   while (waitpid(child, &status, 0) < 0) {
     if (errno != EINTR) {
@@ -32,6 +43,11 @@ void probe_load(const std::filesystem::path& library) {
                              (name != nullptr ? std::string("SIG") + name
                                               : "signal " + std::to_string(WTERMSIG(status))) +
                              ")");
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) != kLoaded && WEXITSTATUS(status) != kNotLoaded) {
+    throw std::runtime_error("cannot load " + library.string() +
+                             ": the trial load of the FMU's shared library exited with code " +
+                             std::to_string(WEXITSTATUS(status)));
   }
 }
 

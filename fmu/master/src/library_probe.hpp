@@ -9,8 +9,10 @@
 namespace aerowrench::cosim {
 
 // Throws std::runtime_error "cannot load <library>: the FMU's shared library crashed the
-// loader (SIGBUS)" (the child's signal) when the child dies by a signal. A child whose dlopen
-// merely fails returns normally: the master's own dlopen then reports dlerror().
+// loader (SIGBUS)" (the child's signal) when the child dies by a signal, and names the exit code
+// when the child exits otherwise than by its own dlopen's result (a constructor calling exit).
+// A child whose dlopen merely fails returns normally: the master's own dlopen then reports
+// dlerror().
 void probe_load(const std::filesystem::path& library);
 
 }  // namespace aerowrench::cosim

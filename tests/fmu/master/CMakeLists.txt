@@ -29,6 +29,8 @@ add_custom_command(
   VERBATIM)
 add_library(AwLoaderCrash MODULE fmu/aw_loader_crash.c)
 set_target_properties(AwLoaderCrash PROPERTIES PREFIX "")
+add_library(AwLoaderExit MODULE fmu/aw_loader_exit.c)
+set_target_properties(AwLoaderExit PROPERTIES PREFIX "")
 
 add_custom_target(aw_master_test_packages ALL DEPENDS ${aw_test_ssp} ${aw_test_ssd})
 
@@ -56,4 +58,4 @@ gtest_discover_tests(master_unit_tests TEST_PREFIX "master." PROPERTIES TIMEOUT 
 add_test(NAME master.cosim_pytest
   COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_cosim.py)
 set_tests_properties(master.cosim_pytest PROPERTIES TIMEOUT 300 ENVIRONMENT
-  "AW_COSIM=$<TARGET_FILE:aerowrench-cosim>;AW_LCM2CSV=$<TARGET_FILE:aerowrench-lcm2csv>;AW_TEST_SSP=${aw_test_ssp};AW_TEST_SSD=${aw_test_ssd};AW_LOADER_CRASH=$<TARGET_FILE:AwLoaderCrash>")
+  "AW_COSIM=$<TARGET_FILE:aerowrench-cosim>;AW_LCM2CSV=$<TARGET_FILE:aerowrench-lcm2csv>;AW_TEST_SSP=${aw_test_ssp};AW_TEST_SSD=${aw_test_ssd};AW_LOADER_CRASH=$<TARGET_FILE:AwLoaderCrash>;AW_LOADER_EXIT=$<TARGET_FILE:AwLoaderExit>")

@@ -267,7 +267,7 @@ def test_lcm_udpm_inside_a_private_network_namespace(tmp_path):
     log, csv = tmp_path / "udp.lcmlog", tmp_path / "udp.csv"
     script = (
         f"ip link set lo up && ip link set lo multicast on && ip route add 224.0.0.0/4 dev lo && "
-        f"({logger} --lcm-url='{url}' -q {log} & L=$!; sleep 0.5; "
+        f"(env -u LD_PRELOAD {logger} --lcm-url='{url}' -q {log} & L=$!; sleep 0.5; "
         f"{COSIM} {SSP} -o {csv} --lcm '{url}' --lcm-rate 100; rc=$?; "
         f"sleep 0.5; kill -INT $L; wait $L; exit $rc)"
     )
@@ -280,11 +280,17 @@ def test_lcm_udpm_inside_a_private_network_namespace(tmp_path):
     )
     sent = {line.split(",")[0]: line for line in csv.read_text().splitlines()[1:]}
     received = back.read_text().splitlines()
-    assert received[0] == csv.read_text().splitlines()[0]
+    # A component whose every message was lost has no columns: the received header is the sent
+    # one without them, in the same order, and at least one component got through.
+    sent_header = csv.read_text().splitlines()[0].split(",")
+    header = received[0].split(",")
+    assert header[0] == "time" and len(header) > 1
+    assert header == [name for name in sent_header if name in header]
     complete = [line for line in received[1:] if "" not in line.split(",")]  # no message lost
     assert len(complete) > 0
     for line in complete:
-        assert line == sent[line.split(",")[0]]
+        row = dict(zip(sent_header, sent[line.split(",")[0]].split(",")))
+        assert line.split(",") == [row[name] for name in header]
 
 
 def test_temporary_folders_are_removed(tmp_path):
@@ -709,6 +715,21 @@ def test_a_library_that_crashes_the_loader_is_an_error_and_leaves_no_folders(tmp
         tmp_path, "--step", "0.01", system=ssd, expect=2, env=dict(os.environ, TMPDIR=str(scratch))
     )
     assert "AwTestLag.so: the FMU's shared library crashed the loader (SIGBUS)" in proc.stderr
+    assert list(scratch.iterdir()) == []
+
+
+def test_a_library_that_exits_while_loading_is_an_error_naming_the_code(tmp_path):
+    """A shared library whose constructor calls _exit(7) inside dlopen: the trial load's exit
+    code is neither "loaded" nor "not loaded", so the master refuses it rather than dying."""
+    exiting = pathlib.Path(os.environ["AW_LOADER_EXIT"]).read_bytes()
+    ssd = library_replaced_ssd(tmp_path, "Exit", lambda _: exiting)
+    scratch = tmp_path / "tmp"
+    scratch.mkdir()
+    _, proc = run(
+        tmp_path, "--step", "0.01", system=ssd, expect=2, env=dict(os.environ, TMPDIR=str(scratch))
+    )
+    message = "AwTestLag.so: the trial load of the FMU's shared library exited with code 7"
+    assert message in proc.stderr
     assert list(scratch.iterdir()) == []
 
 
