@@ -220,9 +220,14 @@ int run_tognon(const Args& args) {
                             {"time_s", r.optimised.seconds},
                             {"hover_allocation", "Tognon eqs. 12-13 with b = 1"}};
   nlohmann::json optimised = provenance;
+  const bool fault_tolerant = config.settings.objective == TognonObjective::kWorstSingleFailureCond;
   optimised.update(
-      {{"problem", "tognon-omniplus-min-cond"},
-       {"method", "Tognon & Franchi Algorithm 1 (Problem 3)"},
+      {{"problem", fault_tolerant ? "tognon-omniplus-min-worst-single-failure-cond"
+                                  : "tognon-omniplus-min-cond"},
+       {"method", fault_tolerant ? "Tognon & Franchi Algorithm 1 (Problem 3), then min over the "
+                                   "directions of max_r cond(F without rotor r) s.t. |v_i| = 1, "
+                                   "F 1 = 0 (epigraph form, one eigenvalue block per failure)"
+                                 : "Tognon & Franchi Algorithm 1 (Problem 3)"},
        {"best_restart", r.optimised.best_restart},
        {"status", r.optimised.solver_status},
        {"kept_point",
@@ -230,7 +235,8 @@ int run_tognon(const Args& args) {
         "then "
         "the epigraph problem min log a - log b s.t. b <= lambda_k(F F^T) <= a from it; the better "
         "point, projected onto F 1 = 0, |v_i| = 1 by Gauss-Newton"},
-       {"objective_cond_F", r.optimised.objective},
+       {fault_tolerant ? "objective_worst_single_failure_cond_F" : "objective_cond_F",
+        r.optimised.objective},
        {"restart_log", restart_log(r.optimised.restarts)}});
   if (!option(args, "--restart-log").empty())
     write_output_file(option(args, "--restart-log"), restart_csv(r.optimised.restarts), inputs);

@@ -202,6 +202,21 @@ TognonConfig parse_tognon_config(const nlohmann::json& j, const std::string& sou
   const Reader polish = r.object("polish");
   c.settings.polish_count = polish.integer("restarts", 0, kMaxRestarts);
   c.settings.polish_ipopt = epigraph_settings(polish.object("ipopt"), c.settings.polish_ipopt);
+  // Optional: "objective" "cond" (the default) or "worst_single_failure_cond", which needs
+  // "failure_ipopt" (always L-BFGS; the polish repeats it with polish.ipopt's tol and max_iter).
+  if (j.contains("objective")) {
+    const nlohmann::json& objective = j.at("objective");
+    if (!objective.is_string() ||
+        (objective != "cond" && objective != "worst_single_failure_cond"))
+      r.fail("objective", "must be \"cond\" or \"worst_single_failure_cond\"");
+    if (objective == "worst_single_failure_cond") {
+      const std::string why = fault_tolerant_refusal(c.base);
+      if (!why.empty()) r.fail("objective", why);
+      c.settings.objective = TognonObjective::kWorstSingleFailureCond;
+      c.settings.failure_ipopt =
+          ipopt_settings(r.object("failure_ipopt"), c.settings.failure_ipopt);
+    }
+  }
   return c;
 }
 

@@ -1,6 +1,7 @@
 #include "aerowrench/optimise/tognon.hpp"
 
 #include "aerowrench/design/allocation_matrix.hpp"
+#include "aerowrench/optimise/fault_tolerant_nlp.hpp"
 #include "aerowrench/optimise/parallel_restarts.hpp"
 #include "aerowrench/optimise/rotor_geometry.hpp"
 #include "aerowrench/optimise/tognon_eigen_nlp.hpp"
@@ -103,6 +104,29 @@ void improve_by_epigraph(const Design& base, const RotorGeometry& geometry,
   }
 }
 
+// The fault-tolerant problem (FaultTolerantNlp) from `run`'s solution, whose objective is the
+// worst single-failure cond(F); kept as improve_by_epigraph keeps its points.
+void improve_by_failure_epigraph(const Design& base, const RotorGeometry& geometry,
+                                 const TognonSettings& settings, IpoptSettings ipopt,
+                                 RestartRun& run) {
+  const int n = base.rotor_count();
+  ipopt.hessian = "limited-memory";
+  Ipopt::SmartPtr<FaultTolerantNlp> nlp = new FaultTolerantNlp(geometry, run.solution);
+  const IpoptOutcome outcome = run_ipopt(nlp, ipopt);
+  for (const Eigen::VectorXd& w : {Eigen::VectorXd(nlp->solution().head(
+                                       std::min<Eigen::Index>(3 * n, nlp->solution().size()))),
+                                   nlp->best()}) {
+    if (w.size() != 3 * n || !w.allFinite()) continue;
+    const Eigen::VectorXd landed = polish(base, w, settings.balance_tolerance);
+    const double worst = worst_single_failure_cond(geometry, landed);
+    if (!(worst < run.objective)) continue;
+    run.solution = landed;
+    run.objective = worst;
+    run.status = outcome.status;
+    run.converged = true;
+  }
+}
+
 // Restart k: a short Ipopt run on cond(F) itself (TognonNlp) from tognon_start, its best point
 // landed on the constraints, then a short epigraph run from there.
 RestartRun run_restart(const Design& base, const RotorGeometry& geometry,
@@ -118,6 +142,10 @@ RestartRun run_restart(const Design& base, const RotorGeometry& geometry,
   run.solution = polish(base, run.converged ? nlp->best() : v0, settings.balance_tolerance);
   run.objective = cond_of(geometry, run.solution);
   improve_by_epigraph(base, geometry, settings, settings.epigraph_ipopt, run);
+  if (settings.objective == TognonObjective::kWorstSingleFailureCond) {
+    run.objective = worst_single_failure_cond(geometry, run.solution);
+    improve_by_failure_epigraph(base, geometry, settings, settings.failure_ipopt, run);
+  }
   run.finished_s = seconds_since(start);
   return run;
 }
@@ -133,6 +161,23 @@ std::string tognon_refusal(const Design& base) {
     return why.str();
   }
   return {};
+}
+
+std::string fault_tolerant_refusal(const Design& base) {
+  if (base.rotor_count() < 8) {
+    std::ostringstream why;
+    why << "the fault-tolerant omniplus design needs n >= 8 rotors (after any single failure the "
+        << "other rotors must still number 7, Corollary 2); this etero-vectoring part has n = "
+        << base.rotor_count();
+    return why.str();
+  }
+  return {};
+}
+
+double tognon_objective(const Design& base, TognonObjective objective, const Eigen::VectorXd& v) {
+  const RotorGeometry geometry = rotor_geometry(base);
+  return objective == TognonObjective::kCond ? cond_of(geometry, v)
+                                             : worst_single_failure_cond(geometry, v);
 }
 
 Eigen::VectorXd newton_raphson_projection(const Design& base, const Eigen::VectorXd& v,
@@ -178,6 +223,8 @@ TognonResult optimise_tognon(const Design& base, const TognonSettings& settings)
   TognonResult result;
   OptimisationResult& best = result.optimised;
   best.message = tognon_refusal(base);
+  if (best.message.empty() && settings.objective == TognonObjective::kWorstSingleFailureCond)
+    best.message = fault_tolerant_refusal(base);
   if (!best.message.empty()) return result;
   const RotorGeometry geometry = rotor_geometry(base);
   const int n = base.rotor_count();
@@ -195,8 +242,10 @@ TognonResult optimise_tognon(const Design& base, const TognonSettings& settings)
   const std::vector<RestartRun> polished =
       map_restarts(static_cast<int>(order.size()), settings.workers, [&](int j, auto) {
         RestartRun run = runs[static_cast<std::size_t>(order[static_cast<std::size_t>(j)])];
-        if (run.converged)
+        if (run.converged && settings.objective == TognonObjective::kCond)
           improve_by_epigraph(base, geometry, settings, settings.polish_ipopt, run);
+        if (run.converged && settings.objective == TognonObjective::kWorstSingleFailureCond)
+          improve_by_failure_epigraph(base, geometry, settings, settings.polish_ipopt, run);
         run.finished_s = seconds_since(start);
         return run;
       });
@@ -210,7 +259,7 @@ TognonResult optimise_tognon(const Design& base, const TognonSettings& settings)
       const Eigen::MatrixXd F = allocation_matrix(candidate);
       const OmniplusReport omni = check_omniplus(F);
       const double balance = (F * Eigen::VectorXd::Ones(n)).norm();
-      record.objective = condition_number(F);
+      record.objective = tognon_objective(base, settings.objective, run.solution);
       record.verified =
           omni.omniplus && balance <= settings.balance_tolerance && matrix_rank(F) == 6;
       if (!record.verified) {

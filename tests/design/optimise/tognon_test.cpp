@@ -1,7 +1,10 @@
-// Tognon & Franchi optimiser: derivative check, Newton-Raphson projection, acceptance numbers.
+// Tognon & Franchi optimiser: derivative check, Newton-Raphson projection, acceptance numbers;
+// the fault-tolerant objective.
 #include "aerowrench/optimise/tognon.hpp"
 #include "aerowrench/design/allocation_matrix.hpp"
 #include "aerowrench/optimise/config.hpp"
+#include "aerowrench/optimise/fault_tolerant_nlp.hpp"
+#include "aerowrench/optimise/rotor_failures.hpp"
 #include "aerowrench/optimise/tognon_eigen_nlp.hpp"
 #include "aerowrench/optimise/tognon_nlp.hpp"
 #include "reference_designs.hpp"
@@ -251,4 +254,79 @@ TEST(Tognon, HoverThrustFollowsEquation13) {
   ASSERT_TRUE(ok);
   EXPECT_LT((allocation_matrix(d) * u - d.hover_wrench_B()).norm(), 1e-9);
   EXPECT_NEAR(u.minCoeff(), d.rotors[0].thrust_min_N, 1e-12);
+}
+
+// --- The fault-tolerant objective ----------------------------------------------------------
+
+namespace {
+
+// max over single failures of cond(F) of the remaining rotors, by the failure analysis (SVD of
+// the design without each rotor).
+double worst_failure_cond_by_analysis(const Design& d) {
+  double worst = 0.0;
+  for (const RotorFailure& f : rotor_failures(d, 1, std::nullopt))
+    worst = std::max(worst, f.cond_F);
+  return worst;
+}
+
+}  // namespace
+
+TEST(FaultTolerantNlp, WorstSingleFailureCondAgreesWithTheFailureAnalysis) {
+  const Design d = test::reference_design("tognon_n8_optimised");
+  Eigen::VectorXd v(3 * d.rotor_count());
+  for (int i = 0; i < d.rotor_count(); ++i)
+    v.segment<3>(3 * i) = d.rotors[static_cast<std::size_t>(i)].direction_B;
+  const double worst = worst_single_failure_cond(rotor_geometry(d), v);
+  EXPECT_NEAR(worst, worst_failure_cond_by_analysis(d), 1e-9);
+  EXPECT_NEAR(worst, 4.88052, 1e-5);
+}
+
+TEST(FaultTolerantNlp, IpoptDerivativeCheckerFindsNoErrors) {
+  const TognonConfig c = config("tognon_n8_fault_tolerant.json");
+  std::mt19937_64 rng(11);
+  const std::string text = derivative_check_journal(
+      new FaultTolerantNlp(rotor_geometry(c.base), random_directions(8, rng)));
+  EXPECT_NE(text.find("Starting derivative checker"), std::string::npos);
+  EXPECT_NE(text.find("No errors detected by derivative checker"), std::string::npos)
+      << text.substr(0, 4000);
+}
+
+TEST(FaultTolerantNlp, SevenRotorsAreRefused) {
+  const TognonConfig c = config("tognon_n7.json");
+  EXPECT_THROW(FaultTolerantNlp(rotor_geometry(c.base), Eigen::VectorXd::Zero(21)),
+               std::invalid_argument);
+  nlohmann::json j = read_config_file(source_path("design/configs/tognon_n7.json"));
+  j["objective"] = "worst_single_failure_cond";
+  j["failure_ipopt"] = {{"tol", 1e-9}, {"max_iter", 10}, {"lbfgs_history", 6}};
+  try {
+    parse_tognon_config(j, "n7.json");
+    ADD_FAILURE() << "no ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("n7.json: key 'objective': the fault-tolerant omniplus "
+                                         "design needs n >= 8 rotors"),
+              std::string::npos)
+        << e.what();
+  }
+  j["objective"] = "least_cond";
+  EXPECT_THROW(parse_tognon_config(j, "n7.json"), ConfigError);
+}
+
+// The fault-tolerant n = 8 design: balanced and omniplus with all rotors, and its worst
+// single-failure cond(F) (recomputed by the failure analysis) 4.83243, below the nominal
+// optimum's 4.88052, which it pays for with a higher nominal cond(F) than 3.310790. Restart 11 of
+// the shipped config's 40 reaches it, so 12 restarts suffice here.
+TEST(Tognon, FaultTolerantEightRotorDesignLowersTheWorstSingleFailureCond) {
+  TognonConfig c = config("tognon_n8_fault_tolerant.json");
+  c.settings.restarts = 12;
+  const TognonResult r = optimise_tognon(c.base, c.settings);
+  ASSERT_TRUE(r.optimised.found) << r.optimised.message;
+  const Design& d = r.optimised.design;
+  const Eigen::MatrixXd F = allocation_matrix(d);
+  EXPECT_LE((F * Eigen::VectorXd::Ones(8)).norm(), 1e-9);
+  EXPECT_TRUE(check_omniplus(F).omniplus);
+  const double worst = worst_failure_cond_by_analysis(d);
+  EXPECT_NEAR(worst, r.optimised.objective, 1e-9);
+  EXPECT_LE(worst, 4.8325);
+  EXPECT_LT(worst, 4.88052 - 0.04);
+  EXPECT_GT(condition_number(F), 3.310790);
 }

@@ -14,7 +14,12 @@
 
 namespace aerowrench::optimise {
 
+// What the restarts minimise: cond(F) (Problem 3), or the worst cond(F) of the rotors left after
+// any single failure (fault_tolerant_nlp.hpp; n >= 8), both over balanced omniplus designs.
+enum class TognonObjective { kCond, kWorstSingleFailureCond };
+
 struct TognonSettings {
+  TognonObjective objective = TognonObjective::kCond;
   int restarts = 40;           // N
   int newton_iterations = 40;  // N_N
   std::uint64_t seed = 1;
@@ -27,10 +32,18 @@ struct TognonSettings {
   IpoptSettings epigraph_ipopt;  // the short epigraph run after it
   int polish_count = 2;          // restarts of least cond(F) whose epigraph run is repeated ...
   IpoptSettings polish_ipopt;    // ... with these settings
+  // kWorstSingleFailureCond: each restart's fault-tolerant run from its cond(F) optimum (L-BFGS);
+  // the polish repeats it with polish_ipopt's tolerance and iterations.
+  IpoptSettings failure_ipopt;
 };
 
 // Empty when Problem 3 may be posed for this etero part, else the reason (n < 7: Corollary 2).
 std::string tognon_refusal(const Design& base);
+// The same for the fault-tolerant objective: n >= 8, so that 7 rotors remain after a failure.
+std::string fault_tolerant_refusal(const Design& base);
+
+// What `settings.objective` measures for the directions v (stacked, 3n).
+double tognon_objective(const Design& base, TognonObjective objective, const Eigen::VectorXd& v);
 
 // Lines 3-6 of Algorithm 1: v <- v - A^+ A v, then every v_i renormalised, `iterations` times.
 Eigen::VectorXd newton_raphson_projection(const Design& base, const Eigen::VectorXd& v,
@@ -51,7 +64,7 @@ Eigen::Matrix3d symmetry_rotation(const Design& base, int shift);
 Eigen::VectorXd tognon_start(const Design& base, const TognonSettings& settings, int restart);
 
 struct TognonResult {
-  OptimisationResult optimised;  // objective = cond(F)
+  OptimisationResult optimised;  // objective = cond(F) or the worst single-failure cond(F)
   Design nonoptimised;           // the Newton-Raphson output the kept optimum started from
   double nonoptimised_cond = 0.0;
   double nonoptimised_balance = 0.0;  // |F 1|
