@@ -206,8 +206,7 @@ TognonConfig parse_tognon_config(const nlohmann::json& j, const std::string& sou
   // "failure_ipopt" (always L-BFGS; the polish repeats it with polish.ipopt's tol and max_iter).
   if (j.contains("objective")) {
     const nlohmann::json& objective = j.at("objective");
-    if (!objective.is_string() ||
-        (objective != "cond" && objective != "worst_single_failure_cond"))
+    if (!objective.is_string() || (objective != "cond" && objective != "worst_single_failure_cond"))
       r.fail("objective", "must be \"cond\" or \"worst_single_failure_cond\"");
     if (objective == "worst_single_failure_cond") {
       const std::string why = fault_tolerant_refusal(c.base);
