@@ -1,7 +1,8 @@
 # The papers' scenarios as SSP 1.0 systems: build/systems/<name>.ssp (SystemStructure.ssd and
 # resources/*.fmu in one zip) and build/systems/<name>.ssd beside build/systems/resources/.
 set(aerowrench_systems pk_contact pk_contact_isotropic pk_contact_realistic tf_tracking
-  tf_tracking_nonoptimised tf_tracking_nonideal tf_tracking_realistic tf_tracking_n8)
+  tf_tracking_nonoptimised tf_tracking_nonideal tf_tracking_realistic tf_tracking_n8
+  tf_failure_n8 tf_failure_n8_unaware tf_failure_n8_fault_tolerant tf_failure_n7)
 set(out ${CMAKE_BINARY_DIR}/systems)
 set(fmus ${CMAKE_BINARY_DIR}/fmu/DronePlant.fmu ${CMAKE_BINARY_DIR}/fmu/DroneController.fmu)
 set(outputs)

@@ -31,6 +31,10 @@ NAMES = [
     "tf_tracking_nonideal",
     "tf_tracking_realistic",
     "tf_tracking_n8",
+    "tf_failure_n8",
+    "tf_failure_n8_unaware",
+    "tf_failure_n8_fault_tolerant",
+    "tf_failure_n7",
 ]
 
 
