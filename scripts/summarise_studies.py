@@ -4,7 +4,9 @@ the seeds (metrics.CLASSES), the report's mean tracking errors (eq. 1), the larg
 error angle, the error envelopes' growth rates, peak rotor input and saturation; then the
 simulated threshold (between the last stable value and the first that is not) next to the one
 the margin tool predicts (aerowrench-margins, for studies with a "predicted" entry), and whether
-they agree within 10 %.
+they agree within 10 %. A failure study (one with "failure_start") instead lists per failure
+time and failed rotor the class, the largest and RMS position error and attitude error angle
+after the failure and the worst actuation_state the controller reported then.
 
   summarise_studies.py RESULTS/studies
 
@@ -44,10 +46,13 @@ def margin_tool():
 
 
 def design_path(study, folder):
+    """The study's design; one recorded in another checkout is taken from this one's designs."""
     p = Path(study["design"])
     for base in (Path.cwd(), ROOT, folder):
         if (base / p).is_file():
             return base / p
+    if (ROOT / "design" / "designs" / p.name).is_file():
+        return ROOT / "design" / "designs" / p.name
     return p
 
 
@@ -125,9 +130,51 @@ def comparison(study, folder, xs, classes):
     return lines
 
 
+def summarise_failure(study, rows):
+    labels = [a.get("label", v) for a, v in zip(study["axes"], "xy")]
+    head = labels + [
+        "class",
+        "max ‖e_p‖ after [m]",
+        "RMS ‖e_p‖ after [m]",
+        "max angle after [°]",
+        "RMS angle after [°]",
+        "actuation_state",
+    ]
+    print("| " + " | ".join(head) + " |")
+    print("|" + "---|" * len(head))
+    order = sorted(rows, key=lambda r: (float(r["x"]), float(r["y"] or 0), int(r["seed"])))
+    for r in order:
+        line = [fmt(r["x"], "g")] + ([fmt(r["y"], "g")] if len(labels) > 1 else [])
+        line += [
+            r["class"],
+            fmt(r.get("post_failure_max_position_error_m")),
+            fmt(r.get("post_failure_rms_position_error_m")),
+            fmt(r.get("post_failure_max_attitude_angle_deg"), ".1f"),
+            fmt(r.get("post_failure_rms_attitude_angle_deg"), ".1f"),
+            r.get("post_failure_actuation_state") or "-",
+        ]
+        print("| " + " | ".join(line) + " |")
+    print()
+    counts = {c: sum(r["class"] == c for r in rows) for c in CLASSES}
+    kept = sum(r.get("full_actuation_kept") == "True" for r in rows)
+    print(
+        f"{len(rows)} cases: "
+        + ", ".join(f"{n} {c}" for c, n in counts.items() if n)
+        + f"; the controller reported full actuation (actuation_state 0) after the failure in {kept}."
+    )
+    spec = study.get("predicted") or {}
+    if spec.get("why"):
+        print(f"Predicted: none, {spec['why']}")
+    print()
+
+
 def summarise(folder):
     study = json.loads((folder / "study.json").read_text())
     rows = list(csv.DictReader(open(folder / "metrics.csv")))
+    if study.get("failure_start"):
+        print(f"### {study['name']}: {study.get('title', '')}\n")
+        summarise_failure(study, rows)
+        return
     xs = sorted({float(r["x"]) for r in rows})
     contact = any(r.get("contact_force_error_rms_N") for r in rows)
     print(f"### {study['name']}: {study.get('title', '')}\n")

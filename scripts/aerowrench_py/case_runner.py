@@ -156,6 +156,8 @@ def measure(case, cols, design, returncode, message):
             record.update(
                 metrics.contact_metrics(cols, case["contact_window"], case.get("contact_target_N"))
             )
+        if case.get("failure_start_s") is not None:
+            record.update(metrics.failure_metrics(cols, case["failure_start_s"], tracking))
         record["class"], record["last_good_time_s"] = metrics.classify(
             returncode == 0, case["stop"], cols, tracking
         )

@@ -10,6 +10,10 @@ Tracking (Tognon & Franchi technical report, eq. 1):
   angle = atan2(||e_R||, (tr(R_d^T R) - 1) / 2) in [0, pi]; eq. 1's value stays the report's metric.
 Rotor inputs: peak thrust [N] and speed [Hz], the fraction of time the allocator reported
 saturation. Contact: mean and RMS of (f_c - f_c,d) along x_W over a window.
+Rotor failure (a study with a fault start time t_f): over t >= t_f the largest and the RMS
+(trapezoidal, time-weighted) ||p_d - p|| and attitude error angle, and the worst actuation_state
+the controller reported (0 full, 1 not fully actuated, 2 no healthy rotor; a controller that is
+not given the rotor health keeps reporting 0). The class stays the whole run's.
 Growth: the envelope of ||p_d - p|| and of the angle is the peak over each of 20 windows of the
 last half of the run; its growth rate [1/s] is the least-squares slope of log(envelope). The
 reference's demand grows at the larger rate of its speed's and its angular speed's envelopes: a
@@ -222,6 +226,37 @@ def contact_metrics(cols, window, target_N=None, plant="plant", controller="cont
         "contact_force_error_mean_N": float(err.mean()),
         "contact_force_error_rms_N": float(math.sqrt(np.mean(err**2))),
     }
+
+
+def _rms(t, e):
+    if len(t) < 2 or t[-1] <= t[0]:
+        return float(abs(e[0]))
+    return float(math.sqrt(integrate(e**2, t) / (t[-1] - t[0])))
+
+
+def failure_metrics(cols, failure_start_s, tracking, controller="controller"):
+    """Tracking after the failure (t >= failure_start_s) and the controller's actuation_state."""
+    t = cols["time"]
+    after = t >= failure_start_s - 1e-9
+    out = {"failure_start_s": float(failure_start_s)}
+    if not after.any():
+        return out
+    e_p = tracking["_e_p_norm"][after]
+    angle = np.degrees(tracking["_angle"][after])
+    out.update(
+        {
+            "post_failure_max_position_error_m": float(e_p.max()),
+            "post_failure_rms_position_error_m": _rms(t[after], e_p),
+            "post_failure_max_attitude_angle_deg": float(angle.max()),
+            "post_failure_rms_attitude_angle_deg": _rms(t[after], angle),
+        }
+    )
+    state = cols.get(f"{controller}.actuation_state")
+    if state is not None:
+        worst_state = int(state[after].max())
+        out["post_failure_actuation_state"] = worst_state
+        out["full_actuation_kept"] = worst_state == 0
+    return out
 
 
 def classify(run_ok, stop_time, cols, tracking):

@@ -107,3 +107,51 @@ def plot_study(study, records, path):
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
+
+
+def plot_failure_study(study, records, path):
+    """A failure study (x: failure time, y: failed rotor): per rotor the largest position error
+    and the RMS attitude error angle after the failure (marker: the class) and the worst
+    actuation_state the controller reported, one series per failure time."""
+    fig, axes = plt.subplots(
+        3, 1, figsize=(8, 8), sharex=True, gridspec_kw={"height_ratios": [3, 3, 1.4]}
+    )
+    times = sorted({r["x"] for r in records})
+    panels = [
+        ("post_failure_max_position_error_m", "max ‖p_d − p‖ after [m]"),
+        ("post_failure_rms_attitude_angle_deg", "RMS attitude error\nangle after [°]"),
+        ("post_failure_actuation_state", "actuation_state"),
+    ]
+    for ax, (key, ylabel) in zip(axes, panels):
+        for k, t_f in enumerate(times):
+            rs = sorted((r for r in records if r["x"] == t_f and key in r), key=lambda r: r["y"])
+            if not rs:
+                continue
+            offset = 0.08 * (k - (len(times) - 1) / 2)
+            ys = [r["y"] + offset for r in rs]
+            ax.plot(ys, [r[key] for r in rs], "-", color=f"C{k}", alpha=0.4)
+            for y, r in zip(ys, rs):
+                marker = MARKERS.get(r["class"], ("o", "k"))[0] if key != panels[2][0] else "s"
+                ax.plot(y, r[key], marker, color=f"C{k}", ls="none")
+            ax.plot([], [], "-", color=f"C{k}", label=f"t_f = {t_f:g} s")
+        ax.set_ylabel(ylabel)
+        ax.grid(alpha=0.3)
+    positive = [
+        r["post_failure_max_position_error_m"]
+        for r in records
+        if r.get("post_failure_max_position_error_m", 0) > 0
+    ]
+    if positive and max(positive) / min(positive) > 100:
+        axes[0].set_yscale("log")
+    axes[2].set_ylim(-0.3, 2.3)
+    axes[2].set_yticks([0, 1, 2], ["0 full", "1 degraded", "2 none"])
+    for cls, (marker, _) in MARKERS.items():
+        if any(r["class"] == cls for r in records):
+            axes[0].plot([], [], marker, color="k", ls="none", label=cls)
+    axes[0].legend(fontsize=7, ncol=2)
+    axes[-1].set_xlabel(study["axes"][1].get("label", "y") if len(study["axes"]) > 1 else "y")
+    fig.suptitle(study.get("title", study["name"]), fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path

@@ -32,6 +32,8 @@ METRIC_COLUMNS = [
     "controller.saturated",
     "controller.ref_contact_force_W[1..3]",
 ]
+# Recorded besides METRIC_COLUMNS by a failure study (one with "failure_start").
+FAILURE_COLUMNS = ["controller.actuation_state", "plant.rotor_health[1..12]"]
 
 
 def expand_range(name):
@@ -254,6 +256,14 @@ def check(study, label):
     for key, value in study.get("fixed", {}).items():
         if not isinstance(value, (bool, str)):
             _finite_number(value, f"{label}: fixed '{key}'")
+    failure = study.get("failure_start")
+    if failure is not None and (
+        not isinstance(failure, str)
+        or failure not in {**study.get("set", {}), **study.get("fixed", {})}
+    ):
+        raise SweepError(
+            f"{label}: failure_start must name a 'set' or 'fixed' assignment (the fault's start time)"
+        )
     master_arguments({**study["set"], **study.get("fixed", {})})
 
 
@@ -322,7 +332,10 @@ def cases(study):
 def case_specifications(study, design_components):
     """What a worker needs to run each case, besides the system and design files."""
     stop = float(study.get("stop", DEFAULT_STOP_S))
-    columns = [c for pattern in study.get("columns", METRIC_COLUMNS) for c in expand_range(pattern)]
+    patterns = study.get("columns", METRIC_COLUMNS)
+    if study.get("failure_start"):
+        patterns = patterns + [c for c in FAILURE_COLUMNS if c not in patterns]
+    columns = [c for pattern in patterns for c in expand_range(pattern)]
     specs = []
     for name, x, y, seed in cases(study):
         variables = {"x": x, "y": y}
@@ -337,8 +350,12 @@ def case_specifications(study, design_components):
         assignments.update(study.get("fixed", {}))
         assignments[study.get("seed_variable", "plant.seed")] = seed
         assignments["@stop"] = stop
+        spec = {}
+        if study.get("failure_start"):  # only failure studies carry the key (case identities)
+            spec["failure_start_s"] = float(assignments[study["failure_start"]])
         specs.append(
             {
+                **spec,
                 "case": name,
                 "x": x,
                 "y": y,
