@@ -194,3 +194,24 @@ def test_the_runner_writes_the_table_and_the_figure(tmp_path):
         )
     assert (tmp_path / "failure.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert "| tf_failure_n8_unaware | 3 | 10 |" in (tmp_path / "failure_table.md").read_text()
+
+
+@pytest.mark.parametrize("ending", ["exit 2", "kill -9 $$"])
+def test_a_master_that_did_not_finish_files_no_outcome(ending, tmp_path):
+    """A usage error or a killed master is not a physical outcome: the runner stops (exit 1)
+    and leaves no table or figure, not even an earlier one."""
+    fake = tmp_path / "cosim"
+    fake.write_text(f"#!/bin/sh\necho 'aerowrench-cosim: error: no' >&2\n{ending}\n")
+    fake.chmod(0o755)
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "failure_table.csv").write_text("stale")
+    proc = subprocess.run(
+        [sys.executable, str(SOURCE / "scripts/failure_scenarios"), "--out", str(out)]
+        + ["--cosim", str(fake), "tf_failure_n8"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert proc.returncode == 1 and "the master failed" in proc.stderr, proc.stderr
+    assert not (out / "failure_table.csv").exists() and not (out / "failure.png").exists()
