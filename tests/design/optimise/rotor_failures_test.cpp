@@ -11,6 +11,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <stdexcept>
 #include <vector>
 
@@ -188,4 +189,29 @@ TEST(RotorFailures, BadRotorSetsAreRefusedNamingTheCause) {
             "rotor_failures: 7 failed rotors of 7 (need 1 <= failed < rotors)");
   EXPECT_EQ(message([&] { rotor_failures(d, 0, std::nullopt); }),
             "rotor_failures: 0 failed rotors of 7 (need 1 <= failed < rotors)");
+}
+
+// n = 8: null(F) is spanned by a positive p and some q, and without rotor r a null vector
+// b = alpha p + gamma q with b_r = 0 is strictly positive only if r is the strict argmin or argmax
+// of q_i / p_i; so at most two of the eight single failures keep omniplus, whatever the directions.
+TEST(RotorFailures, AnEightRotorDesignKeepsOmniplusAfterAtMostTwoSingleFailures) {
+  Design d = test::reference_design("tognon_n8_optimised");
+  std::mt19937_64 rng(21);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  int omniplus_designs = 0, most_kept = 0;
+  for (int sample = 0; sample < 400; ++sample) {
+    for (Rotor& rotor : d.rotors) {
+      const double z = normal(rng), y = normal(rng);
+      rotor.direction_B = Eigen::Vector3d(normal(rng), y, z).normalized();
+    }
+    const Eigen::MatrixXd F = allocation_matrix(d);
+    if (!check_omniplus(F).omniplus || matrix_rank(F) != 6) continue;
+    ++omniplus_designs;
+    int kept = 0;
+    for (int r = 0; r < 8; ++r) kept += clp_positive_null_margin(without_columns(F, {r})) > 1e-9;
+    EXPECT_LE(kept, 2) << "sample " << sample;
+    most_kept = std::max(most_kept, kept);
+  }
+  EXPECT_GT(omniplus_designs, 20);
+  EXPECT_EQ(most_kept, 2);  // the bound is reached
 }
