@@ -5,7 +5,7 @@ error angle, the error envelopes' growth rates, peak rotor input and saturation;
 simulated threshold (between the last stable value and the first that is not) next to the one
 the margin tool predicts (aerowrench-margins, for studies with a "predicted" entry), and whether
 they agree within 10 %. A failure study (one with "failure_start") instead lists per failure
-time and failed rotor the class, the largest and RMS position error and attitude error angle
+time and failed rotor the class, how long tracking was kept, the largest and RMS position error and attitude error angle
 after the failure and the worst actuation_state the controller reported then.
 
   summarise_studies.py RESULTS/studies
@@ -134,6 +134,7 @@ def summarise_failure(study, rows):
     labels = [a.get("label", v) for a, v in zip(study["axes"], "xy")]
     head = labels + [
         "class",
+        "tracking kept [s]",
         "max ‖e_p‖ after [m]",
         "RMS ‖e_p‖ after [m]",
         "max angle after [°]",
@@ -147,6 +148,7 @@ def summarise_failure(study, rows):
         line = [fmt(r["x"], "g")] + ([fmt(r["y"], "g")] if len(labels) > 1 else [])
         line += [
             r["class"],
+            fmt(r.get("post_failure_tracking_kept_s")),
             fmt(r.get("post_failure_max_position_error_m")),
             fmt(r.get("post_failure_rms_position_error_m")),
             fmt(r.get("post_failure_max_attitude_angle_deg"), ".1f"),

@@ -11,7 +11,9 @@ Tracking (Tognon & Franchi technical report, eq. 1):
 Rotor inputs: peak thrust [N] and speed [Hz], the fraction of time the allocator reported
 saturation. Contact: mean and RMS of (f_c - f_c,d) along x_W over a window.
 Rotor failure (a study with a fault start time t_f): over t >= t_f the largest and the RMS
-(trapezoidal, time-weighted) ||p_d - p|| and attitude error angle, and the worst actuation_state
+(trapezoidal, time-weighted) ||p_d - p|| and attitude error angle, how long tracking was kept
+(until ||p_d - p|| first exceeds 0.05 m or the angle 0.1 rad, the oscillating limits; the rest of
+the run if never), and the worst actuation_state
 the controller reported (0 full, 1 not fully actuated, 2 no healthy rotor; a controller that is
 not given the rotor health keeps reporting 0). The class stays the whole run's.
 Growth: the envelope of ||p_d - p|| and of the angle is the peak over each of 20 windows of the
@@ -42,7 +44,7 @@ import numpy as np
 from .attitude import rotation_angle_rad
 
 # Bumped whenever a definition below changes: saved sweep cases of another version are rerun.
-VERSION = 3
+VERSION = 4
 CLASSES = [
     "diverged",
     "lost_control",
@@ -251,6 +253,11 @@ def failure_metrics(cols, failure_start_s, tracking, controller="controller"):
             "post_failure_rms_attitude_angle_deg": _rms(t[after], angle),
         }
     )
+    lost = (e_p > OSCILLATING_POSITION_ERROR_M) | (
+        tracking["_angle"][after] > OSCILLATING_ATTITUDE_ANGLE_RAD
+    )
+    end = t[after][np.argmax(lost)] if lost.any() else t[-1]
+    out["post_failure_tracking_kept_s"] = float(end - failure_start_s)
     state = cols.get(f"{controller}.actuation_state")
     if state is not None:
         worst_state = int(state[after].max())

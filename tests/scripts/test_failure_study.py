@@ -55,9 +55,14 @@ def test_post_failure_metrics_of_a_ramp():
         math.degrees(0.2 * math.sqrt(3)), rel=1e-4
     )
     assert f["post_failure_actuation_state"] == 1 and f["full_actuation_kept"] is False
+    # 0.1 s > 0.05 m (and 0.2 s > 0.1 rad) from the sample after s = 0.5 s.
+    assert f["post_failure_tracking_kept_s"] == pytest.approx(0.5, abs=0.0101)
     unaware = failed_run(aware=False)
     g = metrics.failure_metrics(unaware, 1.0, metrics.tracking_metrics(unaware))
     assert g["post_failure_actuation_state"] == 0 and g["full_actuation_kept"] is True
+    hover = failed_run(t_f=9.0)  # no failure within the run: tracking kept to its end
+    h = metrics.failure_metrics(hover, 3.0, metrics.tracking_metrics(hover))
+    assert h["post_failure_tracking_kept_s"] == pytest.approx(1.0)
     assert metrics.failure_metrics(cols, 9.0, metrics.tracking_metrics(cols)) == {
         "failure_start_s": 9.0
     }
@@ -126,7 +131,7 @@ def test_scripts_sweep_runs_the_n7_failure_study(built, tmp_path):
         env={**os.environ, "AEROWRENCH_BUILD_DIR": str(BUILD)},
     )
     assert table.returncode == 0, table.stderr
-    lines = [line for line in table.stdout.splitlines() if line.startswith("| 5 | 3 |")]
+    lines = [line for line in table.stdout.splitlines() if line.startswith("| 5 | 3 | diverged |")]
     assert len(lines) == 1 and lines[0].endswith("| 1 |"), table.stdout
     assert (
         "21 cases:" in table.stdout
