@@ -112,9 +112,7 @@ bool FaultTolerantNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt:
                               Ipopt::Number* g) {
   const Eigen::Map<const Eigen::VectorXd> v(x, 3 * n_);
   const Eigen::MatrixXd F = allocation_from(geometry_, v);
-  for (int i = 0; i < n_; ++i) g[i] = v.segment<3>(3 * i).squaredNorm();
-  const Eigen::VectorXd balance = F.rowwise().sum();
-  for (int k = 0; k < 6; ++k) g[n_ + k] = balance(k);
+  const double violation = unit_and_balance_rows(v, F, g);
   double worst = 0.0;
   for (int r = 0; r < n_; ++r) {
     const Eigen::VectorXd lambda = gram_eigenvalues(without_column(F, r));
@@ -127,8 +125,6 @@ bool FaultTolerantNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt:
     g[row + 12] = x[t_index()] - std::log(a) + std::log(b);
     worst = lambda(0) > 0.0 ? std::max(worst, std::sqrt(lambda(5) / lambda(0))) : INFINITY;
   }
-  double violation = balance.cwiseAbs().maxCoeff();
-  for (int i = 0; i < n_; ++i) violation = std::max(violation, std::abs(g[i] - 1.0));
   if (violation < kNearFeasible && (best_.size() == 0 || worst < best_cond_)) {
     best_ = v;
     best_cond_ = worst;
@@ -139,18 +135,8 @@ bool FaultTolerantNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt:
 bool FaultTolerantNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index,
                                   Ipopt::Index, Ipopt::Index* iRow, Ipopt::Index* jCol,
                                   Ipopt::Number* values) {
-  int e = 0;
+  int e = unit_and_balance_jacobian(geometry_, x, iRow, jCol, values);
   if (values == nullptr) {
-    for (int i = 0; i < n_; ++i)
-      for (int c = 0; c < 3; ++c, ++e) {
-        iRow[e] = i;
-        jCol[e] = 3 * i + c;
-      }
-    for (int k = 0; k < 6; ++k)
-      for (int j = 0; j < 3 * n_; ++j, ++e) {
-        iRow[e] = n_ + k;
-        jCol[e] = j;
-      }
     for (int r = 0; r < n_; ++r) {
       for (int q = 0; q < 12; ++q) {
         const int row = failure_row(r) + q;
@@ -170,10 +156,6 @@ bool FaultTolerantNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ip
   }
   const Eigen::Map<const Eigen::VectorXd> v(x, 3 * n_);
   const Eigen::MatrixXd F = allocation_from(geometry_, v);
-  for (int i = 0; i < 3 * n_; ++i) values[e++] = 2.0 * x[i];
-  for (int k = 0; k < 6; ++k)
-    for (int i = 0; i < n_; ++i)
-      for (int c = 0; c < 3; ++c) values[e++] = geometry_.M[static_cast<std::size_t>(i)](k, c);
   for (int r = 0; r < n_; ++r) {
     const Eigen::MatrixXd Fr = without_column(F, r);
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Fr * Fr.transpose());

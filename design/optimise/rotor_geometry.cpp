@@ -2,6 +2,8 @@
 
 #include "aerowrench/design/allocation_matrix.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace aerowrench::optimise {
@@ -29,6 +31,47 @@ Eigen::MatrixXd allocation_from(const RotorGeometry& geometry, const Eigen::Vect
   for (int i = 0; i < n; ++i)
     F.col(i) = geometry.M[static_cast<std::size_t>(i)] * v.segment<3>(3 * i);
   return F;
+}
+
+double unit_and_balance_rows(const Eigen::VectorXd& v, const Eigen::MatrixXd& F, double* g) {
+  const int n = static_cast<int>(F.cols());
+  double violation = 0.0;
+  for (int i = 0; i < n; ++i) {
+    g[i] = v.segment<3>(3 * i).squaredNorm();
+    violation = std::max(violation, std::abs(g[i] - 1.0));
+  }
+  const Eigen::VectorXd balance = F.rowwise().sum();
+  for (int k = 0; k < 6; ++k) {
+    g[n + k] = balance(k);
+    violation = std::max(violation, std::abs(balance(k)));
+  }
+  return violation;
+}
+
+int unit_and_balance_jacobian(const RotorGeometry& geometry, const double* v, int* iRow, int* jCol,
+                              double* values) {
+  const int n = geometry.rotor_count();
+  int e = 0;
+  for (int i = 0; i < n; ++i)
+    for (int a = 0; a < 3; ++a, ++e) {
+      if (values == nullptr) {
+        iRow[e] = i;
+        jCol[e] = 3 * i + a;
+      } else {
+        values[e] = 2.0 * v[3 * i + a];
+      }
+    }
+  for (int k = 0; k < 6; ++k)
+    for (int i = 0; i < n; ++i)
+      for (int a = 0; a < 3; ++a, ++e) {
+        if (values == nullptr) {
+          iRow[e] = n + k;
+          jCol[e] = 3 * i + a;
+        } else {
+          values[e] = geometry.M[static_cast<std::size_t>(i)](k, a);
+        }
+      }
+  return e;
 }
 
 Design with_directions(const Design& base, const Eigen::VectorXd& v) {

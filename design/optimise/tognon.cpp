@@ -81,50 +81,49 @@ double cond_of(const RotorGeometry& geometry, const Eigen::VectorXd& v) {
   return condition_number(allocation_from(geometry, v));
 }
 
-// The epigraph problem (TognonEigenNlp) from `run`'s solution. Its final point and its best
-// near-feasible point, each landed exactly on the constraints by Gauss-Newton, replace the
-// solution when they have a lower cond(F) (the iterates need not descend monotonically).
-void improve_by_epigraph(const Design& base, const RotorGeometry& geometry,
-                         const TognonSettings& settings, const IpoptSettings& ipopt,
-                         RestartRun& run) {
+// Runs `nlp` (a TognonEigenNlp or FaultTolerantNlp started at `run`'s solution). Its final point
+// and its best near-feasible point, each landed exactly on the constraints by Gauss-Newton,
+// replace the solution when `objective` rates them lower (the iterates need not descend
+// monotonically).
+template <class Nlp, class Objective>
+void keep_improvements(const Design& base, const TognonSettings& settings,
+                       const Ipopt::SmartPtr<Nlp>& nlp, const IpoptSettings& ipopt,
+                       Objective objective, RestartRun& run) {
   const int n = base.rotor_count();
-  Ipopt::SmartPtr<TognonEigenNlp> epigraph = new TognonEigenNlp(geometry, run.solution);
-  const IpoptOutcome outcome = run_ipopt(epigraph, ipopt);
-  for (const Eigen::VectorXd& w : {Eigen::VectorXd(epigraph->solution().head(
-                                       std::min<Eigen::Index>(3 * n, epigraph->solution().size()))),
-                                   epigraph->best()}) {
-    if (w.size() != 3 * n || !w.allFinite()) continue;
-    const Eigen::VectorXd landed = polish(base, w, settings.balance_tolerance);
-    const double cond = cond_of(geometry, landed);
-    if (!(cond < run.objective)) continue;
-    run.solution = landed;
-    run.objective = cond;
-    run.status = outcome.status;
-    run.converged = true;
-  }
-}
-
-// The fault-tolerant problem (FaultTolerantNlp) from `run`'s solution, whose objective is the
-// worst single-failure cond(F); kept as improve_by_epigraph keeps its points.
-void improve_by_failure_epigraph(const Design& base, const RotorGeometry& geometry,
-                                 const TognonSettings& settings, IpoptSettings ipopt,
-                                 RestartRun& run) {
-  const int n = base.rotor_count();
-  ipopt.hessian = "limited-memory";
-  Ipopt::SmartPtr<FaultTolerantNlp> nlp = new FaultTolerantNlp(geometry, run.solution);
   const IpoptOutcome outcome = run_ipopt(nlp, ipopt);
   for (const Eigen::VectorXd& w : {Eigen::VectorXd(nlp->solution().head(
                                        std::min<Eigen::Index>(3 * n, nlp->solution().size()))),
                                    nlp->best()}) {
     if (w.size() != 3 * n || !w.allFinite()) continue;
     const Eigen::VectorXd landed = polish(base, w, settings.balance_tolerance);
-    const double worst = worst_single_failure_cond(geometry, landed);
-    if (!(worst < run.objective)) continue;
+    const double value = objective(landed);
+    if (!(value < run.objective)) continue;
     run.solution = landed;
-    run.objective = worst;
+    run.objective = value;
     run.status = outcome.status;
     run.converged = true;
   }
+}
+
+// The epigraph problem (TognonEigenNlp) from `run`'s solution, on cond(F).
+void improve_by_epigraph(const Design& base, const RotorGeometry& geometry,
+                         const TognonSettings& settings, const IpoptSettings& ipopt,
+                         RestartRun& run) {
+  keep_improvements(
+      base, settings, Ipopt::SmartPtr<TognonEigenNlp>(new TognonEigenNlp(geometry, run.solution)),
+      ipopt, [&](const Eigen::VectorXd& v) { return cond_of(geometry, v); }, run);
+}
+
+// The fault-tolerant problem (FaultTolerantNlp, L-BFGS) from `run`'s solution, on the worst
+// single-failure cond(F).
+void improve_by_failure_epigraph(const Design& base, const RotorGeometry& geometry,
+                                 const TognonSettings& settings, IpoptSettings ipopt,
+                                 RestartRun& run) {
+  ipopt.hessian = "limited-memory";
+  keep_improvements(
+      base, settings,
+      Ipopt::SmartPtr<FaultTolerantNlp>(new FaultTolerantNlp(geometry, run.solution)), ipopt,
+      [&](const Eigen::VectorXd& v) { return worst_single_failure_cond(geometry, v); }, run);
 }
 
 // Restart k: a short Ipopt run on cond(F) itself (TognonNlp) from tognon_start, its best point

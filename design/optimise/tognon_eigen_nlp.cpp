@@ -75,9 +75,7 @@ bool TognonEigenNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::I
                             Ipopt::Number* g) {
   const Eigen::Map<const Eigen::VectorXd> v(x, 3 * n_);
   const Eigen::MatrixXd F = allocation_from(geometry_, v);
-  for (int i = 0; i < n_; ++i) g[i] = v.segment<3>(3 * i).squaredNorm();
-  const Eigen::VectorXd balance = F.rowwise().sum();
-  for (int k = 0; k < 6; ++k) g[n_ + k] = balance(k);
+  const double violation = unit_and_balance_rows(v, F, g);
   const Eigen::VectorXd lambda =
       Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(F * F.transpose(), Eigen::EigenvaluesOnly)
           .eigenvalues();
@@ -85,8 +83,6 @@ bool TognonEigenNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::I
     g[n_ + 6 + k] = x[3 * n_] - lambda(k);
     g[n_ + 12 + k] = lambda(k) - x[3 * n_ + 1];
   }
-  double violation = balance.cwiseAbs().maxCoeff();
-  for (int i = 0; i < n_; ++i) violation = std::max(violation, std::abs(g[i] - 1.0));
   const double cond = lambda(0) > 0.0 ? std::sqrt(lambda(5) / lambda(0)) : INFINITY;
   if (violation < kNearFeasible && (best_.size() == 0 || cond < best_cond_)) {
     best_ = v;
@@ -98,18 +94,8 @@ bool TognonEigenNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::I
 bool TognonEigenNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index,
                                 Ipopt::Index, Ipopt::Index* iRow, Ipopt::Index* jCol,
                                 Ipopt::Number* values) {
-  int e = 0;
+  int e = unit_and_balance_jacobian(geometry_, x, iRow, jCol, values);
   if (values == nullptr) {
-    for (int i = 0; i < n_; ++i)
-      for (int a = 0; a < 3; ++a, ++e) {
-        iRow[e] = i;
-        jCol[e] = 3 * i + a;
-      }
-    for (int k = 0; k < 6; ++k)
-      for (int j = 0; j < 3 * n_; ++j, ++e) {
-        iRow[e] = n_ + k;
-        jCol[e] = j;
-      }
     for (int r = 0; r < 12; ++r) {
       for (int j = 0; j < 3 * n_; ++j, ++e) {
         iRow[e] = n_ + 6 + r;
@@ -122,10 +108,6 @@ bool TognonEigenNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipop
   }
   const Eigen::Map<const Eigen::VectorXd> v(x, 3 * n_);
   const Eigen::MatrixXd F = allocation_from(geometry_, v);
-  for (int i = 0; i < 3 * n_; ++i) values[e++] = 2.0 * x[i];
-  for (int k = 0; k < 6; ++k)
-    for (int i = 0; i < n_; ++i)
-      for (int a = 0; a < 3; ++a) values[e++] = geometry_.M[static_cast<std::size_t>(i)](k, a);
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(F * F.transpose());
   for (int r = 0; r < 12; ++r) {
     const int k = r % 6;

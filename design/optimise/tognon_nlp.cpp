@@ -74,35 +74,13 @@ bool TognonNlp::eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt:
 bool TognonNlp::eval_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Index,
                        Ipopt::Number* g) {
   const Eigen::Map<const Eigen::VectorXd> v(x, n);
-  const Eigen::MatrixXd F = allocation_from(geometry_, v);
-  for (int i = 0; i < n_; ++i) g[i] = v.segment<3>(3 * i).squaredNorm();
-  const Eigen::VectorXd balance = F.rowwise().sum();
-  for (int k = 0; k < 6; ++k) g[n_ + k] = balance(k);
+  unit_and_balance_rows(v, allocation_from(geometry_, v), g);
   return true;
 }
 
 bool TognonNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Index,
                            Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) {
-  int e = 0;
-  for (int i = 0; i < n_; ++i)
-    for (int a = 0; a < 3; ++a, ++e) {
-      if (values == nullptr) {
-        iRow[e] = i;
-        jCol[e] = 3 * i + a;
-      } else {
-        values[e] = 2.0 * x[3 * i + a];
-      }
-    }
-  for (int k = 0; k < 6; ++k)
-    for (int i = 0; i < n_; ++i)
-      for (int a = 0; a < 3; ++a, ++e) {
-        if (values == nullptr) {
-          iRow[e] = n_ + k;
-          jCol[e] = 3 * i + a;
-        } else {
-          values[e] = geometry_.M[static_cast<std::size_t>(i)](k, a);
-        }
-      }
+  unit_and_balance_jacobian(geometry_, x, iRow, jCol, values);
   return true;
 }
 

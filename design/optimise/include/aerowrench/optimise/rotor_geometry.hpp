@@ -22,6 +22,13 @@ struct RotorGeometry {
 RotorGeometry rotor_geometry(const Design& design);
 // F (6 x n) for stacked directions v (3n).
 Eigen::MatrixXd allocation_from(const RotorGeometry& geometry, const Eigen::VectorXd& v);
+// Rows 0..n+5 of every form of Problem 3: |v_i|^2 (Tognon eq. 15, = 1), then F 1 (eq. 17, = 0).
+// Writes them to g and returns the largest violation.
+double unit_and_balance_rows(const Eigen::VectorXd& v, const Eigen::MatrixXd& F, double* g);
+// Their Jacobian over v, 3n + 18n entries in that order: the structure when `values` is null,
+// else the values at v. Returns the number of entries.
+int unit_and_balance_jacobian(const RotorGeometry& geometry, const double* v, int* iRow, int* jCol,
+                              double* values);
 // The design with directions v (normalised) and everything else from `base`.
 Design with_directions(const Design& base, const Eigen::VectorXd& v);
 // n directions uniformly distributed on S^2, stacked (3n).
