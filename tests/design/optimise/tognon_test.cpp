@@ -308,7 +308,15 @@ TEST(FaultTolerantNlp, SevenRotorsAreRefused) {
         << e.what();
   }
   j["objective"] = "least_cond";
-  EXPECT_THROW(parse_tognon_config(j, "n7.json"), ConfigError);
+  try {
+    parse_tognon_config(j, "n7.json");
+    ADD_FAILURE() << "no ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("n7.json: key 'objective': must be \"cond\" or "
+                                         "\"worst_single_failure_cond\""),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 // The fault-tolerant n = 8 design: balanced and omniplus with all rotors, and its worst

@@ -704,31 +704,29 @@ def test_truncated_shared_library_is_an_error_not_sigbus(tmp_path, keep_fraction
     assert list(scratch.iterdir()) == []
 
 
-def test_a_library_that_crashes_the_loader_is_an_error_and_leaves_no_folders(tmp_path):
-    """AwTestLag.fmu with a shared library that passes the ELF checks but raises SIGBUS inside
-    dlopen (from its constructor): the trial load in a child sees the signal."""
-    crashing = pathlib.Path(os.environ["AW_LOADER_CRASH"]).read_bytes()
-    ssd = library_replaced_ssd(tmp_path, "Crash", lambda _: crashing)
+@pytest.mark.parametrize(
+    "library,message",
+    [
+        ("AW_LOADER_CRASH", "AwTestLag.so: the FMU's shared library crashed the loader (SIGBUS)"),
+        (
+            "AW_LOADER_EXIT",
+            "AwTestLag.so: the trial load of the FMU's shared library exited with code 7",
+        ),
+    ],
+)
+def test_a_library_that_ends_the_loader_is_an_error_and_leaves_no_folders(
+    tmp_path, library, message
+):
+    """AwTestLag.fmu with a shared library that passes the ELF checks but ends the process inside
+    dlopen from its constructor: by SIGBUS (the trial load in a child sees the signal) or by
+    _exit(7) (neither "loaded" nor "not loaded": refused rather than dying)."""
+    replacement = pathlib.Path(os.environ[library]).read_bytes()
+    ssd = library_replaced_ssd(tmp_path, "Replaced", lambda _: replacement)
     scratch = tmp_path / "tmp"
     scratch.mkdir()
     _, proc = run(
         tmp_path, "--step", "0.01", system=ssd, expect=2, env=dict(os.environ, TMPDIR=str(scratch))
     )
-    assert "AwTestLag.so: the FMU's shared library crashed the loader (SIGBUS)" in proc.stderr
-    assert list(scratch.iterdir()) == []
-
-
-def test_a_library_that_exits_while_loading_is_an_error_naming_the_code(tmp_path):
-    """A shared library whose constructor calls _exit(7) inside dlopen: the trial load's exit
-    code is neither "loaded" nor "not loaded", so the master refuses it rather than dying."""
-    exiting = pathlib.Path(os.environ["AW_LOADER_EXIT"]).read_bytes()
-    ssd = library_replaced_ssd(tmp_path, "Exit", lambda _: exiting)
-    scratch = tmp_path / "tmp"
-    scratch.mkdir()
-    _, proc = run(
-        tmp_path, "--step", "0.01", system=ssd, expect=2, env=dict(os.environ, TMPDIR=str(scratch))
-    )
-    message = "AwTestLag.so: the trial load of the FMU's shared library exited with code 7"
     assert message in proc.stderr
     assert list(scratch.iterdir()) == []
 
