@@ -17,6 +17,7 @@ add_library(aerowrench_optimise
   park_kim.cpp
   tognon_nlp.cpp
   tognon_eigen_nlp.cpp
+  failure_null_margin.cpp
   fault_tolerant_nlp.cpp
   tognon.cpp
   rotor_failures.cpp

@@ -13,6 +13,7 @@
 #include "aerowrench/design/output_file.hpp"
 #include "aerowrench/optimise/analysis.hpp"
 #include "aerowrench/optimise/config.hpp"
+#include "aerowrench/optimise/failure_null_margin.hpp"
 #include "aerowrench/optimise/forked_workers.hpp"
 
 #include <algorithm>
@@ -238,6 +239,19 @@ int run_tognon(const Args& args) {
        {fault_tolerant ? "objective_worst_single_failure_cond_F" : "objective_cond_F",
         r.optimised.objective},
        {"restart_log", restart_log(r.optimised.restarts)}});
+  if (!config.settings.tolerated_failures.empty()) {
+    const RotorGeometry geometry = rotor_geometry(config.base);
+    nlohmann::json tolerated = nlohmann::json::array();
+    for (const int k : config.settings.tolerated_failures)
+      tolerated.push_back(
+          {{"rotor", k + 1},
+           {"null_margin",
+            failure_null_margin(geometry, stacked_directions(r.optimised.design), k).margin}});
+    optimised["tolerated_failures"] = tolerated;
+    optimised["method"] = optimised["method"].get<std::string>() +
+                          ", and for each tolerated rotor k a null vector of F without k with mean "
+                          "1 and every entry >= tolerated_null_margin";
+  }
   if (!option(args, "--restart-log").empty())
     write_output_file(option(args, "--restart-log"), restart_csv(r.optimised.restarts), inputs);
   Design design = r.optimised.design;

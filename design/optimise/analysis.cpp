@@ -176,7 +176,8 @@ std::string analysis_table(const nlohmann::json& a) {
   for (const auto& f : failures.at("single").at("failures")) {
     nlohmann::json value{f.at("cond_F"), f.at("omniplus")};
     if (f.contains("containment_margin_N")) value.push_back(f.at("containment_margin_N"));
-    row("rotor " + f.at("failed_rotors").at(0).dump() + " failed: cond F, omniplus" +
+    const int rotor = f.at("failed_rotors").at(0).get<int>() + 1;  // 1-based, as configs and FMUs
+    row("rotor " + std::to_string(rotor) + " failed: cond F, omniplus" +
             (f.contains("containment_margin_N") ? ", margin N" : ""),
         value);
   }

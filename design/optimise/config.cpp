@@ -133,6 +133,33 @@ std::uint64_t seed_of(const Reader& r) {
   return static_cast<std::uint64_t>(r.integer("seed", 0, 2147483647));
 }
 
+// Optional "tolerated_failures": distinct 1-based rotor numbers whose failure must leave the
+// others omniplus, with "tolerated_null_margin" in (0, 1] (failure_null_margin.hpp). For n = 8
+// at most two single failures can keep omniplus (design/README.md), so more are refused.
+void tolerated_failures(const Reader& r, const nlohmann::json& j, TognonConfig& c) {
+  if (!j.contains("tolerated_failures")) return;
+  const int n = c.base.rotor_count();
+  const nlohmann::json& list = j.at("tolerated_failures");
+  if (!list.is_array() || list.empty())
+    r.fail("tolerated_failures",
+           "must be a non-empty array of rotor numbers 1.." + std::to_string(n));
+  for (const auto& k : list) {
+    if (!k.is_number_integer() || k.get<long long>() < 1 || k.get<long long>() > n)
+      r.fail("tolerated_failures", "must hold rotor numbers 1.." + std::to_string(n));
+    const int rotor = static_cast<int>(k.get<long long>()) - 1;
+    for (const int seen : c.settings.tolerated_failures)
+      if (seen == rotor)
+        r.fail("tolerated_failures", "rotor " + std::to_string(rotor + 1) + " is listed twice");
+    c.settings.tolerated_failures.push_back(rotor);
+  }
+  if (n == 8 && c.settings.tolerated_failures.size() > 2)
+    r.fail("tolerated_failures",
+           "an 8-rotor design keeps omniplus after at most two single failures (null(F) has "
+           "dimension 2), so at most two can be tolerated");
+  c.settings.tolerated_null_margin = r.number("tolerated_null_margin", 0.0, 1.0);
+  if (!(c.settings.tolerated_null_margin > 0.0)) r.fail("tolerated_null_margin", "must be > 0");
+}
+
 }  // namespace
 
 nlohmann::json read_config_file(const std::string& path) {
@@ -214,8 +241,12 @@ TognonConfig parse_tognon_config(const nlohmann::json& j, const std::string& sou
       c.settings.objective = TognonObjective::kWorstSingleFailureCond;
       c.settings.failure_ipopt =
           ipopt_settings(r.object("failure_ipopt"), c.settings.failure_ipopt);
+      tolerated_failures(r, j, c);
     }
   }
+  if (j.contains("tolerated_failures") &&
+      c.settings.objective != TognonObjective::kWorstSingleFailureCond)
+    r.fail("tolerated_failures", "needs \"objective\": \"worst_single_failure_cond\"");
   return c;
 }
 

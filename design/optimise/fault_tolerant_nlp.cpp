@@ -1,5 +1,7 @@
 #include "aerowrench/optimise/fault_tolerant_nlp.hpp"
 
+#include "aerowrench/optimise/failure_null_margin.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -22,10 +24,30 @@ Eigen::VectorXd gram_eigenvalues(const Eigen::MatrixXd& F) {
 
 constexpr double kFloor = 1e-9;  // lower bound of a_r and b_r
 
-Eigen::VectorXd epigraph_start(const RotorGeometry& geometry, const Eigen::VectorXd& v) {
+// Throws unless n >= 8, the tolerated rotors are distinct and in 0..n-1, and margin > 0 when
+// there are any.
+bool tolerated_failures_checked(int n, const std::vector<int>& tolerated, double margin) {
+  if (n < 8)
+    throw std::invalid_argument(
+        "fault-tolerant problem: needs n >= 8 rotors (7 must remain for omniplus)");
+  for (std::size_t j = 0; j < tolerated.size(); ++j) {
+    if (tolerated[j] < 0 || tolerated[j] >= n ||
+        std::count(tolerated.begin(), tolerated.begin() + static_cast<long>(j), tolerated[j]) > 0)
+      throw std::invalid_argument(
+          "fault-tolerant problem: tolerated failures must be distinct rotors");
+  }
+  if (!tolerated.empty() && !(std::isfinite(margin) && margin > 0.0 && margin <= 1.0))
+    throw std::invalid_argument("fault-tolerant problem: the null margin must be in (0, 1]");
+  return true;
+}
+
+Eigen::VectorXd epigraph_start(const RotorGeometry& geometry, const Eigen::VectorXd& v,
+                               const std::vector<int>& tolerated) {
   const int n = geometry.rotor_count();
+  if (v.size() != 3 * n)
+    throw std::invalid_argument("fault-tolerant problem: start must hold 3 n values");
   const Eigen::MatrixXd F = allocation_from(geometry, v);
-  Eigen::VectorXd x(5 * n + 1);
+  Eigen::VectorXd x(5 * n + 1 + n * static_cast<int>(tolerated.size()));
   x.head(3 * n) = v;
   double t = 0.0;
   for (int r = 0; r < n; ++r) {
@@ -37,6 +59,15 @@ Eigen::VectorXd epigraph_start(const RotorGeometry& geometry, const Eigen::Vecto
     t = std::max(t, std::log(a) - std::log(b));
   }
   x(3 * n) = t + 1e-6;
+  for (std::size_t j = 0; j < tolerated.size(); ++j) {
+    const int k = tolerated[j];
+    FailureNullMargin m = failure_null_margin(geometry, v, k);
+    if (m.y.size() == 0) {
+      m.y = Eigen::VectorXd::Ones(n);
+      m.y(k) = 0.0;
+    }
+    x.segment(5 * n + 1 + n * static_cast<int>(j), n) = m.y;
+  }
   return x;
 }
 
@@ -53,22 +84,20 @@ double worst_single_failure_cond(const RotorGeometry& geometry, const Eigen::Vec
   return worst;
 }
 
-FaultTolerantNlp::FaultTolerantNlp(RotorGeometry geometry, const Eigen::VectorXd& directions)
-    : StartedNlp(epigraph_start(geometry, directions)),
+FaultTolerantNlp::FaultTolerantNlp(RotorGeometry geometry, const Eigen::VectorXd& directions,
+                                   std::vector<int> tolerated, double margin)
+    : StartedNlp((tolerated_failures_checked(geometry.rotor_count(), tolerated, margin),
+                  epigraph_start(geometry, directions, tolerated))),
       n_(geometry.rotor_count()),
-      geometry_(std::move(geometry)) {
-  if (directions.size() != 3 * n_)
-    throw std::invalid_argument("fault-tolerant problem: start must hold 3 n values");
-  if (n_ < 8)
-    throw std::invalid_argument(
-        "fault-tolerant problem: needs n >= 8 rotors (7 must remain for omniplus)");
-}
+      geometry_(std::move(geometry)),
+      tolerated_(std::move(tolerated)),
+      margin_(margin) {}
 
 bool FaultTolerantNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) {
-  n = 5 * n_ + 1;
-  m = n_ + 6 + 13 * n_;
-  nnz_jac_g = 3 * n_ + 6 * 3 * n_ + n_ * (12 * (3 * n_ + 1) + 3);
+  n = 5 * n_ + 1 + n_ * tolerated_count();
+  m = n_ + 6 + 13 * n_ + 7 * tolerated_count();
+  nnz_jac_g = 3 * n_ + 6 * 3 * n_ + n_ * (12 * (3 * n_ + 1) + 3) + tolerated_count() * 25 * n_;
   nnz_h_lag = 0;
   index_style = C_STYLE;
   return true;
@@ -92,6 +121,15 @@ bool FaultTolerantNlp::get_bounds_info(Ipopt::Index, Ipopt::Number* x_l, Ipopt::
     g_l[row] = 0.0;
     g_u[row] = 2e19;
   }
+  for (int j = 0; j < tolerated_count(); ++j) {
+    for (int i = 0; i < n_; ++i) {
+      const bool failed = i == tolerated_[static_cast<std::size_t>(j)];
+      x_l[y_index(j) + i] = failed ? 0.0 : margin_;
+      x_u[y_index(j) + i] = failed ? 0.0 : 2e19;
+    }
+    for (int k = 0; k < 6; ++k) g_l[tolerated_row(j) + k] = g_u[tolerated_row(j) + k] = 0.0;
+    g_l[tolerated_row(j) + 6] = g_u[tolerated_row(j) + 6] = n_ - 1;
+  }
   return true;
 }
 
@@ -103,7 +141,7 @@ bool FaultTolerantNlp::eval_f(Ipopt::Index, const Ipopt::Number* x, bool,
 
 bool FaultTolerantNlp::eval_grad_f(Ipopt::Index, const Ipopt::Number*, bool,
                                    Ipopt::Number* grad_f) {
-  std::fill(grad_f, grad_f + 5 * n_ + 1, 0.0);
+  std::fill(grad_f, grad_f + 5 * n_ + 1 + n_ * tolerated_count(), 0.0);
   grad_f[t_index()] = 1.0;
   return true;
 }
@@ -125,7 +163,14 @@ bool FaultTolerantNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt:
     g[row + 12] = x[t_index()] - std::log(a) + std::log(b);
     worst = lambda(0) > 0.0 ? std::max(worst, std::sqrt(lambda(5) / lambda(0))) : INFINITY;
   }
-  if (violation < kNearFeasible && (best_.size() == 0 || worst < best_cond_)) {
+  for (int j = 0; j < tolerated_count(); ++j) {
+    const Eigen::Map<const Eigen::VectorXd> y(x + y_index(j), n_);
+    const Eigen::Matrix<double, 6, 1> Fy = F * y;
+    for (int k = 0; k < 6; ++k) g[tolerated_row(j) + k] = Fy(k);
+    g[tolerated_row(j) + 6] = y.sum();
+  }
+  if (violation < kNearFeasible && (best_.size() == 0 || worst < best_cond_) &&
+      keeps_tolerated_failures(v)) {
     best_ = v;
     best_cond_ = worst;
   }
@@ -152,6 +197,22 @@ bool FaultTolerantNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ip
         jCol[e++] = column;
       }
     }
+    for (int j = 0; j < tolerated_count(); ++j) {
+      for (int k = 0; k < 6; ++k) {
+        for (int c = 0; c < 3 * n_; ++c, ++e) {
+          iRow[e] = tolerated_row(j) + k;
+          jCol[e] = c;
+        }
+        for (int i = 0; i < n_; ++i, ++e) {
+          iRow[e] = tolerated_row(j) + k;
+          jCol[e] = y_index(j) + i;
+        }
+      }
+      for (int i = 0; i < n_; ++i, ++e) {
+        iRow[e] = tolerated_row(j) + 6;
+        jCol[e] = y_index(j) + i;
+      }
+    }
     return true;
   }
   const Eigen::Map<const Eigen::VectorXd> v(x, 3 * n_);
@@ -174,6 +235,23 @@ bool FaultTolerantNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ip
     values[e++] = -1.0 / x[a_index(r)];
     values[e++] = 1.0 / x[b_index(r)];
   }
+  for (int j = 0; j < tolerated_count(); ++j) {
+    const double* y = x + y_index(j);
+    for (int k = 0; k < 6; ++k) {
+      for (int i = 0; i < n_; ++i)
+        for (int c = 0; c < 3; ++c)
+          values[e++] = y[i] * geometry_.M[static_cast<std::size_t>(i)](k, c);
+      for (int i = 0; i < n_; ++i)
+        values[e++] = geometry_.M[static_cast<std::size_t>(i)].row(k).dot(v.segment<3>(3 * i));
+    }
+    for (int i = 0; i < n_; ++i) values[e++] = 1.0;
+  }
+  return true;
+}
+
+bool FaultTolerantNlp::keeps_tolerated_failures(const Eigen::VectorXd& v) const {
+  for (const int k : tolerated_)
+    if (!(failure_null_margin(geometry_, v, k).margin >= margin_ - kNearFeasible)) return false;
   return true;
 }
 

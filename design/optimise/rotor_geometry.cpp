@@ -83,4 +83,11 @@ Design with_directions(const Design& base, const Eigen::VectorXd& v) {
   return design;
 }
 
+Eigen::VectorXd stacked_directions(const Design& design) {
+  Eigen::VectorXd v(3 * design.rotor_count());
+  for (int i = 0; i < design.rotor_count(); ++i)
+    v.segment<3>(3 * i) = design.rotors[static_cast<std::size_t>(i)].direction_B;
+  return v;
+}
+
 }  // namespace aerowrench::optimise

@@ -1,6 +1,7 @@
 #include "aerowrench/optimise/tognon.hpp"
 
 #include "aerowrench/design/allocation_matrix.hpp"
+#include "aerowrench/optimise/failure_null_margin.hpp"
 #include "aerowrench/optimise/fault_tolerant_nlp.hpp"
 #include "aerowrench/optimise/parallel_restarts.hpp"
 #include "aerowrench/optimise/rotor_geometry.hpp"
@@ -11,6 +12,7 @@
 #include <Eigen/QR>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <numeric>
 #include <random>
 #include <sstream>
@@ -114,16 +116,29 @@ void improve_by_epigraph(const Design& base, const RotorGeometry& geometry,
       ipopt, [&](const Eigen::VectorXd& v) { return cond_of(geometry, v); }, run);
 }
 
-// The fault-tolerant problem (FaultTolerantNlp, L-BFGS) from `run`'s solution, on the worst
-// single-failure cond(F).
+// The worst single-failure cond(F), +inf when a tolerated failure's margin is too small.
+double fault_tolerant_objective(const RotorGeometry& geometry, const TognonSettings& settings,
+                                const Eigen::VectorXd& v) {
+  for (const int k : settings.tolerated_failures)
+    if (!(failure_null_margin(geometry, v, k).margin >=
+          settings.tolerated_null_margin - FaultTolerantNlp::kNearFeasible))
+      return INFINITY;
+  return worst_single_failure_cond(geometry, v);
+}
+
+// The fault-tolerant problem (FaultTolerantNlp, L-BFGS) from `run`'s solution, on
+// fault_tolerant_objective.
 void improve_by_failure_epigraph(const Design& base, const RotorGeometry& geometry,
                                  const TognonSettings& settings, IpoptSettings ipopt,
                                  RestartRun& run) {
   ipopt.hessian = "limited-memory";
   keep_improvements(
       base, settings,
-      Ipopt::SmartPtr<FaultTolerantNlp>(new FaultTolerantNlp(geometry, run.solution)), ipopt,
-      [&](const Eigen::VectorXd& v) { return worst_single_failure_cond(geometry, v); }, run);
+      Ipopt::SmartPtr<FaultTolerantNlp>(new FaultTolerantNlp(
+          geometry, run.solution, settings.tolerated_failures, settings.tolerated_null_margin)),
+      ipopt,
+      [&](const Eigen::VectorXd& v) { return fault_tolerant_objective(geometry, settings, v); },
+      run);
 }
 
 // Restart k: a short Ipopt run on cond(F) itself (TognonNlp) from tognon_start, its best point
@@ -142,7 +157,7 @@ RestartRun run_restart(const Design& base, const RotorGeometry& geometry,
   run.objective = cond_of(geometry, run.solution);
   improve_by_epigraph(base, geometry, settings, settings.epigraph_ipopt, run);
   if (settings.objective == TognonObjective::kWorstSingleFailureCond) {
-    run.objective = worst_single_failure_cond(geometry, run.solution);
+    run.objective = fault_tolerant_objective(geometry, settings, run.solution);
     improve_by_failure_epigraph(base, geometry, settings, settings.failure_ipopt, run);
   }
   run.finished_s = seconds_since(start);
@@ -173,10 +188,12 @@ std::string fault_tolerant_refusal(const Design& base) {
   return {};
 }
 
-double tognon_objective(const Design& base, TognonObjective objective, const Eigen::VectorXd& v) {
+double tognon_objective(const Design& base, const TognonSettings& settings,
+                        const Eigen::VectorXd& v) {
   const RotorGeometry geometry = rotor_geometry(base);
-  return objective == TognonObjective::kCond ? cond_of(geometry, v)
-                                             : worst_single_failure_cond(geometry, v);
+  return settings.objective == TognonObjective::kCond
+             ? cond_of(geometry, v)
+             : fault_tolerant_objective(geometry, settings, v);
 }
 
 Eigen::VectorXd newton_raphson_projection(const Design& base, const Eigen::VectorXd& v,
@@ -258,13 +275,16 @@ TognonResult optimise_tognon(const Design& base, const TognonSettings& settings)
       const Eigen::MatrixXd F = allocation_matrix(candidate);
       const OmniplusReport omni = check_omniplus(F);
       const double balance = (F * Eigen::VectorXd::Ones(n)).norm();
-      record.objective = tognon_objective(base, settings.objective, run.solution);
-      record.verified =
-          omni.omniplus && balance <= settings.balance_tolerance && matrix_rank(F) == 6;
+      record.objective = tognon_objective(base, settings, run.solution);
+      record.verified = omni.omniplus && balance <= settings.balance_tolerance &&
+                        matrix_rank(F) == 6 && std::isfinite(record.objective);
       if (!record.verified) {
         std::ostringstream why;
         why << "rejected: rank " << matrix_rank(F) << ", |F 1| = " << balance << ", omniplus "
             << (omni.omniplus ? "yes" : "no (" + omni.reason + ")");
+        for (const int k : settings.tolerated_failures)
+          why << ", null margin without rotor " << k + 1 << " "
+              << failure_null_margin(geometry, run.solution, k).margin;
         record.reason = why.str();
       }
       if (record.verified && (!best.found || record.objective < best.objective)) {

@@ -3,6 +3,7 @@
 #include "aerowrench/optimise/tognon.hpp"
 #include "aerowrench/design/allocation_matrix.hpp"
 #include "aerowrench/optimise/config.hpp"
+#include "aerowrench/optimise/failure_null_margin.hpp"
 #include "aerowrench/optimise/fault_tolerant_nlp.hpp"
 #include "aerowrench/optimise/rotor_failures.hpp"
 #include "aerowrench/optimise/tognon_eigen_nlp.hpp"
@@ -269,6 +270,19 @@ double worst_failure_cond_by_analysis(const Design& d) {
   return worst;
 }
 
+// optimise_tognon with the first `restarts` restarts of a shipped config; the kept design is
+// checked balanced and omniplus with every rotor.
+OptimisationResult balanced_omniplus_optimum(const std::string& config_name, int restarts) {
+  TognonConfig c = config(config_name);
+  c.settings.restarts = restarts;
+  const OptimisationResult r = optimise_tognon(c.base, c.settings).optimised;
+  if (!r.found) return r;
+  const Eigen::MatrixXd F = allocation_matrix(r.design);
+  EXPECT_LE((F * Eigen::VectorXd::Ones(F.cols())).norm(), 1e-9);
+  EXPECT_TRUE(check_omniplus(F).omniplus);
+  return r;
+}
+
 }  // namespace
 
 TEST(FaultTolerantNlp, WorstSingleFailureCondAgreesWithTheFailureAnalysis) {
@@ -319,22 +333,146 @@ TEST(FaultTolerantNlp, SevenRotorsAreRefused) {
   }
 }
 
-// The fault-tolerant n = 8 design: balanced and omniplus with all rotors, and its worst
+// The min-worst-failure-cond n = 8 design: balanced and omniplus with all rotors, and its worst
 // single-failure cond(F) (recomputed by the failure analysis) 4.83243, below the nominal
 // optimum's 4.88052, which it pays for with a higher nominal cond(F) than 3.310790. Restart 11 of
 // the shipped config's 40 reaches it, so 12 restarts suffice here.
 TEST(Tognon, FaultTolerantEightRotorDesignLowersTheWorstSingleFailureCond) {
-  TognonConfig c = config("tognon_n8_fault_tolerant.json");
-  c.settings.restarts = 12;
-  const TognonResult r = optimise_tognon(c.base, c.settings);
-  ASSERT_TRUE(r.optimised.found) << r.optimised.message;
-  const Design& d = r.optimised.design;
-  const Eigen::MatrixXd F = allocation_matrix(d);
-  EXPECT_LE((F * Eigen::VectorXd::Ones(8)).norm(), 1e-9);
-  EXPECT_TRUE(check_omniplus(F).omniplus);
-  const double worst = worst_failure_cond_by_analysis(d);
-  EXPECT_NEAR(worst, r.optimised.objective, 1e-9);
+  const OptimisationResult r =
+      balanced_omniplus_optimum("tognon_n8_min_worst_failure_cond.json", 12);
+  ASSERT_TRUE(r.found) << r.message;
+  const Eigen::MatrixXd F = allocation_matrix(r.design);
+  const double worst = worst_failure_cond_by_analysis(r.design);
+  EXPECT_NEAR(worst, r.objective, 1e-9);
   EXPECT_LE(worst, 4.8325);
   EXPECT_LT(worst, 4.88052 - 0.04);
   EXPECT_GT(condition_number(F), 3.310790);
+}
+
+// --- Tolerated failures ------------------------------------------------------------------------
+
+namespace {
+
+// For n = 8 the rotors left after rotor k fails have a one-dimensional null space: its vector
+// (SVD), scaled to mean 1 over those rotors, and that vector's least entry.
+double null_margin_by_svd(const Design& d, int k) {
+  const Eigen::MatrixXd F = allocation_matrix(without_rotors(d, {k}));
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(F, Eigen::ComputeFullV);
+  Eigen::VectorXd y = svd.matrixV().col(F.cols() - 1);
+  y *= static_cast<double>(F.cols()) / y.sum();
+  return y.minCoeff();
+}
+
+std::string config_error(nlohmann::json j) {
+  try {
+    parse_tognon_config(j, "ft.json");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "(no ConfigError)";
+}
+
+}  // namespace
+
+TEST(FailureNullMargin, EqualsTheLeastEntryOfTheOneNullVectorLeftInAnEightRotorDesign) {
+  const Design d = test::reference_design("tognon_n8_optimised");
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 4; ++trial) {
+    Design shaken = with_directions(d, stacked_directions(d) + 0.2 * random_directions(8, rng));
+    for (int k = 0; k < 8; ++k) {
+      const FailureNullMargin m =
+          failure_null_margin(rotor_geometry(shaken), stacked_directions(shaken), k);
+      EXPECT_NEAR(m.margin, null_margin_by_svd(shaken, k), 1e-7)
+          << "trial " << trial << " rotor " << k;
+      ASSERT_EQ(m.y.size(), 8);
+      EXPECT_EQ(m.y(k), 0.0);
+      EXPECT_NEAR(m.y.sum(), 7.0, 1e-9);
+      EXPECT_LT((allocation_matrix(shaken) * m.y).norm(), 1e-8);
+      const bool omniplus = check_omniplus(allocation_matrix(without_rotors(shaken, {k}))).omniplus;
+      if (std::abs(m.margin) > 1e-6) {
+        EXPECT_EQ(m.margin > 0.0, omniplus) << "rotor " << k;
+      }
+    }
+  }
+}
+
+TEST(FailureNullMargin, IsMinusInfinityWhenSixRotorsRemain) {
+  const Design d = test::reference_design("tognon_n7_optimised");
+  const FailureNullMargin m = failure_null_margin(rotor_geometry(d), stacked_directions(d), 0);
+  EXPECT_EQ(m.margin, -INFINITY);
+  EXPECT_EQ(m.y.size(), 0);
+  EXPECT_THROW(failure_null_margin(rotor_geometry(d), stacked_directions(d), 7), std::out_of_range);
+}
+
+TEST(FaultTolerantNlp, IpoptDerivativeCheckerFindsNoErrorsWithToleratedFailures) {
+  const TognonConfig c = config("tognon_n8_fault_tolerant.json");
+  std::mt19937_64 rng(12);
+  const std::string text = derivative_check_journal(
+      new FaultTolerantNlp(rotor_geometry(c.base), random_directions(8, rng), {1, 2}, 0.3));
+  EXPECT_NE(text.find("Starting derivative checker"), std::string::npos);
+  EXPECT_NE(text.find("No errors detected by derivative checker"), std::string::npos)
+      << text.substr(0, 4000);
+}
+
+TEST(FaultTolerantNlp, BadToleratedFailuresAreRefused) {
+  const Design base = config("tognon_n8_fault_tolerant.json").base;
+  const Eigen::VectorXd v = stacked_directions(test::reference_design("tognon_n8_optimised"));
+  EXPECT_THROW(FaultTolerantNlp(rotor_geometry(base), v, {1, 1}, 0.3), std::invalid_argument);
+  EXPECT_THROW(FaultTolerantNlp(rotor_geometry(base), v, {8}, 0.3), std::invalid_argument);
+  EXPECT_THROW(FaultTolerantNlp(rotor_geometry(base), v, {1}, 0.0), std::invalid_argument);
+  EXPECT_THROW(FaultTolerantNlp(rotor_geometry(base), v, {1}, NAN), std::invalid_argument);
+}
+
+TEST(Tognon, ToleratedFailuresConfigErrorsNameTheKey) {
+  const nlohmann::json ok =
+      read_config_file(source_path("design/configs/tognon_n8_fault_tolerant.json"));
+  EXPECT_EQ(parse_tognon_config(ok, "ft.json").settings.tolerated_failures, (std::vector<int>{2}));
+  EXPECT_EQ(parse_tognon_config(ok, "ft.json").settings.tolerated_null_margin, 0.3);
+  nlohmann::json j = ok;
+  j["tolerated_failures"] = {2, 2};
+  EXPECT_NE(config_error(j).find("ft.json: key 'tolerated_failures': rotor 2 is listed twice"),
+            std::string::npos)
+      << config_error(j);
+  j["tolerated_failures"] = {0};
+  EXPECT_NE(config_error(j).find("key 'tolerated_failures': must hold rotor numbers 1..8"),
+            std::string::npos)
+      << config_error(j);
+  j["tolerated_failures"] = {1, 2, 3};
+  EXPECT_NE(config_error(j).find("at most two single failures"), std::string::npos)
+      << config_error(j);
+  j["tolerated_failures"] = nlohmann::json::array();
+  EXPECT_NE(config_error(j).find("must be a non-empty array"), std::string::npos)
+      << config_error(j);
+  j = ok;
+  j["tolerated_null_margin"] = 0.0;
+  EXPECT_NE(config_error(j).find("key 'tolerated_null_margin': must be > 0"), std::string::npos)
+      << config_error(j);
+  j.erase("tolerated_null_margin");
+  EXPECT_NE(config_error(j).find("key 'tolerated_null_margin': missing"), std::string::npos)
+      << config_error(j);
+  j = ok;
+  j["objective"] = "cond";
+  EXPECT_NE(config_error(j).find(
+                "key 'tolerated_failures': needs \"objective\": \"worst_single_failure_cond\""),
+            std::string::npos)
+      << config_error(j);
+}
+
+// The shipped fault-tolerant n = 8 design: rotor 3's failure leaves the other seven omniplus with
+// a null margin of 0.3 (recomputed by SVD and by check_omniplus), at a worst single-failure
+// cond(F) of 5.218262 and cond(F) 3.542359; rotor 2's failure keeps omniplus too (z_2 is the
+// largest entry of z, z_3 the smallest), at a margin near 0. Restart 15 of the config's 40
+// reaches it, so 16 restarts suffice here.
+TEST(Tognon, FaultTolerantEightRotorDesignKeepsOmniplusAfterTheToleratedFailure) {
+  const OptimisationResult r = balanced_omniplus_optimum("tognon_n8_fault_tolerant.json", 16);
+  ASSERT_TRUE(r.found) << r.message;
+  const Design& d = r.design;
+  EXPECT_GE(null_margin_by_svd(d, 2), 0.3 - 1e-6);
+  EXPECT_TRUE(check_omniplus(allocation_matrix(without_rotors(d, {2}))).omniplus);
+  int keeping = 0;
+  for (const RotorFailure& f : rotor_failures(d, 1, std::nullopt)) keeping += f.omniplus;
+  EXPECT_EQ(keeping, 2);
+  EXPECT_NEAR(worst_failure_cond_by_analysis(d), r.objective, 1e-9);
+  EXPECT_NEAR(r.objective, 5.218262, 1e-5);
+  EXPECT_NEAR(condition_number(allocation_matrix(d)), 3.542359, 1e-5);
 }

@@ -157,25 +157,26 @@ def test_n7_loses_full_actuation(tmp_path):
     print(f"tf_failure_n7: |e_p| at 10.5 s {e_p[-1]:.3f} m")
 
 
-@pytest.mark.skipif(not FAULT_TOLERANT.is_file(), reason=f"{FAULT_TOLERANT.name} not there yet")
-def test_the_fault_tolerant_n8_design_is_as_actuated_as_its_analysis_says(tmp_path):
-    """The controller's actuation_state after the failure is what the design's own analysis
-    says of the seven rotors left (rotor_failures.single); when they are omniplus the vehicle
-    must keep tracking."""
+def test_the_fault_tolerant_n8_design_keeps_tracking_after_its_tolerated_failure(tmp_path):
+    """The shipped fault-tolerant design tolerates rotor 3's failure (its provenance, and its own
+    analysis of the seven rotors left: omniplus); the controller then reports full actuation and
+    the vehicle keeps tracking the trajectory to the end of the run."""
     design = json.loads(FAULT_TOLERANT.read_text())
+    tolerated = design["provenance"]["tolerated_failures"]
+    assert [t["rotor"] for t in tolerated] == [FAILED] and tolerated[0]["null_margin"] > 0.29
     single = design["analysis"]["rotor_failures"]["single"]["failures"]
-    kept = next(f for f in single if f["failed_rotors"] == [FAILED - 1])["omniplus"]
-    cols = run("tf_failure_n8_fault_tolerant", tmp_path, 40.0 if kept else 10.5)
+    assert next(f for f in single if f["failed_rotors"] == [FAILED - 1])["omniplus"]
+    cols = run("tf_failure_n8_fault_tolerant", tmp_path, 40.0)
+    assert cols["time"][-1] == pytest.approx(40.0)
     assert cols[f"plant.rotor_health[{FAILED}]"][after(cols, T_FAIL_S)].max() == 0.0
-    state = cols["controller.actuation_state"][after(cols, T_FAIL_S + STEP_S)]
-    assert np.all(state == (0 if kept else 1))
+    assert np.all(cols["controller.actuation_state"][after(cols, T_FAIL_S + STEP_S)] == 0)
     tracking = metrics.tracking_metrics(cols)
     f = metrics.failure_metrics(cols, T_FAIL_S, tracking)
-    assert f["full_actuation_kept"] == kept
-    if kept:
-        assert f["post_failure_max_position_error_m"] < 0.05, f
-        assert f["post_failure_max_attitude_angle_deg"] < 5.0, f
-    print(f"tf_failure_n8_fault_tolerant: omniplus without rotor {FAILED}: {kept}; {f}")
+    assert f["full_actuation_kept"]
+    assert f["post_failure_tracking_kept_s"] == pytest.approx(30.0, abs=0.01), f
+    assert f["post_failure_max_position_error_m"] < 0.01, f
+    assert f["post_failure_max_attitude_angle_deg"] < 1.0, f
+    print(f"tf_failure_n8_fault_tolerant: {f}")
 
 
 def test_the_runner_writes_the_table_and_the_figure(tmp_path):

@@ -31,6 +31,8 @@ int unit_and_balance_jacobian(const RotorGeometry& geometry, const double* v, in
                               double* values);
 // The design with directions v (normalised) and everything else from `base`.
 Design with_directions(const Design& base, const Eigen::VectorXd& v);
+// The design's directions stacked (3n), the inverse of with_directions.
+Eigen::VectorXd stacked_directions(const Design& design);
 // n directions uniformly distributed on S^2, stacked (3n).
 template <class Rng>
 Eigen::VectorXd random_directions(int n, Rng& rng);

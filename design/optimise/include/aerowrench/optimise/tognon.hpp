@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace aerowrench::optimise {
 
@@ -35,6 +36,10 @@ struct TognonSettings {
   // kWorstSingleFailureCond: each restart's fault-tolerant run from its cond(F) optimum (L-BFGS);
   // the polish repeats it with polish_ipopt's tolerance and iterations.
   IpoptSettings failure_ipopt;
+  // kWorstSingleFailureCond: rotors (0-based) whose failure must leave the others omniplus with
+  // failure_null_margin >= tolerated_null_margin (failure_null_margin.hpp).
+  std::vector<int> tolerated_failures;
+  double tolerated_null_margin = 0.0;
 };
 
 // Empty when Problem 3 may be posed for this etero part, else the reason (n < 7: Corollary 2).
@@ -42,8 +47,10 @@ std::string tognon_refusal(const Design& base);
 // The same for the fault-tolerant objective: n >= 8, so that 7 rotors remain after a failure.
 std::string fault_tolerant_refusal(const Design& base);
 
-// What `settings.objective` measures for the directions v (stacked, 3n).
-double tognon_objective(const Design& base, TognonObjective objective, const Eigen::VectorXd& v);
+// What `settings.objective` measures for the directions v (stacked, 3n); +inf when a tolerated
+// failure's margin is below settings.tolerated_null_margin (less 1e-7, the landing's tolerance).
+double tognon_objective(const Design& base, const TognonSettings& settings,
+                        const Eigen::VectorXd& v);
 
 // Lines 3-6 of Algorithm 1: v <- v - A^+ A v, then every v_i renormalised, `iterations` times.
 Eigen::VectorXd newton_raphson_projection(const Design& base, const Eigen::VectorXd& v,
