@@ -58,6 +58,22 @@ def line_style(i):
     }
 
 
+def rotor_speeds_hz(cols, design):
+    """Each rotor's speed from its thrust, T = c_f w^2 (w in rad/s), in Hz."""
+    c_f = [r["thrust_coefficient"] for r in design["rotors"]]
+    thrust = channels(cols, "plant.thrust", len(c_f))
+    return [np.sqrt(np.maximum(u, 0) / c_f[i]) / (2 * np.pi) for i, u in enumerate(thrust)]
+
+
+def speed_limits_hz(design):
+    """(w_min, w_max) in Hz of the design's first rotor."""
+    r = design["rotors"][0]
+    return tuple(
+        float(np.sqrt(r[k] / r["thrust_coefficient"]) / (2 * np.pi))
+        for k in ("thrust_min", "thrust_max")
+    )
+
+
 def plot_traces(ax, t, traces, labels):
     for i, (y, label) in enumerate(zip(traces, labels)):
         ax.plot(t, y, label=label, **line_style(i))
@@ -144,7 +160,6 @@ def plot_contact(cols, design, out):
 
 def plot_tracking(cols, design, out):
     t = cols["time"]
-    n = len(design["rotors"])
     fig, axes = plt.subplots(5, 1, figsize=(10, 14), sharex=True)
     position = channels(cols, "plant.true_p_W", 3)
     reference = channels(cols, "controller.ref_p_W", 3)
@@ -177,13 +192,9 @@ def plot_tracking(cols, design, out):
             ["z_B·x_W", "z_B·y_W", "z_B·z_W"],
         )
     axes[3].set_ylabel("body z-axis")
-    c_f = np.array([r["thrust_coefficient"] for r in design["rotors"]])
-    thrust = channels(cols, "plant.thrust", n)
-    speed = [np.sqrt(np.maximum(u, 0) / c_f[i]) / (2 * np.pi) for i, u in enumerate(thrust)]
+    speed = rotor_speeds_hz(cols, design)
     plot_traces(axes[4], t, speed, [f"w_{i + 1}" for i in range(len(speed))])
-    r = design["rotors"][0]
-    for thrust_limit, name in ((r["thrust_min"], "w_min"), (r["thrust_max"], "w_max")):
-        limit_hz = np.sqrt(thrust_limit / r["thrust_coefficient"]) / (2 * np.pi)
+    for limit_hz, name in zip(speed_limits_hz(design), ("w_min", "w_max")):
         axes[4].axhline(limit_hz, color="k", ls="--", lw=1, label=name)
     axes[4].set_ylabel("rotor speed [Hz]")
     finish(fig, axes, f"Tracking scenario: {design['name']}", out)

@@ -31,6 +31,7 @@ TRACKING_RUNS = [
     ("tf_tracking_realistic", "tognon_n7_optimised.json", "realistic"),
     ("tf_tracking_nonideal", "tognon_n7_optimised.json", "report Sec. B"),
     ("tf_tracking_n8", "tognon_n8_optimised.json", "n = 8, ideal"),
+    ("tf_tracking_nonoptimised", "tognon_n7_nonoptimised_unsaturated.json", "non-optimised"),
 ]
 
 CONTACT_ROWS = [
@@ -63,7 +64,7 @@ TRACKING_ROWS = [
     ("max_attitude_error", "max |e_R|", "{:.2e}"),
     ("max_attitude_angle_deg", "max attitude error angle [deg]", "{:.3f}"),
     ("min_speed_Hz", "rotor speed min [Hz] (limit 16)", "{:.2f}"),
-    ("max_speed_Hz", "rotor speed max [Hz] (limit 130)", "{:.2f}"),
+    ("max_speed_Hz", "rotor speed max [Hz] (limit 130; non-optimised 1000)", "{:.2f}"),
     ("mean_speed_Hz", "rotor speed mean [Hz]", "{:.2f}"),
     ("saturated_fraction", "allocator saturated [fraction of the run]", "{:.3f}"),
 ]

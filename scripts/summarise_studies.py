@@ -3,14 +3,19 @@
 the seeds (metrics.CLASSES), the report's mean tracking errors (eq. 1), the largest attitude
 error angle, the error envelopes' growth rates, peak rotor input and saturation; then the
 simulated threshold (between the last stable value and the first that is not) next to the one
-the margin tool predicts (aerowrench-margins, for studies with a "predicted" entry), and whether
-they agree within 10 %. A failure study (one with "failure_start") instead lists per failure
-time and failed rotor the class, how long tracking was kept, the largest and RMS position error and attitude error angle
+the margin tool predicts (aerowrench-margins, for studies with a "predicted" entry), whether
+they agree within 10 %, and the time series of the two cases on both sides of the threshold
+(<name>_threshold.png in the study's folder: aerowrench_py/threshold_plot.py reruns them). A
+failure study (one with "failure_start") instead lists per failure time and failed rotor the
+class, how long tracking was kept, the largest and RMS position error and attitude error angle
 after the failure and the worst actuation_state the controller reported then.
 
   summarise_studies.py RESULTS/studies
 
-The margin tool is $AEROWRENCH_BUILD_DIR/controller/margins/aerowrench-margins (default build/).
+The margin tool is $AEROWRENCH_BUILD_DIR/controller/margins/aerowrench-margins (default build/),
+the master that reruns the cases case_runner.default_master() ($AEROWRENCH_COSIM, else
+$AEROWRENCH_BUILD_DIR/fmu/master/aerowrench-cosim), a system recorded in another checkout this
+build's $AEROWRENCH_BUILD_DIR/systems/<name>.ssp.
 """
 
 import csv
@@ -18,10 +23,13 @@ import json
 import os
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "scripts"))
+from aerowrench_py import case_runner, threshold_plot  # noqa: E402
+from aerowrench_py.errors import SweepError  # noqa: E402
 from aerowrench_py.metrics import CLASSES, worst  # noqa: E402
 
 AGREEMENT = 0.10
@@ -40,9 +48,18 @@ def mean(rows, key):
     return sum(vals) / len(vals) if vals else None
 
 
+def build_dir():
+    return Path(os.environ.get("AEROWRENCH_BUILD_DIR", ROOT / "build"))
+
+
 def margin_tool():
-    build = Path(os.environ.get("AEROWRENCH_BUILD_DIR", ROOT / "build"))
-    return build / "controller" / "margins" / "aerowrench-margins"
+    return build_dir() / "controller" / "margins" / "aerowrench-margins"
+
+
+def system_path(study):
+    """The study's system; one recorded in another checkout (or by name) is this build's."""
+    p = Path(study["system"])
+    return p if p.is_file() else build_dir() / "systems" / f"{p.stem}.ssp"
 
 
 def design_path(study, folder):
@@ -128,6 +145,31 @@ def comparison(study, folder, xs, classes):
         )
     lines.append(f"Predicted and simulated {verdict}.")
     return lines
+
+
+def threshold_figure(study, folder, rows, xs, classes):
+    """Draws the time series on both sides of the simulated threshold; the summary's line on it,
+    None without a threshold."""
+    below, above, _ = simulated_threshold(xs, classes)
+    name = f"{study['name']}_threshold.png"
+    (folder / name).unlink(missing_ok=True)  # one of an earlier summary
+    if below is None or above is None:
+        return None
+    study = dict(study, system=str(system_path(study)), design=str(design_path(study, folder)))
+    try:
+        with tempfile.TemporaryDirectory() as work:
+            sides = threshold_plot.write_figure(
+                study, rows, below, above, folder / name, case_runner.default_master(), work
+            )
+    except (SweepError, OSError) as e:
+        return f"Time series on both sides: not drawn ({e})."
+    line = f"Time series on both sides: {name}"
+    differ = [row["case"] for row, record, _ in sides if not threshold_plot.reproduces(row, record)]
+    if differ:
+        line += (
+            f" (the rerun of {', '.join(differ)} with this build does not reproduce metrics.csv)"
+        )
+    return line
 
 
 def summarise_failure(study, rows):
@@ -216,6 +258,9 @@ def summarise(folder):
     print()
     for line in comparison(study, folder, xs, classes):
         print(line)
+    figure = threshold_figure(study, folder, rows, xs, classes)
+    if figure:
+        print(figure)
     print()
 
 

@@ -92,3 +92,15 @@ def test_plots_draw_their_panels(plot, panels, tmp_path, monkeypatch):
         torque = fig.axes[2]
         assert torque.get_ylim()[1] - torque.get_ylim()[0] == pytest.approx(2e-3)
     plt.close(fig)
+
+
+def test_rotor_speeds_and_limits_invert_thrust_equals_c_f_times_omega_squared():
+    c_f = 2.0e-5
+    design = {"rotors": [{"thrust_coefficient": c_f, "thrust_min": 0.2, "thrust_max": 13.0}]}
+    f_hz = np.array([10.0, 80.0, 130.0])
+    cols = {"plant.thrust[1]": c_f * (2 * np.pi * f_hz) ** 2}
+    (speed,) = plot_cosim.rotor_speeds_hz(cols, design)
+    assert speed == pytest.approx(f_hz, rel=1e-12)
+    w_min, w_max = plot_cosim.speed_limits_hz(design)
+    assert c_f * (2 * np.pi * w_min) ** 2 == pytest.approx(0.2, rel=1e-12)
+    assert c_f * (2 * np.pi * w_max) ** 2 == pytest.approx(13.0, rel=1e-12)

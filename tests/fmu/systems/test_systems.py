@@ -139,16 +139,25 @@ def test_tognon_tracking_with_the_n8_design_as_well_as_n7(tmp_path):
 
 
 def test_tognon_tracking_with_the_non_optimised_design_needs_more(tmp_path):
+    """Fig. 6 / report Sec. G: flown without saturation (its limit lifted to 1000 Hz), the
+    non-optimised design (the 130 Hz design's directions) tracks the trajectory as the optimised
+    one does, but needs rotor speeds beyond 130 Hz for the whole run; the optimised design stays
+    within 16..130 Hz (test above)."""
+    d = design("tognon_n7_nonoptimised_unsaturated.json")
+    limited = design("tognon_n7_nonoptimised.json")
+    for r, s in zip(d["rotors"], limited["rotors"]):
+        assert r["direction"] == s["direction"] and r["thrust_max"] > s["thrust_max"]
     cols = run("tf_tracking_nonoptimised", tmp_path)
-    d = design("tognon_n7_nonoptimised.json")
     speed = rotor_speeds_hz(cols, d)
-    saturated = cols["controller.saturated"]
-    # Fig. 6: the non-optimised design asks for more than 130 Hz; the allocator clips at the limit
-    # and reports saturation.
-    assert saturated.max() == 1.0 or speed.max() > 130.0
+    assert cols["controller.saturated"].max() == 0.0
+    m = metrics.tracking_metrics(cols)
+    assert m["max_position_error_m"] < 0.01
+    assert m["max_attitude_error"] < math.sin(math.radians(1.0))
+    assert np.all(speed.max(axis=1) > 130.0), speed.max(axis=1).min()
+    assert speed.max() > 2 * 130.0
     print(
-        f"tf_tracking_nonoptimised: rotor speed up to {speed.max():.2f} Hz, saturated "
-        f"{metrics.integrate(saturated, cols['time']) / cols['time'][-1]:.3f} of the time"
+        f"tf_tracking_nonoptimised: rotor speed up to {speed.max():.2f} Hz, the fastest rotor "
+        f"at least {speed.max(axis=1).min():.2f} Hz, max |e_p| {m['max_position_error_m']:.2e} m"
     )
 
 
