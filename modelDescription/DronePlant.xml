@@ -219,6 +219,22 @@
       description="true body inertia over the design's inertia (a model error: the controller uses the design's)">
       <Real unit="1" start="1.0" min="0.01" max="100"/>
     </ScalarVariable>
+    <ScalarVariable name="com_offset_B[1]" valueReference="158" causality="parameter" variability="fixed"
+      description="true centre of mass minus the design's centre, body frame, component 1 (a model error: the controller puts it at the centre; the pose outputs stay the centre's); |com_offset_B| &lt;= 1 m">
+      <Real unit="m" start="0.0" min="-1" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="com_offset_B[2]" valueReference="159" causality="parameter" variability="fixed"
+      description="true centre of mass minus the design's centre, body frame, component 2 (a model error: the controller puts it at the centre; the pose outputs stay the centre's); |com_offset_B| &lt;= 1 m">
+      <Real unit="m" start="0.0" min="-1" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="com_offset_B[3]" valueReference="160" causality="parameter" variability="fixed"
+      description="true centre of mass minus the design's centre, body frame, component 3 (a model error: the controller puts it at the centre; the pose outputs stay the centre's); |com_offset_B| &lt;= 1 m">
+      <Real unit="m" start="0.0" min="-1" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_direction_error" valueReference="161" causality="parameter" variability="fixed"
+      description="every rotor's true direction is the design's turned by this angle about an axis perpendicular to it, drawn from seed (a model error: the controller uses the design's directions)">
+      <Real unit="rad" start="0.0" min="0" max="1.5707963267948966"/>
+    </ScalarVariable>
     <ScalarVariable name="wall_enabled" valueReference="22" causality="parameter" variability="fixed"
       description="a static wall is present">
       <Boolean start="true"/>
@@ -256,15 +272,15 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="tool_offset_B[1]" valueReference="31" causality="parameter" variability="fixed"
-      description="tool tip centre from the centre of mass, body frame, component 1">
+      description="tool tip centre from the design's centre (the centre of mass unless com_offset_B is set), body frame, component 1">
       <Real unit="m" start="0.6" min="-10" max="10"/>
     </ScalarVariable>
     <ScalarVariable name="tool_offset_B[2]" valueReference="32" causality="parameter" variability="fixed"
-      description="tool tip centre from the centre of mass, body frame, component 2">
+      description="tool tip centre from the design's centre (the centre of mass unless com_offset_B is set), body frame, component 2">
       <Real unit="m" start="0.0" min="-10" max="10"/>
     </ScalarVariable>
     <ScalarVariable name="tool_offset_B[3]" valueReference="33" causality="parameter" variability="fixed"
-      description="tool tip centre from the centre of mass, body frame, component 3">
+      description="tool tip centre from the design's centre (the centre of mass unless com_offset_B is set), body frame, component 3">
       <Real unit="m" start="0.0" min="-10" max="10"/>
     </ScalarVariable>
     <ScalarVariable name="tool_tip_radius" valueReference="34" causality="parameter" variability="fixed"
@@ -300,7 +316,7 @@
       <Real unit="rad/s" start="0.0" min="0" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="seed" valueReference="42" causality="parameter" variability="fixed"
-      description="seed of the noise generator">
+      description="seed of the noise generator and of the axes of rotor_direction_error">
       <Integer start="1" min="0" max="2147483647"/>
     </ScalarVariable>
     <ScalarVariable name="initial_p_W[1]" valueReference="43" causality="parameter" variability="fixed"

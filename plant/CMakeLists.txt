@@ -4,6 +4,7 @@ pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 
 add_library(aerowrench_plant
   src/plant_params.cpp
+  src/model_errors.cpp
   src/random.cpp
   src/rotor_dynamics.cpp
   src/rotor_faults.cpp

@@ -25,6 +25,7 @@ from matplotlib.patches import Patch  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from aerowrench_py.attitude import rotation_angle_rad  # noqa: E402
+from aerowrench_py.metrics import load_csv  # noqa: E402
 
 # Park & Kim Sec. IV-B: hover, quintic ramp of the contact wrench, hold.
 CONTACT_PHASES = [
@@ -33,15 +34,6 @@ CONTACT_PHASES = [
     (15, 25, "#dddddd", "hold"),
 ]
 LINE_STYLES = ["-", "--", ":", "-."]
-
-
-def load(csv_path):
-    with open(csv_path) as f:
-        header = f.readline().strip().split(",")
-    data = np.genfromtxt(csv_path, delimiter=",", skip_header=1)
-    if data.ndim == 1:
-        data = data[None, :]
-    return {name: data[:, i] for i, name in enumerate(header)}
 
 
 def channels(cols, prefix, count):
@@ -210,7 +202,7 @@ def main():
     parser.add_argument("out")
     args = parser.parse_args()
     try:
-        cols = load(args.csv)
+        cols = load_csv(args.csv)
         design = json.loads(Path(args.design).read_text())
     except (OSError, ValueError) as e:
         sys.exit(f"plot_cosim: {e}")

@@ -21,7 +21,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from plot_cosim import load, plot_traces, rotor_speeds_hz, speed_limits_hz  # noqa: E402
+from aerowrench_py.metrics import load_csv  # noqa: E402
+from plot_cosim import plot_traces, rotor_speeds_hz, speed_limits_hz  # noqa: E402
 
 
 def run_figures(cols, design, reference_max_hz):
@@ -34,9 +35,13 @@ def main(argv):
     if len(argv) < 4 or len(argv) % 2 != 0:
         sys.exit(f"usage: {Path(argv[0]).name} OUT.png CSV DESIGN [CSV DESIGN ...]")
     out = Path(argv[1])
-    runs = [
-        (load(argv[i]), json.loads(Path(argv[i + 1]).read_text())) for i in range(2, len(argv), 2)
-    ]
+    try:
+        runs = [
+            (load_csv(argv[i]), json.loads(Path(argv[i + 1]).read_text()))
+            for i in range(2, len(argv), 2)
+        ]
+    except (OSError, ValueError) as e:
+        sys.exit(f"plot_rotor_speed_comparison: {e}")
     reference_min, reference_max = speed_limits_hz(runs[0][1])
     fig, axes = plt.subplots(len(runs), 1, figsize=(10, 3.6 * len(runs)), sharex=True, sharey=True)
     for ax, (cols, design) in zip(np.atleast_1d(axes), runs):

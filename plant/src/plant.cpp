@@ -1,6 +1,7 @@
 #include "aerowrench/plant/plant.hpp"
 
 #include "aerowrench/plant/measurement_noise.hpp"
+#include "aerowrench/plant/model_errors.hpp"
 #include "aerowrench/plant/wall_contact.hpp"
 #include "checks.hpp"
 #include "ode_library.hpp"
@@ -70,7 +71,8 @@ struct Plant::Impl {
   Impl(const Design& d, const PlantParams& p)
       : design(d),
         params(p),
-        allocation(allocation_matrix(d)),
+        allocation(wrench_about(p.com_offset_B_m) * allocation_matrix(with_direction_errors(
+                                                        d, p.rotor_direction_error_rad, p.seed))),
         rotors(d, p.physics_step_s, p.motor_time_constant_s, p.motor_delay_s,
                initial_thrust(d, p.initial), p.motor_model),
         faults(d, p.faults, p.physics_step_s),
@@ -119,15 +121,19 @@ struct Plant::Impl {
     const Eigen::Quaterniond q = init.q_WB.normalized();
     const dQuaternion q_ode = {q.w(), q.x(), q.y(), q.z()};
     const Eigen::Vector3d omega_W = q * init.omega_B;
-    dBodySetPosition(body, init.p_W.x(), init.p_W.y(), init.p_W.z());
+    // ODE's body frame is at the true centre of mass, com_offset_B_m from the design's centre.
+    const Eigen::Vector3d c_W = q * params.com_offset_B_m;
+    const Eigen::Vector3d p_com_W = init.p_W + c_W;
+    const Eigen::Vector3d v_com_W = init.v_W + omega_W.cross(c_W);
+    dBodySetPosition(body, p_com_W.x(), p_com_W.y(), p_com_W.z());
     dBodySetQuaternion(body, q_ode);
-    dBodySetLinearVel(body, init.v_W.x(), init.v_W.y(), init.v_W.z());
+    dBodySetLinearVel(body, v_com_W.x(), v_com_W.y(), v_com_W.z());
     dBodySetAngularVel(body, omega_W.x(), omega_W.y(), omega_W.z());
     contact_group = dJointGroupCreate(0);
     if (params.tool.enabled) {
       tip_geom = dCreateSphere(nullptr, params.tool.tip_radius_m);
       dGeomSetBody(tip_geom, body);
-      const Eigen::Vector3d& tip = params.tool.tip_offset_B_m;
+      const Eigen::Vector3d tip = params.tool.tip_offset_B_m - params.com_offset_B_m;
       dGeomSetOffsetPosition(tip_geom, tip.x(), tip.y(), tip.z());
     }
     if (wall) {
@@ -145,13 +151,16 @@ struct Plant::Impl {
     }
   }
 
+  // The state of the design's centre (com_offset_B_m from ODE's body frame at the centre of mass).
   RigidBodyState true_state() const {
     RigidBodyState s;
     const dReal* q = dBodyGetQuaternion(body);
-    s.p_W = to_eigen(dBodyGetPosition(body));
-    s.v_W = to_eigen(dBodyGetLinearVel(body));
     s.q_WB = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
-    s.omega_B = s.q_WB.conjugate() * to_eigen(dBodyGetAngularVel(body));
+    const Eigen::Vector3d omega_W = to_eigen(dBodyGetAngularVel(body));
+    const Eigen::Vector3d c_W = s.q_WB * params.com_offset_B_m;
+    s.p_W = to_eigen(dBodyGetPosition(body)) - c_W;
+    s.v_W = to_eigen(dBodyGetLinearVel(body)) - omega_W.cross(c_W);
+    s.omega_B = s.q_WB.conjugate() * omega_W;
     return s;
   }
 
@@ -224,7 +233,7 @@ struct Plant::Impl {
     dBodyAddRelTorque(body, w[3], w[4], w[5]);
     if (t_s >= disturbance.start_s && t_s < disturbance.end_s) {
       const Eigen::Vector3d& f = disturbance.force_W_N;
-      const Eigen::Vector3d& r = disturbance.point_B_m;
+      const Eigen::Vector3d r = disturbance.point_B_m - params.com_offset_B_m;
       dBodyAddForceAtRelPos(body, f.x(), f.y(), f.z(), r.x(), r.y(), r.z());
     }
     dContactGeom contact_geom{};

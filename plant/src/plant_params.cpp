@@ -6,6 +6,7 @@
 #include "aerowrench/plant/wall_contact.hpp"
 #include "checks.hpp"
 
+#include <cmath>
 #include <string>
 
 namespace aerowrench {
@@ -30,6 +31,16 @@ void validate_plant_params(const Design& design, const PlantParams& params) {
   const RotorFaults faults(design, params.faults, params.physics_step_s);
   require_positive(params.mass_scale, "mass_scale");
   require_positive(params.inertia_scale, "inertia_scale");
+  require_finite(params.com_offset_B_m, "com_offset_B_m");
+  if (!(params.com_offset_B_m.norm() <= kMaxComOffset_m))
+    throw PlantError(
+        "com_offset_B_m",
+        " must be at most " + number_text(kMaxComOffset_m) + " m from the design's centre",
+        params.com_offset_B_m.data(), 3);
+  if (!(params.rotor_direction_error_rad >= 0.0 && params.rotor_direction_error_rad <= M_PI_2))
+    throw PlantError("rotor_direction_error_rad",
+                     " must be in [0, pi/2], got " + number_text(params.rotor_direction_error_rad),
+                     &params.rotor_direction_error_rad);
   const FtSensor ft_sensor(params.ft_sensor, params.physics_step_s);
   const MeasurementNoise noise(params.noise);
 

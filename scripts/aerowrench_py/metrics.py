@@ -65,18 +65,25 @@ ENVELOPE_FLOOR = 1e-9  # m or rad: below this an envelope is round-off, not a mo
 
 
 def load_csv(path):
-    """Reads a master CSV into {column: array}; tolerates a truncated last line."""
-    with open(path) as f:
-        header = f.readline().strip().split(",")
-        rows = []
-        for line in f:
-            parts = line.strip().split(",")
-            if len(parts) != len(header):
-                break
-            try:
-                rows.append([float(x) for x in parts])
-            except ValueError:
-                break
+    """Reads a CSV with a header row (the master's, aerowrench-lcm2csv's) into {column: float
+    array}. An empty cell is NaN (a telemetry row without that component's message). A last line
+    without its newline was cut short by a killed run and is left out; any other line that does not
+    parse is a ValueError naming the file and the line."""
+    with open(path, newline="") as f:
+        lines = f.read().split("\n")
+    header = lines[0].rstrip("\r").split(",")
+    body = lines[1:-1]  # the last piece is "" after a final newline, else a line cut short
+    rows = []
+    for number, line in enumerate(body, start=2):
+        cells = line.rstrip("\r").split(",")
+        if len(cells) != len(header):
+            raise ValueError(
+                f"{path}: line {number} has {len(cells)} cells, the header {len(header)}"
+            )
+        try:
+            rows.append([float(c) if c.strip() else math.nan for c in cells])
+        except ValueError as e:
+            raise ValueError(f"{path}: line {number}: {e}") from None
     data = np.array(rows, dtype=float).reshape(-1, len(header))
     return {name: data[:, i] for i, name in enumerate(header)}
 

@@ -1,6 +1,7 @@
 find_package(Threads REQUIRED)
 add_executable(plant_tests
   rigid_body_test.cpp
+  model_errors_test.cpp
   rotor_dynamics_test.cpp
   rotor_faults_test.cpp
   contact_test.cpp

@@ -51,6 +51,13 @@ TEST(PlantParams, InvalidParametersNameTheParameter) {
                   "motor_model");
   expect_rejected([](PlantParams& p) { p.mass_scale = 0.0; }, "mass_scale");
   expect_rejected([nan](PlantParams& p) { p.inertia_scale = nan; }, "inertia_scale");
+  expect_rejected([](PlantParams& p) { p.com_offset_B_m = Eigen::Vector3d(0.8, 0.0, 0.7); },
+                  "com_offset_B_m");
+  expect_rejected([nan](PlantParams& p) { p.com_offset_B_m.z() = nan; }, "com_offset_B_m");
+  expect_rejected([](PlantParams& p) { p.rotor_direction_error_rad = -1e-9; },
+                  "rotor_direction_error_rad");
+  expect_rejected([](PlantParams& p) { p.rotor_direction_error_rad = 1.6; },
+                  "rotor_direction_error_rad");
 }
 
 TEST(PlantParams, ValidateStandaloneAndAccessors) {

@@ -202,6 +202,34 @@ def test_truncated_csv_keeps_complete_rows(tmp_path):
     assert list(cols["a"]) == [1.0, 2.0]
 
 
+def test_empty_cells_of_complete_lines_are_nan_and_every_row_is_read(tmp_path):
+    """A telemetry CSV: rows without one component's message leave its cells empty."""
+    p = tmp_path / "t.csv"
+    rows = [f"{0.02 * k:g},{k if k % 3 else ''},{2 * k}" for k in range(1128)]
+    p.write_text("time,a.x,b.y\r\n" + "\r\n".join(rows) + "\r\n")
+    cols = metrics.load_csv(p)
+    assert len(cols["time"]) == 1128 and list(cols) == ["time", "a.x", "b.y"]
+    assert np.isnan(cols["a.x"][::3]).all() and cols["a.x"][1] == 1.0
+    assert cols["b.y"][-1] == 2 * 1127
+    header_only = tmp_path / "h.csv"
+    header_only.write_text("time,a\n")
+    assert metrics.load_csv(header_only)["a"].size == 0
+
+
+@pytest.mark.parametrize(
+    "body, message",
+    [
+        ("0,1\n0.001\n0.002,3\n", "line 3 has 1 cells, the header 2"),
+        ("0,1\n0.001,x\n0.002,3\n", "line 3: "),
+    ],
+)
+def test_a_broken_line_before_the_last_is_an_error_naming_it(tmp_path, body, message):
+    p = tmp_path / "b.csv"
+    p.write_text("time,a\n" + body)
+    with pytest.raises(ValueError, match=f"b.csv: {message}"):
+        metrics.load_csv(p)
+
+
 def test_sweep_helpers():
     assert study.expand_range("plant.thrust_cmd[1..3]") == [
         "plant.thrust_cmd[1]",

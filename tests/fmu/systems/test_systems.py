@@ -232,3 +232,29 @@ def test_the_bundled_master_sets_the_motor_model(tmp_path):
     assert np.array_equal(thrust(ideal), thrust(ideal_thrust_model))
     code, message = run_failing("tf_tracking", tmp_path, *stop, "--set", "plant.motor_model=2")
     assert code != 0 and "motor_model" in message, message
+
+
+def test_model_errors_reach_the_plant_fmu(tmp_path):
+    """Through the bundled master and the plant FMU: a centre of mass at c turns the rotor wrench
+    about the centre into [f; tau - c x f] from the first step (the same thrusts: tau - c x f
+    against the run without it), and turned rotor directions change the force for a given seed
+    only (the same seed gives the same run)."""
+
+    def first_wrench(*sets):
+        args = ["--stop", "0.002"] + [a for s in sets for a in ("--set", s)]
+        cols = run("tf_tracking", tmp_path, *args)
+        f = np.array([cols[f"plant.body_force_B[{k}]"][1] for k in (1, 2, 3)])
+        tau = np.array([cols[f"plant.body_torque_B[{k}]"][1] for k in (1, 2, 3)])
+        thrust = np.array([cols[f"plant.thrust[{i}]"][1] for i in range(1, 8)])
+        return f, tau, thrust
+
+    f0, tau0, u0 = first_wrench()
+    c = np.array([0.05, -0.02, 0.01])
+    f, tau, u = first_wrench(*(f"plant.com_offset_B[{k + 1}]={c[k]}" for k in range(3)))
+    assert np.array_equal(u, u0) and np.allclose(f, f0, atol=1e-12)
+    assert np.allclose(tau, tau0 - np.cross(c, f0), atol=1e-12), (tau, tau0 - np.cross(c, f0))
+    turned = first_wrench("plant.rotor_direction_error=0.05", "plant.seed=3")
+    again = first_wrench("plant.rotor_direction_error=0.05", "plant.seed=3")
+    other = first_wrench("plant.rotor_direction_error=0.05", "plant.seed=4")
+    assert np.array_equal(turned[0], again[0]) and np.array_equal(turned[2], u0)
+    assert np.linalg.norm(turned[0] - f0) > 1e-3 and np.linalg.norm(other[0] - turned[0]) > 1e-3

@@ -89,6 +89,8 @@ struct DivergenceLimits {
   double max_penetration_m = 0.05;       // tip depth inside the wall
 };
 
+constexpr double kMaxComOffset_m = 1.0;  // |com_offset_B_m| allowed
+
 struct PlantParams {
   double physics_step_s = 1e-3;
   double motor_time_constant_s = 0.0;  // first-order lag, 0 = ideal motor
@@ -98,6 +100,12 @@ struct PlantParams {
   // the design then misjudges them; Tognon tech. report Sec. B uses 5 %).
   double mass_scale = 1.0;
   double inertia_scale = 1.0;
+  // The true centre of mass minus the design's centre, body frame (the controller's model puts
+  // it at the centre; model_errors.hpp). The pose outputs stay those of the design's centre.
+  Eigen::Vector3d com_offset_B_m = Eigen::Vector3d::Zero();
+  // Every rotor's true direction is the design's turned by this angle (with_direction_errors,
+  // axes drawn from `seed`); in [0, pi/2].
+  double rotor_direction_error_rad = 0.0;
   WallParams wall;
   ToolParams tool;
   FtSensorParams ft_sensor;
