@@ -31,15 +31,34 @@ def run_figures(cols, design, reference_max_hz):
     return float(speed.max()), float(np.mean(speed.max(axis=1) > reference_max_hz))
 
 
+def checked_run(csv, design_path):
+    """(columns, design) of one run; ValueError naming the file when it lacks what the figure
+    needs (a time column and every rotor's plant.thrust, the design's rotors and cond(F))."""
+    cols = load_csv(csv)
+    design = json.loads(Path(design_path).read_text())
+    try:
+        rotors = design["rotors"]
+        speed_limits_hz(design)
+        float(design["analysis"]["cond_F"])
+        design["name"]
+    except (KeyError, TypeError, IndexError, ValueError) as e:
+        raise ValueError(f"{design_path}: not a design file with rotors and an analysis ({e})")
+    missing = [
+        k
+        for k in ["time"] + [f"plant.thrust[{i}]" for i in range(1, len(rotors) + 1)]
+        if k not in cols
+    ]
+    if missing:
+        raise ValueError(f"{csv}: no column {missing[0]} (run with the plant's thrust outputs)")
+    return cols, design
+
+
 def main(argv):
     if len(argv) < 4 or len(argv) % 2 != 0:
         sys.exit(f"usage: {Path(argv[0]).name} OUT.png CSV DESIGN [CSV DESIGN ...]")
     out = Path(argv[1])
     try:
-        runs = [
-            (load_csv(argv[i]), json.loads(Path(argv[i + 1]).read_text()))
-            for i in range(2, len(argv), 2)
-        ]
+        runs = [checked_run(argv[i], argv[i + 1]) for i in range(2, len(argv), 2)]
     except (OSError, ValueError) as e:
         sys.exit(f"plot_rotor_speed_comparison: {e}")
     reference_min, reference_max = speed_limits_hz(runs[0][1])

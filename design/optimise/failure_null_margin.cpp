@@ -38,4 +38,11 @@ FailureNullMargin failure_null_margin(const RotorGeometry& geometry, const Eigen
   return out;
 }
 
+bool keeps_tolerated_failures(const RotorGeometry& geometry, const Eigen::VectorXd& v,
+                              const std::vector<int>& tolerated, double margin, double tolerance) {
+  for (const int k : tolerated)
+    if (!(failure_null_margin(geometry, v, k).margin >= margin - tolerance)) return false;
+  return true;
+}
+
 }  // namespace aerowrench::optimise

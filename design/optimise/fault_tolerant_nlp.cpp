@@ -170,7 +170,7 @@ bool FaultTolerantNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt:
     g[tolerated_row(j) + 6] = y.sum();
   }
   if (violation < kNearFeasible && (best_.size() == 0 || worst < best_cond_) &&
-      keeps_tolerated_failures(v)) {
+      keeps_tolerated_failures(geometry_, v, tolerated_, margin_, kNearFeasible)) {
     best_ = v;
     best_cond_ = worst;
   }
@@ -246,12 +246,6 @@ bool FaultTolerantNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ip
     }
     for (int i = 0; i < n_; ++i) values[e++] = 1.0;
   }
-  return true;
-}
-
-bool FaultTolerantNlp::keeps_tolerated_failures(const Eigen::VectorXd& v) const {
-  for (const int k : tolerated_)
-    if (!(failure_null_margin(geometry_, v, k).margin >= margin_ - kNearFeasible)) return false;
   return true;
 }
 

@@ -119,10 +119,9 @@ void improve_by_epigraph(const Design& base, const RotorGeometry& geometry,
 // The worst single-failure cond(F), +inf when a tolerated failure's margin is too small.
 double fault_tolerant_objective(const RotorGeometry& geometry, const TognonSettings& settings,
                                 const Eigen::VectorXd& v) {
-  for (const int k : settings.tolerated_failures)
-    if (!(failure_null_margin(geometry, v, k).margin >=
-          settings.tolerated_null_margin - FaultTolerantNlp::kNearFeasible))
-      return INFINITY;
+  if (!keeps_tolerated_failures(geometry, v, settings.tolerated_failures,
+                                settings.tolerated_null_margin, FaultTolerantNlp::kNearFeasible))
+    return INFINITY;
   return worst_single_failure_cond(geometry, v);
 }
 

@@ -57,3 +57,22 @@ def test_an_odd_argument_list_is_a_usage_error(tmp_path):
         text=True,
     )
     assert p.returncode == 1 and p.stderr.startswith("usage: plot_rotor_speed_comparison.py")
+
+
+def test_a_run_without_thrusts_or_a_design_without_analysis_is_refused_by_name(tmp_path):
+    good = write_run(tmp_path, "opt", [[20, 90], [30, 30]], 130.0)
+    no_thrust = tmp_path / "short.csv"
+    no_thrust.write_text("time,plant.thrust[1]\n0,1\n")
+    bare = tmp_path / "bare.json"
+    bare.write_text(json.dumps({"name": "bare", "rotors": []}))
+    for args, message in (
+        ([str(no_thrust), good[1]], "short.csv: no column plant.thrust[2]"),
+        ([good[0], str(bare)], "bare.json: not a design file with rotors and an analysis"),
+    ):
+        p = subprocess.run(
+            [sys.executable, str(SCRIPT), str(tmp_path / "x.png")] + good + args,
+            capture_output=True,
+            text=True,
+        )
+        assert p.returncode == 1 and message in p.stderr, p.stderr
+        assert not (tmp_path / "x.png").exists()

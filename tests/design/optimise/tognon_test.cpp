@@ -34,6 +34,16 @@ TognonConfig config(const std::string& name) {
   return parse_tognon_config(read_config_file(path), path);
 }
 
+// The message of the ConfigError that parse_tognon_config gives for j, read as `source`.
+std::string config_error(const nlohmann::json& j, const std::string& source = "ft.json") {
+  try {
+    parse_tognon_config(j, source);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "(no ConfigError)";
+}
+
 // The journal of one Ipopt iteration with the derivative checker on ("first-order", or
 // "second-order" with the exact Hessian).
 std::string derivative_check_journal(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp,
@@ -312,25 +322,17 @@ TEST(FaultTolerantNlp, SevenRotorsAreRefused) {
   nlohmann::json j = read_config_file(source_path("design/configs/tognon_n7.json"));
   j["objective"] = "worst_single_failure_cond";
   j["failure_ipopt"] = {{"tol", 1e-9}, {"max_iter", 10}, {"lbfgs_history", 6}};
-  try {
-    parse_tognon_config(j, "n7.json");
-    ADD_FAILURE() << "no ConfigError";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("n7.json: key 'objective': the fault-tolerant omniplus "
-                                         "design needs n >= 8 rotors"),
-              std::string::npos)
-        << e.what();
-  }
+  EXPECT_NE(config_error(j, "n7.json")
+                .find("n7.json: key 'objective': the fault-tolerant omniplus design needs n >= 8 "
+                      "rotors"),
+            std::string::npos)
+      << config_error(j, "n7.json");
   j["objective"] = "least_cond";
-  try {
-    parse_tognon_config(j, "n7.json");
-    ADD_FAILURE() << "no ConfigError";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("n7.json: key 'objective': must be \"cond\" or "
-                                         "\"worst_single_failure_cond\""),
-              std::string::npos)
-        << e.what();
-  }
+  EXPECT_NE(config_error(j, "n7.json")
+                .find("n7.json: key 'objective': must be \"cond\" or "
+                      "\"worst_single_failure_cond\""),
+            std::string::npos)
+      << config_error(j, "n7.json");
 }
 
 // The min-worst-failure-cond n = 8 design: balanced and omniplus with all rotors, and its worst
@@ -361,15 +363,6 @@ double null_margin_by_svd(const Design& d, int k) {
   Eigen::VectorXd y = svd.matrixV().col(F.cols() - 1);
   y *= static_cast<double>(F.cols()) / y.sum();
   return y.minCoeff();
-}
-
-std::string config_error(nlohmann::json j) {
-  try {
-    parse_tognon_config(j, "ft.json");
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(no ConfigError)";
 }
 
 }  // namespace
@@ -417,10 +410,42 @@ TEST(FaultTolerantNlp, IpoptDerivativeCheckerFindsNoErrorsWithToleratedFailures)
 TEST(FaultTolerantNlp, BadToleratedFailuresAreRefused) {
   const Design base = config("tognon_n8_fault_tolerant.json").base;
   const Eigen::VectorXd v = stacked_directions(test::reference_design("tognon_n8_optimised"));
-  EXPECT_THROW(FaultTolerantNlp(rotor_geometry(base), v, {1, 1}, 0.3), std::invalid_argument);
-  EXPECT_THROW(FaultTolerantNlp(rotor_geometry(base), v, {8}, 0.3), std::invalid_argument);
-  EXPECT_THROW(FaultTolerantNlp(rotor_geometry(base), v, {1}, 0.0), std::invalid_argument);
-  EXPECT_THROW(FaultTolerantNlp(rotor_geometry(base), v, {1}, NAN), std::invalid_argument);
+  auto refusal = [&](std::vector<int> tolerated, double margin) -> std::string {
+    try {
+      FaultTolerantNlp(rotor_geometry(base), v, std::move(tolerated), margin);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "(accepted)";
+  };
+  const std::string distinct = "tolerated failures must be distinct rotors";
+  const std::string margin = "the null margin must be in (0, 1]";
+  EXPECT_NE(refusal({1, 1}, 0.3).find(distinct), std::string::npos) << refusal({1, 1}, 0.3);
+  EXPECT_NE(refusal({8}, 0.3).find(distinct), std::string::npos) << refusal({8}, 0.3);
+  EXPECT_NE(refusal({-1}, 0.3).find(distinct), std::string::npos) << refusal({-1}, 0.3);
+  EXPECT_NE(refusal({1}, 0.0).find(margin), std::string::npos) << refusal({1}, 0.0);
+  EXPECT_NE(refusal({1}, 1.5).find(margin), std::string::npos) << refusal({1}, 1.5);
+  EXPECT_NE(refusal({1}, NAN).find(margin), std::string::npos) << refusal({1}, NAN);
+  EXPECT_EQ(refusal({}, 0.0), "(accepted)");
+}
+
+// keeps_tolerated_failures on the shipped fault-tolerant design against the SVD null vectors:
+// rotor 3 keeps a margin of 0.3, rotor 2 one near 0, rotor 1 none.
+TEST(FailureNullMargin, ToleratedFailuresAreKeptExactlyWhenEachMarginReachesTheBound) {
+  const Design d = test::reference_design("tognon_n8_fault_tolerant");
+  const RotorGeometry g = rotor_geometry(d);
+  const Eigen::VectorXd v = stacked_directions(d);
+  for (const int k : {0, 1, 2}) {
+    const double svd = null_margin_by_svd(d, k);
+    for (const double margin : {0.001, 0.1, 0.3, 0.35})
+      EXPECT_EQ(keeps_tolerated_failures(g, v, {k}, margin, 1e-7), svd >= margin - 1e-7)
+          << "rotor " << k + 1 << ", margin " << margin << ", SVD " << svd;
+  }
+  EXPECT_GE(null_margin_by_svd(d, 2), 0.3 - 1e-7);
+  EXPECT_LT(null_margin_by_svd(d, 0), 0.0);
+  EXPECT_TRUE(keeps_tolerated_failures(g, v, {2}, 0.3, 1e-7));
+  EXPECT_FALSE(keeps_tolerated_failures(g, v, {1, 2}, 0.3, 1e-7));
+  EXPECT_TRUE(keeps_tolerated_failures(g, v, {}, 0.3, 1e-7));
 }
 
 TEST(Tognon, ToleratedFailuresConfigErrorsNameTheKey) {

@@ -6,6 +6,7 @@
 #include "aerowrench/optimise/rotor_geometry.hpp"
 
 #include <cmath>
+#include <vector>
 
 namespace aerowrench::optimise {
 
@@ -20,5 +21,9 @@ struct FailureNullMargin {
 // For stacked directions v (3n) and the failed rotor r (0-based).
 FailureNullMargin failure_null_margin(const RotorGeometry& geometry, const Eigen::VectorXd& v,
                                       int r);
+
+// Whether every rotor of `tolerated` (0-based) has failure_null_margin >= margin - tolerance.
+bool keeps_tolerated_failures(const RotorGeometry& geometry, const Eigen::VectorXd& v,
+                              const std::vector<int>& tolerated, double margin, double tolerance);
 
 }  // namespace aerowrench::optimise

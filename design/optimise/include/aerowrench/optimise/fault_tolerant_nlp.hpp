@@ -54,7 +54,6 @@ class FaultTolerantNlp : public StartedNlp {
   int y_index(int j) const { return 5 * n_ + 1 + n_ * j; }  // y of the j-th tolerated failure
   int tolerated_row(int j) const { return n_ + 6 + 13 * n_ + 7 * j; }  // 6 F y rows, the sum row
   int tolerated_count() const { return static_cast<int>(tolerated_.size()); }
-  bool keeps_tolerated_failures(const Eigen::VectorXd& v) const;
 
   int n_;
   RotorGeometry geometry_;
