@@ -30,6 +30,44 @@
     <Unit name="N.m.s/rad"><BaseUnit kg="1" m="2" s="-1" rad="-1"/></Unit>
     <Unit name="N.m/(rad.s)"><BaseUnit kg="1" m="2" s="-3" rad="-1"/></Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="aerowrench.PackagedDesign" description="a design packaged in the FMU: resources/designs/&lt;name&gt;.json, or default: resources/design.json">
+      <Enumeration>
+        <Item name="default" value="0" description="resources/design.json (the same as park_kim_optimised)"/>
+        <Item name="park_kim_isotropic" value="1" description="resources/designs/park_kim_isotropic.json"/>
+        <Item name="park_kim_optimised" value="2" description="resources/designs/park_kim_optimised.json"/>
+        <Item name="park_kim_table1" value="3" description="resources/designs/park_kim_table1.json"/>
+        <Item name="tognon_n7_nonoptimised" value="4" description="resources/designs/tognon_n7_nonoptimised.json"/>
+        <Item name="tognon_n7_nonoptimised_unsaturated" value="5" description="resources/designs/tognon_n7_nonoptimised_unsaturated.json"/>
+        <Item name="tognon_n7_optimised" value="6" description="resources/designs/tognon_n7_optimised.json"/>
+        <Item name="tognon_n7_paper" value="7" description="resources/designs/tognon_n7_paper.json"/>
+        <Item name="tognon_n8_fault_tolerant" value="8" description="resources/designs/tognon_n8_fault_tolerant.json"/>
+        <Item name="tognon_n8_min_worst_failure_cond" value="9" description="resources/designs/tognon_n8_min_worst_failure_cond.json"/>
+        <Item name="tognon_n8_optimised" value="10" description="resources/designs/tognon_n8_optimised.json"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="aerowrench.Controller" description="wrench controller">
+      <Enumeration>
+        <Item name="pose" value="1" description="Tognon eq. 18"/>
+        <Item name="hybrid" value="2" description="Park &amp; Kim eqs. 25-29"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="aerowrench.Allocator" description="control allocation">
+      <Enumeration>
+        <Item name="pseudo_inverse" value="1" description="u = F+ w"/>
+        <Item name="null_space_shift" value="2" description="u = F+ w + lambda b (Tognon Problem 2)"/>
+        <Item name="bounded_min_norm" value="3" description="least-norm u within the rotor limits"/>
+        <Item name="weighted_least_squares" value="4" description="prioritised weighted least squares"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="aerowrench.Reference" description="built-in reference">
+      <Enumeration>
+        <Item name="hover" value="1" description="hold hover_p_W, hover_q_WB"/>
+        <Item name="park_kim_contact" value="2" description="Park &amp; Kim Sec. IV-B contact force profile"/>
+        <Item name="tognon_trajectory" value="3" description="Tognon &amp; Franchi Sec. VII trajectory"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="instantiation, initialisation and design loading"/>
     <Category name="logStatusWarning" description="warnings"/>
@@ -272,20 +310,24 @@
       <Real unit="1" start="1.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="design" valueReference="45" causality="parameter" variability="fixed"
-      description="design JSON path: empty = resources/design.json; relative paths are relative to resources/ (e.g. designs/tognon_n7_paper.json)">
+      description="design JSON path (absolute, or relative to resources/); empty = the packaged_design">
       <String start=""/>
+    </ScalarVariable>
+    <ScalarVariable name="packaged_design" valueReference="197" causality="parameter" variability="fixed"
+      description="the packaged design loaded when the design parameter is empty">
+      <Enumeration declaredType="aerowrench.PackagedDesign" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="controller" valueReference="46" causality="parameter" variability="fixed"
       description="wrench controller: pose (Tognon eq. 18) or hybrid (Park &amp; Kim eqs. 25-29)">
-      <String start="pose"/>
+      <Enumeration declaredType="aerowrench.Controller" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="allocator" valueReference="47" causality="parameter" variability="fixed"
       description="allocator: pseudo_inverse, null_space_shift, bounded_min_norm or weighted_least_squares">
-      <String start="bounded_min_norm"/>
+      <Enumeration declaredType="aerowrench.Allocator" start="3"/>
     </ScalarVariable>
     <ScalarVariable name="reference" valueReference="48" causality="parameter" variability="fixed"
       description="built-in reference: hover, park_kim_contact or tognon_trajectory">
-      <String start="hover"/>
+      <Enumeration declaredType="aerowrench.Reference" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="pose_kp_position[1]" valueReference="49" causality="parameter" variability="fixed"
       description="pose controller position P gain, component 1">

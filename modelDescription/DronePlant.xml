@@ -30,6 +30,23 @@
     <Unit name="N.m.s/rad"><BaseUnit kg="1" m="2" s="-1" rad="-1"/></Unit>
     <Unit name="N.m/(rad.s)"><BaseUnit kg="1" m="2" s="-3" rad="-1"/></Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="aerowrench.PackagedDesign" description="a design packaged in the FMU: resources/designs/&lt;name&gt;.json, or default: resources/design.json">
+      <Enumeration>
+        <Item name="default" value="0" description="resources/design.json (the same as park_kim_optimised)"/>
+        <Item name="park_kim_isotropic" value="1" description="resources/designs/park_kim_isotropic.json"/>
+        <Item name="park_kim_optimised" value="2" description="resources/designs/park_kim_optimised.json"/>
+        <Item name="park_kim_table1" value="3" description="resources/designs/park_kim_table1.json"/>
+        <Item name="tognon_n7_nonoptimised" value="4" description="resources/designs/tognon_n7_nonoptimised.json"/>
+        <Item name="tognon_n7_nonoptimised_unsaturated" value="5" description="resources/designs/tognon_n7_nonoptimised_unsaturated.json"/>
+        <Item name="tognon_n7_optimised" value="6" description="resources/designs/tognon_n7_optimised.json"/>
+        <Item name="tognon_n7_paper" value="7" description="resources/designs/tognon_n7_paper.json"/>
+        <Item name="tognon_n8_fault_tolerant" value="8" description="resources/designs/tognon_n8_fault_tolerant.json"/>
+        <Item name="tognon_n8_min_worst_failure_cond" value="9" description="resources/designs/tognon_n8_min_worst_failure_cond.json"/>
+        <Item name="tognon_n8_optimised" value="10" description="resources/designs/tognon_n8_optimised.json"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="instantiation, initialisation and design loading"/>
     <Category name="logStatusWarning" description="warnings"/>
@@ -112,8 +129,12 @@
       <Real unit="m" start="0.0" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="design" valueReference="18" causality="parameter" variability="fixed"
-      description="design JSON path: empty = resources/design.json; relative paths are relative to resources/ (e.g. designs/tognon_n7_paper.json)">
+      description="design JSON path (absolute, or relative to resources/); empty = the packaged_design">
       <String start=""/>
+    </ScalarVariable>
+    <ScalarVariable name="packaged_design" valueReference="162" causality="parameter" variability="fixed"
+      description="the packaged design loaded when the design parameter is empty">
+      <Enumeration declaredType="aerowrench.PackagedDesign" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="physics_step" valueReference="19" causality="parameter" variability="fixed"
       description="ODE physics step; a communication step is split into physics steps on the grid k physics_step from the start, with a shorter part where it ends between two grid points">
@@ -237,7 +258,7 @@
     </ScalarVariable>
     <ScalarVariable name="wall_enabled" valueReference="22" causality="parameter" variability="fixed"
       description="a static wall is present">
-      <Boolean start="true"/>
+      <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="wall_distance" valueReference="23" causality="parameter" variability="fixed"
       description="distance of the wall plane from the initial position along -wall_normal_W">
@@ -269,7 +290,7 @@
     </ScalarVariable>
     <ScalarVariable name="tool_enabled" valueReference="30" causality="parameter" variability="fixed"
       description="the tool bar with its force/torque sensor is present">
-      <Boolean start="true"/>
+      <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="tool_offset_B[1]" valueReference="31" causality="parameter" variability="fixed"
       description="tool tip centre from the design's centre (the centre of mass unless com_offset_B is set), body frame, component 1">

@@ -74,14 +74,37 @@ ControllerCommand FlightController::step(double t_s, double dt_s, const Controll
   if (!(std::isfinite(dt_s) && dt_s >= 0.0))
     throw ControllerError("step dt = " + std::to_string(dt_s) + " must be finite and >= 0");
   const VehicleState state = to_state(sensors);
-  ControllerCommand command;
+  return command_for(reference_at(t_s, external), state, dt_s);
+}
+
+ControllerCommand FlightController::step_on_reference(double t_s,
+                                                      const ExternalReference& external) {
+  if (!std::isfinite(t_s)) throw ControllerError("time t is not finite");
+  const Reference reference = reference_at(t_s, external);
+  VehicleState state;
+  state.p_W = reference.p_W;
+  state.v_W = reference.v_W;
+  state.R_WB = reference.q_WB.toRotationMatrix();
+  state.omega_B = reference.omega_B;
+  return command_for(reference, state, 0.0);
+}
+
+Reference FlightController::reference_at(double t_s, const ExternalReference& external) const {
+  Reference reference;
   if (external.use) {
     check_external(external.reference);
-    command.reference = external.reference;
-    command.reference.q_WB.normalize();
+    reference = external.reference;
+    reference.q_WB.normalize();
   } else {
-    reference_->evaluate(t_s, command.reference);
+    reference_->evaluate(t_s, reference);
   }
+  return reference;
+}
+
+ControllerCommand FlightController::command_for(const Reference& reference,
+                                                const VehicleState& state, double dt_s) {
+  ControllerCommand command;
+  command.reference = reference;
   command.wrench_cmd_B = controller_->update(command.reference, state, dt_s);
   allocator_.allocate(command.wrench_cmd_B, allocation_);
   command.thrust_cmd_N = allocation_.thrust_N;

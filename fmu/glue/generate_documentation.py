@@ -11,14 +11,26 @@ import html
 import sys
 import xml.etree.ElementTree as ET
 
+TYPES = ("Real", "Integer", "Boolean", "String", "Enumeration")
+
 
 def main(xml_path, out_path, notes_path=None):
     root = ET.parse(xml_path).getroot()
     name = root.get("modelName")
     e = html.escape
+    items = {
+        t.get("name"): [(i.get("value"), i.get("name")) for i in t.iter("Item")]
+        for t in root.iter("SimpleType")
+    }
     rows = []
     for sv in root.find("ModelVariables").findall("ScalarVariable"):
-        kind = next(child for child in sv if child.tag in ("Real", "Integer", "Boolean", "String"))
+        kind = next(child for child in sv if child.tag in TYPES)
+        type_text, start, description = kind.tag, kind.get("start"), sv.get("description")
+        if kind.tag == "Enumeration":
+            listed = items[kind.get("declaredType")]
+            type_text = f"Enumeration {kind.get('declaredType')}"
+            start = f"{start} ({dict(listed)[start]})"
+            description += "; items: " + ", ".join(f"{v} {n}" for v, n in listed)
         rows.append(
             "<tr>"
             + "".join(
@@ -28,12 +40,12 @@ def main(xml_path, out_path, notes_path=None):
                     sv.get("valueReference"),
                     sv.get("causality", "local"),
                     sv.get("variability", "continuous"),
-                    kind.tag,
+                    type_text,
                     kind.get("unit"),
-                    kind.get("start"),
+                    start,
                     kind.get("min"),
                     kind.get("max"),
-                    sv.get("description"),
+                    description,
                 )
             )
             + "</tr>"

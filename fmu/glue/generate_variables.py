@@ -7,8 +7,13 @@ The XML is the single source of truth. Besides generating, this script fails (ex
 message naming the variable) when the XML breaks a rule of the FMU contract: every variable
 has a description, every Real a unit, parameters and inputs a start value, names are unique
 structured names (identifier or identifier[k], k = 1..N without gaps), value references are
-unique, a declared range [min, max] (Real, Integer) holds the start value, and there is no
-<ModelStructure> (generate_model_description.py writes it into the packed FMU's copy).
+unique, a declared range [min, max] (Real, Integer) holds the start value, an Enumeration names
+a <TypeDefinitions> SimpleType whose items have unique names and values and its start is one
+of them, and there is no <ModelStructure> (generate_model_description.py writes it into the
+packed FMU's copy).
+
+An Enumeration is an Integer to the FMU (fmi2Get/SetInteger, FMI 2.0 Sec. 2.2.3); its items
+are written as vr::items::<variable>, the table an adapter maps names and values with.
 
 The enumerators it writes (VarType::Real, Causality::Output, Initial::Exact, ...) are the
 FMI vocabulary of fmu/fmi2/include/aerowrench/fmi2/variable.hpp: the XML word with its first
@@ -19,7 +24,7 @@ import re
 import sys
 import xml.etree.ElementTree as ET
 
-TYPES = ("Real", "Integer", "Boolean", "String")
+TYPES = ("Real", "Integer", "Boolean", "String", "Enumeration")
 NAME = re.compile(r"^([A-Za-z_][A-Za-z0-9_]*)(?:\[([1-9][0-9]*)\])?$")
 
 
@@ -55,6 +60,11 @@ def c_number(type_name, text):
     return repr(float(text))
 
 
+def fmu_type(type_name):
+    """The glue's type of a variable: an Enumeration is accessed as an Integer."""
+    return "Integer" if type_name == "Enumeration" else type_name
+
+
 def c_bound(text, sign):
     return f"{sign}kUnbounded" if text is None else repr(float(text))
 
@@ -74,7 +84,40 @@ def check_range(v, source):
         fail(f"{source}: start {v['start']} of '{v['name']}' is outside [{low}, {high}]")
 
 
+def read_enumerations(root, source):
+    """{declared type name: [(item value, item name)]} of the TypeDefinitions' Enumerations."""
+    types = {}
+    definitions = root.find("TypeDefinitions")
+    for simple in [] if definitions is None else definitions.findall("SimpleType"):
+        enumeration = simple.find("Enumeration")
+        if enumeration is None:
+            continue
+        name = simple.get("name")
+        items = [(int(i.get("value")), i.get("name")) for i in enumeration.findall("Item")]
+        if not items:
+            fail(f"{source}: Enumeration type '{name}' has no items")
+        if len({v for v, _ in items}) != len(items) or len({n for _, n in items}) != len(items):
+            fail(f"{source}: Enumeration type '{name}' repeats an item name or value")
+        if any(NAME.match(n) is None or "[" in n for _, n in items):
+            fail(f"{source}: Enumeration type '{name}' has an item that is not an identifier")
+        types[name] = items
+    return types
+
+
+def check_enumeration(v, types, source):
+    """An Enumeration's declared type exists and its start is one of the type's items."""
+    items = types.get(v["declared_type"])
+    if items is None:
+        fail(
+            f"{source}: Enumeration '{v['name']}' declares the unknown type '{v['declared_type']}'"
+        )
+    if v["start"] is not None and int(v["start"]) not in [value for value, _ in items]:
+        fail(f"{source}: start {v['start']} of '{v['name']}' is not an item of its type")
+    v["items"] = items
+
+
 def read_variables(root, source):
+    types = read_enumerations(root, source)
     variables = []
     for index, sv in enumerate(root.find("ModelVariables").findall("ScalarVariable"), 1):
         name = sv.get("name")
@@ -94,6 +137,7 @@ def read_variables(root, source):
             initial=sv.get("initial"),
             start=kind.get("start"),
             unit=kind.get("unit"),
+            declared_type=kind.get("declaredType"),
             min=kind.get("min"),
             max=kind.get("max"),
             description=sv.get("description"),
@@ -105,6 +149,8 @@ def read_variables(root, source):
         if causality in ("parameter", "input") and v["start"] is None:
             fail(f"{source}: {causality} '{name}' has no start value")
         check_range(v, source)
+        if v["type"] == "Enumeration":
+            check_enumeration(v, types, source)
         if causality == "parameter" and v["initial"] not in (None, "exact"):
             fail(f"{source}: parameter '{name}' must have initial='exact'")
         if v["initial"] is None:
@@ -184,12 +230,20 @@ def generate(xml_path, out_path):
             lines.append(
                 f"inline constexpr fmi2ValueReference {base}[{len(members)}] = {{{refs}}};"
             )
+    enumerations = [v for v in variables if v["type"] == "Enumeration"]
+    if enumerations:
+        lines.append("// The items of the Enumerations: {value, name}.")
+        lines.append("namespace items {")
+        for v in enumerations:
+            entries = ", ".join(f"{{{value}, {c_string(n)}}}" for value, n in v["items"])
+            lines.append(f"inline constexpr EnumerationItem {v['base']}[] = {{{entries}}};")
+        lines.append("}  // namespace items")
     lines += ["}  // namespace vr", "", "inline constexpr VariableInfo kVariables[] = {"]
     for v in by_vr:
         start_string = c_string(v["start"] or "") if v["type"] == "String" else '""'
         number = "0.0" if v["type"] == "String" else c_number(v["type"], v["start"])
         lines.append(
-            f"    {{{c_string(v['name'])}, {v['vr']}, VarType::{v['type']}, "
+            f"    {{{c_string(v['name'])}, {v['vr']}, VarType::{fmu_type(v['type'])}, "
             f"Causality::{enumerator(v['causality'])}, "
             f"Variability::{enumerator(v['variability'])}, "
             f"Initial::{enumerator(v['initial'])}, {number}, {start_string}, "

@@ -7,7 +7,10 @@ same name and every plant input by the controller output of the same name, as de
 modelDescription/*.xml. The spec's optional "unconnected" lists inputs to leave out, as
 "component.name" ("controller.rotor_health" is every rotor_health[i]): such an input keeps its
 start value. The checked-in <name>.ssd files are this script's output (a test checks).
-The system carries OMSimulator's fixed-step master annotation (org.openmodelica, the spec's step)
+An Enumeration (named by its item in the spec) is bound as the ssv:Integer of the item's value,
+and a Boolean only where it differs from the FMU's start value, which must then be true: FMPy's
+simulate_ssp sets an Enumeration with int() and takes every Boolean binding, "false" too, as
+true. The system carries OMSimulator's fixed-step master annotation (org.openmodelica, the spec's step)
 beside the aerowrench one, so that OMSimulator runs the system with the same step.
 
   generate_ssd.py SPEC.json MODEL_DIR OUT.ssd
@@ -23,21 +26,58 @@ COMPONENTS = [("controller", "DroneController"), ("plant", "DronePlant")]  # Gau
 OMS_NAMESPACE = "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"
 
 
+TYPES = ("Real", "Integer", "Boolean", "String", "Enumeration")
+
+
+class Variable:
+    """A variable of a modelDescription.xml: causality, type, start text and, for an
+    Enumeration, {item name: value}."""
+
+    def __init__(self, element, enumerations):
+        typed = next(c for c in element if c.tag in TYPES)
+        self.name = element.get("name")
+        self.causality = element.get("causality")
+        self.kind = typed.tag
+        self.start = typed.get("start")
+        self.items = enumerations.get(typed.get("declaredType"), {})
+
+    def value_text(self, value):
+        """The spec's value as the FMU's start attribute would write it."""
+        if self.kind == "Boolean":
+            return "true" if value else "false"
+        if self.kind == "Enumeration":
+            if value not in self.items:
+                raise SystemExit(
+                    f"generate_ssd: '{value}' is not an item of {self.name} ({', '.join(self.items)})"
+                )
+            return str(self.items[value])
+        if self.kind == "String":
+            return value
+        return repr(value)
+
+    def is_bound(self, value):
+        """A Boolean is bound only where it differs from its start value."""
+        return self.kind != "Boolean" or self.value_text(value) != self.start
+
+    def value_element(self, value):
+        text = self.value_text(value)
+        if self.kind == "Boolean" and not value:
+            raise SystemExit(
+                f"generate_ssd: {self.name} = false differs from its start; FMPy's simulate_ssp "
+                "would set it true"
+            )
+        if self.kind == "Enumeration":
+            return f"<ssv:Integer value={quoteattr(text)}/></ssv:Parameter><!-- {value} -->"
+        return f"<ssv:{self.kind} value={quoteattr(text)}/></ssv:Parameter>"
+
+
 def variables(model_xml):
     root = ET.parse(model_xml).getroot()
-    out = {}
-    for v in root.iter("ScalarVariable"):
-        kind = next(c.tag for c in v if c.tag in ("Real", "Integer", "Boolean", "String"))
-        out[v.get("name")] = (v.get("causality"), kind)
-    return out
-
-
-def value_element(kind, value):
-    if kind == "Boolean":
-        return f'<ssv:Boolean value="{"true" if value else "false"}"/>'
-    if kind == "String":
-        return f"<ssv:String value={quoteattr(value)}/>"
-    return f'<ssv:{kind} value="{value!r}"/>'
+    enumerations = {
+        t.get("name"): {i.get("name"): int(i.get("value")) for i in t.iter("Item")}
+        for t in root.iter("SimpleType")
+    }
+    return {v.get("name"): Variable(v, enumerations) for v in root.iter("ScalarVariable")}
 
 
 def expand(params, names):
@@ -63,8 +103,8 @@ def unconnected_inputs(spec, models):
         comp, _, name = entry.partition(".")
         matches = {
             (comp, v)
-            for v, (causality, _) in models.get(comp, {}).items()
-            if causality == "input" and (v == name or v.partition("[")[0] == name)
+            for v, variable in models.get(comp, {}).items()
+            if variable.causality == "input" and (v == name or v.partition("[")[0] == name)
         }
         if not matches:
             raise SystemExit(f"generate_ssd: unconnected '{entry}' names no input of a component")
@@ -92,24 +132,29 @@ def generate(spec, model_dir):
         names = models[comp]
         lines.append(f'      <ssd:Component name="{comp}" source="resources/{ident}.fmu">')
         lines.append("        <ssd:Connectors>")
-        for name, (causality, kind) in names.items():
+        for name, variable in names.items():
+            causality, kind = variable.causality, variable.kind
+            peer = models[other[comp]].get(name)
             if (comp, name) in cut:
                 continue
-            if causality == "input" and models[other[comp]].get(name, ("",))[0] == "output":
+            if causality == "input" and peer is not None and peer.causality == "output":
                 lines.append(
                     f'          <ssd:Connector name="{name}" kind="input"><ssc:{kind}/></ssd:Connector>'
                 )
                 connections.append((other[comp], name, comp, name))
             elif (
                 causality == "output"
-                and models[other[comp]].get(name, ("",))[0] == "input"
+                and peer is not None
+                and peer.causality == "input"
                 and (other[comp], name) not in cut
             ):
                 lines.append(
                     f'          <ssd:Connector name="{name}" kind="output"><ssc:{kind}/></ssd:Connector>'
                 )
         lines.append("        </ssd:Connectors>")
-        params = expand(spec.get(comp, {}), names)
+        params = {
+            k: v for k, v in expand(spec.get(comp, {}), names).items() if names[k].is_bound(v)
+        }
         if params:
             lines += [
                 "        <ssd:ParameterBindings>",
@@ -120,7 +165,7 @@ def generate(spec, model_dir):
             ]
             for key, value in params.items():
                 lines.append(
-                    f'                  <ssv:Parameter name="{key}">{value_element(names[key][1], value)}</ssv:Parameter>'
+                    f'                  <ssv:Parameter name="{key}">{names[key].value_element(value)}'
                 )
             lines += [
                 "                </ssv:Parameters>",

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "DroneController_variables.hpp"
+#include "aerowrench/fmu/enumeration_items.hpp"
 
 namespace aerowrench::fmu::drone_controller {
 
@@ -15,28 +16,25 @@ using P = Binding<FlightControllerParams>;
 using I = Binding<ControllerInputs>;
 using O = Binding<ControllerCommand>;
 
-// A String parameter naming a library kind: parse(name) throws ControllerError listing the
-// valid names, told here with the FMU variable's name.
-template <class Kind>
-Kind parsed(Kind (*parse)(const std::string&), const ValueStore& values, fmi2ValueReference ref) {
-  try {
-    return parse(values.string(ref));
-  } catch (const controller::ControllerError& e) {
-    throw std::invalid_argument(std::string(find_variable(values.info(), ref)->name) + ": " +
-                                e.what());
-  }
-}
-
-// A String parameter for the library kind at(p): read with parse, written with to_string.
-template <class Kind, Kind& (*at)(FlightControllerParams&), Kind (*parse)(const std::string&)>
+// An Enumeration parameter for the library kind at(p): its item names are the library's names
+// (parse, to_string), so a value outside the items or an item the library does not know is
+// refused naming the FMU variable.
+template <class Kind, Kind& (*at)(FlightControllerParams&), Kind (*parse)(const std::string&),
+          const auto& items>
 P::Field kind(const fmi2ValueReference& ref) {
   return P::converted(
       ref,
       [](const ValueStore& v, fmi2ValueReference r, FlightControllerParams& p) {
-        at(p) = parsed(parse, v, r);
+        const char* variable = find_variable(v.info(), r)->name;
+        try {
+          at(p) = parse(item_name(items, v.integer(r), variable));
+        } catch (const controller::ControllerError& e) {
+          throw std::invalid_argument(std::string(variable) + ": " + e.what());
+        }
       },
       [](const FlightControllerParams& p, fmi2ValueReference r, ValueStore& v) {
-        v.set_string(r, to_string(at(const_cast<FlightControllerParams&>(p))));  // read only
+        const Kind k = at(const_cast<FlightControllerParams&>(p));  // read only
+        v.set_integer(r, item_value(items, to_string(k), find_variable(v.info(), r)->name));
       });
 }
 controller::ControllerKind& controller_kind(FlightControllerParams& p) { return p.controller; }
@@ -51,9 +49,12 @@ const Binding<FlightControllerParams>& parameters() {
   static const P binding(
       DroneController::kModelInfo,
       {
-          kind<ControllerKind, controller_kind, parse_controller_kind>(vr::controller),
-          kind<AllocatorKind, allocator_kind, parse_allocator_kind>(vr::allocator),
-          kind<ReferenceKind, reference_kind, parse_reference_kind>(vr::reference),
+          kind<ControllerKind, controller_kind, parse_controller_kind, vr::items::controller>(
+              vr::controller),
+          kind<AllocatorKind, allocator_kind, parse_allocator_kind, vr::items::allocator>(
+              vr::allocator),
+          kind<ReferenceKind, reference_kind, parse_reference_kind, vr::items::reference>(
+              vr::reference),
           P::real(vr::pose_kp_position,
                   [](FlightControllerParams& p) { return p.pose_gains.kp_position.data(); }),
           P::real(vr::pose_kd_position,

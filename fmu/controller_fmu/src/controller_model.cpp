@@ -8,6 +8,8 @@
 // saves just the integrators: a fixed-size state, nothing recorded in the control loop.
 // Rotor health: every control step hands rotor_health[1..rotor_count] to the controller, which
 // re-plans its allocation only when the health changed (fault_tolerant_allocator.hpp).
+// Inputs not set: a zero quaternion at the start time gives the command on the reference
+// (FlightController::step_on_reference) with the rotor healths unchanged.
 // Design check: every control step (the first included) refuses a design_fingerprint input
 // other than 0 (its start value: nothing connected yet) and this design's own fingerprint.
 #include <optional>
@@ -16,6 +18,7 @@
 #include "DroneController_variables.hpp"
 #include "aerowrench/design/design_fingerprint.hpp"
 #include "aerowrench/drone/design_parameter.hpp"
+#include "aerowrench/fmu/enumeration_items.hpp"
 #include "controller_binding.hpp"
 #include "drone_controller.hpp"
 
@@ -34,17 +37,23 @@ class ControllerModel final : public Model {
 
   void initialize(ValueStore& values, double start_time) override {
     controller_.reset();
-    const Design& design = designs_.load(values.string(vr::design), resource_dir_);
+    const std::string selected =
+        selected_design(values.string(vr::design),
+                        item_name(vr::items::packaged_design, values.integer(vr::packaged_design),
+                                  "packaged_design"));
+    const Design& design = designs_.load(selected, resource_dir_);
     controller::FlightControllerParams params;
     parameters().read(values, params);
-    design_ = design_summary(values.string(vr::design), resource_dir_, design);
+    design_ = design_summary(selected, resource_dir_, design);
     fingerprint_ = design_fingerprint(design);
     logger_.log(fmi2OK, LogCategory::Events,
-                design_ + ", controller " + values.string(vr::controller) + ", allocator " +
-                    values.string(vr::allocator) + ", reference " + values.string(vr::reference));
+                design_ + ", controller " + to_string(params.controller) + ", allocator " +
+                    to_string(params.allocator) + ", reference " +
+                    to_string(params.reference.kind));
     rethrow_named<controller::ControllerError>(parameters(), params,
                                                [&] { controller_.emplace(design, params); });
     values.set_integer(vr::rotor_count, controller_->rotor_count());
+    start_time_ = start_time;
     step(values, start_time, 0.0);
   }
 
@@ -68,12 +77,23 @@ class ControllerModel final : public Model {
     check_plant_design(values.integer(vr::design_fingerprint));
     inputs().read(values, inputs_);
     rethrow_named<controller::ControllerError>(inputs(), inputs_, [&] {
-      controller_->set_rotor_health(inputs_.rotor_health.head(controller_->rotor_count()));
-      const controller::ControllerCommand command =
-          controller_->step(t, dt, inputs_.sensors, inputs_.external);
+      controller::ControllerCommand command;
+      if (sensors_unset(t)) {
+        command = controller_->step_on_reference(t, inputs_.external);
+      } else {
+        controller_->set_rotor_health(inputs_.rotor_health.head(controller_->rotor_count()));
+        command = controller_->step(t, dt, inputs_.sensors, inputs_.external);
+      }
       outputs().write(command, values);
       values.set_integer(vr::actuation_state, static_cast<int>(command.actuation));
     });
+  }
+
+  // A quaternion of exactly 0 at the start time: a master that starts every input at 0 (FMPy's
+  // simulate_ssp) has not set the inputs yet, so the rotor healths (0 too) keep their values.
+  // Any other time the quaternion is refused as degenerate.
+  bool sensors_unset(double t) const {
+    return t == start_time_ && inputs_.sensors.q_WB.coeffs().isZero(0.0);
   }
 
   void check_plant_design(int plant_fingerprint) const {
@@ -89,6 +109,7 @@ class ControllerModel final : public Model {
   DesignCache designs_;
   std::string design_;  // design_summary() of the loaded design
   std::int32_t fingerprint_ = 0;
+  double start_time_ = 0.0;
   std::optional<controller::FlightController> controller_;
   ControllerInputs inputs_;
 };

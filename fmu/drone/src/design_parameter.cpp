@@ -8,6 +8,11 @@ std::string design_path(const std::string& parameter, const std::string& resourc
   return resource_dir + "/" + parameter;
 }
 
+std::string selected_design(const std::string& design, const char* packaged_name) {
+  if (!design.empty() || std::string(packaged_name) == "default") return design;
+  return "designs/" + std::string(packaged_name) + ".json";
+}
+
 Design load_design(const std::string& parameter, const std::string& resource_dir) {
   return read_design(design_path(parameter, resource_dir));
 }

@@ -406,6 +406,17 @@ struct CoSimulation::Impl {
     summary.last_time = t;
   }
 
+  // The first step's inputs (and a delayed connection's values before t_0) are 0: the sources'
+  // observed values are cleared after row 0; each source's first step overwrites them.
+  void zero_first_inputs() {
+    for (Component& c : coupled.components) {
+      std::fill(c.observed.real.begin(), c.observed.real.end(), 0.0);
+      std::fill(c.observed.integer.begin(), c.observed.integer.end(), 0.0);
+      std::fill(c.observed.boolean.begin(), c.observed.boolean.end(), 0.0);
+    }
+    for (size_t ci = 0; ci < coupled.components.size(); ++ci) store_outputs(coupled, ci, 0);
+  }
+
   void initialise() {
     for (Component& c : coupled.components) c.instance->setup_experiment(start, stop);
     for (const StartValue& v : start_values)
@@ -413,7 +424,8 @@ struct CoSimulation::Impl {
     for (Component& c : coupled.components) c.instance->enter_initialization_mode();
     // Propagate the initial outputs through the connections, one pass per component.
     for (Component& c : coupled.components) read_observed(c);
-    for (size_t pass = 0; pass < coupled.components.size(); ++pass) {
+    const size_t passes = options.zero_initial_inputs ? 0 : coupled.components.size();
+    for (size_t pass = 0; pass < passes; ++pass) {
       for (const size_t ci : coupled.order) {
         send_current_inputs(coupled.components[ci]);
         read_observed(coupled.components[ci]);
@@ -429,6 +441,7 @@ struct CoSimulation::Impl {
       ProgressBar progress(start, stop, options.progress);
       initialise();
       emit_row(0);
+      if (options.zero_initial_inputs) zero_first_inputs();
       for (long k = 0; k < steps; ++k) {
         if (interrupt && *interrupt) {
           summary.interrupted = true;

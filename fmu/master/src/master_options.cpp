@@ -73,6 +73,9 @@ std::string usage(const std::vector<TelemetryPlugin>& plugins,
       "step,\n"
       "                           at least one step, at most the run: only t = start)\n"
       "  --lcm-prefix P           channel prefix (default AEROWRENCH_), channel = P<component>\n"
+      "  --initial-inputs zero    every connected input starts at 0 and no initial output is\n"
+      "                           propagated, as FMPy's simulate_ssp does (default: the\n"
+      "                           sources' initial outputs)\n"
       "  --no-progress            no progress bar (it is drawn only on a terminal anyway)\n"
       "  -v, --verbose            print every FMU log message (warnings and errors always print)\n";
   for (const FileParameterPlugin& f : files) text += plugin_usage(f.option, f.value_name, f.help);
@@ -161,6 +164,12 @@ std::optional<MasterOptions> parse_command_line(int argc, const char* const* arg
         }
       }
       o.telemetry.push_back({arg, plugin->make(value())});
+    } else if (arg == "--initial-inputs") {
+      const std::string mode = value();
+      if (mode != "zero") {
+        throw std::invalid_argument("--initial-inputs '" + mode + "': the one mode is 'zero'");
+      }
+      o.zero_initial_inputs = true;
     } else if (arg == "--no-progress") {
       o.progress = false;
     } else if (arg == "-v" || arg == "--verbose") {

@@ -34,6 +34,9 @@ struct MasterOptions {
   std::vector<TelemetryOption> telemetry;  // from the plug-ins' options
   bool verbose = false;
   bool progress = true;
+  // --initial-inputs zero: no initial output propagation, every connected input 0 over the
+  // first step (FMPy's simulate_ssp), to compare a run with that master's.
+  bool zero_initial_inputs = false;
 };
 
 // Parses argv, with the options of `plugins` and `files` besides the master's own; throws

@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cstdint>
 #include <cstdio>
+#include <map>
 #include <stdexcept>
 
 namespace aerowrench::cosim {
@@ -33,6 +34,32 @@ std::uint32_t parse_value_reference(const std::string& text, const std::string& 
     fail(origin, "valueReference '" + text + "' is not an unsigned 32-bit integer");
   }
   return value;
+}
+
+using Items = std::vector<std::pair<std::string, long>>;
+
+// {SimpleType name: its Enumeration items}; an item without a name or an integer value fails.
+std::map<std::string, Items> enumeration_types(const pugi::xml_node& root,
+                                               const std::string& origin) {
+  std::map<std::string, Items> types;
+  for (const pugi::xml_node t : root.child("TypeDefinitions").children("SimpleType")) {
+    const pugi::xml_node enumeration = t.child("Enumeration");
+    if (!enumeration) continue;
+    const std::string type = t.attribute("name").as_string();
+    Items& items = types[type];
+    for (const pugi::xml_node item : enumeration.children("Item")) {
+      const std::string name = item.attribute("name").as_string();
+      const std::string text = item.attribute("value").as_string();
+      long value = 0;
+      const char* end = text.data() + text.size();
+      const auto [ptr, error] = std::from_chars(text.data(), end, value);
+      if (name.empty() || text.empty() || error != std::errc() || ptr != end) {
+        fail(origin, "Enumeration type '" + type + "' has an item without a name or integer value");
+      }
+      items.emplace_back(name, value);
+    }
+  }
+  return types;
 }
 
 }  // namespace
@@ -74,6 +101,7 @@ ModelDescription parse_model_description(const std::string& xml_text, const std:
       cs.attribute("canBeInstantiatedOnlyOncePerProcess").as_bool(false);
   cap.can_get_and_set_fmu_state = cs.attribute("canGetAndSetFMUstate").as_bool(false);
 
+  const auto enumerations = enumeration_types(root, origin);
   for (const pugi::xml_node sv : root.child("ModelVariables").children("ScalarVariable")) {
     ScalarVariable v;
     v.name = sv.attribute("name").as_string();
@@ -98,6 +126,11 @@ ModelDescription parse_model_description(const std::string& xml_text, const std:
     }
     if (!typed) fail(origin, where + " has no Real/Integer/Boolean/String/Enumeration element");
     if (const pugi::xml_attribute start = type_node.attribute("start")) v.start = start.as_string();
+    if (v.type == VarType::Enumeration) {
+      const auto items = enumerations.find(type_node.attribute("declaredType").as_string());
+      if (items == enumerations.end()) fail(origin, where + " declares no known Enumeration type");
+      v.items = items->second;
+    }
     const std::string initial = sv.attribute("initial").as_string();
     v.initial =
         parse_attribute(initial, fmi2::parse_initial,

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "aerowrench/fmi2/variable.hpp"
@@ -27,6 +28,8 @@ struct ScalarVariable {
   Variability variability = Variability::Continuous;
   Initial initial = Initial::None;
   std::optional<std::string> start;  // the start attribute as written
+  // An Enumeration's items {name, value} from its declaredType (FMI 2.0 Sec. 2.2.3).
+  std::vector<std::pair<std::string, long>> items;
 };
 
 struct CoSimulationCapabilities {
@@ -50,7 +53,8 @@ struct ModelDescription {
 
 // Parses an FMI 2.0 model description; throws std::runtime_error naming the file and the
 // cause (not FMI 2.0, no CoSimulation element, a variable without a name, reference or type,
-// an unknown causality/variability/initial).
+// an unknown causality/variability/initial, an Enumeration whose declaredType is not a
+// TypeDefinitions Enumeration).
 ModelDescription read_model_description(const std::filesystem::path& xml_file);
 ModelDescription parse_model_description(const std::string& xml_text, const std::string& origin);
 

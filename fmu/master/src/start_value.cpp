@@ -1,6 +1,7 @@
 #include "start_value.hpp"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 namespace aerowrench::cosim {
@@ -10,6 +11,22 @@ bool parse_boolean(const std::string& text, bool& out) {
   if (text == "true" || text == "1") return out = true, true;
   if (text == "false" || text == "0") return out = false, true;
   return false;
+}
+
+// "1 pose, 2 hybrid"
+std::string item_list(const ScalarVariable& v) {
+  std::string out;
+  for (const auto& [name, value] : v.items)
+    out += (out.empty() ? "" : ", ") + std::to_string(value) + " " + name;
+  return out;
+}
+
+// An Enumeration's value from an item's name or its integer value.
+std::optional<long> enumeration_value(const ScalarVariable& v, const std::string& text) {
+  for (const auto& [name, value] : v.items) {
+    if (text == name || text == std::to_string(value)) return value;
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -31,6 +48,12 @@ StartValue parse_start_value(const ModelDescription& model, const std::string& c
   const std::string bad = origin + ": '" + text + "' is not a valid " + type_name(v.type) +
                           " for " + component + "." + variable;
   StartValue out{0, v.value_reference, v.type, 0.0, text};
+  if (v.type == VarType::Enumeration) {
+    const std::optional<long> value = enumeration_value(v, text);
+    if (!value) throw std::invalid_argument(bad + ": not one of its items (" + item_list(v) + ")");
+    out.number = static_cast<double>(*value);
+    return out;
+  }
   try {
     size_t used = 0;
     switch (v.type) {
@@ -38,14 +61,14 @@ StartValue parse_start_value(const ModelDescription& model, const std::string& c
         out.number = std::stod(text, &used);
         if (used != text.size() || !std::isfinite(out.number)) throw std::invalid_argument(bad);
         break;
-      case VarType::Integer:
-      case VarType::Enumeration: {
+      case VarType::Integer: {
         const long value = std::stol(text, &used);
         if (used != text.size() || value != static_cast<fmi2Integer>(value))
           throw std::invalid_argument(bad);
         out.number = static_cast<double>(value);
         break;
       }
+      case VarType::Enumeration: break;
       case VarType::Boolean: {
         bool value = false;
         if (!parse_boolean(text, value)) throw std::invalid_argument(bad);

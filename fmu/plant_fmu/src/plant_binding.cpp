@@ -182,6 +182,10 @@ const StartValueDifference kStartValueDifferences[] = {
     {"disturbance_end",
      "the FMU's disturbance inputs act until 1e30 s unless limited; DisturbanceParams' window "
      "[0, 0) applies no disturbance because its force defaults to zero anyway"},
+    {"wall_enabled",
+     "the FMU flies free unless a system adds the wall, so that systems bind only true "
+     "(FMPy's simulate_ssp sets every Boolean binding, false too, to true)"},
+    {"tool_enabled", "the FMU has no tool bar unless a system adds it, as wall_enabled"},
 };
 const int kStartValueDifferenceCount = std::size(kStartValueDifferences);
 

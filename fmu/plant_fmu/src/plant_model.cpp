@@ -9,6 +9,7 @@
 #include "DronePlant_variables.hpp"
 #include "aerowrench/design/design_fingerprint.hpp"
 #include "aerowrench/drone/design_parameter.hpp"
+#include "aerowrench/fmu/enumeration_items.hpp"
 #include "drone_plant.hpp"
 #include "plant_binding.hpp"
 #include "plant_state_io.hpp"
@@ -46,9 +47,12 @@ class PlantModel final : public Model {
 
   void initialize(ValueStore& values, double start_time) override {
     plant_.reset();
-    const Design& design = designs_.load(values.string(vr::design), resource_dir_);
-    logger_.log(fmi2OK, LogCategory::Events,
-                design_summary(values.string(vr::design), resource_dir_, design));
+    const std::string selected =
+        selected_design(values.string(vr::design),
+                        item_name(vr::items::packaged_design, values.integer(vr::packaged_design),
+                                  "packaged_design"));
+    const Design& design = designs_.load(selected, resource_dir_);
+    logger_.log(fmi2OK, LogCategory::Events, design_summary(selected, resource_dir_, design));
     start_time_ = start_time;
     PlantParams params;
     parameters().read(values, params);

@@ -108,7 +108,8 @@ def test_parameter_bindings_reach_the_models_as_in_the_fmus(tmp_path):
     applied."""
     plant_anchor = '<ssv:Parameter name="tool_tip_radius"><ssv:Real value="0.02"/></ssv:Parameter>'
     controller_anchor = (
-        '<ssv:Parameter name="allocator"><ssv:String value="bounded_min_norm"/></ssv:Parameter>'
+        '<ssv:Parameter name="allocator"><ssv:Integer value="3"/></ssv:Parameter>'
+        "<!-- bounded_min_norm -->"
     )
     plant = [
         real("motor_time_constant", 0.02),

@@ -12,6 +12,8 @@
 #include <set>
 #include <string>
 
+#include "DroneController_variables.hpp"
+#include "aerowrench/fmu/enumeration_items.hpp"
 #include "controller_binding.hpp"
 #include "drone_controller.hpp"
 #include "drone_plant.hpp"
@@ -54,15 +56,16 @@ TEST(Bindings, EveryVariableIsInExactlyOneTable) {
   collect(plant::parameters(), seen);
   collect(plant::inputs(), seen);
   collect(plant::outputs(), seen);
-  expect_every_variable_bound_once(plant::info(), seen,
-                                   {"design", "rotor_count", "design_fingerprint", "time"});
+  expect_every_variable_bound_once(
+      plant::info(), seen,
+      {"design", "packaged_design", "rotor_count", "design_fingerprint", "time"});
   seen.clear();
   collect(ctrl::parameters(), seen);
   collect(ctrl::inputs(), seen);
   collect(ctrl::outputs(), seen);
-  expect_every_variable_bound_once(
-      ctrl::info(), seen,
-      {"design", "rotor_count", "design_fingerprint", "actuation_state", "time"});
+  expect_every_variable_bound_once(ctrl::info(), seen,
+                                   {"design", "packaged_design", "rotor_count",
+                                    "design_fingerprint", "actuation_state", "time"});
 }
 
 // The library defaults written through the binding equal the XML start values, except the
@@ -151,8 +154,13 @@ void set(ValueStore& values, const std::string& name, double x) {
 }
 
 TEST(Bindings, PlantErrorsNameTheFmuVariable) {
+  // In the contact scene: the wall and the tool bar present.
   auto error = [](const std::function<void(ValueStore&)>& change) {
-    return initialisation_error(plant::info(), plant::make_model, change);
+    return initialisation_error(plant::info(), plant::make_model, [&](ValueStore& v) {
+      for (const char* n : {"wall_enabled", "tool_enabled"})
+        v.set_boolean(by_name(v.info(), n)->vr, true);
+      change(v);
+    });
   };
   EXPECT_EQ(error([](ValueStore&) {}), "");
   EXPECT_EQ(error([](ValueStore& v) {
@@ -200,25 +208,28 @@ TEST(Bindings, ControllerErrorsNameTheFmuVariableOneBased) {
   auto error = [](const std::function<void(ValueStore&)>& change) {
     return initialisation_error(ctrl::info(), ctrl::make_model, change);
   };
-  auto with = [](const char* name, const char* text) {
-    return [=](ValueStore& v) { v.set_string(by_name(v.info(), name)->vr, text); };
+  namespace items = DroneController::vr::items;
+  auto with = [](const auto& items, const char* name, const char* item) {
+    return [=, &items](ValueStore& v) {
+      v.set_integer(by_name(v.info(), name)->vr, item_value(items, item, name));
+    };
   };
   EXPECT_EQ(error([](ValueStore&) {}), "");
   EXPECT_EQ(error([](ValueStore& v) { set(v, "pose_kp_position[2]", -1.0); }),
             "pose_kp_position[2] = -1.000000 must be finite and in [0.000000, inf]");
   EXPECT_EQ(error([&](ValueStore& v) {
-              with("controller", "hybrid")(v);
+              with(items::controller, "controller", "hybrid")(v);
               set(v, "hybrid_selection_pose[6]", 2.0);
             }),
             "hybrid_selection_pose[6] = 2.000000 must be finite and in [0.000000, 1.000000]");
   EXPECT_EQ(error([&](ValueStore& v) {
-              with("reference", "park_kim_contact")(v);
+              with(items::reference, "reference", "park_kim_contact")(v);
               set(v, "contact_ramp_end", 4.0);
             }),
             "contact_ramp_end = 4.000000 s must be after the ramp start 5.000000 s (see "
             "contact_ramp_start)");
   EXPECT_EQ(error([&](ValueStore& v) {
-              with("reference", "tognon_trajectory")(v);
+              with(items::reference, "reference", "tognon_trajectory")(v);
               set(v, "tognon_duration", 0.0);
             }),
             "tognon_duration must be > 0");
@@ -228,8 +239,9 @@ TEST(Bindings, ControllerErrorsNameTheFmuVariableOneBased) {
           set(v, n, 0.0);
       }),
       "hover_q_WB must be a non-zero quaternion");
-  EXPECT_EQ(error(with("allocator", "fastest")).rfind("allocator: unknown allocator 'fastest'", 0),
-            0u);
+  EXPECT_EQ(error([](ValueStore& v) { v.set_integer(by_name(v.info(), "allocator")->vr, 9); }),
+            "allocator: 9 is not one of its items (1 pseudo_inverse, 2 null_space_shift, 3 "
+            "bounded_min_norm, 4 weighted_least_squares)");
   // Inputs too: the first command is computed when the model is built.
   EXPECT_EQ(error([](ValueStore& v) {
               v.set_boolean(by_name(v.info(), "use_external_reference")->vr, true);

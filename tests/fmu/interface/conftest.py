@@ -82,14 +82,23 @@ class Unit:
         return fmu
 
     def set(self, fmu, name, value):
-        kind = self.variables[name].type
+        """Sets a variable; an Enumeration by its item's name or its value."""
+        variable = self.variables[name]
+        if variable.type == "Enumeration" and isinstance(value, str):
+            value = self.item_value(name, value)
         setter = {
             "Real": fmu.setReal,
             "Integer": fmu.setInteger,
+            "Enumeration": fmu.setInteger,
             "Boolean": fmu.setBoolean,
             "String": fmu.setString,
-        }[kind]
+        }[variable.type]
         setter([self.vr[name]], [value])
+
+    def item_value(self, name, item):
+        """The value of the item `item` of the Enumeration `name` (its declared type's)."""
+        items = {i.name: int(i.value) for i in self.variables[name].declaredType.items}
+        return items[item]
 
     def refs(self, *names):
         return [self.vr[n] for n in names]

@@ -53,7 +53,8 @@ def put(unit, fmu, variable, value):
             (fmi2String * 1)(value),
         )
     else:
-        unit.set(fmu, variable.name, int(value) if variable.type == "Integer" else value)
+        integer = variable.type in ("Integer", "Enumeration")
+        unit.set(fmu, variable.name, int(value) if integer else value)
 
 
 def run_with(unit, variable, value, messages):
@@ -191,32 +192,47 @@ def test_extreme_values_inside_the_declared_range_run_or_fail_naming_the_cause(n
     assert_no_problems(problems)
 
 
+@pytest.mark.parametrize("name", NAMES)
+def test_malformed_design_strings_are_refused(name, tmp_path):
+    unit = Unit(name, tmp_path)
+    assert [v.name for v in settable(unit, ("String",))] == ["design"]
+    design = unit.variables["design"]
+    assert_no_problems(
+        [
+            problem(unit, design, value, naming(design))
+            for value in (b"\xff\xfe.json", b"designs/caf\xc3.json")
+        ]
+    )
+
+
 @pytest.mark.parametrize(
-    "name, kinds",
+    "name, enumerations",
     [
-        ("DronePlant", set()),
-        ("DroneController", {"controller", "allocator", "reference"}),
+        ("DronePlant", {"packaged_design"}),
+        ("DroneController", {"packaged_design", "controller", "allocator", "reference"}),
     ],
 )
-def test_unknown_and_malformed_strings_are_refused(name, kinds, tmp_path):
+def test_enumeration_values_outside_the_items_are_refused(name, enumerations, tmp_path):
+    """Each value beside the items and at the ends of fmi2Integer fails initialisation with a
+    message naming the variable and listing its items."""
     unit = Unit(name, tmp_path)
-    strings = [v for v in settable(unit, ("String",)) if v.name != "design"]
-    assert {v.name for v in strings} == kinds
-    design = unit.variables["design"]
-    problems = [
-        problem(unit, design, value, naming(design))
-        for value in (b"\xff\xfe.json", b"designs/caf\xc3.json")
-    ]
-    for v in strings:
-        for value in (
-            "no_such_kind",
-            "",
-            v.start.upper(),
-            v.start + " ",
-            b"\xc3\x28",
-            v.start.encode() + b"\x80",
-        ):
-            problems.append(problem(unit, v, value, naming(v)))
+    variables = settable(unit, ("Enumeration",))
+    assert {v.name for v in variables} == enumerations
+    problems = []
+    for v in variables:
+        values = sorted(int(i.value) for i in v.declaredType.items)
+        listed = ", ".join(f"{i.value} {i.name}" for i in v.declaredType.items)
+        for value in (values[0] - 1, values[-1] + 1, -(2**31), 2**31 - 1):
+            problems.append(
+                problem(
+                    unit,
+                    v,
+                    value,
+                    lambda m, v=v, value=value, listed=listed: (
+                        f"{v.name}: {value} is not one of its items ({listed})" in m
+                    ),
+                )
+            )
     assert_no_problems(problems)
 
 

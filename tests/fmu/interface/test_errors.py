@@ -122,7 +122,7 @@ def test_invalid_design_parameter_fails_initialisation_with_reason(name, tmp_pat
         ("DronePlant", {"seed": -1}, "seed"),
         (
             "DronePlant",
-            {"wall_distance": 0.5},
+            {"wall_enabled": True, "tool_enabled": True, "wall_distance": 0.5},
             "tool_offset_B: the tool tip starts inside the wall",
         ),
         (

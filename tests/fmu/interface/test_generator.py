@@ -26,8 +26,13 @@ def test_generated_table_matches_every_variable(name, tmp_path):
     assert generate(xml, header).returncode == 0
     text = header.read_text()
     rows = re.findall(r'\{"([^"]+)", (\d+), VarType::(\w+), Causality::(\w+)', text)
+    # An Enumeration is an Integer to the FMU's calls (FMI 2.0 Sec. 2.2.3).
     expected = [
-        (sv.get("name"), sv.get("valueReference"), next(iter(sv)).tag)
+        (
+            sv.get("name"),
+            sv.get("valueReference"),
+            next(iter(sv)).tag.replace("Enumeration", "Integer"),
+        )
         for sv in ET.parse(xml).getroot().find("ModelVariables")
     ]
     assert sorted((n, vr, t) for n, vr, t, _ in rows) == sorted(expected)
@@ -75,6 +80,43 @@ MINIMAL = """<?xml version="1.0"?>
   </ModelVariables>
 </fmiModelDescription>
 """
+
+
+ENUMERATED = MINIMAL.replace(
+    "  <ModelVariables>",
+    """  <TypeDefinitions><SimpleType name="Mode"><Enumeration>
+    <Item name="slow" value="1"/><Item name="fast" value="4"/>
+  </Enumeration></SimpleType></TypeDefinitions>
+  <ModelVariables>
+    <ScalarVariable name="mode" valueReference="7" causality="parameter" variability="fixed" description="mode"><Enumeration declaredType="Mode" start="4"/></ScalarVariable>""",
+)
+
+BROKEN_ENUMERATIONS = {
+    "unknown type": ('declaredType="Mode"', 'declaredType="Speed"', "unknown type 'Speed'"),
+    "start not an item": ('start="4"/></Scalar', 'start="2"/></Scalar', "not an item"),
+    "repeated value": ('value="4"', 'value="1"', "repeats an item"),
+    "repeated name": ('name="fast"', 'name="slow"', "repeats an item"),
+    "item not an identifier": ('name="fast"', 'name="very fast"', "not an identifier"),
+}
+
+
+def test_an_enumeration_is_an_integer_with_its_items(tmp_path):
+    (tmp_path / "m.xml").write_text(ENUMERATED)
+    result = generate(tmp_path / "m.xml", tmp_path / "m.hpp")
+    assert result.returncode == 0, result.stderr
+    text = (tmp_path / "m.hpp").read_text()
+    assert '{"mode", 7, VarType::Integer, Causality::Parameter' in text
+    assert 'inline constexpr EnumerationItem mode[] = {{1, "slow"}, {4, "fast"}};' in text
+    assert re.search(r'\{"mode", 7, [^}]*, 4\.0, ""', text), text
+
+
+@pytest.mark.parametrize("case", sorted(BROKEN_ENUMERATIONS))
+def test_broken_enumerations_are_refused_with_the_reason(case, tmp_path):
+    old, new, reason = BROKEN_ENUMERATIONS[case]
+    assert old in ENUMERATED
+    (tmp_path / "m.xml").write_text(ENUMERATED.replace(old, new, 1))
+    result = generate(tmp_path / "m.xml", tmp_path / "m.hpp")
+    assert result.returncode != 0 and reason in result.stderr, result.stderr
 
 
 def test_declared_ranges_reach_the_table(tmp_path):

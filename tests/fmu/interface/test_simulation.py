@@ -197,9 +197,9 @@ def test_plant_disturbance_acts_only_inside_its_time_window(plant_unit):
 
 def test_park_kim_contact_scenario_pushes_45_N(plant_unit, controller_unit):
     """Park & Kim Sec. IV-B with only the two FMUs: hover 0-5 s, quintic ramp of the contact
-    force 5-15 s, hold 45 N against the wall (default plant wall at x = 1 m) 15-25 s."""
+    force 5-15 s, hold 45 N against the wall (the plant's wall at x = 1 m) 15-25 s."""
     d = json.loads(default_design().read_text())
-    plant = plant_unit.slave("plant")
+    plant = plant_unit.slave("plant", parameters={"wall_enabled": True, "tool_enabled": True})
     controller = controller_unit.slave(
         "controller", parameters={"controller": "hybrid", "reference": "park_kim_contact"}
     )

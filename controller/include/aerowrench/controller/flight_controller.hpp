@@ -61,6 +61,9 @@ class FlightController {
   // or the quaternion is degenerate; the state is then unchanged. No heap allocation.
   ControllerCommand step(double t_s, double dt_s, const ControllerSensors& sensors,
                          const ExternalReference& external = ExternalReference());
+  // The command before any measurement: the reference at t_s taken as the state (zero tracking
+  // error, no contact), integrators held. Throws ControllerError like step.
+  ControllerCommand step_on_reference(double t_s, const ExternalReference& external = {});
   void reset();  // clears the integrators
   // Per-rotor health in [0, 1] for the following steps (fault_tolerant_allocator.hpp: the model,
   // the degradation priority and the ControllerError naming rotor_health[i]). Starts all 1.
@@ -76,6 +79,9 @@ class FlightController {
   int rotor_count() const { return design_.rotor_count(); }
 
  private:
+  Reference reference_at(double t_s, const ExternalReference& external) const;
+  ControllerCommand command_for(const Reference& reference, const VehicleState& state, double dt_s);
+
   const Design design_;
   const FlightControllerParams params_;
   std::unique_ptr<ReferenceGenerator> reference_;

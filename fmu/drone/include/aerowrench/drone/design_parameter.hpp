@@ -10,6 +10,10 @@
 namespace aerowrench::fmu {
 
 std::string design_path(const std::string& parameter, const std::string& resource_dir);
+// The design parameter the adapters load: the `design` path when it is not empty, else the
+// packaged design the `packaged_design` Enumeration names (designs/<name>.json; its item
+// `default` keeps the empty parameter: resources/design.json).
+std::string selected_design(const std::string& design, const char* packaged_name);
 // Reads and validates the design (read_design); throws DesignError naming the file and the
 // reason, also for more than kMaxRotors rotors (the FMUs have 12 rotor channels).
 Design load_design(const std::string& parameter, const std::string& resource_dir);

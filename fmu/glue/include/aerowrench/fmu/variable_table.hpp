@@ -32,6 +32,12 @@ struct VariableInfo {
   double max;
 };
 
+// One item of an Enumeration type (FMI 2.0 Sec. 2.2.3): the Integer value and its name.
+struct EnumerationItem {
+  int value;
+  const char* name;
+};
+
 struct ModelInfo {
   const char* model_identifier;
   const char* guid;
