@@ -32,10 +32,14 @@ endfunction()
 
 aerowrench_add_lcm_types(aerowrench_lcmtypes ${CMAKE_CURRENT_SOURCE_DIR}/lcm/signals_t.lcm)
 
+configure_file(src/aerowrench_version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/aerowrench_version.hpp
+  @ONLY)
+
 add_library(aerowrench_cosim STATIC
   src/temp_dir.cpp
   src/zip_archive.cpp
   src/model_description.cpp
+  src/fmu_description.cpp
   src/fmu.cpp
   src/ssp_system.cpp
   src/output_path.cpp
@@ -53,8 +57,12 @@ add_library(aerowrench_cosim STATIC
   src/cosim_master.cpp
   src/lcm_log_reader.cpp
   src/telemetry_plugin.cpp
-  src/file_parameter.cpp)
-target_include_directories(aerowrench_cosim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  src/file_parameter.cpp
+  src/array_range.cpp
+  src/variable_list.cpp
+  src/realtime_pacer.cpp)
+target_include_directories(aerowrench_cosim
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(aerowrench_cosim
   PUBLIC aerowrench_fmi2_headers aerowrench_lcmtypes
   PRIVATE PkgConfig::AW_LIBZIP PkgConfig::AW_PUGIXML ${CMAKE_DL_LIBS})

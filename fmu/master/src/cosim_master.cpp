@@ -5,6 +5,7 @@
 #include "lcm_telemetry.hpp"
 #include "output_path.hpp"
 #include "progress_bar.hpp"
+#include "realtime_pacer.hpp"
 #include "ssp_system.hpp"
 #include "start_value.hpp"
 #include "stepping_scheme.hpp"
@@ -152,6 +153,8 @@ struct CoSimulation::Impl {
     }
     for (const Assignment& d : options.delays) {
       const std::string target_name = d.component + "." + d.variable;
+      variable_of(coupled.components[component_index(d.component, "--delay " + target_name)],
+                  d.variable, "--delay " + target_name);
       const auto it = link_into.find(target_name);
       if (it == link_into.end()) {
         throw std::invalid_argument("--delay " + target_name +
@@ -427,7 +430,9 @@ struct CoSimulation::Impl {
   void run(const volatile std::sig_atomic_t* interrupt) {
     try {
       ProgressBar progress(start, stop, options.progress);
+      RealtimePacer pacer(options.realtime_factor.value_or(1.0));
       initialise();
+      pacer.start();
       emit_row(0);
       for (long k = 0; k < steps; ++k) {
         if (interrupt && *interrupt) {
@@ -436,6 +441,7 @@ struct CoSimulation::Impl {
         }
         scheme->step(coupled, k, start + static_cast<double>(k) * step, step);
         summary.steps_done = k + 1;
+        if (options.realtime_factor) pacer.wait_for(static_cast<double>(k + 1) * step, interrupt);
         emit_row(k + 1);
         progress.update(start + static_cast<double>(k + 1) * step);
       }

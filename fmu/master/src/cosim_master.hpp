@@ -36,7 +36,8 @@ class CoSimulation {
   ~CoSimulation();
 
   // Initialises and runs to the stop time, or until *interrupt becomes non-zero (checked
-  // once per step; the instances are then terminated normally). Throws FmuCallError on
+  // once per step; the instances are then terminated normally). With a realtime factor the
+  // row of t_k is emitted no earlier than (t_k - start) / factor after t_0's (realtime_pacer.hpp). Throws FmuCallError on
   // fmi2Discard/Error/Fatal; the rows written so far reach the CSV file in every case.
   void run(const volatile std::sig_atomic_t* interrupt = nullptr);
 

@@ -1,8 +1,8 @@
 #include "fmu.hpp"
 
 #include "elf_check.hpp"
+#include "fmu_description.hpp"
 #include "library_probe.hpp"
-#include "zip_archive.hpp"
 
 #include "aerowrench/fmi2/status.hpp"
 
@@ -67,15 +67,7 @@ std::string file_uri(const std::filesystem::path& absolute_path) {
 }
 
 Fmu::Fmu(const std::filesystem::path& fmu_file) : file_(fmu_file), unzipped_("aerowrench-fmu-") {
-  if (!std::filesystem::is_regular_file(fmu_file)) {
-    throw std::runtime_error("FMU " + fmu_file.string() + " does not exist");
-  }
-  extract_zip(fmu_file, unzipped_.path());
-  const auto xml = unzipped_.path() / "modelDescription.xml";
-  if (!std::filesystem::is_regular_file(xml)) {
-    throw std::runtime_error("FMU " + fmu_file.string() + " has no modelDescription.xml");
-  }
-  model_ = read_model_description(xml);
+  model_ = unzip_model_description(fmu_file, unzipped_.path());
   model_.variables.shrink_to_fit();
   if (model_.co_simulation.needs_execution_tool) {
     throw std::runtime_error("FMU " + fmu_file.string() +

@@ -1,9 +1,11 @@
 // aerowrench-lcm2csv: turns an LCM log of aerowrench.signals_t messages back into the CSV
 // aerowrench-cosim writes (lcm_log_reader.hpp).
-// usage: aerowrench-lcm2csv LOG [-o OUT.csv] [--prefix AEROWRENCH_]
-// Events of other LCM types on <prefix>* channels (e.g. a telemetry plug-in's message) are
-// skipped and counted. On a bad event the rows read before it (if any) are still written,
+// usage: aerowrench-lcm2csv LOG [-o OUT.csv] [--prefix AEROWRENCH_] | --version
+// Events of other LCM types on <prefix>* channels (e.g. a telemetry plug-in's message) and
+// events on other channels are skipped; how many per channel is printed. A file that is not
+// an LCM log is refused. On a bad event the rows read before it (if any) are still written,
 // and the exit status is 2.
+#include "aerowrench_version.hpp"
 #include "lcm_log_reader.hpp"
 
 #include <cstdio>
@@ -29,7 +31,16 @@ int main(int argc, char** argv) {
     else if (arg == "--prefix")
       prefix = argv[++i];
     else if (arg == "-h" || arg == "--help") {
-      std::puts("usage: aerowrench-lcm2csv LOG [-o OUT.csv] [--prefix AEROWRENCH_]");
+      std::puts(
+          "usage: aerowrench-lcm2csv LOG [-o OUT.csv] [--prefix AEROWRENCH_]\n"
+          "  LOG            an LCM log (aerowrench-cosim --lcm file://LOG?mode=w, lcm-logger)\n"
+          "  -o OUT.csv     the CSV (default: standard output)\n"
+          "  --prefix P     channel prefix of the aerowrench.signals_t messages\n"
+          "  --version      print the version and exit\n"
+          "Events of other types or on other channels are skipped, counted per channel.");
+      return 0;
+    } else if (arg == "--version") {
+      std::printf("aerowrench-lcm2csv %s\n", aerowrench::cosim::kAerowrenchVersion);
       return 0;
     } else if (log_path.empty())
       log_path = arg;
@@ -56,11 +67,14 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "aerowrench-lcm2csv: %ju bytes outside LCM events skipped\n",
                  table.skipped_bytes);
   }
-  if (table.skipped > 0) {
-    std::fprintf(
-        stderr,
-        "aerowrench-lcm2csv: %ld events on %s* channels are not aerowrench.signals_t; skipped\n",
-        table.skipped, prefix.c_str());
+  for (const auto& [channel, count] : table.skipped_on) {
+    std::fprintf(stderr,
+                 "aerowrench-lcm2csv: skipped %ld events on %s (not aerowrench.signals_t)\n", count,
+                 channel.c_str());
+  }
+  for (const auto& [channel, count] : table.outside) {
+    std::fprintf(stderr, "aerowrench-lcm2csv: skipped %ld events on %s (not under the prefix %s)\n",
+                 count, channel.c_str(), prefix.c_str());
   }
   std::fprintf(stderr, "aerowrench-lcm2csv: %ld messages, %zu rows, %zu columns\n", table.messages,
                table.rows.size(), table.columns.size());

@@ -125,6 +125,10 @@ void read_signals_log(const std::filesystem::path& log, const std::string& prefi
   std::string channel;
   std::vector<std::uint8_t> payload;
   std::uintmax_t position = 0;  // bytes consumed so far
+  long events = 0;              // events read whole
+  const auto not_a_log = [&](const std::string& why) {
+    throw std::runtime_error(where + " is not an LCM log (" + why + ")");
+  };
   for (;;) {
     // Like liblcm, bytes before a sync word are skipped (and counted).
     std::uint32_t magic = 0;
@@ -136,11 +140,22 @@ void read_signals_log(const std::filesystem::path& log, const std::string& prefi
     }
     if (byte == EOF) {
       table.skipped_bytes += scanned;
+      if (events == 0 && file_size == 0) not_a_log("the file is empty");
+      if (events == 0)
+        not_a_log("no LCM sync word 0xEDA1DA01 in its " + std::to_string(file_size) +
+                  " bytes: no event found");
       break;
     }
     table.skipped_bytes += scanned - 4;
     const std::uintmax_t offset = position + scanned - 4;
+    bool framed = false;  // the event's header, channel and data are in the file
     const auto fail = [&](const std::string& cause) {
+      if (events == 0 && offset > 0 && !framed) {
+        not_a_log(
+            "it does not begin with the LCM sync word 0xEDA1DA01, and the first one, at "
+            "byte offset " +
+            std::to_string(offset) + ", starts no valid event: " + cause);
+      }
       throw std::runtime_error("LCM log " + where + ": event at byte offset " +
                                std::to_string(offset) + ": " + cause);
     };
@@ -169,12 +184,16 @@ void read_signals_log(const std::filesystem::path& log, const std::string& prefi
         std::fread(payload.data(), 1, payload.size(), file.get()) != payload.size()) {
       fail("read error");
     }
+    framed = true;
     const bool ours = channel.compare(0, prefix.size(), prefix) == 0;
-    if (ours) {
+    if (!ours) {
+      ++table.outside[channel];
+    } else {
       std::int64_t hash = 0;
       Cursor c(payload.data(), payload.size());
       if (!c.i64(hash) || hash != signals_hash) {
         ++table.skipped;
+        ++table.skipped_on[channel];
       } else if (const std::string cause = signals_payload_error(payload); !cause.empty()) {
         fail("channel " + channel + ": " + cause);
       } else {
@@ -190,6 +209,7 @@ void read_signals_log(const std::filesystem::path& log, const std::string& prefi
     }
     position = offset + kEventHeaderBytes + static_cast<std::uintmax_t>(channel_length) +
                static_cast<std::uintmax_t>(data_length);
+    ++events;
   }
 }
 

@@ -25,9 +25,11 @@ struct SignalRow {
 struct SignalTable {
   std::vector<std::string> columns;  // <component>.<name>, in order of first appearance
   std::vector<SignalRow> rows;
-  long messages = 0;                 // signals_t messages read
-  long skipped = 0;                  // events on <prefix>* channels holding another LCM type
-  std::uintmax_t skipped_bytes = 0;  // bytes outside events (before a sync word, trailing)
+  long messages = 0;                       // signals_t messages read
+  long skipped = 0;                        // events on <prefix>* channels holding another LCM type
+  std::uintmax_t skipped_bytes = 0;        // bytes outside events (before a sync word, trailing)
+  std::map<std::string, long> skipped_on;  // <prefix>* channel -> its events of another type
+  std::map<std::string, long> outside;     // channel not under <prefix> -> its events
 };
 
 // Adds the signals_t messages on channels <prefix><component> (other types are skipped) to
@@ -35,7 +37,9 @@ struct SignalTable {
 // are skipped as liblcm does (counted in skipped_bytes). Throws std::runtime_error
 // naming the file and the byte offset of the first bad event (truncated header, channel length
 // outside 1..63, data beyond the end of the file, a signals_t payload that does not decode
-// or has a non-finite time); `table` then holds everything read before that event.
+// or has a non-finite time); `table` then holds everything read before that event. A file
+// with no event (empty, or no sync word in it), or that does not begin with a sync word and
+// whose first event is bad, is not an LCM log: the error says so, naming the file.
 void read_signals_log(const std::filesystem::path& log, const std::string& prefix,
                       SignalTable& table);
 

@@ -1,4 +1,5 @@
-// aerowrench-cosim: runs an SSP system of FMI 2.0 co-simulation FMUs (see cosim_master.hpp).
+// aerowrench-cosim: runs an SSP system of FMI 2.0 co-simulation FMUs (see cosim_master.hpp),
+// or with --list prints the variables of its components (variable_list.hpp).
 // Exit status: 0 done, 1 an FMU call or an output failed (the complete rows so far kept),
 // 2 bad input, 130 interrupted by SIGINT, SIGTERM, SIGHUP or SIGPIPE (rows so far kept, FMUs
 // terminated, temporary files removed). The options of the telemetry and file-parameter
@@ -8,6 +9,7 @@
 #include "file_parameter.hpp"
 #include "interrupt_signals.hpp"
 #include "telemetry_plugin.hpp"
+#include "variable_list.hpp"
 
 #include <cstdio>
 #include <cstring>
@@ -26,6 +28,15 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "aerowrench-cosim: %s\n%s", e.what(),
                  usage(registered_telemetry_plugins(), registered_file_parameters()).c_str());
     return 2;
+  }
+  if (options->list) {
+    try {
+      std::fputs(variable_listing(options->system_file).c_str(), stdout);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "aerowrench-cosim: error: %s\n", e.what());
+      return 2;
+    }
+    return std::fflush(stdout) == 0 ? 0 : 1;
   }
   const auto warn = [](const std::string& w) {
     std::fprintf(stderr, "aerowrench-cosim: warning: %s\n", w.c_str());

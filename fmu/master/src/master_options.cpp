@@ -1,5 +1,8 @@
 #include "master_options.hpp"
 
+#include "aerowrench_version.hpp"
+#include "array_range.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -19,14 +22,33 @@ double number(const std::string& text, const std::string& option) {
   throw std::invalid_argument(option + ": '" + text + "' is not a number");
 }
 
-// `component.variable=value`; the component is the text before the first '.'.
-Assignment assignment(const std::string& text, const std::string& option) {
+// `component.variable=value`, one per element of an array range in the variable; the
+// component is the text before the first '.'.
+std::vector<Assignment> assignments(const std::string& text, const std::string& option) {
   const size_t eq = text.find('=');
   const size_t dot = text.find('.');
   if (eq == std::string::npos || dot == std::string::npos || dot == 0 || dot + 1 >= eq) {
     throw std::invalid_argument(option + ": '" + text + "' is not component.variable=value");
   }
-  return {text.substr(0, dot), text.substr(dot + 1, eq - dot - 1), text.substr(eq + 1)};
+  std::vector<Assignment> out;
+  for (std::string& variable :
+       expand_array_range(text.substr(dot + 1, eq - dot - 1), option + " " + text)) {
+    out.push_back({text.substr(0, dot), std::move(variable), text.substr(eq + 1)});
+  }
+  return out;
+}
+
+// The value of an option whose value may be left out: the next argument when it is a number.
+std::optional<double> optional_number(int argc, const char* const* argv, int& i,
+                                      const std::string& option) {
+  if (i + 1 >= argc) return std::nullopt;
+  try {
+    const double value = number(argv[i + 1], option);
+    ++i;
+    return value;
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;
+  }
 }
 
 std::vector<std::string> split(const std::string& text, char separator) {
@@ -67,6 +89,10 @@ std::string usage(const std::vector<TelemetryPlugin>& plugins,
       "                           rounded to the nearest multiple of the step)\n"
       "  --output comp.var|comp.* CSV column(s) (repeatable, comma lists allowed;\n"
       "                           default: every output of every component)\n"
+      "                           --set, --delay, --output take array ranges: var[1..4] is\n"
+      "                           var[1], var[2], var[3], var[4] (--set: one value for each)\n"
+      "  --realtime [FACTOR]      pace the run: sim time advances at most FACTOR x wall time\n"
+      "                           (default 1; e.g. to watch LCM telemetry live over udpm://)\n"
       "  --lcm URL                publish telemetry to an LCM URL (udpm://..., "
       "file:///x.lcmlog?mode=w)\n"
       "  --lcm-rate HZ            telemetry rate (default 50; period rounded to a multiple of the "
@@ -74,7 +100,10 @@ std::string usage(const std::vector<TelemetryPlugin>& plugins,
       "                           at least one step, at most the run: only t = start)\n"
       "  --lcm-prefix P           channel prefix (default AEROWRENCH_), channel = P<component>\n"
       "  --no-progress            no progress bar (it is drawn only on a terminal anyway)\n"
-      "  -v, --verbose            print every FMU log message (warnings and errors always print)\n";
+      "  -v, --verbose            print every FMU log message (warnings and errors always print)\n"
+      "  --list                   print every variable of every component (name, causality,\n"
+      "                           type, unit, start, description) and exit\n"
+      "  --version                print the version and exit\n";
   for (const FileParameterPlugin& f : files) text += plugin_usage(f.option, f.value_name, f.help);
   for (const TelemetryPlugin& p : plugins) text += plugin_usage(p.option, p.value_name, p.help);
   return text;
@@ -120,6 +149,16 @@ std::optional<MasterOptions> parse_command_line(int argc, const char* const* arg
     if (arg == "-h" || arg == "--help") {
       std::fputs(usage(plugins, files).c_str(), stdout);
       return std::nullopt;
+    } else if (arg == "--version") {
+      std::printf("aerowrench-cosim %s\n", kAerowrenchVersion);
+      return std::nullopt;
+    } else if (arg == "--list") {
+      o.list = true;
+    } else if (arg == "--realtime") {
+      o.realtime_factor = optional_number(argc, argv, i, arg).value_or(1.0);
+      if (!(*o.realtime_factor > 0.0) || !std::isfinite(*o.realtime_factor)) {
+        throw std::invalid_argument("--realtime: FACTOR must be positive and finite");
+      }
     } else if (arg == "-o" || arg == "--output-file") {
       o.csv_file = value();
     } else if (arg == "--start") {
@@ -133,18 +172,23 @@ std::optional<MasterOptions> parse_command_line(int argc, const char* const* arg
     } else if (arg == "--order") {
       o.order = split(value(), ',');
     } else if (arg == "--set") {
-      Assignment a = assignment(value(), arg);
-      if (names_file(a)) a.value = user_path(a.value);
-      o.overrides.push_back(std::move(a));
+      for (Assignment& a : assignments(value(), arg)) {
+        if (names_file(a)) a.value = user_path(a.value);
+        o.overrides.push_back(std::move(a));
+      }
     } else if (const FileParameterPlugin* file = file_option(arg)) {
       for (const FileSetting& given : o.file_settings) {
         if (given.option == arg) throw std::invalid_argument(arg + " is given twice");
       }
       o.file_settings.push_back({arg, file->variable, user_path(value())});
     } else if (arg == "--delay") {
-      o.delays.push_back(assignment(value(), arg));
+      for (Assignment& a : assignments(value(), arg)) o.delays.push_back(std::move(a));
     } else if (arg == "--output") {
-      for (auto& column : split(value(), ',')) o.outputs.push_back(std::move(column));
+      for (const std::string& item : split(value(), ',')) {
+        for (std::string& column : expand_array_range(item, arg + " " + item)) {
+          o.outputs.push_back(std::move(column));
+        }
+      }
     } else if (arg == "--lcm") {
       o.lcm_url = value();
     } else if (arg == "--lcm-rate") {

@@ -32,13 +32,16 @@ struct MasterOptions {
   double lcm_rate_hz = 50.0;
   std::string lcm_prefix = "AEROWRENCH_";
   std::vector<TelemetryOption> telemetry;  // from the plug-ins' options
+  std::optional<double> realtime_factor;   // --realtime: sim time <= factor x wall time
+  bool list = false;                       // --list: print the variables instead of running
   bool verbose = false;
   bool progress = true;
 };
 
 // Parses argv, with the options of `plugins` and `files` besides the master's own; throws
 // std::invalid_argument with a message naming the bad option. Returns std::nullopt after
-// printing the usage for --help. The paths of `files` options and of `--set` on their
+// printing the usage for --help or the version for --version. Array ranges `var[A..B]` in
+// --set, --delay and --output are expanded to one entry per element (array_range.hpp). The paths of `files` options and of `--set` on their
 // variables are made absolute by user_path() (file_parameter.hpp).
 std::optional<MasterOptions> parse_command_line(int argc, const char* const* argv,
                                                 const std::vector<TelemetryPlugin>& plugins = {},

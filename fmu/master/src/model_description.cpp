@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cstdint>
 #include <cstdio>
+#include <map>
 #include <stdexcept>
 
 namespace aerowrench::cosim {
@@ -74,9 +75,14 @@ ModelDescription parse_model_description(const std::string& xml_text, const std:
       cs.attribute("canBeInstantiatedOnlyOncePerProcess").as_bool(false);
   cap.can_get_and_set_fmu_state = cs.attribute("canGetAndSetFMUstate").as_bool(false);
 
+  std::map<std::string, std::string> unit_of_type;  // TypeDefinitions: SimpleType -> unit
+  for (const pugi::xml_node t : root.child("TypeDefinitions").children("SimpleType")) {
+    unit_of_type[t.attribute("name").as_string()] = t.child("Real").attribute("unit").as_string();
+  }
   for (const pugi::xml_node sv : root.child("ModelVariables").children("ScalarVariable")) {
     ScalarVariable v;
     v.name = sv.attribute("name").as_string();
+    v.description = sv.attribute("description").as_string();
     if (v.name.empty()) fail(origin, "a ScalarVariable has no name");
     const std::string where = "variable '" + v.name + "'";
     const pugi::xml_attribute vr = sv.attribute("valueReference");
@@ -98,6 +104,11 @@ ModelDescription parse_model_description(const std::string& xml_text, const std:
     }
     if (!typed) fail(origin, where + " has no Real/Integer/Boolean/String/Enumeration element");
     if (const pugi::xml_attribute start = type_node.attribute("start")) v.start = start.as_string();
+    v.unit = type_node.attribute("unit").as_string();
+    if (const auto declared = unit_of_type.find(type_node.attribute("declaredType").as_string());
+        v.unit.empty() && declared != unit_of_type.end()) {
+      v.unit = declared->second;
+    }
     const std::string initial = sv.attribute("initial").as_string();
     v.initial =
         parse_attribute(initial, fmi2::parse_initial,

@@ -27,6 +27,8 @@ struct ScalarVariable {
   Variability variability = Variability::Continuous;
   Initial initial = Initial::None;
   std::optional<std::string> start;  // the start attribute as written
+  std::string unit;                  // the type element's unit, else its declaredType's; "" if none
+  std::string description;           // the description attribute; "" if none
 };
 
 struct CoSimulationCapabilities {

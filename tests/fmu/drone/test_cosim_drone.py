@@ -150,4 +150,35 @@ def test_drone_state_messages_carry_the_plant_and_controller_values(tmp_path):
         [LCM2CSV, str(log), "-o", str(tmp_path / "back.csv")], capture_output=True, text=True
     )
     assert converted.returncode == 0, converted.stderr
-    assert f"{len(states)} events on AEROWRENCH_* channels are not" in converted.stderr
+    assert (
+        f"skipped {len(states)} events on AEROWRENCH_DRONE_STATE (not aerowrench.signals_t)"
+        in converted.stderr
+    )
+
+
+def test_list_shows_every_variable_of_both_fmus():
+    """--list against the modelDescription.xml packed in each FMU of the system."""
+    import xml.etree.ElementTree as ET
+    import zipfile
+
+    result = cosim(SSP, "--list")
+    assert result.returncode == 0, result.stderr
+    lines = result.stdout.splitlines()[1:]
+    with zipfile.ZipFile(SSP) as ssp:
+        ssd = ET.fromstring(ssp.read("SystemStructure.ssd"))
+        components = {
+            c.get("name"): c.get("source") for c in ssd.iter() if c.tag.endswith("}Component")
+        }
+        assert set(components) == {"plant", "controller"}
+        total = 0
+        for name, source in components.items():
+            with zipfile.ZipFile(ssp.open(source)) as fmu:
+                model = ET.fromstring(fmu.read("modelDescription.xml"))
+            expected = [f"{name}.{v.get('name')}" for v in model.iter("ScalarVariable")]
+            listed = [line.split()[0] for line in lines if line.startswith(f"{name}.")]
+            assert listed == expected
+            total += len(expected)
+    assert len(lines) == total
+    row = {line.split()[0]: line.split(maxsplit=5) for line in lines}
+    assert row["plant.motor_time_constant"][1:4] == ["parameter", "Real", "s"]
+    assert row["plant.thrust[1]"][1:5] == ["output", "Real", "N", "-"]

@@ -48,7 +48,9 @@ add_executable(master_unit_tests
   lcm_log_reader_test.cpp
   output_path_test.cpp
   elf_check_test.cpp
-  lcm_log_file_test.cpp)
+  lcm_log_file_test.cpp
+  array_range_test.cpp
+  realtime_pacer_test.cpp)
 target_link_libraries(master_unit_tests PRIVATE aerowrench_cosim aerowrench_test_support GTest::gtest_main)
 target_compile_definitions(master_unit_tests PRIVATE
   AW_TEST_FMU="${aw_test_fmu}" AW_TEST_SSP="${aw_test_ssp}")

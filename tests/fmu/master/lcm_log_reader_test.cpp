@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <fstream>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -184,4 +185,39 @@ TEST(LcmLogReader, BadEventsAreErrorsNamingTheOffsetAndKeepEarlierRows) {
   put_be32(b, payload + 8, 0x7ff80000);  // sim_time_s = NaN
   put_be32(b, payload + 12, 0);
   check(b, "channel AW_A: sim_time_s is not finite");
+}
+
+TEST(LcmLogReader, CountsTheSkippedEventsPerChannel) {
+  TempDir dir;
+  const auto log = dir.path() / "run.lcmlog";
+  write_log(log, {{"AW_X", Bytes(16, '\x7f')},
+                  {"AW_A", encode(2.0, "A", {"y"}, {4.0})},
+                  {"AW_X", Bytes(16, '\x7f')},
+                  {"AW_Y", Bytes(4, '\x01')},
+                  {"OTHER", encode(2.0, "A", {"y"}, {4.0})}});
+  SignalTable table;
+  read_signals_log(log, "AW_", table);
+  EXPECT_EQ(table.skipped, 3);
+  EXPECT_EQ(table.skipped_on, (std::map<std::string, long>{{"AW_X", 2}, {"AW_Y", 1}}));
+  EXPECT_EQ(table.outside, (std::map<std::string, long>{{"OTHER", 1}}));
+  EXPECT_EQ(table.messages, 1);
+}
+
+TEST(LcmLogReader, AFileWithoutEventsOrNotBeginningWithOneIsNotAnLcmLog) {
+  TempDir dir;
+  const auto file = dir.path() / "x";
+  const std::string not_a_log = file.string() + " is not an LCM log (";
+  SignalTable table;
+  write_bytes(file, "");
+  EXPECT_EQ(error_of(file, table), not_a_log + "the file is empty)");
+  write_bytes(file, "time,A.y\n0,1\n");
+  EXPECT_EQ(error_of(file, table),
+            not_a_log + "no LCM sync word 0xEDA1DA01 in its 13 bytes: no event found)");
+  // A sync word by chance inside other data, starting no valid event.
+  write_bytes(file, "\x89PNG\r\n\x1a\n\xed\xa1\xda\x01" + Bytes(30, '\xff'));
+  EXPECT_EQ(error_of(file, table),
+            not_a_log +
+                "it does not begin with the LCM sync word 0xEDA1DA01, and the first one, at byte "
+                "offset 8, starts no valid event: channel length -1 outside 1..63)");
+  EXPECT_TRUE(table.rows.empty());
 }

@@ -168,3 +168,62 @@ TEST(MasterOptions, FileParametersFromTheCommandLineAreAbsoluteAgainstTheWorking
             std::string::npos)
       << text;
 }
+
+TEST(MasterOptions, ArrayRangesExpandToOneEntryPerElement) {
+  const auto o = parse({"sys.ssp", "--set", "c.gain[1..3]=0.5", "--delay", "c.w[2..3]=0.01",
+                        "--output", "c.w[1..2],c.y", "--set", "c.k=2"});
+  ASSERT_TRUE(o);
+  ASSERT_EQ(o->overrides.size(), 4u);
+  for (size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(o->overrides[i].component, "c");
+    EXPECT_EQ(o->overrides[i].variable, "gain[" + std::to_string(i + 1) + "]");
+    EXPECT_EQ(o->overrides[i].value, "0.5");
+  }
+  EXPECT_EQ(o->overrides[3].variable, "k");
+  ASSERT_EQ(o->delays.size(), 2u);
+  EXPECT_EQ(o->delays[0].variable, "w[2]");
+  EXPECT_EQ(o->delays[1].variable, "w[3]");
+  EXPECT_EQ(o->outputs, (std::vector<std::string>{"c.w[1]", "c.w[2]", "c.y"}));
+  const auto error = [](std::vector<const char*> args) {
+    try {
+      parse(std::move(args));
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error({"s.ssp", "--set", "c.w[3..1]=1"}), "--set c.w[3..1]=1: reversed range (3 > 1)");
+  EXPECT_EQ(error({"s.ssp", "--delay", "c.w[a..2]=1"}),
+            "--delay c.w[a..2]=1: the range [a..2] is not two unsigned integers");
+  EXPECT_EQ(error({"s.ssp", "--output", "c.w[2..1]"}),
+            "--output c.w[2..1]: reversed range (2 > 1)");
+}
+
+TEST(MasterOptions, RealtimeTakesAnOptionalPositiveFiniteFactor) {
+  EXPECT_FALSE(parse({"sys.ssp"})->realtime_factor);
+  EXPECT_EQ(*parse({"sys.ssp", "--realtime"})->realtime_factor, 1.0);
+  EXPECT_EQ(*parse({"--realtime", "sys.ssp"})->realtime_factor, 1.0);
+  const auto o = parse({"--realtime", "--stop", "2", "sys.ssp"});
+  EXPECT_EQ(*o->realtime_factor, 1.0);
+  EXPECT_EQ(*o->stop_time, 2.0);
+  const auto fast = parse({"sys.ssp", "--realtime", "2.5"});
+  EXPECT_EQ(*fast->realtime_factor, 2.5);
+  EXPECT_EQ(fast->system_file, "sys.ssp");
+  for (const char* bad : {"0", "-1", "inf", "nan"}) {
+    try {
+      parse({"sys.ssp", "--realtime", bad});
+      ADD_FAILURE() << bad << ": no error";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()), "--realtime: FACTOR must be positive and finite");
+    }
+  }
+}
+
+TEST(MasterOptions, ListAndVersion) {
+  EXPECT_TRUE(parse({"sys.ssp", "--list"})->list);
+  EXPECT_FALSE(parse({"sys.ssp"})->list);
+  EXPECT_FALSE(parse({"--version"}));  // printed; nothing to run
+  EXPECT_NE(usage().find("  --list "), std::string::npos);
+  EXPECT_NE(usage().find("  --realtime [FACTOR] "), std::string::npos);
+  EXPECT_NE(usage().find("  --version "), std::string::npos);
+}

@@ -120,3 +120,25 @@ TEST(ModelDescription, ValueReferenceMustBeAnUnsigned32BitInteger) {
     }
   }
 }
+
+TEST(ModelDescription, UnitsFromTheTypeOrItsDeclaredTypeAndDescriptions) {
+  const ModelDescription md = parse_model_description(R"(<?xml version="1.0"?>
+<fmiModelDescription fmiVersion="2.0" modelName="M" guid="{g}">
+  <CoSimulation modelIdentifier="Mid"/>
+  <UnitDefinitions><Unit name="N"/><Unit name="rad/s"/></UnitDefinitions>
+  <TypeDefinitions><SimpleType name="Speed"><Real unit="rad/s"/></SimpleType></TypeDefinitions>
+  <ModelVariables>
+    <ScalarVariable name="f" valueReference="1" description="force"><Real unit="N"/></ScalarVariable>
+    <ScalarVariable name="w" valueReference="2"><Real declaredType="Speed"/></ScalarVariable>
+    <ScalarVariable name="v" valueReference="3"><Real declaredType="Speed" unit="N"/></ScalarVariable>
+    <ScalarVariable name="n" valueReference="4"><Integer/></ScalarVariable>
+  </ModelVariables>
+</fmiModelDescription>)",
+                                                      "test");
+  EXPECT_EQ(md.find("f")->unit, "N");
+  EXPECT_EQ(md.find("f")->description, "force");
+  EXPECT_EQ(md.find("w")->unit, "rad/s");
+  EXPECT_EQ(md.find("v")->unit, "N");  // the variable's own unit wins
+  EXPECT_EQ(md.find("n")->unit, "");
+  EXPECT_EQ(md.find("n")->description, "");
+}

@@ -780,3 +780,228 @@ def test_large_start_time_keeps_every_step(tmp_path):
     assert len(r["time"]) == 1001
     np.testing.assert_array_equal(r["A.steps"], np.arange(1001))
     np.testing.assert_allclose(r["time"] - start, np.arange(1001) * 1e-3, rtol=0, atol=3e-7)
+
+
+# --- --list, --version ---------------------------------------------------------------------
+
+
+def fmu_variables():
+    """The ScalarVariables of AwTestLag.fmu's modelDescription.xml: name -> element."""
+    import xml.etree.ElementTree as ET
+    import zipfile
+
+    fmu = os.path.join(os.path.dirname(SSD), "resources", "AwTestLag.fmu")
+    with zipfile.ZipFile(fmu) as z:
+        root = ET.fromstring(z.read("modelDescription.xml"))
+    return {v.get("name"): v for v in root.iter("ScalarVariable")}
+
+
+def test_list_prints_every_variable_of_every_component(tmp_path):
+    proc = subprocess.run([COSIM, SSP, "--list"], capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    lines = proc.stdout.splitlines()
+    assert lines[0].split() == ["variable", "causality", "type", "unit", "start", "description"]
+    variables = fmu_variables()
+    for component in ["A", "B"]:
+        rows = [line for line in lines[1:] if line.startswith(f"{component}.")]
+        assert len(rows) == len(variables) == 15
+        assert [row.split()[0] for row in rows] == [f"{component}.{n}" for n in variables]
+    # Aligned: every column starts at the same place on every line.
+    starts = [m.start() for m in re.finditer(r"(?<=  )\S", lines[0])]
+    for line in lines:
+        assert all(line[s - 1] == " " and line[s] != " " for s in starts[:4]), line
+    row = {line.split()[0]: line.split(maxsplit=5) for line in lines[1:]}
+    assert row["A.tau"] == ["A.tau", "parameter", "Real", "s", "1", "time constant [s]"]
+    assert row["B.gain[2]"][1:5] == ["parameter", "Real", "1", "1"]  # unit of its declaredType
+    assert row["A.y"][1:5] == ["output", "Real", "-", "-"]
+    assert row["A.mode"][1:5] == ["parameter", "String", "-", "lag"]
+    assert row["A.steps"][5] == variables["steps"].get("description")
+    assert not list(tmp_path.iterdir())  # no CSV written
+
+
+def test_list_of_a_missing_fmu_is_an_error(tmp_path):
+    text = open(SSD).read().replace("resources/AwTestLag.fmu", "/nonexistent/X.fmu")
+    ssd = tmp_path / "missing.ssd"
+    ssd.write_text(text)
+    proc = subprocess.run([COSIM, str(ssd), "--list"], capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 2
+    assert "FMU /nonexistent/X.fmu does not exist" in proc.stderr
+
+
+def test_version_is_the_project_version():
+    cmake = pathlib.Path(__file__).resolve().parents[3] / "CMakeLists.txt"
+    version = re.search(r"project\(aerowrench VERSION (\S+)", cmake.read_text()).group(1)
+    for tool, name in [(COSIM, "aerowrench-cosim"), (LCM2CSV, "aerowrench-lcm2csv")]:
+        proc = subprocess.run([tool, "--version"], capture_output=True, text=True, timeout=20)
+        assert proc.returncode == 0 and proc.stdout == f"{name} {version}\n", proc.stderr
+    assert "--version" in subprocess.run([LCM2CSV, "--help"], capture_output=True, text=True).stdout
+
+
+# --- Array ranges --------------------------------------------------------------------------
+
+
+def test_set_a_range_gives_each_element_the_value(tmp_path):
+    # A's lag input is u + sum gain[i] w[i] = 1 + 3 * (0.5 * 1) = 2.5.
+    csv, _ = run(
+        tmp_path, "--set", "A.w[1..3]=1", "--set", "A.gain[1..3]=0.5", "--output", "A.y,A.w[1..3]"
+    )
+    r, header = load(csv)
+    assert header == ["time", "A.y", "A.w[1]", "A.w[2]", "A.w[3]"]
+    np.testing.assert_allclose(r["A.y"], lag_a(r["time"], k=K_A * 2.5), rtol=1e-13, atol=1e-15)
+    for i in (1, 2, 3):
+        np.testing.assert_array_equal(r[f"A.w[{i}]"], 1.0)
+    # One element only: the others keep their start values (w = 0).
+    r, _ = load(run(tmp_path, "--set", "A.w[2..2]=4", "--output", "A.y", name="one.csv")[0])
+    np.testing.assert_allclose(r["A.y"], lag_a(r["time"], k=K_A * 5.0), rtol=1e-13, atol=1e-15)
+
+
+def test_output_a_range_gives_one_column_per_element(tmp_path):
+    _, header = load(run(tmp_path, "--output", "B.gain[2..3],A.y", "--output", "A.w[1..2]")[0])
+    assert header == ["time", "B.gain[2]", "B.gain[3]", "A.y", "A.w[1]", "A.w[2]"]
+
+
+def array_ssd(tmp_path):
+    """two_lags.ssd with A.y also connected to B.w[1], B.w[2] and B.w[3]."""
+    fmu = os.path.join(os.path.dirname(SSD), "resources", "AwTestLag.fmu")
+    text = open(SSD).read().replace('source="resources/AwTestLag.fmu"', f'source="{fmu}"')
+    extra = "".join(
+        f'<ssd:Connection startElement="A" startConnector="y" endElement="B" '
+        f'endConnector="w[{i}]"/>'
+        for i in (1, 2, 3)
+    )
+    text = text.replace("</ssd:Connections>", extra + "</ssd:Connections>")
+    ssd = tmp_path / "arrays.ssd"
+    ssd.write_text(text)
+    return ssd
+
+
+def test_delay_a_range_delays_each_connection(tmp_path):
+    ssd = array_ssd(tmp_path)
+    columns = ["--output", "A.y,B.w[1..3]"]
+    base, _ = load(run(tmp_path, *columns, system=ssd, name="base.csv")[0])
+    ranged, _ = load(
+        run(tmp_path, *columns, "--delay", "B.w[1..3]=0.05", system=ssd, name="range.csv")[0]
+    )
+    one_by_one = [arg for i in (1, 2, 3) for arg in ("--delay", f"B.w[{i}]=0.05")]
+    each, _ = load(run(tmp_path, *columns, *one_by_one, system=ssd, name="each.csv")[0])
+    for i in (1, 2, 3):
+        name = f"B.w[{i}]"
+        np.testing.assert_array_equal(ranged[name], each[name])
+        np.testing.assert_array_equal(ranged[name][6:], base[name][1:-5])  # 5 steps later
+    # Part of the range: w[1] is not delayed.
+    part, _ = load(
+        run(tmp_path, *columns, "--delay", "B.w[2..3]=0.05", system=ssd, name="part.csv")[0]
+    )
+    np.testing.assert_array_equal(part["B.w[1]"], base["B.w[1]"])
+    np.testing.assert_array_equal(part["B.w[3]"], ranged["B.w[3]"])
+
+
+@pytest.mark.parametrize("option", ["--set", "--delay", "--output"])
+@pytest.mark.parametrize(
+    "range_text,message",
+    [
+        ("w[3..1]", "reversed range (3 > 1)"),
+        ("w[1..x]", "the range [1..x] is not two unsigned integers"),
+        ("w[2..4]", "component 'B' has no variable 'w[4]'"),
+    ],
+)
+def test_bad_ranges_are_refused_naming_the_cause(tmp_path, option, range_text, message):
+    value = f"B.{range_text}" if option == "--output" else f"B.{range_text}=0.01"
+    _, proc = run(tmp_path, option, value, system=array_ssd(tmp_path), expect=2)
+    assert message in proc.stderr
+    assert re.search(rf"aerowrench-cosim: (error: )?{re.escape(option)}", proc.stderr)
+
+
+# --- --realtime ----------------------------------------------------------------------------
+
+
+def timed_run(tmp_path, *args):
+    begin = time.monotonic()
+    _, proc = run(tmp_path, "--stop", "0.3", "--output", "A.y", *args)
+    return time.monotonic() - begin, proc
+
+
+def test_realtime_paces_the_run_and_is_fast_without(tmp_path):
+    wall, _ = timed_run(tmp_path, "--realtime")
+    assert wall >= 0.3
+    wall, _ = timed_run(tmp_path, "--realtime", "1")
+    assert wall >= 0.3
+    wall, _ = timed_run(tmp_path, "--realtime", "3")
+    assert wall >= 0.1
+    # Without it: 3 s of sim time in well under 3 s of wall time.
+    begin = time.monotonic()
+    run(tmp_path, "--stop", "3", "--output", "A.y")
+    assert time.monotonic() - begin < 1.5
+    # The paced rows equal the unpaced ones.
+    paced, _ = run(tmp_path, "--stop", "0.3", "--realtime", "5", name="paced.csv")
+    fast, _ = run(tmp_path, "--stop", "0.3", name="fast.csv")
+    assert paced.read_text() == fast.read_text()
+
+
+@pytest.mark.parametrize("factor", ["0", "-1", "inf", "nan"])
+def test_realtime_factor_must_be_positive_and_finite(tmp_path, factor):
+    _, proc = run(tmp_path, "--realtime", factor, expect=2)
+    assert "--realtime: FACTOR must be positive and finite" in proc.stderr
+
+
+# --- aerowrench-lcm2csv: not a log, skipped events ----------------------------------------
+
+
+def tiny_png():
+    """A valid 2 x 2 grey PNG."""
+    import struct
+    import zlib
+
+    def chunk(kind, data):
+        body = kind + data
+        return struct.pack(">I", len(data)) + body + struct.pack(">I", zlib.crc32(body))
+
+    pixels = zlib.compress(b"\x00\x10\x20\x00\x30\x40")
+    header = struct.pack(">IIBBBBB", 2, 2, 8, 0, 0, 0, 0)
+    return (
+        b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IDAT", pixels) + chunk(b"IEND", b"")
+    )
+
+
+def test_lcm2csv_refuses_a_file_that_is_not_an_lcm_log(tmp_path):
+    csv, _ = run(tmp_path)
+    png = tmp_path / "plot.png"
+    png.write_bytes(tiny_png())
+    empty = tmp_path / "empty.lcmlog"
+    empty.write_bytes(b"")
+    for path, why in [
+        (csv, "no LCM sync word 0xEDA1DA01 in its"),
+        (png, "LCM sync word 0xEDA1DA01"),
+        (empty, "the file is empty"),
+    ]:
+        out = tmp_path / "back.csv"
+        proc = subprocess.run(
+            [LCM2CSV, str(path), "-o", str(out)], capture_output=True, text=True, timeout=60
+        )
+        assert proc.returncode == 2
+        assert f"aerowrench-lcm2csv: {path} is not an LCM log (" in proc.stderr
+        assert why in proc.stderr
+        assert not out.exists()
+
+
+def test_lcm2csv_reports_the_skipped_events_per_channel(tmp_path):
+    """A log of the master with the prefix P_: read with the prefix P_A, P_B's events are
+    outside it; read with P_, none are skipped."""
+    log = tmp_path / "run.lcmlog"
+    run(tmp_path, "--lcm", f"file://{log}?mode=w", "--lcm-rate", "20", "--lcm-prefix", "P_")
+    proc = subprocess.run(
+        [LCM2CSV, str(log), "-o", str(tmp_path / "a.csv"), "--prefix", "P_A"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert "skipped 21 events on P_B (not under the prefix P_A)" in proc.stderr
+    assert "P_A (" not in proc.stderr
+    proc = subprocess.run(
+        [LCM2CSV, str(log), "-o", str(tmp_path / "all.csv"), "--prefix", "P_"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert proc.returncode == 0 and "skipped" not in proc.stderr, proc.stderr

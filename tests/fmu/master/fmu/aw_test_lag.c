@@ -1,7 +1,8 @@
 /* Test-only FMI 2.0 co-simulation FMU "AwTestLag", standalone (not the project's glue).
-   Per step of length h with the input u held (zero-order hold), exactly:
-     lag:        x <- a x + (1 - a) k u,  a = exp(-h / tau)
-     integrator: x <- x + k u h
+   Per step of length h with the input v = u + sum_i gain[i] w[i] held (zero-order hold),
+   exactly:
+     lag:        x <- a x + (1 - a) k v,  a = exp(-h / tau)
+     integrator: x <- x + k v h
    y = x, steps = number of completed steps, above_half = (y > 0.5).
    fmi2DoStep from t >= fail_time (when fail_time >= 0) logs and returns fmi2Error. */
 #include <fmi2Functions.h>
@@ -10,13 +11,15 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { VR_U, VR_Y, VR_K, VR_TAU, VR_X0, VR_FAIL, VR_STEPS, VR_ABOVE, VR_MODE };
+enum { VR_U, VR_Y, VR_K, VR_TAU, VR_X0, VR_FAIL, VR_STEPS, VR_ABOVE, VR_MODE, VR_W, VR_GAIN = 12 };
+enum { kArray = 3 }; /* w[1..3] at VR_W.., gain[1..3] at VR_GAIN.. */
 
 typedef struct {
   fmi2CallbackLogger logger;
   fmi2ComponentEnvironment env;
   char name[64];
   double u, x, k, tau, x0, fail_time, time;
+  double w[kArray], gain[kArray];
   int steps;
   int integrator;
   int initialized;
@@ -51,6 +54,7 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
   m->k = 1.0;
   m->tau = 1.0;
   m->fail_time = -1.0;
+  for (int i = 0; i < kArray; ++i) m->gain[i] = 1.0;
   return m;
 }
 
@@ -103,6 +107,14 @@ fmi2Status fmi2Reset(fmi2Component c) {
 fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Real v[]) {
   Lag* m = (Lag*)c;
   for (size_t i = 0; i < n; ++i) {
+    if (vr[i] >= VR_W && vr[i] < VR_W + kArray) {
+      v[i] = m->w[vr[i] - VR_W];
+      continue;
+    }
+    if (vr[i] >= VR_GAIN && vr[i] < VR_GAIN + kArray) {
+      v[i] = m->gain[vr[i] - VR_GAIN];
+      continue;
+    }
     switch (vr[i]) {
       case VR_U: v[i] = m->u; break;
       case VR_Y: v[i] = m->initialized ? m->x : m->x0; break;
@@ -125,6 +137,14 @@ fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t n,
     if (!isfinite(v[i])) {
       log_error(m, "fmi2SetReal: value reference %g gets a non-finite value", vr[i]);
       return fmi2Error;
+    }
+    if (vr[i] >= VR_W && vr[i] < VR_W + kArray) {
+      m->w[vr[i] - VR_W] = v[i];
+      continue;
+    }
+    if (vr[i] >= VR_GAIN && vr[i] < VR_GAIN + kArray) {
+      m->gain[vr[i] - VR_GAIN] = v[i];
+      continue;
     }
     switch (vr[i]) {
       case VR_U: m->u = v[i]; break;
@@ -227,11 +247,13 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolean noSet
     log_error(m, "fail_time reached: doStep from t = %g s refused", t);
     return fmi2Error;
   }
+  double input = m->u;
+  for (int i = 0; i < kArray; ++i) input += m->gain[i] * m->w[i];
   if (m->integrator) {
-    m->x += m->k * m->u * h;
+    m->x += m->k * input * h;
   } else {
     const double a = exp(-h / m->tau);
-    m->x = a * m->x + (1.0 - a) * m->k * m->u;
+    m->x = a * m->x + (1.0 - a) * m->k * input;
   }
   m->time = t + h;
   ++m->steps;
