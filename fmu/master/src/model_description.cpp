@@ -102,9 +102,14 @@ ModelDescription parse_model_description(const std::string& xml_text, const std:
   cap.can_get_and_set_fmu_state = cs.attribute("canGetAndSetFMUstate").as_bool(false);
 
   const auto enumerations = enumeration_types(root, origin);
+  std::map<std::string, std::string> unit_of_type;  // TypeDefinitions: SimpleType -> unit
+  for (const pugi::xml_node t : root.child("TypeDefinitions").children("SimpleType")) {
+    unit_of_type[t.attribute("name").as_string()] = t.child("Real").attribute("unit").as_string();
+  }
   for (const pugi::xml_node sv : root.child("ModelVariables").children("ScalarVariable")) {
     ScalarVariable v;
     v.name = sv.attribute("name").as_string();
+    v.description = sv.attribute("description").as_string();
     if (v.name.empty()) fail(origin, "a ScalarVariable has no name");
     const std::string where = "variable '" + v.name + "'";
     const pugi::xml_attribute vr = sv.attribute("valueReference");
@@ -130,6 +135,11 @@ ModelDescription parse_model_description(const std::string& xml_text, const std:
       const auto items = enumerations.find(type_node.attribute("declaredType").as_string());
       if (items == enumerations.end()) fail(origin, where + " declares no known Enumeration type");
       v.items = items->second;
+    }
+    v.unit = type_node.attribute("unit").as_string();
+    if (const auto declared = unit_of_type.find(type_node.attribute("declaredType").as_string());
+        v.unit.empty() && declared != unit_of_type.end()) {
+      v.unit = declared->second;
     }
     const std::string initial = sv.attribute("initial").as_string();
     v.initial =

@@ -28,6 +28,8 @@ struct ScalarVariable {
   Variability variability = Variability::Continuous;
   Initial initial = Initial::None;
   std::optional<std::string> start;  // the start attribute as written
+  std::string unit;                  // the type element's unit, else its declaredType's; "" if none
+  std::string description;           // the description attribute; "" if none
   // An Enumeration's items {name, value} from its declaredType (FMI 2.0 Sec. 2.2.3).
   std::vector<std::pair<std::string, long>> items;
 };
