@@ -1,7 +1,9 @@
 // `aerowrench-design analyze`: hover feasibility of a rank-deficient design, --task on a design
-// whose provenance has a task, and the rotor failure block, against hand-derived numbers and a
-// direct SVD.
+// whose provenance has a task and with a task the design cannot contain, and the rotor failure
+// block, against hand-derived numbers and a direct SVD.
 #include "aerowrench/design/allocation_matrix.hpp"
+#include "aerowrench/optimise/config.hpp"
+#include "containment_by_hand.hpp"
 #include "reference_designs.hpp"
 
 #include <gtest/gtest.h>
@@ -65,6 +67,23 @@ TEST(Analyze, TaskOptionAgreesWithTheProvenanceTask) {
       analyze(design + " --task " + source_path("design/configs/park_kim_table1.json"));
   ASSERT_TRUE(from_provenance.contains("containment_margin_N"));
   EXPECT_EQ(from_provenance.dump(), from_config.dump());
+}
+
+// A task the design cannot contain: park_kim_infeasible_200N.json's contact force of 200 N exceeds
+// the six rotors' total thrust (151.9 N). The margin is the parallelepiped's, computed by hand.
+TEST(Analyze, TaskOptionReportsATaskTheDesignCannotContain) {
+  const std::string config = source_path("design/configs/park_kim_infeasible_200N.json");
+  const optimise::ParkKimConfig c =
+      optimise::parse_park_kim_config(optimise::read_config_file(config), config);
+  const Design d = test::reference_design("park_kim_optimised");
+  const nlohmann::json a =
+      analyze(test::reference_design_path("park_kim_optimised") + " --task " + config);
+  const double margin = a.at("containment_margin_N").get<double>();
+  EXPECT_LT(margin, 0.0);
+  EXPECT_NEAR(margin, parallelepiped_containment_margin(d, c.task), 1e-9);
+  EXPECT_FALSE(a.at("verification").at("passed").get<bool>());
+  EXPECT_EQ(a.at("task").at("contact_wrenches").at(0).at(0).get<double>(), 200.0);
+  EXPECT_TRUE(a.at("hover_feasible").get<bool>());  // the design still hovers
 }
 
 // The rotor failure block of the shipped n = 8 design: one entry per failed set, cond(F) of the
