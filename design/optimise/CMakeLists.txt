@@ -30,6 +30,7 @@ target_link_libraries(aerowrench_optimise
   PUBLIC aerowrench::wrench_sets aerowrench::design_model PkgConfig::IPOPT nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::CLP)
 
-add_executable(aerowrench-design aerowrench_design_main.cpp)
+add_executable(aerowrench-design aerowrench_design_main.cpp tool_help.cpp)
 target_link_libraries(aerowrench-design PRIVATE aerowrench::optimise)
+target_compile_definitions(aerowrench-design PRIVATE AEROWRENCH_VERSION="${PROJECT_VERSION}")
 install(TARGETS aerowrench-design RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -4,6 +4,7 @@
 //   aerowrench-design tognon CONFIG [--seed N] [--restarts N] [--workers N] [--out FILE] [--nonoptimised-out FILE]
 //                            [--restart-log CSV]
 //   aerowrench-design analyze DESIGN.json [--task CONFIG]
+//   aerowrench-design [COMMAND] --help | --version  (tool_help.hpp: the commands, options, keys)
 // The analysis goes to stdout as JSON, a readable table to stderr. Exit 0 on success, 1 when no
 // design is found or an output cannot be written (a message names the file; no temporary file
 // remains), 2 on bad usage, config or design. --workers sets how many processes share the
@@ -15,6 +16,7 @@
 #include "aerowrench/optimise/config.hpp"
 #include "aerowrench/optimise/failure_null_margin.hpp"
 #include "aerowrench/optimise/forked_workers.hpp"
+#include "tool_help.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -40,18 +42,29 @@ struct Args {
 };
 
 [[noreturn]] void usage(const std::string& why) {
-  std::cerr << "aerowrench-design: " << why << "\n"
-            << "usage: aerowrench-design park-kim CONFIG [--seed N] [--restarts N] [--workers N] "
-               "[--out FILE] [--restart-log CSV]\n"
-            << "       aerowrench-design park-kim-isotropic CONFIG [--out FILE]\n"
-            << "       aerowrench-design tognon CONFIG [--seed N] [--restarts N] [--workers N] "
-               "[--out FILE] [--nonoptimised-out FILE] [--restart-log CSV]\n"
-            << "       aerowrench-design analyze DESIGN.json [--task CONFIG]\n";
+  std::cerr << "aerowrench-design: " << why << "\n" << usage_lines();
   std::exit(2);
 }
 
+bool is_help(const std::string& arg) { return arg == "--help" || arg == "-h"; }
+
+// --help, --version and COMMAND --help print to stdout and exit 0.
 Args parse_args(int argc, char** argv) {
-  if (argc < 3) usage("missing command or input file");
+  if (argc == 2 && is_help(argv[1])) {
+    std::cout << tool_help(AEROWRENCH_VERSION);
+    std::exit(0);
+  }
+  if (argc == 2 && std::string(argv[1]) == "--version") {
+    std::cout << "aerowrench-design " << AEROWRENCH_VERSION << "\n";
+    std::exit(0);
+  }
+  if (argc >= 3 && std::any_of(argv + 2, argv + argc, is_help)) {
+    const CommandHelp* command = find_command(argv[1]);
+    if (!command) usage(std::string("unknown command ") + argv[1]);
+    std::cout << command_help(*command);
+    std::exit(0);
+  }
+  if (argc < 3) usage("missing command or input file (aerowrench-design --help)");
   Args args{argv[1], argv[2], {}};
   for (int i = 3; i < argc; ++i) {
     const std::string key = argv[i];

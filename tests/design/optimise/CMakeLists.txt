@@ -1,5 +1,5 @@
 add_executable(design_optimise_tests optimise_test.cpp tognon_test.cpp config_limits_test.cpp
-  parallel_multistart_test.cpp rotor_failures_test.cpp analyze_test.cpp)
+  parallel_multistart_test.cpp rotor_failures_test.cpp analyze_test.cpp tool_help_test.cpp)
 target_link_libraries(design_optimise_tests PRIVATE aerowrench::optimise aerowrench_test_designs
   GTest::gtest_main)
 target_compile_definitions(design_optimise_tests PRIVATE
