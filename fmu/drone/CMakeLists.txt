@@ -13,7 +13,7 @@ set_target_properties(aerowrench_fmu_design PROPERTIES
 # aerowrench_add_drone_fmu(<id> XML <xml> SOURCES <sources> LIBRARIES <libraries>
 #                          [INITIAL_OUTPUTS_READ_INPUTS]): a drone FMU (aerowrench_add_fmu) with
 # every reference design packed for its design parameter: resources/designs/*.json, and the
-# optimised Park & Kim design as resources/design.json.
+# optimised Park & Kim design as resources/design.json; installed in share/aerowrench/fmus/.
 function(aerowrench_add_drone_fmu id)
   cmake_parse_arguments(ARG "INITIAL_OUTPUTS_READ_INPUTS" "XML" "SOURCES;LIBRARIES" ${ARGN})
   set(initial_dependencies)
@@ -33,11 +33,13 @@ function(aerowrench_add_drone_fmu id)
   aerowrench_add_fmu(${id} XML ${ARG_XML} SOURCES ${ARG_SOURCES}
     LIBRARIES ${ARG_LIBRARIES}
     RESOURCES ${resources} DOCUMENTATION_NOTES ${notes} ${initial_dependencies})
+  install(FILES ${CMAKE_BINARY_DIR}/fmu/${id}.fmu DESTINATION ${CMAKE_INSTALL_DATADIR}/aerowrench/fmus)
 endfunction()
 
 # Drone telemetry: aerowrench.drone_state_t (lcm/drone_state_t.lcm) assembled from the plant's
 # and the controller's variables.
 aerowrench_add_lcm_types(aerowrench_drone_lcmtypes ${CMAKE_CURRENT_SOURCE_DIR}/lcm/drone_state_t.lcm)
+install(FILES lcm/drone_state_t.lcm DESTINATION ${CMAKE_INSTALL_DATADIR}/aerowrench/lcm)
 add_library(aerowrench_drone_telemetry STATIC src/drone_state_telemetry.cpp)
 target_include_directories(aerowrench_drone_telemetry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(aerowrench_drone_telemetry

@@ -66,3 +66,4 @@ add_executable(aerowrench-lcm2csv src/lcm2csv_main.cpp)
 target_link_libraries(aerowrench-lcm2csv PRIVATE aerowrench_cosim)
 
 install(TARGETS aerowrench-cosim aerowrench-lcm2csv RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES lcm/signals_t.lcm DESTINATION ${CMAKE_INSTALL_DATADIR}/aerowrench/lcm)

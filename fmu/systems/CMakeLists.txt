@@ -1,5 +1,6 @@
 # The papers' scenarios as SSP 1.0 systems: build/systems/<name>.ssp (SystemStructure.ssd and
 # resources/*.fmu in one zip) and build/systems/<name>.ssd beside build/systems/resources/.
+# The .ssp files are installed in share/aerowrench/systems/.
 set(aerowrench_systems pk_contact pk_contact_isotropic pk_contact_realistic tf_tracking
   tf_tracking_nonoptimised tf_tracking_nonideal tf_tracking_realistic tf_tracking_n8
   tf_failure_n8 tf_failure_n8_unaware tf_failure_n8_fault_tolerant tf_failure_n7)
@@ -23,3 +24,4 @@ foreach(name ${aerowrench_systems})
   list(APPEND outputs ${out}/${name}.ssp)
 endforeach()
 add_custom_target(aerowrench_systems ALL DEPENDS ${outputs})
+install(FILES ${outputs} DESTINATION ${CMAKE_INSTALL_DATADIR}/aerowrench/systems)
