@@ -71,6 +71,13 @@ const ScalarVariable* ModelDescription::find(const std::string& name) const {
   return nullptr;
 }
 
+std::string item_list(const std::vector<std::pair<std::string, long>>& items) {
+  std::string out;
+  for (const auto& [name, value] : items)
+    out += (out.empty() ? "" : ", ") + std::to_string(value) + " " + name;
+  return out;
+}
+
 bool settable_before_initialization(const ScalarVariable& v) {
   return fmi2::settable(v.causality, v.variability, v.initial, fmi2::CallState::Instantiated);
 }

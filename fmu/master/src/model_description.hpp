@@ -60,6 +60,9 @@ struct ModelDescription {
 ModelDescription read_model_description(const std::filesystem::path& xml_file);
 ModelDescription parse_model_description(const std::string& xml_text, const std::string& origin);
 
+// "1 pose, 2 hybrid": an Enumeration's items as messages and listings show them.
+std::string item_list(const std::vector<std::pair<std::string, long>>& items);
+
 // True when the master may set the variable before initialisation (fmi2::settable in
 // state Instantiated).
 bool settable_before_initialization(const ScalarVariable& variable);

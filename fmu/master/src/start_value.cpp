@@ -13,14 +13,6 @@ bool parse_boolean(const std::string& text, bool& out) {
   return false;
 }
 
-// "1 pose, 2 hybrid"
-std::string item_list(const ScalarVariable& v) {
-  std::string out;
-  for (const auto& [name, value] : v.items)
-    out += (out.empty() ? "" : ", ") + std::to_string(value) + " " + name;
-  return out;
-}
-
 // An Enumeration's value from an item's name or its integer value.
 std::optional<long> enumeration_value(const ScalarVariable& v, const std::string& text) {
   for (const auto& [name, value] : v.items) {
@@ -50,7 +42,8 @@ StartValue parse_start_value(const ModelDescription& model, const std::string& c
   StartValue out{0, v.value_reference, v.type, 0.0, text};
   if (v.type == VarType::Enumeration) {
     const std::optional<long> value = enumeration_value(v, text);
-    if (!value) throw std::invalid_argument(bad + ": not one of its items (" + item_list(v) + ")");
+    if (!value)
+      throw std::invalid_argument(bad + ": not one of its items (" + item_list(v.items) + ")");
     out.number = static_cast<double>(*value);
     return out;
   }

@@ -16,6 +16,21 @@ using Row = std::array<std::string, kColumns>;
 
 std::string or_dash(const std::string& text) { return text.empty() ? "-" : text; }
 
+// An Enumeration's start with its item's name: "3 (bounded_min_norm)".
+std::string start_text(const ScalarVariable& v) {
+  const std::string start = v.start.value_or("");
+  for (const auto& [name, value] : v.items) {
+    if (std::to_string(value) == start) return start + " (" + name + ")";
+  }
+  return or_dash(start);
+}
+
+// The description, with an Enumeration's items (the names --set takes).
+std::string description_text(const ScalarVariable& v) {
+  if (v.items.empty()) return v.description;
+  return v.description + " [items: " + item_list(v.items) + "]";
+}
+
 }  // namespace
 
 std::string variable_listing(const std::filesystem::path& system_file) {
@@ -30,7 +45,7 @@ std::string variable_listing(const std::filesystem::path& system_file) {
     }
     for (const ScalarVariable& v : model->second.variables) {
       rows.push_back({c.name + "." + v.name, causality_name(v.causality), type_name(v.type),
-                      or_dash(v.unit), or_dash(v.start.value_or("")), v.description});
+                      or_dash(v.unit), start_text(v), description_text(v)});
     }
   }
   std::array<size_t, kColumns> width{};

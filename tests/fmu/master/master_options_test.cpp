@@ -65,6 +65,21 @@ TEST(MasterOptions, DefaultsAndErrors) {
   EXPECT_THROW(parse({"a.ssp", "--bogus"}), std::invalid_argument);
 }
 
+TEST(MasterOptions, InitialInputsZeroIsTheOneMode) {
+  EXPECT_FALSE(parse({"a.ssp"})->zero_initial_inputs);
+  EXPECT_TRUE(parse({"a.ssp", "--initial-inputs", "zero"})->zero_initial_inputs);
+  for (const char* mode : {"outputs", "0", ""}) {
+    try {
+      parse({"a.ssp", "--initial-inputs", mode});
+      ADD_FAILURE() << mode;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()),
+                std::string("--initial-inputs '") + mode + "': the one mode is 'zero'");
+    }
+  }
+  EXPECT_THROW(parse({"a.ssp", "--initial-inputs"}), std::invalid_argument);
+}
+
 namespace {
 
 // A telemetry plug-in that records the value its option was given.

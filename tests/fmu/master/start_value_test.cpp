@@ -49,3 +49,38 @@ TEST(StartValue, RejectsBadValuesNamingTheCause) {
   EXPECT_EQ(error_of(md, "q", "1"), "--set: component 'c' has no variable 'q'");
   EXPECT_NE(error_of(md, "y", "1").find("c.y (causality output) cannot be set"), std::string::npos);
 }
+
+namespace {
+
+const char* kEnumerationXml =
+    R"(<fmiModelDescription fmiVersion="2.0" guid="g"><CoSimulation modelIdentifier="m"/>
+<TypeDefinitions><SimpleType name="Mode"><Enumeration>
+  <Item name="slow" value="1"/><Item name="fast" value="4"/>
+</Enumeration></SimpleType></TypeDefinitions>
+<ModelVariables>
+  <ScalarVariable name="e" valueReference="6" causality="parameter" variability="fixed"><Enumeration declaredType="Mode" start="1"/></ScalarVariable>
+</ModelVariables></fmiModelDescription>)";
+
+}  // namespace
+
+TEST(StartValue, AnEnumerationTakesAnItemsNameOrValue) {
+  const ModelDescription md = parse_model_description(kEnumerationXml, "t");
+  const StartValue fast = parse_start_value(md, "c", "e", "fast", "--set");
+  EXPECT_EQ(fast.type, VarType::Enumeration);
+  EXPECT_EQ(fast.number, 4.0);
+  EXPECT_EQ(parse_start_value(md, "c", "e", "4", "--set").number, 4.0);
+  EXPECT_EQ(parse_start_value(md, "c", "e", "slow", "--set").number, 1.0);
+  for (const char* bad : {"2", "Fast", "", "fast ", "4.0", "-2147483648"}) {
+    EXPECT_EQ(error_of(md, "e", bad), std::string("--set: '") + bad +
+                                          "' is not a valid Enumeration for c.e: not one of its "
+                                          "items (1 slow, 4 fast)");
+  }
+}
+
+TEST(StartValue, AnEnumerationOfAnUndeclaredTypeIsRefusedWhenRead) {
+  std::string xml = kEnumerationXml;
+  xml.replace(xml.find("declaredType=\"Mode\""), 19, "declaredType=\"Gear\"");
+  const std::string error = aerowrench::test::error_text<std::runtime_error>(
+      [&] { parse_model_description(xml, "t.xml"); });
+  EXPECT_EQ(error, "t.xml: variable 'e' declares no known Enumeration type");
+}

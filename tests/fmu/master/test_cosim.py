@@ -381,6 +381,27 @@ def test_same_ssp_runs_in_fmpy_simulate_ssp(tmp_path):
     np.testing.assert_array_equal(fm["B.u"][: n - 1], ours["B.u"][2 : n + 1])
 
 
+def test_initial_inputs_zero_is_fmpy_simulate_ssp_from_the_first_step(tmp_path):
+    """A starting at x0 = 0.5: with --initial-inputs zero the master's Jacobi run starts B.u at
+    0 as FMPy does, so B.y equals FMPy's from the first step on; with the initial output
+    propagated B.u starts at 0.5 and B.y differs."""
+    from fmpy.ssp.ssd import Parameter
+    from fmpy.ssp.simulation import simulate_ssp
+
+    parameters = fmpy_parameter_set(SSP)
+    parameters.parameters.append(Parameter(name="A.x0", value="0.5"))
+    fm = simulate_ssp(SSP, stop_time=1.0, step_size=H, parameter_set=parameters)
+    columns = ["--output", "A.y,A.steps,B.u,B.y", "--set", "A.x0=0.5", "--algorithm", "jacobi"]
+    zero, _ = load(run(tmp_path, *columns, "--initial-inputs", "zero")[0])
+    propagated, _ = load(run(tmp_path, *columns, name="propagated.csv")[0])
+    for name in ["A.y", "A.steps", "B.y"]:
+        np.testing.assert_array_equal(fm[name].astype(float), zero[name][1:101])
+    # Row k + 1 holds the input over step k; FMPy records the input of step i + 1 at row i.
+    np.testing.assert_array_equal(fm["B.u"][:99], zero["B.u"][2:101])
+    assert zero["B.u"][1] == 0.0 and propagated["B.u"][1] == 0.5
+    assert not np.array_equal(fm["B.y"].astype(float), propagated["B.y"][1:101])
+
+
 def test_feedback_loop_follows_the_scheme_recursion(tmp_path):
     """A.y -> B.u and B.y -> A.u (A: lag with x0 = 1, k = -1; B: integrator): the coupled
     recursion of each scheme, computed here step by step."""
@@ -830,7 +851,7 @@ def test_list_of_a_missing_fmu_is_an_error(tmp_path):
 
 def test_version_is_the_project_version():
     cmake = pathlib.Path(__file__).resolve().parents[3] / "CMakeLists.txt"
-    version = re.search(r"project\(aerowrench VERSION (\S+)", cmake.read_text()).group(1)
+    version = re.search(r"project\(\w+ VERSION (\S+)", cmake.read_text()).group(1)
     for tool, name in [(COSIM, "aerowrench-cosim"), (LCM2CSV, "aerowrench-lcm2csv")]:
         proc = subprocess.run([tool, "--version"], capture_output=True, text=True, timeout=20)
         assert proc.returncode == 0 and proc.stdout == f"{name} {version}\n", proc.stderr

@@ -1,7 +1,8 @@
 # The generic FMI tooling alone (tests/fmu/standalone): no design, controller, plant or
 # fmu/drone in the tree.
 cmake_minimum_required(VERSION 3.20)
-project(aerowrench_fmi_tooling LANGUAGES C CXX)
+# The version of the project the tooling is part of (the top-level CMakeLists.txt).
+project(aerowrench_fmi_tooling VERSION 0.1.0 LANGUAGES C CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
