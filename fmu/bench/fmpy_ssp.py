@@ -1,12 +1,14 @@
 """The aerowrench .ssp systems in FMPy (0.3.32), two ways, for scripts/bench and the tests.
 
 simulate(): fmpy.ssp.simulation.simulate_ssp (always Jacobi) with the SSD's parameter bindings
-passed as its parameter_set, which it needs because it ignores the bindings. Two gaps of
-simulate_ssp are bridged by wrapping its module functions for the duration of the call:
-- it cannot set String parameters (design, controller, reference, allocator): set_value gains
-  String (fmi2SetString) and reads Boolean literals ("true"/"false"; it took any string as true);
-- it starts every input at 0.0, so the controller's first step would see the quaternion 0 and
-  fail: each connected input starts at its source's initial output instead, as in the master.
+passed as its parameter_set, which it needs because it ignores the bindings. The shipped
+systems run in the unpatched simulate_ssp (tests/fmu/systems/test_fmpy_simulate_ssp.py); two
+things it cannot do are bridged here by wrapping its module functions for the duration of the
+call, so that overrides may name a design file and the run equals the master's default one:
+- it cannot set String parameters (the `design` path): set_value gains String (fmi2SetString)
+  and reads Boolean literals ("true"/"false"; it took any string as true);
+- it starts every input at 0.0 (the master's --initial-inputs zero): each connected input
+  starts at its source's initial output instead, as the master does by default.
 With these, its outputs equal `aerowrench-cosim --algorithm jacobi` shifted by one row (it
 labels the outputs after the step [t_i, t_i+1] with t_i).
 

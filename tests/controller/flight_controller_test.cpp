@@ -154,6 +154,35 @@ TEST(FlightController, ParameterErrorsPointAtTheRefusedValue) {
 }
 
 // The counter behind StepDoesNotAllocate sees an allocation (a std::string beyond the small buffer).
+// Before any measurement: the command at zero tracking error, the same as step() given the
+// reference as the sensors with dt = 0; the hover reference gives Table I's hover wrench.
+TEST(FlightController, StepOnReferenceIsTheStepAtZeroTrackingError) {
+  FlightControllerParams p;
+  p.reference.kind = ReferenceKind::kTognonTrajectory;
+  p.allocator = AllocatorKind::kNullSpaceShift;
+  FlightController on_reference(test::tognon_n7(), p), measured(test::tognon_n7(), p);
+  const ControllerCommand a = on_reference.step_on_reference(3.7);
+  ControllerSensors s;
+  s.p_W = a.reference.p_W;
+  s.v_W = a.reference.v_W;
+  s.q_WB = a.reference.q_WB;
+  s.omega_B = a.reference.omega_B;
+  const ControllerCommand b = measured.step(3.7, 0.0, s);
+  EXPECT_LE((a.wrench_cmd_B - b.wrench_cmd_B).norm(), 1e-12);
+  EXPECT_LE((Eigen::VectorXd(a.thrust_cmd_N) - Eigen::VectorXd(b.thrust_cmd_N)).norm(), 1e-12);
+  EXPECT_GT(a.reference.v_W.norm(), 0.01);  // a moving reference, not hover
+
+  FlightControllerParams hover;
+  hover.controller = ControllerKind::kHybrid;
+  hover.reference.kind = ReferenceKind::kContactProfile;
+  FlightController park_kim(test::park_kim(), hover);
+  const IntegratorState before = park_kim.integrators();
+  const ControllerCommand c = park_kim.step_on_reference(1.0);
+  EXPECT_LE((c.wrench_cmd_B - test::park_kim().hover_wrench_B()).norm(), 1e-9);
+  EXPECT_EQ(park_kim.integrators(), before);
+  EXPECT_THROW(park_kim.step_on_reference(std::nan("")), ControllerError);
+}
+
 TEST(FlightController, AllocationCounterCountsOperatorNew) {
   const long before = aerowrench::test::allocation_count();
   const std::string text(100, 'x');

@@ -16,6 +16,13 @@ TEST(DesignPath, EmptyIsThePackagedDesignRelativeIsUnderResources) {
   EXPECT_EQ(design_path("/abs/x.json", "/r"), "/abs/x.json");
 }
 
+TEST(SelectedDesign, ANonEmptyPathWinsOverThePackagedDesignWhoseDefaultKeepsTheEmptyPath) {
+  EXPECT_EQ(selected_design("", "tognon_n7_optimised"), "designs/tognon_n7_optimised.json");
+  EXPECT_EQ(selected_design("", "default"), "");
+  EXPECT_EQ(selected_design("/abs/x.json", "tognon_n7_optimised"), "/abs/x.json");
+  EXPECT_EQ(selected_design("designs/y.json", "default"), "designs/y.json");
+}
+
 // A design in a temporary resources folder, written as text.
 class DesignFolder {
  public:

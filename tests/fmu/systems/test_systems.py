@@ -59,6 +59,44 @@ def test_checked_in_ssd_is_the_generator_output(name):
     )
 
 
+def spec_with(plant=None, controller=None):
+    spec = json.loads((SOURCE / "fmu/systems/tf_tracking.system.json").read_text())
+    spec["plant"].update(plant or {})
+    spec["controller"].update(controller or {})
+    return spec
+
+
+def test_bindings_are_what_fmpy_simulate_ssp_reads_as_written():
+    """Enumerations as the ssv:Integer of the item named in the spec; a Boolean bound only where
+    it differs from the FMU's start (false is its start), and true, since simulate_ssp takes any
+    Boolean binding as true."""
+    text = generate_ssd.generate(
+        spec_with({"wall_enabled": True, "tool_enabled": False}), SOURCE / "modelDescription"
+    )
+    assert (
+        '<ssv:Parameter name="allocator"><ssv:Integer value="2"/></ssv:Parameter>'
+        "<!-- null_space_shift -->" in text
+    )
+    assert '<ssv:Parameter name="wall_enabled"><ssv:Boolean value="true"/>' in text
+    assert "tool_enabled" not in text and "ssv:String" not in text
+    with pytest.raises(SystemExit, match="'fastest' is not an item of allocator"):
+        generate_ssd.generate(
+            spec_with(controller={"allocator": "fastest"}), SOURCE / "modelDescription"
+        )
+
+
+def test_a_boolean_binding_of_false_over_a_true_start_is_refused(tmp_path):
+    models = tmp_path / "models"
+    models.mkdir()
+    for name in ("DronePlant", "DroneController"):
+        text = (SOURCE / f"modelDescription/{name}.xml").read_text()
+        (models / f"{name}.xml").write_text(
+            text.replace('<Boolean start="false"/>', '<Boolean start="true"/>')
+        )
+    with pytest.raises(SystemExit, match="wall_enabled = false differs from its start"):
+        generate_ssd.generate(spec_with({"wall_enabled": False}), models)
+
+
 def window(cols, a, b):
     return (cols["time"] >= a) & (cols["time"] <= b)
 
