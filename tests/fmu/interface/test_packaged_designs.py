@@ -5,8 +5,7 @@ hover thrusts); the controller by the plant fingerprint it accepts."""
 
 import json
 
-import pytest
-from conftest import DESIGNS, Messages, Unit, default_design
+from conftest import DESIGNS, Messages, default_design
 from fmpy.fmi1 import FMICallException
 
 ITEMS = sorted(p.stem for p in DESIGNS.glob("*.json"))
@@ -35,25 +34,16 @@ def controller_accepts(unit, parameters, fingerprint):
         fmu.fmi2FreeInstance(fmu.component)
 
 
-@pytest.fixture
-def plant(tmp_path):
-    return Unit("DronePlant", tmp_path)
-
-
-@pytest.fixture
-def controller(tmp_path):
-    return Unit("DroneController", tmp_path)
-
-
-def test_every_packaged_design_has_an_item_of_both_fmus(plant, controller):
-    for unit in (plant, controller):
+def test_every_packaged_design_has_an_item_of_both_fmus(plant_unit, controller_unit):
+    for unit in (plant_unit, controller_unit):
         variable = unit.variables["packaged_design"]
         items = {i.name: i.value for i in variable.declaredType.items}
         assert set(items) == set(ITEMS) | {"default"}
         assert variable.start == items["default"]
 
 
-def test_each_item_loads_its_design_in_the_plant(plant):
+def test_each_item_loads_its_design_in_the_plant(plant_unit):
+    plant = plant_unit
     for item in ITEMS:
         design = json.loads((DESIGNS / f"{item}.json").read_text())
         n, thrust, _ = plant_start(plant, {"packaged_design": item})
@@ -65,7 +55,8 @@ def test_each_item_loads_its_design_in_the_plant(plant):
     assert n == len(expected) and max(abs(a - b) for a, b in zip(thrust, expected)) < 1e-12
 
 
-def test_each_item_loads_its_design_in_the_controller(plant, controller):
+def test_each_item_loads_its_design_in_the_controller(plant_unit, controller_unit):
+    plant, controller = plant_unit, controller_unit
     fingerprints = {item: plant_start(plant, {"packaged_design": item})[2] for item in ITEMS}
     assert len(set(fingerprints.values())) == len(ITEMS)
     for item in ITEMS:
@@ -74,7 +65,8 @@ def test_each_item_loads_its_design_in_the_controller(plant, controller):
         assert not controller_accepts(controller, {"packaged_design": item}, fingerprints[other])
 
 
-def test_a_design_path_wins_over_the_packaged_design(plant, controller):
+def test_a_design_path_wins_over_the_packaged_design(plant_unit, controller_unit):
+    plant, controller = plant_unit, controller_unit
     path = str(DESIGNS / "tognon_n7_paper.json")
     chosen = {"packaged_design": "park_kim_table1", "design": path}
     n, _, fingerprint = plant_start(plant, chosen)

@@ -30,6 +30,15 @@ def bindings(ssp):
     return ParameterSet(parameters=[Parameter(name=n, value=v) for n, v in values.items()])
 
 
+def master_jacobi(ssp, tmp_path, *options):
+    """(header, rows) of aerowrench-cosim's Jacobi run of `ssp` to STOP_S."""
+    out = tmp_path / "jacobi.csv"
+    command = [str(COSIM), str(ssp), "--algorithm", "jacobi", "--stop", str(STOP_S), "-o", str(out)]
+    proc = subprocess.run([*command, "--no-progress", *options], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    return out.read_text().splitlines()[0].split(","), np.loadtxt(out, delimiter=",", skiprows=1)
+
+
 @pytest.mark.parametrize("name", NAMES)
 def test_simulate_ssp_runs_the_system_as_the_master_does(name, tmp_path):
     ssp = SYSTEMS / f"{name}.ssp"
@@ -39,13 +48,7 @@ def test_simulate_ssp_runs_the_system_as_the_master_does(name, tmp_path):
     fmpy = simulate_ssp(str(ssp), stop_time=STOP_S, step_size=STEP_S, parameter_set=parameters)
     assert len(fmpy) == round(STOP_S / STEP_S)
 
-    out = tmp_path / "jacobi.csv"
-    command = [str(COSIM), str(ssp), "--algorithm", "jacobi", "--initial-inputs", "zero"]
-    command += ["--stop", str(STOP_S), "-o", str(out), "--no-progress"]
-    proc = subprocess.run(command, capture_output=True, text=True, timeout=300)
-    assert proc.returncode == 0, proc.stderr
-    header = out.read_text().splitlines()[0].split(",")
-    master = np.loadtxt(out, delimiter=",", skiprows=1)
+    header, master = master_jacobi(ssp, tmp_path, "--initial-inputs", "zero")
     outputs = [n for n in fmpy.dtype.names[1:] if n in header]
     connected = read_ssd(str(ssp)).system.connections
     assert set(outputs) == {f"{c.startElement}.{c.startConnector}" for c in connected}
@@ -76,16 +79,7 @@ def test_the_first_step_without_inputs_costs_one_step_of_thrust(tmp_path):
     z(t) = -g h (exp(s1 t) - exp(s2 t))/(s1 - s2)."""
     ssp = SYSTEMS / "pk_contact.ssp"
     fmpy = simulate_ssp(str(ssp), stop_time=STOP_S, step_size=STEP_S, parameter_set=bindings(ssp))
-    out = tmp_path / "jacobi.csv"
-    proc = subprocess.run(
-        [str(COSIM), str(ssp), "--algorithm", "jacobi", "--stop", str(STOP_S), "-o", str(out)],
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
-    assert proc.returncode == 0, proc.stderr
-    header = out.read_text().splitlines()[0].split(",")
-    master = np.loadtxt(out, delimiter=",", skiprows=1)
+    header, master = master_jacobi(ssp, tmp_path)
     gap = fmpy["plant.p_W[3]"] - master[1:, header.index("plant.p_W[3]")]
     mass = json.loads((SOURCE / "design/designs/park_kim_optimised.json").read_text())["mass"]
     kp = start_value(ssp, "controller", "hybrid_kp_position[3]")
