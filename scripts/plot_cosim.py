@@ -188,7 +188,7 @@ def plot_tracking(cols, design, out):
     plot_traces(axes[4], t, speed, [f"w_{i + 1}" for i in range(len(speed))])
     for limit_hz, name in zip(speed_limits_hz(design), ("w_min", "w_max")):
         axes[4].axhline(limit_hz, color="k", ls="--", lw=1, label=name)
-    axes[4].set_ylabel("rotor speed [Hz]")
+    axes[4].set_ylabel("rotor speed ω/2π [Hz] (FMU: rad/s)")
     finish(fig, axes, f"Tracking scenario: {design['name']}", out)
 
 

@@ -88,7 +88,7 @@ def plot(runs, out, failure_time_s, title=None):
     axes[0, 0].set_ylabel("‖p_d − p‖ [m]")
     axes[1, 0].set_ylabel("attitude error angle [°]")
     axes[1, 0].set_ylim(0, 185)
-    axes[2, 0].set_ylabel("rotor speed [Hz]")
+    axes[2, 0].set_ylabel("rotor speed ω/2π [Hz] (FMU: rad/s)")
     axes[3, 0].set_ylabel("rotor health")
     axes[3, 0].set_ylim(-0.05, 1.1)
     fig.suptitle(title or f"Rotor failure at t_f = {failure_time_s:g} s (red dashed)")

@@ -82,7 +82,7 @@ def main(argv):
             f"peak {peak:.0f} Hz; a rotor above {reference_max:.0f} Hz {100 * above:.0f} % of the time",
             fontsize=9,
         )
-        ax.set_ylabel("rotor speed [Hz]")
+        ax.set_ylabel("rotor speed ω/2π [Hz] (FMU: rad/s)")
         ax.grid(alpha=0.3)
         ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
         print(

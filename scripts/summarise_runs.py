@@ -63,9 +63,9 @@ TRACKING_ROWS = [
     ("max_position_error_m", "max |p_d - p| [m]", "{:.2e}"),
     ("max_attitude_error", "max |e_R|", "{:.2e}"),
     ("max_attitude_angle_deg", "max attitude error angle [deg]", "{:.3f}"),
-    ("min_speed_Hz", "rotor speed min [Hz] (limit 16)", "{:.2f}"),
-    ("max_speed_Hz", "rotor speed max [Hz] (limit 130; non-optimised 1000)", "{:.2f}"),
-    ("mean_speed_Hz", "rotor speed mean [Hz]", "{:.2f}"),
+    ("min_speed_Hz", "rotor speed ω/2π min [Hz] (limit 16)", "{:.2f}"),
+    ("max_speed_Hz", "rotor speed ω/2π max [Hz] (limit 130; non-optimised 1000)", "{:.2f}"),
+    ("mean_speed_Hz", "rotor speed ω/2π mean [Hz]", "{:.2f}"),
     ("saturated_fraction", "allocator saturated [fraction of the run]", "{:.3f}"),
 ]
 

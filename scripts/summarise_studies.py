@@ -229,7 +229,7 @@ def summarise(folder):
         "ē_R",
         "max angle [°]",
         "growth e_p, angle [1/s]",
-        "peak speed [Hz]",
+        "peak speed ω/2π [Hz]",
         "saturated",
     ]
     if contact:
