@@ -75,7 +75,7 @@ def synthetic_run():
         (plot_cosim.plot_contact, ["contact force", "body force", "body torque", "rotor input"]),
         (
             plot_cosim.plot_tracking,
-            ["position", "position error", "attitude error", "body z-axis", "rotor speed"],
+            ["position", "position error", "attitude error", "body z-axis", "rotor speed ω/2π"],
         ),
     ],
 )
