@@ -107,7 +107,8 @@ TEST(ToolHelp, VersionIsTheProjectVersion) {
   const ToolText r = tool_text("--version");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_EQ(r.out, "aerowrench-design " + match[1].str() + "\n");
-  EXPECT_NE(tool_text("--help").out.find("aerowrench-design " + match[1].str() + ":"), std::string::npos);
+  EXPECT_NE(tool_text("--help").out.find("aerowrench-design " + match[1].str() + ":"),
+            std::string::npos);
 }
 
 TEST(ToolHelp, MissingOrUnknownCommandsExit2WithTheUsage) {

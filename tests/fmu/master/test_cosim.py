@@ -385,8 +385,8 @@ def test_initial_inputs_zero_is_fmpy_simulate_ssp_from_the_first_step(tmp_path):
     """A starting at x0 = 0.5: with --initial-inputs zero the master's Jacobi run starts B.u at
     0 as FMPy does, so B.y equals FMPy's from the first step on; with the initial output
     propagated B.u starts at 0.5 and B.y differs."""
-    from fmpy.ssp.ssd import Parameter
     from fmpy.ssp.simulation import simulate_ssp
+    from fmpy.ssp.ssd import Parameter
 
     parameters = fmpy_parameter_set(SSP)
     parameters.parameters.append(Parameter(name="A.x0", value="0.5"))
