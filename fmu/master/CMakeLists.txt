@@ -60,7 +60,11 @@ add_library(aerowrench_cosim STATIC
   src/file_parameter.cpp
   src/array_range.cpp
   src/variable_list.cpp
-  src/realtime_pacer.cpp)
+  src/realtime_pacer.cpp
+  src/single_fmu_system.cpp
+  src/input_table.cpp
+  src/table_inputs.cpp
+  src/csv_metadata.cpp)
 target_include_directories(aerowrench_cosim
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(aerowrench_cosim

@@ -1,6 +1,7 @@
 #include "cosim_master.hpp"
 
 #include "aerowrench/fmi2/number_format.hpp"
+#include "csv_metadata.hpp"
 #include "csv_writer.hpp"
 #include "lcm_telemetry.hpp"
 #include "output_path.hpp"
@@ -9,6 +10,7 @@
 #include "ssp_system.hpp"
 #include "start_value.hpp"
 #include "stepping_scheme.hpp"
+#include "table_inputs.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -50,9 +52,11 @@ struct CoSimulation::Impl {
   std::map<std::string, std::shared_ptr<Fmu>> fmus;
   CoupledSystem coupled;
   std::unique_ptr<SteppingScheme> scheme;
+  TableInputs table;  // --input-file
   std::vector<Column> columns;
   std::vector<std::string> column_names;
-  std::vector<const double*> column_values;  // once sealed
+  std::vector<const ScalarVariable*> column_variables;  // for the CSV metadata
+  std::vector<const double*> column_values;             // once sealed
   std::vector<double> row;
   long lcm_every = 1;
   std::unique_ptr<CsvWriter> csv;
@@ -199,6 +203,7 @@ struct CoSimulation::Impl {
       if (std::find(column_names.begin(), column_names.end(), name) != column_names.end()) return;
       columns.push_back({ci, observe(coupled.components[ci], v)});
       column_names.push_back(name);
+      column_variables.push_back(&v);
     };
     auto all_outputs = [&](size_t ci) {
       for (const ScalarVariable& v : coupled.components[ci].instance->model().variables) {
@@ -227,9 +232,16 @@ struct CoSimulation::Impl {
   void resolve_time(const SspSystem& system) {
     start = options.start_time.value_or(system.start_time.value_or(0.0));
     if (!options.stop_time && !system.stop_time) {
-      throw std::invalid_argument("no stop time: give --stop or an ssd:DefaultExperiment stopTime");
+      throw std::invalid_argument(
+          system.single_fmu
+              ? "no stop time: give --stop (the FMU's DefaultExperiment has no stopTime)"
+              : "no stop time: give --stop or an ssd:DefaultExperiment stopTime");
     }
     stop = options.stop_time.value_or(*system.stop_time);
+    if (!options.step_size && !system.step_size && system.single_fmu) {
+      throw std::invalid_argument(
+          "no communication step: give --step (the FMU's DefaultExperiment has no stepSize)");
+    }
     if (!options.step_size && !system.step_size) {
       throw std::invalid_argument(
           std::string("no communication step: give --step or an ssc:Annotation "
@@ -322,7 +334,9 @@ struct CoSimulation::Impl {
   void check_outputs(const SspSystem& system) {
     std::vector<std::filesystem::path> inputs{options.system_file};
     for (const SspComponent& c : system.components) inputs.push_back(c.source);
+    if (options.input_file) inputs.push_back(*options.input_file);
     check_output_path(options.csv_file, "CSV file", inputs);
+    check_output_path(csv_metadata_path(options.csv_file), "CSV metadata file", inputs);
     const auto log = options.lcm_url ? lcm_log_path(*options.lcm_url) : std::nullopt;
     if (!log) return;
     check_output_path(*log, "LCM log", inputs);
@@ -354,8 +368,27 @@ struct CoSimulation::Impl {
     }
   }
 
+  // The CSVW metadata of the columns: the unit, causality and description of each variable.
+  std::vector<CsvColumnInfo> column_infos() const {
+    std::vector<CsvColumnInfo> infos{time_column_info()};
+    for (size_t i = 0; i < column_names.size(); ++i) {
+      const ScalarVariable& v = *column_variables[i];
+      CsvColumnInfo& info = infos.emplace_back();
+      info.title = column_names[i];
+      info.datatype = v.type == VarType::Real      ? "double"
+                      : v.type == VarType::Boolean ? "boolean"
+                                                   : "integer";
+      info.unit = v.unit;
+      info.causality = causality_name(v.causality);
+      info.description = v.description;
+    }
+    return infos;
+  }
+
+  // The metadata goes first: complete whatever becomes of the run.
   void make_outputs() {
     csv = std::make_unique<CsvWriter>(options.csv_file, column_names);
+    write_csv_metadata(options.csv_file, column_infos());
     if (!options.lcm_url) return;
     std::vector<TelemetryGroup> groups(coupled.components.size());
     for (size_t ci = 0; ci < coupled.components.size(); ++ci)
@@ -425,6 +458,7 @@ struct CoSimulation::Impl {
     for (const StartValue& v : start_values)
       apply_start_value(*coupled.components[v.component].instance, v);
     for (Component& c : coupled.components) c.instance->enter_initialization_mode();
+    table.apply(start);
     // Propagate the initial outputs through the connections, one pass per component.
     for (Component& c : coupled.components) read_observed(c);
     const size_t passes = options.zero_initial_inputs ? 0 : coupled.components.size();
@@ -452,6 +486,7 @@ struct CoSimulation::Impl {
           summary.interrupted = true;
           break;
         }
+        table.apply(start + static_cast<double>(k) * step);
         scheme->step(coupled, k, start + static_cast<double>(k) * step, step);
         summary.steps_done = k + 1;
         if (options.realtime_factor) pacer.wait_for(static_cast<double>(k + 1) * step, interrupt);
@@ -500,6 +535,7 @@ CoSimulation::CoSimulation(const MasterOptions& options,
   s.resolve_start_values(loaded.system);
   s.resolve_order();
   s.resolve_links(loaded.system);
+  if (options.input_file) s.table = TableInputs(read_input_table(*options.input_file), s.coupled);
   s.resolve_columns();
   s.observe_extensions();
   s.scheme = make_stepping_scheme(s.algorithm);

@@ -72,23 +72,18 @@ void CsvWriter::write_row(double time, const double* values) {
 
 void CsvWriter::flush() {
   if (failed_ || fd_ < 0) return;
-  size_t written = 0;
-  while (written < buffer_.size()) {
-    const ssize_t n = ::write(fd_, buffer_.data() + written, buffer_.size() - written);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      // Keep the rows that reached the disk whole and cut the torn one.
-      const std::string cause = n < 0 ? std::strerror(errno) : "nothing was written";
-      size_t whole = 0;
-      for (const PendingRow& row : pending_) {
-        if (row.end > written) break;
-        whole = row.end;
-        if (row.time) last_time_on_disk_ = row.time;
-      }
-      const bool cut = ::ftruncate(fd_, bytes_on_disk_ + static_cast<long long>(whole)) == 0;
-      fail(cut ? cause : cause + "; the last row may be incomplete");
+  std::string cause;
+  const size_t written = write_fully(fd_, buffer_.data(), buffer_.size(), cause);
+  if (written < buffer_.size()) {
+    // Keep the rows that reached the disk whole and cut the torn one.
+    size_t whole = 0;
+    for (const PendingRow& row : pending_) {
+      if (row.end > written) break;
+      whole = row.end;
+      if (row.time) last_time_on_disk_ = row.time;
     }
-    written += static_cast<size_t>(n);
+    const bool cut = ::ftruncate(fd_, bytes_on_disk_ + static_cast<long long>(whole)) == 0;
+    fail(cut ? cause : cause + "; the last row may be incomplete");
   }
   bytes_on_disk_ += static_cast<long long>(written);
   for (const PendingRow& row : pending_) {

@@ -6,6 +6,7 @@
 // an LCM log is refused. On a bad event the rows read before it (if any) are still written,
 // and the exit status is 2.
 #include "aerowrench_version.hpp"
+#include "csv_metadata.hpp"
 #include "lcm_log_reader.hpp"
 
 #include <cstdio>
@@ -34,7 +35,8 @@ int main(int argc, char** argv) {
       std::puts(
           "usage: aerowrench-lcm2csv LOG [-o OUT.csv] [--prefix AEROWRENCH_]\n"
           "  LOG            an LCM log (aerowrench-cosim --lcm file://LOG?mode=w, lcm-logger)\n"
-          "  -o OUT.csv     the CSV (default: standard output)\n"
+          "  -o OUT.csv     the CSV (default: standard output) and its CSVW metadata\n"
+          "                 OUT.csv-metadata.json (column titles, time in s)\n"
           "  --prefix P     channel prefix of the aerowrench.signals_t messages\n"
           "  --version      print the version and exit\n"
           "Events of other types or on other channels are skipped, counted per channel.");
@@ -63,6 +65,16 @@ int main(int argc, char** argv) {
   const bool written = std::fwrite(text.data(), 1, text.size(), out) == text.size();
   const bool closed = out == stdout ? std::fflush(out) == 0 : std::fclose(out) == 0;
   if (!written || !closed) return fail("cannot write " + out_path);
+  if (out_path != "-") {
+    // The log holds names and values only: the metadata gives the titles and time's unit.
+    std::vector<aerowrench::cosim::CsvColumnInfo> columns{aerowrench::cosim::time_column_info()};
+    for (const std::string& name : table.columns) columns.emplace_back().title = name;
+    try {
+      aerowrench::cosim::write_csv_metadata(out_path, columns);
+    } catch (const std::runtime_error& e) {
+      return fail(e.what());
+    }
+  }
   if (table.skipped_bytes > 0) {
     std::fprintf(stderr, "aerowrench-lcm2csv: %ju bytes outside LCM events skipped\n",
                  table.skipped_bytes);

@@ -77,7 +77,8 @@ std::string plugin_usage(const std::string& option, const std::string& value_nam
 std::string usage(const std::vector<TelemetryPlugin>& plugins,
                   const std::vector<FileParameterPlugin>& files) {
   std::string text =
-      "usage: aerowrench-cosim SYSTEM.ssp|SYSTEM.ssd [options]\n"
+      "usage: aerowrench-cosim SYSTEM.ssp|SYSTEM.ssd|MODEL.fmu [options]\n"
+      "  (an .fmu runs alone: component = its modelIdentifier, times from its DefaultExperiment)\n"
       "  -o, --output-file FILE   CSV results (default results.csv)\n"
       "  --start T, --stop T      start/stop time [s] (default: the SSD's DefaultExperiment)\n"
       "  --step H                 communication step [s] (default: the SSD's aerowrench "
@@ -91,6 +92,9 @@ std::string usage(const std::vector<TelemetryPlugin>& plugins,
       "                           default: every output of every component)\n"
       "                           --set, --delay, --output take array ranges: var[1..4] is\n"
       "                           var[1], var[2], var[3], var[4] (--set: one value for each)\n"
+      "  --input-file CSV         inputs over time: `time` then input columns (var or comp.var);\n"
+      "                           Real linear between rows, Integer/Boolean held (default:\n"
+      "                           the inputs keep their start values)\n"
       "  --realtime [FACTOR]      pace the run: sim time advances at most FACTOR x wall time\n"
       "                           (default 1; e.g. to watch LCM telemetry live over udpm://)\n"
       "  --lcm URL                publish telemetry to an LCM URL (udpm://..., "
@@ -192,6 +196,9 @@ std::optional<MasterOptions> parse_command_line(int argc, const char* const* arg
           o.outputs.push_back(std::move(column));
         }
       }
+    } else if (arg == "--input-file") {
+      if (o.input_file) throw std::invalid_argument("--input-file is given twice");
+      o.input_file = value();
     } else if (arg == "--lcm") {
       o.lcm_url = value();
     } else if (arg == "--lcm-rate") {
@@ -228,7 +235,7 @@ std::optional<MasterOptions> parse_command_line(int argc, const char* const* arg
       have_system = true;
     }
   }
-  if (!have_system) throw std::invalid_argument("no system file (.ssp or .ssd) given");
+  if (!have_system) throw std::invalid_argument("no system file (.ssp, .ssd or .fmu) given");
   if (!o.telemetry.empty() && !o.lcm_url) {
     throw std::invalid_argument(o.telemetry.front().option + " needs --lcm");
   }

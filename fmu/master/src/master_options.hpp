@@ -28,6 +28,7 @@ struct MasterOptions {
   std::vector<Assignment> overrides;       // --set comp.var=value, after file_settings
   std::vector<Assignment> delays;          // --delay comp.input=seconds
   std::vector<std::string> outputs;        // --output comp.var | comp.* ; empty: all outputs
+  std::optional<std::filesystem::path> input_file;  // --input-file CSV (table_inputs.hpp)
   std::optional<std::string> lcm_url;
   double lcm_rate_hz = 50.0;
   std::string lcm_prefix = "AEROWRENCH_";

@@ -5,8 +5,10 @@
 #include "aerowrench/fmi2/call_state.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <stdexcept>
 
@@ -32,6 +34,21 @@ std::uint32_t parse_value_reference(const std::string& text, const std::string& 
   const auto [ptr, error] = std::from_chars(text.data(), end, value);
   if (text.empty() || error != std::errc() || ptr != end) {
     fail(origin, "valueReference '" + text + "' is not an unsigned 32-bit integer");
+  }
+  return value;
+}
+
+// A DefaultExperiment attribute: absent, or a finite number.
+std::optional<double> experiment_time(const pugi::xml_node& experiment, const char* attribute,
+                                      const std::string& origin) {
+  const pugi::xml_attribute a = experiment.attribute(attribute);
+  if (!a) return std::nullopt;
+  const std::string text = a.as_string();
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(value)) {
+    fail(origin,
+         std::string("DefaultExperiment ") + attribute + " '" + text + "' is not a finite number");
   }
   return value;
 }
@@ -107,6 +124,11 @@ ModelDescription parse_model_description(const std::string& xml_text, const std:
   cap.can_be_instantiated_only_once_per_process =
       cs.attribute("canBeInstantiatedOnlyOncePerProcess").as_bool(false);
   cap.can_get_and_set_fmu_state = cs.attribute("canGetAndSetFMUstate").as_bool(false);
+
+  const pugi::xml_node experiment = root.child("DefaultExperiment");
+  md.default_experiment = {experiment_time(experiment, "startTime", origin),
+                           experiment_time(experiment, "stopTime", origin),
+                           experiment_time(experiment, "stepSize", origin)};
 
   const auto enumerations = enumeration_types(root, origin);
   std::map<std::string, std::string> unit_of_type;  // TypeDefinitions: SimpleType -> unit

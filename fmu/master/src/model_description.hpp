@@ -42,11 +42,17 @@ struct CoSimulationCapabilities {
   bool can_get_and_set_fmu_state = false;
 };
 
+// The DefaultExperiment element's attributes (each nullopt when absent).
+struct DefaultExperiment {
+  std::optional<double> start_time, stop_time, step_size;
+};
+
 struct ModelDescription {
   std::string fmi_version;
   std::string model_name;
   std::string guid;
   CoSimulationCapabilities co_simulation;
+  DefaultExperiment default_experiment;
   std::vector<ScalarVariable> variables;
 
   // The variable called `name`, or nullptr.
@@ -55,7 +61,8 @@ struct ModelDescription {
 
 // Parses an FMI 2.0 model description; throws std::runtime_error naming the file and the
 // cause (not FMI 2.0, no CoSimulation element, a variable without a name, reference or type,
-// an unknown causality/variability/initial, an Enumeration whose declaredType is not a
+// an unknown causality/variability/initial, a DefaultExperiment attribute that is not a finite
+// number, an Enumeration whose declaredType is not a
 // TypeDefinitions Enumeration).
 ModelDescription read_model_description(const std::filesystem::path& xml_file);
 ModelDescription parse_model_description(const std::string& xml_text, const std::string& origin);

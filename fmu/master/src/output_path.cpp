@@ -54,4 +54,18 @@ int open_output_file(const std::filesystem::path& path, const std::string& what)
   return fd;
 }
 
+size_t write_fully(int fd, const char* data, size_t size, std::string& cause) {
+  size_t written = 0;
+  while (written < size) {
+    const ssize_t n = ::write(fd, data + written, size - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      cause = n < 0 ? std::strerror(errno) : "nothing was written";
+      break;
+    }
+    written += static_cast<size_t>(n);
+  }
+  return written;
+}
+
 }  // namespace aerowrench::cosim

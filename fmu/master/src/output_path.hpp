@@ -19,4 +19,8 @@ void check_output_path(const std::filesystem::path& path, const std::string& wha
 // reader) and the result must be a regular file. Throws std::runtime_error naming the file.
 int open_output_file(const std::filesystem::path& path, const std::string& what);
 
+// Writes `size` bytes of `data` to `fd`, again after EINTR and short writes. Returns how many
+// were written: fewer than `size` when a write failed, with the cause in `cause`.
+size_t write_fully(int fd, const char* data, size_t size, std::string& cause);
+
 }  // namespace aerowrench::cosim

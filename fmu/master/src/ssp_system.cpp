@@ -1,5 +1,6 @@
 #include "ssp_system.hpp"
 
+#include "single_fmu_system.hpp"
 #include "zip_archive.hpp"
 
 #include <pugixml.hpp>
@@ -271,6 +272,10 @@ LoadedSystem load_system(const std::filesystem::path& file) {
     throw std::runtime_error("system file " + file.string() + " does not exist");
   }
   LoadedSystem loaded;
+  if (is_fmu_file(file)) {
+    loaded.system = single_fmu_system(file);
+    return loaded;
+  }
   std::filesystem::path ssd = file;
   if (is_zip_file(file)) {
     loaded.unzipped = std::make_unique<TempDir>("aerowrench-ssp-");

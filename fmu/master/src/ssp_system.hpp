@@ -55,6 +55,7 @@ struct SspSystem {
   std::optional<double> start_time, stop_time;  // ssd:DefaultExperiment
   std::optional<double> step_size;              // <aw:Master stepSize="..."/>
   std::optional<std::string> algorithm;         // <aw:Master algorithm="jacobi|gauss-seidel"/>
+  bool single_fmu = false;  // an .fmu run on its own: the times are its DefaultExperiment's
 };
 
 // The system plus, for an .ssp archive, the folder it was unzipped into (removed with it).
@@ -63,7 +64,8 @@ struct LoadedSystem {
   SspSystem system;
 };
 
-// Loads an .ssp (zip with SystemStructure.ssd at its root) or a bare .ssd. Throws
+// Loads an .ssp (zip with SystemStructure.ssd at its root), a bare .ssd, or an .fmu as a
+// system of that one FMU (single_fmu_system.hpp). Throws
 // std::runtime_error naming the file and the cause; unsupported SSP features (nested
 // systems, connections to system connectors, parameter mappings, non-FMU components) are
 // reported as errors rather than ignored. Numbers must be finite.

@@ -50,7 +50,9 @@ add_executable(master_unit_tests
   elf_check_test.cpp
   lcm_log_file_test.cpp
   array_range_test.cpp
-  realtime_pacer_test.cpp)
+  realtime_pacer_test.cpp
+  input_table_test.cpp
+  csv_metadata_test.cpp)
 target_link_libraries(master_unit_tests PRIVATE aerowrench_cosim aerowrench_test_support GTest::gtest_main)
 target_compile_definitions(master_unit_tests PRIVATE
   AW_TEST_FMU="${aw_test_fmu}" AW_TEST_SSP="${aw_test_ssp}")
@@ -61,3 +63,10 @@ add_test(NAME master.cosim_pytest
   COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_cosim.py)
 set_tests_properties(master.cosim_pytest PROPERTIES TIMEOUT 300 ENVIRONMENT
   "AW_COSIM=$<TARGET_FILE:aerowrench-cosim>;AW_LCM2CSV=$<TARGET_FILE:aerowrench-lcm2csv>;AW_TEST_SSP=${aw_test_ssp};AW_TEST_SSD=${aw_test_ssd};AW_LOADER_CRASH=$<TARGET_FILE:AwLoaderCrash>;AW_LOADER_EXIT=$<TARGET_FILE:AwLoaderExit>")
+
+# aerowrench-cosim on a single .fmu, and the CSVW metadata beside every CSV.
+add_test(NAME master.single_fmu_pytest
+  COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_single_fmu.py ${CMAKE_CURRENT_SOURCE_DIR}/test_csv_metadata.py)
+set_tests_properties(master.single_fmu_pytest PROPERTIES TIMEOUT 300 ENVIRONMENT
+  "AW_COSIM=$<TARGET_FILE:aerowrench-cosim>;AW_LCM2CSV=$<TARGET_FILE:aerowrench-lcm2csv>;AW_TEST_SSP=${aw_test_ssp};AW_TEST_SSD=${aw_test_ssd};AW_TEST_FMU=${aw_test_fmu};AW_PLANT_FMU=${PROJECT_BINARY_DIR}/fmu/DronePlant.fmu;AW_LOADER_CRASH=$<TARGET_FILE:AwLoaderCrash>;AW_LOADER_EXIT=$<TARGET_FILE:AwLoaderExit>")
