@@ -198,3 +198,5 @@ def run_case(case, cosim, system_path, design_path, work_dir, token):
         return True, record
     finally:
         os.unlink(csv_path)
+        # The master writes the CSV's CSVW metadata beside it (fmu/master/README.md).
+        Path(csv_path + "-metadata.json").unlink(missing_ok=True)

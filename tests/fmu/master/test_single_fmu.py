@@ -165,3 +165,19 @@ def test_drone_plant_alone_free_falls_with_zero_thrust(tmp_path):
     np.testing.assert_allclose(
         r["DronePlant.true_q_WB[1]"], r["DronePlant.true_q_WB[1]"][0], atol=1e-12
     )
+
+
+def test_drone_plant_alone_hovers_on_the_design_hover_thrusts_from_a_table(tmp_path):
+    """The design's hover thrusts (design file `hover_thrust`) from --input-file, bare names:
+    over 0.1 s the plant stays put (free fall would be g t^2 / 2 = 49 mm) and level."""
+    hover = json.loads(default_design().read_text())["hover_thrust"]
+    table = tmp_path / "hover.csv"
+    names = [f"thrust_cmd[{i + 1}]" for i in range(len(hover))]
+    values = ",".join(repr(u) for u in hover)
+    table.write_text("time," + ",".join(names) + f"\n0,{values}\n1,{values}\n")
+    csv, _ = run(tmp_path, PLANT_FMU, "--stop", "0.1", "--input-file", str(table))
+    r, _ = load(csv)
+    for axis in (1, 2, 3):
+        np.testing.assert_allclose(r[f"DronePlant.true_p_W[{axis}]"], 0.0, atol=1e-12)
+        np.testing.assert_allclose(r[f"DronePlant.true_omega_B[{axis}]"], 0.0, atol=1e-12)
+    np.testing.assert_allclose(r["DronePlant.thrust[1]"], hover[0], rtol=1e-12)
