@@ -1,5 +1,6 @@
-// aerowrench-cosim: runs an SSP system of FMI 2.0 co-simulation FMUs (see cosim_master.hpp),
-// or with --list prints the variables of its components (variable_list.hpp).
+// aerowrench-cosim: runs an SSP system of FMI 2.0 co-simulation FMUs (see cosim_master.hpp)
+// or a single .fmu (single_fmu_system.hpp), or with --list prints the variables of its
+// components (variable_list.hpp).
 // Exit status: 0 done, 1 an FMU call or an output failed (the complete rows so far kept),
 // 2 bad input, 130 interrupted by SIGINT, SIGTERM, SIGHUP or SIGPIPE (rows so far kept, FMUs
 // terminated, temporary files removed). The options of the telemetry and file-parameter

@@ -65,6 +65,17 @@ TEST(MasterOptions, DefaultsAndErrors) {
   EXPECT_THROW(parse({"a.ssp", "--bogus"}), std::invalid_argument);
 }
 
+TEST(MasterOptions, InputFileOnce) {
+  const auto o = parse({"m.fmu", "--input-file", "in.csv"});
+  ASSERT_TRUE(o);
+  EXPECT_EQ(o->system_file, "m.fmu");
+  EXPECT_EQ(o->input_file, std::filesystem::path("in.csv"));
+  EXPECT_FALSE(parse({"m.fmu"})->input_file.has_value());
+  EXPECT_THROW(parse({"m.fmu", "--input-file"}), std::invalid_argument);
+  EXPECT_THROW(parse({"m.fmu", "--input-file", "a.csv", "--input-file", "b.csv"}),
+               std::invalid_argument);
+}
+
 TEST(MasterOptions, InitialInputsZeroIsTheOneMode) {
   EXPECT_FALSE(parse({"a.ssp"})->zero_initial_inputs);
   EXPECT_TRUE(parse({"a.ssp", "--initial-inputs", "zero"})->zero_initial_inputs);

@@ -142,3 +142,21 @@ TEST(ModelDescription, UnitsFromTheTypeOrItsDeclaredTypeAndDescriptions) {
   EXPECT_EQ(md.find("n")->unit, "");
   EXPECT_EQ(md.find("n")->description, "");
 }
+
+TEST(ModelDescription, ReadsTheDefaultExperiment) {
+  EXPECT_FALSE(parse_model_description(kXml, "test").default_experiment.stop_time.has_value());
+  std::string xml = kXml;
+  const std::string at = "  <ModelVariables>";
+  xml.insert(xml.find(at), "  <DefaultExperiment startTime=\"0.5\" stopTime=\"2\"/>\n");
+  const DefaultExperiment e = parse_model_description(xml, "test").default_experiment;
+  EXPECT_EQ(e.start_time, 0.5);
+  EXPECT_EQ(e.stop_time, 2.0);
+  EXPECT_FALSE(e.step_size.has_value());
+  xml.replace(xml.find("stopTime=\"2\""), std::string("stopTime=\"2\"").size(), "stopTime=\"x\"");
+  try {
+    parse_model_description(xml, "test");
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "test: DefaultExperiment stopTime 'x' is not a finite number");
+  }
+}

@@ -181,3 +181,47 @@ def test_drone_plant_alone_hovers_on_the_design_hover_thrusts_from_a_table(tmp_p
         np.testing.assert_allclose(r[f"DronePlant.true_p_W[{axis}]"], 0.0, atol=1e-12)
         np.testing.assert_allclose(r[f"DronePlant.true_omega_B[{axis}]"], 0.0, atol=1e-12)
     np.testing.assert_allclose(r["DronePlant.thrust[1]"], hover[0], rtol=1e-12)
+
+
+def test_input_file_run_equals_fmpy_simulate_fmu_with_the_same_table(tmp_path):
+    """FMPy's simulate_fmu reads the same CSV (fmpy.util.read_csv, bare names) and applies it
+    the same way: linear Real inputs at the step's start, a repeated time as a step."""
+    fmpy = pytest.importorskip("fmpy")
+    from fmpy.util import read_csv
+
+    table = tmp_path / "in.csv"
+    table.write_text("time,u,w[1]\n0,0,0\n0.5,1,0\n0.5,1,1\n1,2,1\n")
+    csv, _ = run(
+        tmp_path,
+        LAG_FMU,
+        "--input-file",
+        str(table),
+        *("--set", "AwTestLag.tau=0.2", "--set", "AwTestLag.k=1.5", "--output", "AwTestLag.y"),
+    )
+    r, _ = load(csv)
+    theirs = fmpy.simulate_fmu(
+        LAG_FMU,
+        stop_time=1.0,
+        step_size=0.01,
+        output_interval=0.01,
+        input=read_csv(str(table)),
+        start_values={"tau": 0.2, "k": 1.5},
+        output=["y"],
+    )
+    np.testing.assert_allclose(r["time"], theirs["time"], rtol=0, atol=1e-15)
+    np.testing.assert_allclose(r["AwTestLag.y"], theirs["y"], rtol=1e-14, atol=1e-15)
+
+
+def test_input_file_drives_a_system_s_unconnected_inputs(tmp_path):
+    """two_lags.ssp: A.u has no connection (the table replaces its binding u = 1), B.u is fed
+    by A.y and cannot be given."""
+    ssp = os.environ["AW_TEST_SSP"]
+    table = tmp_path / "in.csv"
+    table.write_text("time,A.u\n0,0\n1,0\n")
+    csv, _ = cosim_run(tmp_path, "--input-file", str(table), "--output", "A.u,A.y", system=ssp)
+    r, _ = load(csv)
+    np.testing.assert_array_equal(r["A.u"], 0.0)
+    np.testing.assert_array_equal(r["A.y"], 0.0)
+    table.write_text("time,B.u\n0,0\n")
+    _, proc = cosim_run(tmp_path, "--input-file", str(table), system=ssp, expect=2)
+    assert "column 'B.u': the input is fed by a connection" in proc.stderr
