@@ -79,7 +79,8 @@ std::string usage(const std::vector<TelemetryPlugin>& plugins,
   std::string text =
       "usage: aerowrench-cosim SYSTEM.ssp|SYSTEM.ssd|MODEL.fmu [options]\n"
       "  (an .fmu runs alone: component = its modelIdentifier, times from its DefaultExperiment)\n"
-      "  -o, --output-file FILE   CSV results (default results.csv)\n"
+      "  -o, --output-file FILE   CSV results (default results.csv), with their CSVW metadata\n"
+      "                           (units, descriptions) in FILE-metadata.json\n"
       "  --start T, --stop T      start/stop time [s] (default: the SSD's DefaultExperiment)\n"
       "  --step H                 communication step [s] (default: the SSD's aerowrench "
       "annotation)\n"
