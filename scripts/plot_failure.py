@@ -12,17 +12,15 @@ are not zero throughout.
 
 import argparse
 import math
-import sys
 from pathlib import Path
 
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from aerowrench_py import metrics  # noqa: E402
+from aerowrench import metrics
 
 SPEED_LIMITS_HZ = (16.0, 130.0)  # Tognon & Franchi Sec. VII
 ERROR_FLOOR_M = 1e-6  # the log axis of the position error starts here

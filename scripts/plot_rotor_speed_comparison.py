@@ -17,12 +17,11 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from aerowrench_py.metrics import load_csv  # noqa: E402
-from plot_cosim import plot_traces, rotor_speeds_hz, speed_limits_hz  # noqa: E402
+from aerowrench.metrics import load_csv
+from aerowrench.plot import plot_traces, rotor_speeds_hz, speed_limits_hz
 
 
 def run_figures(cols, design, reference_max_hz):

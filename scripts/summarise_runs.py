@@ -14,9 +14,8 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "scripts"))
-from aerowrench_py import metrics  # noqa: E402
-from aerowrench_py.attitude import rotation_angle_rad  # noqa: E402
+from aerowrench import metrics  # noqa: E402
+from aerowrench.attitude import rotation_angle_rad  # noqa: E402
 
 HOLD_S = (15.0, 25.0)  # Park & Kim: the contact wrench is held from 15 s to 25 s
 IMPACT_WINDOW_S = 1.0  # the impact transient: the first second after the first contact

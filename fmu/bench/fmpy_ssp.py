@@ -24,21 +24,12 @@ from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
 
+from aerowrench import fmpy_run
+
 
 def bindings(ssp):
     """{"<component>.<variable>": text} from the SSD's parameter bindings (system level wins)."""
-    ssd = read_ssd(ssp)
-    values = {}
-    for component in ssd.system.elements:
-        for binding in component.parameterBindings:
-            for parameter_set in binding.parameterValues:
-                for p in parameter_set.parameters:
-                    values[f"{component.name}.{binding.prefix or ''}{p.name}"] = p.value
-    for binding in ssd.system.parameterBindings:
-        for parameter_set in binding.parameterValues:
-            for p in parameter_set.parameters:
-                values[f"{binding.prefix or ''}{p.name}"] = p.value
-    return values
+    return fmpy_run.bindings(read_ssd(ssp))
 
 
 def _boolean(value):

@@ -1,5 +1,6 @@
-# The sweep tests run the master many times: each file is its own test (ctest -j runs them side by side).
-set(sweep_tests sweep_bookkeeping sweep_signals sweep_dask sweep_classes threshold_plot)
+# The sweep tests and the package's test run the master many times: each file is its own test
+# (ctest -j runs them side by side).
+set(sweep_tests sweep_bookkeeping sweep_signals sweep_dask sweep_classes threshold_plot package)
 set(ignored)
 foreach(name ${sweep_tests})
   list(APPEND ignored --ignore=${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py)

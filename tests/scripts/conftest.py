@@ -17,8 +17,6 @@ SYSTEMS = BUILD / "systems"
 SWEEP = REPO / "scripts" / "sweep"
 DESIGN = REPO / "design" / "designs" / "tognon_n7_optimised.json"
 
-sys.path.insert(0, str(REPO / "scripts"))
-
 
 @pytest.fixture
 def built():

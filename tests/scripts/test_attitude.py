@@ -1,15 +1,12 @@
 """The attitude error angle against rotations about one axis, where it is the rotation angle."""
 
 import math
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
-from aerowrench_py import metrics  # noqa: E402
-from aerowrench_py.attitude import rotation_angle_rad  # noqa: E402
+from aerowrench import metrics
+from aerowrench.attitude import rotation_angle_rad
 
 
 def about(axis, theta):

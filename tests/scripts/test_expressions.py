@@ -3,7 +3,8 @@
 import time
 
 import pytest
-from aerowrench_py.expressions import ExpressionError, evaluate
+
+from aerowrench.expressions import ExpressionError, evaluate
 
 XY = {"x": 2.0, "y": 0.5}
 

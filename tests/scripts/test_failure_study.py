@@ -10,9 +10,10 @@ import sys
 
 import numpy as np
 import pytest
-from aerowrench_py import metrics, study
-from aerowrench_py.errors import SweepError
 from conftest import BUILD, REPO, SWEEP
+
+from aerowrench import metrics, study
+from aerowrench.errors import SweepError
 
 STUDIES = sorted((REPO / "scripts" / "studies").glob("rotor_failure*.json"))
 PLOT = REPO / "scripts" / "plot_failure.py"

@@ -10,8 +10,9 @@ import subprocess
 import sys
 
 import pytest
-from aerowrench_py.study import read_parameter_set
 from conftest import BUILD, DESIGN, REPO
+
+from aerowrench.study import read_parameter_set
 
 TOOL = BUILD / "controller" / "margins" / "aerowrench-margins"
 PRESET = REPO / "fmu" / "systems" / "report_gains.ssv"

@@ -1,15 +1,12 @@
 """Sweep metrics and helpers against hand-derived values."""
 
 import math
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
-from aerowrench_py import metrics, study  # noqa: E402
-from aerowrench_py.errors import SweepError  # noqa: E402
+from aerowrench import metrics, study
+from aerowrench.errors import SweepError
 
 
 def test_time_mean_and_std_of_a_ramp():

@@ -1,18 +1,14 @@
 """The cosim plots: coinciding traces stay visible, round-off is not magnified into a panel,
 and both plot kinds draw the panels they promise from a synthetic run."""
 
-import sys
-from pathlib import Path
-
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pytest  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
-import plot_cosim  # noqa: E402
+from aerowrench import plot as plot_cosim
 
 DESIGN = {
     "name": "synthetic",

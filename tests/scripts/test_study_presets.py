@@ -3,9 +3,10 @@
 import json
 
 import pytest
-from aerowrench_py import case_store, study
-from aerowrench_py.errors import SweepError
 from conftest import REPO
+
+from aerowrench import case_store, study
+from aerowrench.errors import SweepError
 
 STUDIES = REPO / "scripts" / "studies"
 PRESET = REPO / "fmu" / "systems" / "report_gains.ssv"

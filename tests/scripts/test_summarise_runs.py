@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
-import summarise_runs  # noqa: E402
+import summarise_runs
 
 STEP = 0.001
 DESIGN = {

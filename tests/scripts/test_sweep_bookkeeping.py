@@ -99,7 +99,7 @@ def test_changed_input_bytes_rerun_every_case(built, tmp_path, what):
     shutil.copy(SYSTEMS / "tf_tracking.ssp", system)
     shutil.copy(DESIGN, design)
     master = LoggingMaster(tmp_path)
-    args = lambda: adhoc(master, "--out", "out", system=system, design=design)  # noqa: E731
+    args = lambda: adhoc(master, "--out", "out", system=system, design=design)
     ok(run_sweep(args(), tmp_path))
     if what == "system":
         _change_system(system)

@@ -9,8 +9,9 @@ import time
 from pathlib import Path
 
 import pytest
-from aerowrench_py.loopback_cluster import LoopbackCluster
 from conftest import COSIM, SWEEP, motor_lag_sweep, run_sweep
+
+from aerowrench.loopback_cluster import LoopbackCluster
 
 
 def args(out, cases, stop, *extra):
@@ -72,7 +73,7 @@ def test_workers_with_another_master_build_are_refused(built, tmp_path, master):
 
 
 def test_no_scheduler_is_a_message(built, tmp_path):
-    from aerowrench_py.loopback_cluster import free_port
+    from aerowrench.loopback_cluster import free_port
 
     proc = run_sweep(
         args(

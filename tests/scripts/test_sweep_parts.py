@@ -7,11 +7,12 @@ import json
 import zipfile
 
 import pytest
-from aerowrench_py import case_identity, case_runner, metrics, study, sweep
-from aerowrench_py.case_store import CaseStore, specification, write_atomically
-from aerowrench_py.errors import SweepError
-from aerowrench_py.ssp_components import SystemFileError, design_components
 from conftest import SYSTEMS
+
+from aerowrench import case_identity, case_runner, metrics, study, sweep
+from aerowrench.case_store import CaseStore, specification, write_atomically
+from aerowrench.errors import SweepError
+from aerowrench.ssp_components import SystemFileError, design_components
 
 
 def test_identity_is_the_sha256_of_the_canonical_text():
@@ -245,7 +246,7 @@ def test_study_paths_resolve_against_the_study_folder(tmp_path):
 
 
 def test_dask_tasks_group_a_few_cases():
-    from aerowrench_py.dask_backend import chunks
+    from aerowrench.dask_backend import chunks
 
     assert [len(g) for g in chunks(list(range(40)), 2)] == [5] * 8  # 40 // (4 tasks x 2 threads)
     assert [len(g) for g in chunks(list(range(3)), 2)] == [1, 1, 1]

@@ -10,8 +10,9 @@ import sys
 
 import numpy as np
 import pytest
-from aerowrench_py import metrics, threshold_plot
 from conftest import BUILD, COSIM, DESIGN, REPO, SYSTEMS, run_sweep
+
+from aerowrench import metrics, threshold_plot
 
 SUMMARISE = REPO / "scripts" / "summarise_studies.py"
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"

@@ -353,17 +353,9 @@ def fmpy_parameter_set(ssp):
     bindings as "<component>.<name>", then system bindings, which take precedence)."""
     from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
 
-    ssd = read_ssd(ssp)
-    values = {}
-    for component in ssd.system.elements:
-        for binding in component.parameterBindings:
-            for parameter_set in binding.parameterValues:
-                for p in parameter_set.parameters:
-                    values[f"{component.name}.{binding.prefix or ''}{p.name}"] = p.value
-    for binding in ssd.system.parameterBindings:
-        for parameter_set in binding.parameterValues:
-            for p in parameter_set.parameters:
-                values[f"{binding.prefix or ''}{p.name}"] = p.value
+    from aerowrench.fmpy_run import bindings
+
+    values = bindings(read_ssd(ssp))
     return ParameterSet(parameters=[Parameter(name=n, value=v) for n, v in values.items()])
 
 
@@ -385,8 +377,8 @@ def test_initial_inputs_zero_is_fmpy_simulate_ssp_from_the_first_step(tmp_path):
     """A starting at x0 = 0.5: with --initial-inputs zero the master's Jacobi run starts B.u at
     0 as FMPy does, so B.y equals FMPy's from the first step on; with the initial output
     propagated B.u starts at 0.5 and B.y differs."""
-    from fmpy.ssp.ssd import Parameter
     from fmpy.ssp.simulation import simulate_ssp
+    from fmpy.ssp.ssd import Parameter
 
     parameters = fmpy_parameter_set(SSP)
     parameters.parameters.append(Parameter(name="A.x0", value="0.5"))

@@ -17,10 +17,10 @@ SOURCE = Path(os.environ.get("AEROWRENCH_SOURCE_DIR", Path(__file__).resolve().p
 BUILD = Path(os.environ.get("AEROWRENCH_BUILD_DIR", SOURCE / "build"))
 COSIM = BUILD / "fmu/master/aerowrench-cosim"
 SYSTEMS = BUILD / "systems"
-sys.path.insert(0, str(SOURCE / "scripts"))
 sys.path.insert(0, str(SOURCE / "fmu/systems"))
 import generate_ssd  # noqa: E402
-from aerowrench_py import metrics, study  # noqa: E402
+
+from aerowrench import metrics, study  # noqa: E402
 
 SSD = "{http://ssp-standard.org/SSP1/SystemStructureDescription}"
 FAILED, T_FAIL_S, STEP_S = 3, 10.0, 0.001

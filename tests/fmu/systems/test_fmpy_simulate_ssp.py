@@ -16,17 +16,15 @@ from fmpy.ssp.simulation import simulate_ssp
 from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
 from test_systems import COSIM, NAMES, SOURCE, SYSTEMS
 
+from aerowrench.fmpy_run import bindings as ssd_bindings
+
 STOP_S, STEP_S = 1.0, 0.001
 
 
 def bindings(ssp):
-    """The SSD's component bindings as FMPy reads them, "<component>.<name>": text."""
-    values = {}
-    for component in read_ssd(str(ssp)).system.elements:
-        for binding in component.parameterBindings:
-            for parameter_set in binding.parameterValues:
-                for p in parameter_set.parameters:
-                    values[f"{component.name}.{binding.prefix or ''}{p.name}"] = p.value
+    """The SSD's component bindings as FMPy reads them (aerowrench.fmpy_run.bindings), as the
+    ParameterSet simulate_ssp takes."""
+    values = ssd_bindings(read_ssd(str(ssp)))
     return ParameterSet(parameters=[Parameter(name=n, value=v) for n, v in values.items()])
 
 

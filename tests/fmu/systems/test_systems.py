@@ -19,8 +19,9 @@ sys.path.insert(0, str(SOURCE / "fmu/systems"))
 sys.path.insert(0, str(SOURCE / "tests/support"))
 import generate_ssd  # noqa: E402
 import summarise_runs  # noqa: E402
-from aerowrench_py import metrics  # noqa: E402
 from reference_designs import design  # noqa: E402
+
+from aerowrench import metrics  # noqa: E402
 
 NAMES = [
     "pk_contact",
@@ -222,7 +223,7 @@ def run_failing(system, tmp_path, *args):
 def test_the_bundled_master_sets_the_motor_model(tmp_path):
     """tf_tracking_nonideal (noisy commands, tau = 0.08 s) with the thrust lag instead of the
     default rotor-speed lag gives other thrusts; without lag the models give the same run."""
-    thrust = lambda cols: metrics.vector(cols, "plant.thrust", 7)  # noqa: E731
+    thrust = lambda cols: metrics.vector(cols, "plant.thrust", 7)
     stop = ["--stop", "1.0"]
     speed_model = run("tf_tracking_nonideal", tmp_path, *stop, "--set", "plant.motor_model=0")
     thrust_model = run("tf_tracking_nonideal", tmp_path, *stop, "--set", "plant.motor_model=1")

@@ -22,7 +22,7 @@ class LocalPool:
             case = self.pending.pop(future)
             try:
                 finished, record = future.result()
-            except Exception as e:  # noqa: BLE001 - reported as the case's failure
+            except Exception as e:
                 finished, record = False, case_runner.runner_failure(case, e)
             yield case, finished, record
 

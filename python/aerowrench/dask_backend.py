@@ -4,7 +4,7 @@ The system archive and the design travel to the workers as data (scattered once 
 worker, content-addressed), each task carries the specifications of a few cases, and each result comes
 back to the submitting machine, which alone writes the sweep's folder: nothing needs a shared
 file system. A worker runs the master of the aerowrench install it imports this module from
-(case_runner.default_master); the SHA-256 of that master is part of every case's identity, so every
+(locations.default_master); the SHA-256 of that master is part of every case's identity, so every
 worker must run the same build: a worker with another one is refused.
 """
 
@@ -14,7 +14,7 @@ import shutil
 import tempfile
 import threading
 
-from . import case_identity, case_runner
+from . import case_identity, case_runner, locations
 from .errors import SweepError
 
 _folder_lock = threading.Lock()
@@ -26,7 +26,7 @@ MAX_CASES_PER_TASK = 8
 def worker_master():
     """(path, SHA-256) of this machine's master; runs on a worker."""
     if not _master:
-        path = case_runner.default_master()
+        path = locations.default_master()
         if not os.access(path, os.X_OK):
             raise FileNotFoundError(
                 f"no aerowrench master at {path} (build aerowrench on this worker, "
@@ -138,7 +138,7 @@ class DaskCluster:
                         )
                         for c in group
                     ]
-            except Exception as e:  # noqa: BLE001 - a lost or failed task is its cases' failure
+            except Exception as e:
                 outcomes = [(False, case_runner.runner_failure(c, e)) for c in group]
             for case, (finished, record) in zip(group, outcomes):
                 yield case, finished, record

@@ -18,7 +18,6 @@ import signal
 import subprocess
 import tempfile
 import threading
-from pathlib import Path
 
 from . import metrics
 
@@ -28,15 +27,6 @@ _MASTER_ERROR = re.compile(r"^aerowrench-cosim: error: (.*)$", re.M)
 _lock = threading.Lock()
 _running = {}  # sweep token -> set of Popen
 _stopped = set()
-
-
-def default_master():
-    """$AEROWRENCH_COSIM, else the master of this install's build ($AEROWRENCH_BUILD_DIR or build/)."""
-    if os.environ.get("AEROWRENCH_COSIM"):
-        return os.environ["AEROWRENCH_COSIM"]
-    root = Path(__file__).resolve().parents[2]
-    build = Path(os.environ.get("AEROWRENCH_BUILD_DIR", root / "build"))
-    return str(build / "fmu" / "master" / "aerowrench-cosim")
 
 
 def stop_masters(token):

@@ -14,15 +14,15 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
-from . import case_runner, metrics  # noqa: E402
-from . import study as studies  # noqa: E402
-from .case_store import replace_atomically  # noqa: E402
-from .errors import SweepError  # noqa: E402
-from .plot_sweep import MARKERS  # noqa: E402
-from .ssp_components import SystemFileError, design_components  # noqa: E402
+from . import case_runner, metrics
+from . import study as studies
+from .case_store import replace_atomically
+from .errors import SweepError
+from .plot_sweep import MARKERS
+from .ssp_components import SystemFileError, design_components
 
 SIDES = ("last stable value", "first value not stable")
 LOG_RANGE = 100.0  # a log axis when one run's peak position error is this many times the other's

@@ -3,12 +3,12 @@
 import matplotlib
 
 matplotlib.use("Agg")
-import math  # noqa: E402
+import math
 
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
-from . import metrics  # noqa: E402
+from . import metrics
 
 MARKERS = {
     "stable": ("o", "C2"),

@@ -1,0 +1,1 @@
+"""The command-line tools (pyproject.toml [project.scripts]; scripts/ has a wrapper of each)."""
