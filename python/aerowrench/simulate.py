@@ -53,7 +53,8 @@ def master_command(
 def frame(columns, units):
     """{column: array} with a "time" column as a DataFrame indexed by time [s], attrs["units"]
     the unit of each column (None: none declared)."""
-    df = pd.DataFrame(columns).set_index("time")
+    index = pd.Index(columns["time"], name="time")
+    df = pd.DataFrame({n: v for n, v in columns.items() if n != "time"}, index=index)
     df.attrs["units"] = {name: units.get(name) for name in df.columns}
     return df
 

@@ -165,3 +165,15 @@ def test_summarise_studies_entry_point_prints_its_usage():
     executable = Path(sys.executable).parent / "aerowrench-summarise-studies"
     proc = subprocess.run([str(executable)], capture_output=True, text=True, timeout=60)
     assert proc.returncode == 1 and "summarise_studies.py RESULTS/studies" in proc.stderr
+
+
+def test_the_readme_session_runs(built, tmp_path, monkeypatch):
+    """README.md's "From Python" session, its design path made absolute, in an empty folder."""
+    readme = (REPO / "README.md").read_text()
+    section = readme[readme.index("## From Python") :]
+    start = section.index("```python\n") + len("```python\n")
+    session = section[start : section.index("```\n", start)]
+    monkeypatch.chdir(tmp_path)
+    exec(session.replace('"design/', f'"{REPO}/design/'), {})
+    assert (tmp_path / "position.png").stat().st_size > 0
+    assert (tmp_path / "tf_tracking.png").stat().st_size > 0
