@@ -5,7 +5,6 @@ caller's overrides as its parameter_set."""
 import tempfile
 import xml.etree.ElementTree as ET
 import zipfile
-from pathlib import Path
 
 from fmpy import read_model_description
 from fmpy.ssp.simulation import simulate_ssp
@@ -86,7 +85,8 @@ def run_fmpy(system, set=None, stop=None, step=None):
     """Runs `system` (a shipped name or an .ssp path) in FMPy's simulate_ssp and returns a
     DataFrame as aerowrench.run does: indexed by time [s] (FMPy labels the outputs after the
     step [t_i, t_i+1] with t_i, so its row i is the master's row i+1), one column per connected
-    output (FMPy records the inputs too; they are left out), df.attrs["units"] from the FMUs' modelDescription.
+    output (FMPy records the inputs too; they are left out), df.attrs["units"] from the FMUs'
+    modelDescription.
 
     set: {"component.variable": value} applied over the system's bindings (Enumeration values
         by item name or value). stop, step: [s], default the system's.
@@ -103,7 +103,7 @@ def run_fmpy(system, set=None, stop=None, step=None):
     for key, value in (set or {}).items():
         component, _, name = key.partition(".")
         if component not in variables:
-            raise ValueError(f"{key}: {Path(ssp).name} has no component '{component}'")
+            raise ValueError(f"{key}: {ssp.name} has no component '{component}'")
         if name not in variables[component]:
             raise ValueError(f"{key}: component '{component}' has no variable '{name}'")
         values[key] = parameter_value(variables[component][name], value, key)
