@@ -82,7 +82,7 @@ class DaskCluster:
             raise SweepError(
                 "Dask workers that cannot run cases: "
                 + "; ".join(f"{w}: {type(e).__name__}: {e}" for w, e in sorted(problems.items()))
-                + " (start them with PYTHONPATH=<aerowrench>/scripts, see the README)"
+                + " (start them with <aerowrench>/.venv/bin/dask worker, see the README)"
             )
         shas = {sha for _, sha in found.values()}
         if len(shas) != 1:

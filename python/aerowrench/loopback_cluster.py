@@ -10,7 +10,7 @@ import sys
 import time
 from pathlib import Path
 
-SCRIPTS = str(Path(__file__).resolve().parents[1])
+PACKAGE_PARENT = str(Path(__file__).resolve().parents[1])  # python/, for workers of any python
 # Settings for cases of a fraction of a second (README): each worker gets its share of the cases
 # at once instead of one as each ends, and spends no CPU on sampling its own stacks.
 CLUSTER_SETTINGS = {
@@ -31,7 +31,7 @@ class LoopbackCluster:
         """`worker_env`: {index: {VAR: value}} set for that worker only."""
         self.worker_env = worker_env or {}
         self.env = dict(os.environ if env is None else env)
-        self.env["PYTHONPATH"] = SCRIPTS + os.pathsep + self.env.get("PYTHONPATH", "")
+        self.env["PYTHONPATH"] = PACKAGE_PARENT + os.pathsep + self.env.get("PYTHONPATH", "")
         self.env.update(CLUSTER_SETTINGS)
         self.log_dir = log_dir
         self.address = f"tcp://127.0.0.1:{free_port()}"
