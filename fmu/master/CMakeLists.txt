@@ -5,7 +5,10 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(AW_LIBZIP REQUIRED IMPORTED_TARGET libzip)
 pkg_check_modules(AW_PUGIXML REQUIRED IMPORTED_TARGET pugixml)
 pkg_check_modules(AW_LCM REQUIRED IMPORTED_TARGET GLOBAL lcm)
-find_program(AEROWRENCH_LCM_GEN lcm-gen REQUIRED)
+# lcm-gen from the library's prefix first: PyPI's lcm wheel puts another release's on PATH.
+find_program(AEROWRENCH_LCM_GEN lcm-gen HINTS ${AW_LCM_PREFIX}/bin REQUIRED)
+include(lcm_versions.cmake)
+aerowrench_check_lcm_versions(${AW_LCM_INCLUDEDIR} ${AW_LCM_VERSION} ${AEROWRENCH_LCM_GEN})
 
 # aerowrench_add_lcm_types(<target> <.lcm files>): a static library of lcm-gen's C code for
 # the types, generated at build time, with its headers on the include path.

@@ -61,3 +61,13 @@ add_test(NAME master.cosim_pytest
   COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_cosim.py)
 set_tests_properties(master.cosim_pytest PROPERTIES TIMEOUT 300 ENVIRONMENT
   "AW_COSIM=$<TARGET_FILE:aerowrench-cosim>;AW_LCM2CSV=$<TARGET_FILE:aerowrench-lcm2csv>;AW_TEST_SSP=${aw_test_ssp};AW_TEST_SSD=${aw_test_ssd};AW_LOADER_CRASH=$<TARGET_FILE:AwLoaderCrash>;AW_LOADER_EXIT=$<TARGET_FILE:AwLoaderExit>")
+
+# One LCM release: headers, library and the build's lcm-gen (configure checks it too), and
+# Python's lcm module (skipped, not failed, when PyPI has no wheel of the library's release).
+add_test(NAME master.lcm_versions
+  COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_lcm_versions.py)
+set_tests_properties(master.lcm_versions PROPERTIES ENVIRONMENT "AW_LCM_GEN=${AEROWRENCH_LCM_GEN}")
+add_test(NAME master.lcm_python_version
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/lcm_python_version.py)
+set_tests_properties(master.lcm_python_version PROPERTIES SKIP_RETURN_CODE 77)
