@@ -3,6 +3,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
+find_package(Threads REQUIRED)  # the progress line's watcher (restart_watcher.hpp)
 
 add_library(aerowrench_optimise
   rotor_geometry.cpp
@@ -12,6 +13,8 @@ add_library(aerowrench_optimise
   started_nlp.cpp
   park_kim_nlp.cpp
   restart_table.cpp
+  progress_line.cpp
+  restart_watcher.cpp
   parallel_restarts.cpp
   forked_workers.cpp
   park_kim.cpp
@@ -28,7 +31,7 @@ add_library(aerowrench::optimise ALIAS aerowrench_optimise)
 target_include_directories(aerowrench_optimise PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(aerowrench_optimise
   PUBLIC aerowrench::wrench_sets aerowrench::design_model PkgConfig::IPOPT nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::CLP)
+  PRIVATE PkgConfig::CLP Threads::Threads)
 
 add_executable(aerowrench-design aerowrench_design_main.cpp tool_help.cpp)
 target_link_libraries(aerowrench-design PRIVATE aerowrench::optimise)

@@ -1,8 +1,9 @@
 // aerowrench-design: the design optimisers of Park & Kim and Tognon & Franchi, and design analysis.
 //   aerowrench-design park-kim CONFIG [--seed N] [--restarts N] [--workers N] [--out FILE] [--restart-log CSV]
+//                              [--no-progress]
 //   aerowrench-design park-kim-isotropic CONFIG [--out FILE]
 //   aerowrench-design tognon CONFIG [--seed N] [--restarts N] [--workers N] [--out FILE] [--nonoptimised-out FILE]
-//                            [--restart-log CSV]
+//                            [--restart-log CSV] [--no-progress]
 //   aerowrench-design analyze DESIGN.json [--task CONFIG]
 //   aerowrench-design [COMMAND] --help | --version  (tool_help.hpp: the commands, options, keys)
 // The analysis goes to stdout as JSON, a readable table to stderr. Exit 0 on success, 1 when no
@@ -11,12 +12,17 @@
 // restarts (default 0: one per core); the design does not depend on it. --restart-log writes one
 // CSV row per restart: when it ended, its Ipopt status, objective and whether it was accepted.
 // Outputs that are an input, a device, a FIFO or a folder are refused before anything is computed.
+// When stderr is a terminal, park-kim and tognon draw one progress line there while the restarts
+// run (progress_line.hpp); --no-progress turns it off.
 #include "aerowrench/design/output_file.hpp"
 #include "aerowrench/optimise/analysis.hpp"
 #include "aerowrench/optimise/config.hpp"
 #include "aerowrench/optimise/failure_null_margin.hpp"
 #include "aerowrench/optimise/forked_workers.hpp"
+#include "aerowrench/optimise/progress_line.hpp"
 #include "tool_help.hpp"
+
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -24,6 +30,7 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -68,6 +75,10 @@ Args parse_args(int argc, char** argv) {
   Args args{argv[1], argv[2], {}};
   for (int i = 3; i < argc; ++i) {
     const std::string key = argv[i];
+    if (key == "--no-progress") {  // the one option without a value
+      args.options[key] = "";
+      continue;
+    }
     if (key != "--seed" && key != "--restarts" && key != "--workers" && key != "--out" &&
         key != "--nonoptimised-out" && key != "--restart-log" && key != "--task")
       usage("unknown option " + key);
@@ -131,6 +142,18 @@ std::string restart_csv(const std::vector<RestartRecord>& records) {
   return csv.str();
 }
 
+// The progress line of a multi-start minimising `objective`: only when stderr is a terminal and
+// --no-progress is not given.
+std::unique_ptr<ProgressLine> progress_line(const Args& args, const std::string& objective) {
+  if (args.options.count("--no-progress") || isatty(STDERR_FILENO) != 1) return nullptr;
+  return std::make_unique<ProgressLine>(objective, STDERR_FILENO);
+}
+
+// Ends the line with the kept design: every restart done, its objective and restart.
+void finish_progress(ProgressLine* line, int restarts, const OptimisationResult& r) {
+  if (line) line->finish({restarts, restarts, r.objective, r.found ? r.best_restart : -1});
+}
+
 void finish(Design design, nlohmann::json provenance, const std::optional<RequiredWrenchSet>& task,
             const VerificationOptions& options, const std::string& out,
             const std::string& default_out, const std::vector<std::string>& inputs) {
@@ -148,7 +171,8 @@ int run_park_kim(const Args& args, bool isotropic) {
   if (isotropic)
     check_options(args, {"--out"}, {"--out"});
   else
-    check_options(args, {"--seed", "--restarts", "--workers", "--out", "--restart-log"},
+    check_options(args,
+                  {"--seed", "--restarts", "--workers", "--out", "--restart-log", "--no-progress"},
                   {"--out", "--restart-log"});
   ParkKimConfig config = parse_park_kim_config(read_config_file(args.input), args.input);
   config.settings.seed = static_cast<std::uint64_t>(integer_option(
@@ -186,7 +210,10 @@ int run_park_kim(const Args& args, bool isotropic) {
            "park_kim_isotropic.json", inputs);
     return 0;
   }
-  const OptimisationResult r = optimise_park_kim(config.base, config.task, config.settings);
+  const std::unique_ptr<ProgressLine> line = progress_line(args, "hover power sum u^1.5");
+  const OptimisationResult r =
+      optimise_park_kim(config.base, config.task, config.settings, line.get());
+  finish_progress(line.get(), config.settings.restarts, r);
   if (!r.found) {
     std::cerr << "aerowrench-design: " << r.message << "; no design written\n";
     return 1;
@@ -209,9 +236,10 @@ int run_park_kim(const Args& args, bool isotropic) {
 }
 
 int run_tognon(const Args& args) {
-  check_options(
-      args, {"--seed", "--restarts", "--workers", "--out", "--nonoptimised-out", "--restart-log"},
-      {"--out", "--nonoptimised-out", "--restart-log"});
+  check_options(args,
+                {"--seed", "--restarts", "--workers", "--out", "--nonoptimised-out",
+                 "--restart-log", "--no-progress"},
+                {"--out", "--nonoptimised-out", "--restart-log"});
   TognonConfig config = parse_tognon_config(read_config_file(args.input), args.input);
   config.settings.seed = static_cast<std::uint64_t>(integer_option(
       args, "--seed", static_cast<int>(config.settings.seed), 0, std::numeric_limits<int>::max()));
@@ -220,7 +248,11 @@ int run_tognon(const Args& args) {
   config.settings.workers =
       integer_option(args, "--workers", config.settings.workers, 0, kMaxWorkers);
   const std::vector<std::string> inputs{args.input};
-  const TognonResult r = optimise_tognon(config.base, config.settings);
+  const bool fault_tolerant = config.settings.objective == TognonObjective::kWorstSingleFailureCond;
+  const std::unique_ptr<ProgressLine> line =
+      progress_line(args, fault_tolerant ? "worst failure cond(F)" : "cond(F)");
+  const TognonResult r = optimise_tognon(config.base, config.settings, line.get());
+  finish_progress(line.get(), config.settings.restarts, r.optimised);
   if (!r.optimised.found) {
     std::cerr << "aerowrench-design: " << r.optimised.message << "; no design written\n";
     return 1;
@@ -234,7 +266,6 @@ int run_tognon(const Args& args) {
                             {"time_s", r.optimised.seconds},
                             {"hover_allocation", "Tognon eqs. 12-13 with b = 1"}};
   nlohmann::json optimised = provenance;
-  const bool fault_tolerant = config.settings.objective == TognonObjective::kWorstSingleFailureCond;
   optimised.update(
       {{"problem", fault_tolerant ? "tognon-omniplus-min-worst-single-failure-cond"
                                   : "tognon-omniplus-min-cond"},

@@ -24,7 +24,8 @@ int default_worker_count() {
   return cores > 0 ? static_cast<int>(cores) : 1;
 }
 
-int run_in_forked_workers(int workers, const std::function<void()>& job) {
+int run_in_forked_workers(int workers, const std::function<void()>& job,
+                          const std::function<void()>& forked) {
   if (workers < 1 || workers > kMaxWorkers) {
     throw std::invalid_argument("run_in_forked_workers: " + std::to_string(workers) +
                                 " workers, not in [1, " + std::to_string(kMaxWorkers) + "]");
@@ -47,6 +48,7 @@ int run_in_forked_workers(int workers, const std::function<void()>& job) {
     }
     if (pid > 0) children.push_back(pid);
   }
+  if (forked) forked();
   std::exception_ptr error;
   try {
     job();

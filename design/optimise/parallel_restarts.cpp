@@ -1,8 +1,10 @@
 #include "aerowrench/optimise/parallel_restarts.hpp"
 
 #include "aerowrench/optimise/forked_workers.hpp"
+#include "aerowrench/optimise/restart_watcher.hpp"
 
 #include <algorithm>
+#include <optional>
 
 namespace aerowrench::optimise {
 
@@ -17,12 +19,19 @@ int restart_worker_count(int requested, int restarts) {
 
 std::vector<RestartRun> map_restarts(
     int restarts, int workers,
-    const std::function<RestartRun(int, std::chrono::steady_clock::time_point)>& run) {
+    const std::function<RestartRun(int, std::chrono::steady_clock::time_point)>& run,
+    ProgressLine* progress) {
   const auto start = std::chrono::steady_clock::now();
   RestartTable table(restarts);
-  run_in_forked_workers(restart_worker_count(workers, restarts), [&] {
-    for (int k = table.claim(); k >= 0; k = table.claim()) table.publish(k, run(k, start));
-  });
+  std::optional<RestartWatcher> watcher;  // declared after the table: joined before it goes
+  run_in_forked_workers(
+      restart_worker_count(workers, restarts),
+      [&] {
+        for (int k = table.claim(); k >= 0; k = table.claim()) table.publish(k, run(k, start));
+      },
+      [&] {
+        if (progress) watcher.emplace(table, *progress);
+      });
   std::vector<RestartRun> runs;
   for (int k = 0; k < restarts; ++k) {
     if (!table.published(k)) table.publish(k, run(k, start));  // its worker died

@@ -105,7 +105,7 @@ Eigen::VectorXd park_kim_start(const Design& base, const RequiredWrenchSet& rw, 
 }
 
 OptimisationResult optimise_park_kim(const Design& base, const RequiredWrenchSet& rw,
-                                     const ParkKimSettings& settings) {
+                                     const ParkKimSettings& settings, ProgressLine* progress) {
   const auto start = std::chrono::steady_clock::now();
   OptimisationResult result;
   result.message = park_kim_task_infeasibility(base, rw);
@@ -116,7 +116,8 @@ OptimisationResult optimise_park_kim(const Design& base, const RequiredWrenchSet
   const int n = base.rotor_count();
   const std::vector<RestartRun> runs = map_restarts(
       settings.restarts, settings.workers,
-      [&](int k, auto clock) { return run_restart(base, geometry, rw, settings, k, clock); });
+      [&](int k, auto clock) { return run_restart(base, geometry, rw, settings, k, clock); },
+      progress);
   std::vector<int> order;
   for (int k = 0; k < settings.restarts; ++k) {
     result.restarts.push_back(restart_record(k, runs[static_cast<std::size_t>(k)]));

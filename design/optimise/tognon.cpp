@@ -233,7 +233,8 @@ Eigen::VectorXd tognon_start(const Design& base, const TognonSettings& settings,
   return newton_raphson_projection(base, v, settings.newton_iterations);
 }
 
-TognonResult optimise_tognon(const Design& base, const TognonSettings& settings) {
+TognonResult optimise_tognon(const Design& base, const TognonSettings& settings,
+                             ProgressLine* progress) {
   const auto start = std::chrono::steady_clock::now();
   TognonResult result;
   OptimisationResult& best = result.optimised;
@@ -245,7 +246,7 @@ TognonResult optimise_tognon(const Design& base, const TognonSettings& settings)
   const int n = base.rotor_count();
   std::vector<RestartRun> runs = map_restarts(
       settings.restarts, settings.workers,
-      [&](int k, auto clock) { return run_restart(base, geometry, settings, k, clock); });
+      [&](int k, auto clock) { return run_restart(base, geometry, settings, k, clock); }, progress);
   // The polish: the best `polish_count` restarts (ties: lower index) run the epigraph problem again, longer.
   std::vector<int> order(static_cast<std::size_t>(settings.restarts));
   for (int k = 0; k < settings.restarts; ++k) order[static_cast<std::size_t>(k)] = k;

@@ -120,6 +120,9 @@ std::vector<CommandHelp> make_commands() {
   const HelpEntry log{"--restart-log CSV",
                       "one row per restart: when it ended, Ipopt status, objective, accepted; "
                       "default: none"};
+  const HelpEntry progress{"--no-progress",
+                           "no progress line (restart k/N, the best objective so far, elapsed); "
+                           "it is drawn only when stderr is a terminal"};
   return {
       {"park-kim",
        "CONFIG",
@@ -130,7 +133,8 @@ std::vector<CommandHelp> make_commands() {
         restarts,
         workers,
         {"--out FILE", "the design file; default park_kim_optimised.json"},
-        log},
+        log,
+        progress},
        park_kim_keys()},
       {"park-kim-isotropic",
        "CONFIG",
@@ -150,7 +154,8 @@ std::vector<CommandHelp> make_commands() {
         {"--out FILE", "the design file; default tognon_optimised.json"},
         {"--nonoptimised-out FILE",
          "also write the Newton-Raphson start of the kept optimum; default: none"},
-        log},
+        log,
+        progress},
        tognon_keys()},
       {"analyze",
        "DESIGN.json",

@@ -18,7 +18,9 @@ int default_worker_count();
 // A child ends with _exit: 0 when job() returned, 1 when it threw. Children that cannot be
 // forked are not started. Returns how many children were started and did not exit with 0;
 // rethrows what job() threw in the caller once the children are waited for. Throws
-// std::invalid_argument unless 1 <= workers <= kMaxWorkers.
-int run_in_forked_workers(int workers, const std::function<void()>& job);
+// std::invalid_argument unless 1 <= workers <= kMaxWorkers. `forked`, when given, runs in the
+// caller once every child is forked, before its own job() (threads may start there).
+int run_in_forked_workers(int workers, const std::function<void()>& job,
+                          const std::function<void()>& forked = {});
 
 }  // namespace aerowrench::optimise

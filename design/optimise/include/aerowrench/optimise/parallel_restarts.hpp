@@ -4,6 +4,7 @@
 // worker count: every decision between restarts is taken afterwards, on the complete list.
 #pragma once
 
+#include "aerowrench/optimise/progress_line.hpp"
 #include "aerowrench/optimise/restart_table.hpp"
 
 #include <chrono>
@@ -21,8 +22,11 @@ int restart_worker_count(int requested, int restarts);
 // run(k, start) for k = 0..restarts-1 over restart_worker_count(workers, restarts) processes;
 // `start` is the common clock origin for RestartRun::finished_s. A restart whose worker died is
 // run again in the caller. Returns the runs in index order. Forks: call it single-threaded.
+// With a `progress` line, a thread of the caller keeps it drawn (restart_watcher.hpp) from the
+// fork until the last run is in; the caller finishes the line.
 std::vector<RestartRun> map_restarts(
     int restarts, int workers,
-    const std::function<RestartRun(int, std::chrono::steady_clock::time_point)>& run);
+    const std::function<RestartRun(int, std::chrono::steady_clock::time_point)>& run,
+    ProgressLine* progress = nullptr);
 
 }  // namespace aerowrench::optimise

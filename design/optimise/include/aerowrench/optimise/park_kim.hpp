@@ -5,6 +5,7 @@
 #include "aerowrench/design/design.hpp"
 #include "aerowrench/design/required_wrench.hpp"
 #include "aerowrench/optimise/ipopt_runner.hpp"
+#include "aerowrench/optimise/progress_line.hpp"
 #include "aerowrench/optimise/restart_table.hpp"
 #include "aerowrench/optimise/verification.hpp"
 
@@ -62,8 +63,10 @@ std::string park_kim_task_infeasibility(const Design& base, const RequiredWrench
 // at epsilon and then, once converged, again at final_epsilon.
 // Then the converged restarts are verified (verify_design) in order of objective (ties: lower
 // index) until one passes; that one is kept. Forks: call it from a single-threaded process.
+// `progress` is kept drawn while the restarts run (map_restarts); the caller finishes it.
 OptimisationResult optimise_park_kim(const Design& base, const RequiredWrenchSet& rw,
-                                     const ParkKimSettings& settings);
+                                     const ParkKimSettings& settings,
+                                     ProgressLine* progress = nullptr);
 
 // Start point for one restart: directions from the seeded generator, u_h = clamp(F^+ w_hover).
 Eigen::VectorXd park_kim_start(const Design& base, const RequiredWrenchSet& rw, std::uint64_t seed,

@@ -77,7 +77,9 @@ struct TognonResult {
   double nonoptimised_balance = 0.0;  // |F 1|
 };
 
-TognonResult optimise_tognon(const Design& base, const TognonSettings& settings);
+// `progress` is kept drawn while the restarts (not the polish) run; the caller finishes it.
+TognonResult optimise_tognon(const Design& base, const TognonSettings& settings,
+                             ProgressLine* progress = nullptr);
 
 // Hover thrust by Tognon's allocation (eqs. 12-13) with b = 1: u = F^+ w + lambda 1, the least
 // lambda with u >= u_min. `feasible` is false when it exceeds u_max.
