@@ -5,8 +5,10 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(AW_LIBZIP REQUIRED IMPORTED_TARGET libzip)
 pkg_check_modules(AW_PUGIXML REQUIRED IMPORTED_TARGET pugixml)
 pkg_check_modules(AW_LCM REQUIRED IMPORTED_TARGET GLOBAL lcm)
-# lcm-gen from the library's prefix first: PyPI's lcm wheel puts another release's on PATH.
-find_program(AEROWRENCH_LCM_GEN lcm-gen HINTS ${AW_LCM_PREFIX}/bin REQUIRED)
+# lcm-gen from the library's prefix first (only there), else from PATH: PyPI's lcm wheel puts
+# another release's on PATH.
+find_program(AEROWRENCH_LCM_GEN lcm-gen PATHS ${AW_LCM_PREFIX}/bin NO_DEFAULT_PATH)
+find_program(AEROWRENCH_LCM_GEN lcm-gen REQUIRED)
 include(lcm_versions.cmake)
 aerowrench_check_lcm_versions(${AW_LCM_INCLUDEDIR} ${AW_LCM_VERSION} ${AEROWRENCH_LCM_GEN})
 

@@ -18,6 +18,7 @@ import signal
 import subprocess
 import tempfile
 import threading
+from pathlib import Path
 
 from . import metrics
 

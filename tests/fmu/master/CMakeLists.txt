@@ -64,12 +64,15 @@ add_test(NAME master.cosim_pytest
 set_tests_properties(master.cosim_pytest PROPERTIES TIMEOUT 300 ENVIRONMENT
   "AW_COSIM=$<TARGET_FILE:aerowrench-cosim>;AW_LCM2CSV=$<TARGET_FILE:aerowrench-lcm2csv>;AW_TEST_SSP=${aw_test_ssp};AW_TEST_SSD=${aw_test_ssd};AW_LOADER_CRASH=$<TARGET_FILE:AwLoaderCrash>;AW_LOADER_EXIT=$<TARGET_FILE:AwLoaderExit>")
 
-# aerowrench-cosim on a single .fmu, and the CSVW metadata beside every CSV.
-add_test(NAME master.single_fmu_pytest
-  COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
-    ${CMAKE_CURRENT_SOURCE_DIR}/test_single_fmu.py ${CMAKE_CURRENT_SOURCE_DIR}/test_csv_metadata.py)
-set_tests_properties(master.single_fmu_pytest PROPERTIES TIMEOUT 300 ENVIRONMENT
-  "AW_COSIM=$<TARGET_FILE:aerowrench-cosim>;AW_LCM2CSV=$<TARGET_FILE:aerowrench-lcm2csv>;AW_TEST_SSP=${aw_test_ssp};AW_TEST_SSD=${aw_test_ssd};AW_TEST_FMU=${aw_test_fmu};AW_PLANT_FMU=${PROJECT_BINARY_DIR}/fmu/DronePlant.fmu;AW_LOADER_CRASH=$<TARGET_FILE:AwLoaderCrash>;AW_LOADER_EXIT=$<TARGET_FILE:AwLoaderExit>")
+# aerowrench-cosim on a single .fmu, and the CSVW metadata beside every CSV. Some cases run
+# DronePlant.fmu, so the tooling's tree alone (tests/fmu/standalone) leaves them out.
+if(EXISTS ${PROJECT_SOURCE_DIR}/fmu/plant_fmu)
+  add_test(NAME master.single_fmu_pytest
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+      ${CMAKE_CURRENT_SOURCE_DIR}/test_single_fmu.py ${CMAKE_CURRENT_SOURCE_DIR}/test_csv_metadata.py)
+  set_tests_properties(master.single_fmu_pytest PROPERTIES TIMEOUT 300 ENVIRONMENT
+    "AW_COSIM=$<TARGET_FILE:aerowrench-cosim>;AW_LCM2CSV=$<TARGET_FILE:aerowrench-lcm2csv>;AW_TEST_SSP=${aw_test_ssp};AW_TEST_SSD=${aw_test_ssd};AW_TEST_FMU=${aw_test_fmu};AW_PLANT_FMU=${PROJECT_BINARY_DIR}/fmu/DronePlant.fmu;AW_LOADER_CRASH=$<TARGET_FILE:AwLoaderCrash>;AW_LOADER_EXIT=$<TARGET_FILE:AwLoaderExit>")
+endif()
 # One LCM release: headers, library and the build's lcm-gen (configure checks it too), and
 # Python's lcm module (skipped, not failed, when PyPI has no wheel of the library's release).
 add_test(NAME master.lcm_versions

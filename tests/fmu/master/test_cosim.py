@@ -353,9 +353,18 @@ def fmpy_parameter_set(ssp):
     bindings as "<component>.<name>", then system bindings, which take precedence)."""
     from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
 
-    from aerowrench.fmpy_run import bindings
-
-    values = bindings(read_ssd(ssp))
+    # The generic tooling's tests stand without the drone's Python package (aerowrench.fmpy_run).
+    ssd = read_ssd(ssp)
+    values = {}
+    for component in ssd.system.elements:
+        for binding in component.parameterBindings:
+            for parameter_set in binding.parameterValues:
+                for p in parameter_set.parameters:
+                    values[f"{component.name}.{binding.prefix or ''}{p.name}"] = p.value
+    for binding in ssd.system.parameterBindings:
+        for parameter_set in binding.parameterValues:
+            for p in parameter_set.parameters:
+                values[f"{binding.prefix or ''}{p.name}"] = p.value
     return ParameterSet(parameters=[Parameter(name=n, value=v) for n, v in values.items()])
 
 

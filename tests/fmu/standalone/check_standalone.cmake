@@ -3,6 +3,7 @@
 set(tree ${WORK_DIR}/tree)
 set(build ${WORK_DIR}/build)
 file(REMOVE_RECURSE ${tree})
+file(REMOVE ${build}/CMakeCache.txt)  # configured afresh each time; the objects are reused
 foreach(folder fmu/fmi2 fmu/glue fmu/master tests/support tests/fmu/fmi2 tests/fmu/master)
   get_filename_component(parent ${tree}/${folder} DIRECTORY)
   file(MAKE_DIRECTORY ${parent})
