@@ -84,6 +84,14 @@ def check_range(v, source):
         fail(f"{source}: start {v['start']} of '{v['name']}' is outside [{low}, {high}]")
 
 
+def integer(text, what, source):
+    """An Enumeration's integer attribute; a missing or non-integer one fails naming `what`."""
+    try:
+        return int(text)
+    except (TypeError, ValueError):
+        fail(f"{source}: the {what} is '{text}', not an integer")
+
+
 def read_enumerations(root, source):
     """{declared type name: [(item value, item name)]} of the TypeDefinitions' Enumerations."""
     types = {}
@@ -93,7 +101,15 @@ def read_enumerations(root, source):
         if enumeration is None:
             continue
         name = simple.get("name")
-        items = [(int(i.get("value")), i.get("name")) for i in enumeration.findall("Item")]
+        items = [
+            (
+                integer(
+                    i.get("value"), f"item '{i.get('name')}' of Enumeration type '{name}'", source
+                ),
+                i.get("name") or "",
+            )
+            for i in enumeration.findall("Item")
+        ]
         if not items:
             fail(f"{source}: Enumeration type '{name}' has no items")
         if len({v for v, _ in items}) != len(items) or len({n for _, n in items}) != len(items):
@@ -111,7 +127,8 @@ def check_enumeration(v, types, source):
         fail(
             f"{source}: Enumeration '{v['name']}' declares the unknown type '{v['declared_type']}'"
         )
-    if v["start"] is not None and int(v["start"]) not in [value for value, _ in items]:
+    start = None if v["start"] is None else integer(v["start"], f"start of '{v['name']}'", source)
+    if start is not None and start not in [value for value, _ in items]:
         fail(f"{source}: start {v['start']} of '{v['name']}' is not an item of its type")
     v["items"] = items
 

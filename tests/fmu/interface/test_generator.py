@@ -97,6 +97,17 @@ BROKEN_ENUMERATIONS = {
     "repeated value": ('value="4"', 'value="1"', "repeats an item"),
     "repeated name": ('name="fast"', 'name="slow"', "repeats an item"),
     "item not an identifier": ('name="fast"', 'name="very fast"', "not an identifier"),
+    "item value not an integer": (
+        'value="4"',
+        'value="4.5"',
+        "item 'fast' of Enumeration type 'Mode' is '4.5'",
+    ),
+    "item without a value": (' value="4"', "", "item 'fast' of Enumeration type 'Mode' is 'None'"),
+    "start not an integer": (
+        'start="4"/></Scalar',
+        'start="fast"/></Scalar',
+        "start of 'mode' is 'fast'",
+    ),
 }
 
 
