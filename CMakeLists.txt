@@ -33,7 +33,7 @@ if(AEROWRENCH_BUILD_BENCHMARKS)
 endif()
 
 # One target family per folder.
-foreach(folder design controller plant fmu)
+foreach(folder cli design controller plant fmu)
   add_subdirectory(${folder})
 endforeach()
 if(AEROWRENCH_BUILD_TESTS)

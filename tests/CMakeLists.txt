@@ -1,6 +1,6 @@
 include(GoogleTest)
 add_subdirectory(support)
-foreach(folder design controller plant fmu install scripts)
+foreach(folder cli design controller plant fmu install scripts)
   add_subdirectory(${folder})
 endforeach()
 if(AEROWRENCH_BUILD_FUZZERS)
