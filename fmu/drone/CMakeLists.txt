@@ -39,7 +39,6 @@ endfunction()
 # Drone telemetry: aerowrench.drone_state_t (lcm/drone_state_t.lcm) assembled from the plant's
 # and the controller's variables.
 aerowrench_add_lcm_types(aerowrench_drone_lcmtypes ${CMAKE_CURRENT_SOURCE_DIR}/lcm/drone_state_t.lcm)
-install(FILES lcm/drone_state_t.lcm DESTINATION ${CMAKE_INSTALL_DATADIR}/aerowrench/lcm)
 add_library(aerowrench_drone_telemetry STATIC src/drone_state_telemetry.cpp)
 target_include_directories(aerowrench_drone_telemetry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(aerowrench_drone_telemetry

@@ -12,19 +12,30 @@ find_program(AEROWRENCH_LCM_GEN lcm-gen REQUIRED)
 include(lcm_versions.cmake)
 aerowrench_check_lcm_versions(${AW_LCM_INCLUDEDIR} ${AW_LCM_VERSION} ${AEROWRENCH_LCM_GEN})
 
+# lcm-gen's Python types of every aerowrench_add_lcm_types call: <dir>/aerowrench/<type>.py, the
+# module `aerowrench.<type>` (the .lcm files' package is aerowrench). lcm-gen also adds each type
+# to <dir>/aerowrench/__init__.py, which is not installed: the installed folder is a namespace
+# package, beside or without the Python package aerowrench.
+set(AEROWRENCH_LCM_PYTHON_DIR ${CMAKE_BINARY_DIR}/lcm_python CACHE INTERNAL "")
+
 # aerowrench_add_lcm_types(<target> <.lcm files>): a static library of lcm-gen's C code for
-# the types, generated at build time, with its headers on the include path.
+# the types, generated at build time, with its headers on the include path; their Python types
+# in AEROWRENCH_LCM_PYTHON_DIR, installed with the .lcm files.
 function(aerowrench_add_lcm_types target)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/${target})
+  set(python_dir ${AEROWRENCH_LCM_PYTHON_DIR})
   set(sources)
+  set(python)
   foreach(input IN LISTS ARGN)
     get_filename_component(type ${input} NAME_WE)
     list(APPEND sources ${dir}/aerowrench_${type}.c ${dir}/aerowrench_${type}.h)
+    list(APPEND python ${python_dir}/aerowrench/${type}.py)
   endforeach()
   add_custom_command(
-    OUTPUT ${sources}
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${dir}
-    COMMAND ${AEROWRENCH_LCM_GEN} --c --c-cpath ${dir} --c-hpath ${dir} ${ARGN}
+    OUTPUT ${sources} ${python}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${dir} ${python_dir}
+    COMMAND ${AEROWRENCH_LCM_GEN} --c --c-cpath ${dir} --c-hpath ${dir}
+      --python --ppath ${python_dir} ${ARGN}
     DEPENDS ${ARGN}
     COMMENT "lcm-gen: ${target}"
     VERBATIM)
@@ -33,6 +44,9 @@ function(aerowrench_add_lcm_types target)
   target_link_libraries(${target} PUBLIC PkgConfig::AW_LCM)
   # lcm-gen's C code is not -Wextra clean (unused parameters); it is generated, not ours.
   target_compile_options(${target} PRIVATE -Wno-unused-parameter)
+  add_custom_target(${target}_python ALL DEPENDS ${python})
+  install(FILES ${ARGN} DESTINATION ${CMAKE_INSTALL_DATADIR}/aerowrench/lcm)
+  install(FILES ${python} DESTINATION ${CMAKE_INSTALL_DATADIR}/aerowrench/lcm/python/aerowrench)
 endfunction()
 
 aerowrench_add_lcm_types(aerowrench_lcmtypes ${CMAKE_CURRENT_SOURCE_DIR}/lcm/signals_t.lcm)
@@ -83,4 +97,3 @@ add_executable(aerowrench-lcm2csv src/lcm2csv_main.cpp)
 target_link_libraries(aerowrench-lcm2csv PRIVATE aerowrench_cosim)
 
 install(TARGETS aerowrench-cosim aerowrench-lcm2csv RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES lcm/signals_t.lcm DESTINATION ${CMAKE_INSTALL_DATADIR}/aerowrench/lcm)

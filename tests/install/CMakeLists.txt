@@ -1,5 +1,5 @@
-# Installs the package into a scratch prefix, checks its data files, builds an outside project
-# against it and runs the installed co-simulation master on an installed system.
+# Installs the package into a scratch prefix, checks its data files and Python LCM types, builds
+# an outside project against it and runs the installed co-simulation master on an installed system.
 add_test(NAME install_and_find_package
   COMMAND ${CMAKE_COMMAND}
     -DBUILD_DIR=${PROJECT_BINARY_DIR}
@@ -7,6 +7,7 @@ add_test(NAME install_and_find_package
     -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work
     -DGENERATOR=${CMAKE_GENERATOR}
+    -DPYTHON=${Python3_EXECUTABLE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
 set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 

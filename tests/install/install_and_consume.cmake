@@ -28,7 +28,8 @@ foreach(ssd IN LISTS ssds)
 endforeach()
 foreach(type IN LISTS lcm_types)
   get_filename_component(name ${type} NAME)
-  list(APPEND expected lcm/${name})
+  get_filename_component(stem ${type} NAME_WE)
+  list(APPEND expected lcm/${name} lcm/python/aerowrench/${stem}.py)
 endforeach()
 foreach(file IN LISTS expected)
   if(NOT EXISTS ${share}/${file})
@@ -37,6 +38,15 @@ foreach(file IN LISTS expected)
 endforeach()
 list(LENGTH expected count)
 message(STATUS "${count} data files installed under ${share}")
+
+# The installed Python types on their own (-S: without the virtual environment's aerowrench):
+# a message encoded and decoded by the installed module.
+set(roundtrip "import aerowrench.signals_t as m, aerowrench.drone_state_t\n\
+assert m.__file__.startswith('${share}/lcm/python/'), m.__file__\n\
+s = m.signals_t(); s.component = 'plant'; s.num_signals = 1; s.name = ['x']; s.value = [2.5]\n\
+b = m.signals_t.decode(s.encode())\n\
+assert (b.component, list(b.name), list(b.value)) == ('plant', ['x'], [2.5])")
+run(${CMAKE_COMMAND} -E env PYTHONPATH=${share}/lcm/python ${PYTHON} -S -c "${roundtrip}")
 
 run(${CMAKE_COMMAND} -S ${CONSUMER_DIR} -B ${WORK_DIR}/build -G ${GENERATOR}
     -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)

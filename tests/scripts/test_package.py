@@ -86,14 +86,80 @@ def test_run_fmpy_equals_the_masters_jacobi_run_from_zero_inputs(built, system, 
     master = aerowrench.run(
         system, set=overrides, stop=1.0, algorithm="jacobi", initial_inputs="zero"
     )
-    assert len(fmpy) == 1000 and len(master) == 1001
-    # FMPy records the connected outputs (the master every output).
-    assert set(fmpy.columns) < set(master.columns) and "plant.p_W[3]" in fmpy.columns
+    assert len(fmpy) == len(master) == 1001
+    np.testing.assert_allclose(fmpy.index, master.index, rtol=0, atol=1e-12)
+    # FMPy records the SSD's output connectors (the master every output).
+    assert set(fmpy.columns) <= set(master.columns) and "plant.p_W[3]" in fmpy.columns
     for column in fmpy.columns:
         np.testing.assert_allclose(
-            fmpy[column].to_numpy(), master[column].to_numpy()[1:], rtol=1e-9, atol=1e-9
+            fmpy[column].to_numpy(), master[column].to_numpy(), rtol=1e-9, atol=1e-9
         )
     assert fmpy.attrs["units"]["plant.p_W[3]"] == "m"
+
+
+def test_run_fmpy_is_fmpys_own_simulate_ssp_one_row_later(built):
+    """simulate_ssp, unmodified, with the system's bindings as its parameter_set."""
+    from fmpy.ssp.simulation import simulate_ssp
+    from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
+
+    ssp = SYSTEMS / "pk_contact.ssp"
+    values = aerowrench.fmpy_run.bindings(read_ssd(str(ssp)))
+    parameters = ParameterSet(parameters=[Parameter(name=n, value=v) for n, v in values.items()])
+    theirs = simulate_ssp(str(ssp), stop_time=0.3, step_size=0.001, parameter_set=parameters)
+    ours = aerowrench.run_fmpy(ssp, stop=0.3)
+    assert len(ours) == len(theirs) + 1 == 301
+    for column in ours.columns:
+        # simulate_ssp advances its time by adding the step: t_k differs by rounding only.
+        np.testing.assert_allclose(
+            ours[column].to_numpy()[1:], theirs[column], rtol=1e-12, atol=1e-12, err_msg=column
+        )
+
+
+def test_run_fmpy_takes_a_design_delays_and_an_ssd_as_the_master_does(built):
+    options = dict(
+        design=REPO / "design" / "designs" / "tognon_n7_nonoptimised.json",
+        set={"plant.motor_time_constant": 0.03},
+        delays={"plant.thrust_cmd[1]": 0.02, "plant.thrust_cmd[2]": 0.005},
+        stop=0.5,
+    )
+    ssd = SYSTEMS / "tf_tracking.ssd"
+    fmpy = aerowrench.run_fmpy(ssd, **options)
+    master = aerowrench.run(ssd, algorithm="jacobi", initial_inputs="zero", **options)
+    assert len(fmpy) == len(master) == 501
+    for column in fmpy.columns:
+        np.testing.assert_allclose(
+            fmpy[column].to_numpy(), master[column].to_numpy(), rtol=1e-9, atol=1e-9
+        )
+    # The design and the delays change the run; the first step is the same (every input 0).
+    plain = aerowrench.run_fmpy("tf_tracking", stop=0.5)
+    assert fmpy["plant.design_fingerprint"].iloc[0] != plain["plant.design_fingerprint"].iloc[0]
+    undelayed = aerowrench.run_fmpy(ssd, **{**options, "delays": None})
+    np.testing.assert_array_equal(fmpy.iloc[:2].to_numpy(), undelayed.iloc[:2].to_numpy())
+    assert not np.allclose(fmpy["plant.omega_B[1]"], undelayed["plant.omega_B[1]"], atol=1e-6)
+
+
+def test_run_fmpy_names_what_is_wrong(built, tmp_path):
+    with pytest.raises(ValueError, match="delay plant.design: no connection"):
+        aerowrench.run_fmpy("tf_tracking", delays={"plant.design": 0.1}, stop=0.01)
+    with pytest.raises(ValueError, match=r"delay plant.thrust_cmd\[1\]: -1.0 s must be"):
+        aerowrench.run_fmpy("tf_tracking", delays={"plant.thrust_cmd[1]": -1}, stop=0.01)
+    with pytest.raises(ValueError, match="is longer than the run"):
+        aerowrench.run_fmpy("tf_tracking", delays={"plant.thrust_cmd[1]": 1.0}, stop=0.01)
+    with pytest.raises(FileNotFoundError, match="design 'nowhere.json': no such file"):
+        aerowrench.run_fmpy("tf_tracking", design="nowhere.json", stop=0.01)
+    # The FMU's own message: plant and controller loading different designs.
+    other = str(REPO / "design" / "designs" / "tognon_n7_paper.json")
+    with pytest.raises(
+        aerowrench.SimulationError,
+        match="tf_tracking: controller: fmi2DoStep at t = 0.001 s: .*must load the same design",
+    ):
+        aerowrench.run_fmpy("tf_tracking", set={"plant.design": other}, stop=0.01)
+    with pytest.raises(aerowrench.SimulationError, match="outside its declared range"):
+        aerowrench.run_fmpy("tf_tracking", set={"plant.motor_time_constant": -1}, stop=0.01)
+    broken = tmp_path / "broken.ssd"
+    broken.write_text((SYSTEMS / "tf_tracking.ssd").read_text())
+    with pytest.raises(FileNotFoundError, match="the source 'resources/DroneController.fmu'"):
+        aerowrench.run_fmpy(broken, stop=0.01)
 
 
 def test_an_enumeration_override_changes_the_fmpy_run(built):
