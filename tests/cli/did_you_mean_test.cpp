@@ -89,8 +89,8 @@ TEST(OptionNames, ListsLongAndShortNamesOfTheAppAndItsCommands) {
   app.add_flag("-v,--verbose", verbose);
   app.add_subcommand("tognon")->add_flag("--no-progress");
   const std::vector<std::string> names = aerowrench::cli::option_names(app);
-  const std::vector<std::string> expected{"--help", "-h", "--verbose", "-v", "--help", "-h",
-                                          "--no-progress"};
+  const std::vector<std::string> expected{"--help", "-h", "--verbose",    "-v",
+                                          "--help", "-h", "--no-progress"};
   EXPECT_EQ(names, expected);
 }
 
