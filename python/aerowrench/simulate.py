@@ -28,10 +28,25 @@ def option_value(value):
 
 
 def master_command(
-    system_path, csv_path, design, set, delays, stop, step, algorithm, outputs, initial_inputs
+    system_path,
+    csv_path,
+    design,
+    set,
+    delays,
+    stop,
+    step,
+    algorithm,
+    outputs,
+    initial_inputs,
+    lcm_log,
+    lcm_rate_hz,
 ):
     """The master's argument list (without the master) for run()."""
     command = [str(system_path), "-o", str(csv_path), "--no-progress"]
+    if lcm_log is not None:
+        command += ["--lcm", f"file://{Path(lcm_log).resolve()}?mode=w"]
+    if lcm_rate_hz is not None:
+        command += ["--lcm-rate", option_value(float(lcm_rate_hz))]
     if design is not None:
         command += ["--design", str(Path(design).resolve())]
     for name, value in (set or {}).items():
@@ -70,6 +85,8 @@ def run(
     outputs=None,
     cosim=None,
     initial_inputs=None,
+    lcm_log=None,
+    lcm_rate_hz=None,
 ):
     """Runs `system` with the bundled master and returns its results as a DataFrame.
 
@@ -87,6 +104,8 @@ def run(
     cosim: the master executable (default $AEROWRENCH_COSIM, else the build's).
     initial_inputs: "zero" starts every input at 0 instead of propagating the initial outputs
         (--initial-inputs; how FMPy's simulate_ssp starts).
+    lcm_log: a path: the run's LCM telemetry is written there (--lcm file://PATH?mode=w;
+        aerowrench.telemetry reads it), at lcm_rate_hz (--lcm-rate, default the master's 50 Hz).
 
     Returns a DataFrame indexed by time [s] with one column per written variable, named as the
     master writes them ("plant.p_W[1]"); df.attrs["units"] maps each column to its unit from the
@@ -99,6 +118,7 @@ def run(
     with tempfile.TemporaryDirectory(prefix="aerowrench-run-") as folder:
         csv_path = Path(folder) / "run.csv"
         options = (design, set, delays, stop, step, algorithm, outputs, initial_inputs)
+        options += (lcm_log, lcm_rate_hz)
         command = [cosim] + master_command(system_path, csv_path, *options)
         proc = subprocess.run(command, capture_output=True, text=True)
         if proc.returncode != 0:

@@ -243,3 +243,4 @@ def test_the_readme_session_runs(built, tmp_path, monkeypatch):
     exec(session.replace('"design/', f'"{REPO}/design/'), {})
     assert (tmp_path / "position.png").stat().st_size > 0
     assert (tmp_path / "tf_tracking.png").stat().st_size > 0
+    assert (tmp_path / "run.lcmlog").stat().st_size > 0

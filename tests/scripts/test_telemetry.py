@@ -152,3 +152,13 @@ def test_the_packaged_types_are_what_the_builds_lcm_gen_writes(name):
         f"{packaged} differs from the build's lcm-gen output {generated}: copy it over"
     )
     assert Path(aerowrench.telemetry.__file__).parent == packaged.parent
+
+
+def test_run_writes_the_telemetry_it_is_asked_for(tmp_path):
+    log = tmp_path / "run.lcmlog"
+    df = aerowrench.run("tf_tracking", stop=0.1, lcm_log=log, lcm_rate_hz=100)
+    plant = read_signals(log)["plant"]
+    assert list(plant.index) == pytest.approx([k / 100 for k in range(11)])
+    for t, row in plant.iterrows():
+        at = df.index.get_indexer([t], method="nearest")[0]
+        assert row["p_W[3]"] == df["plant.p_W[3]"].iloc[at]
