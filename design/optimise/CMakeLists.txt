@@ -34,6 +34,6 @@ target_link_libraries(aerowrench_optimise
   PRIVATE PkgConfig::CLP Threads::Threads)
 
 add_executable(aerowrench-design aerowrench_design_main.cpp tool_help.cpp)
-target_link_libraries(aerowrench-design PRIVATE aerowrench::optimise)
+target_link_libraries(aerowrench-design PRIVATE aerowrench::optimise aerowrench_cli)
 target_compile_definitions(aerowrench-design PRIVATE AEROWRENCH_VERSION="${PROJECT_VERSION}")
 install(TARGETS aerowrench-design RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -14,6 +14,11 @@
 // Outputs that are an input, a device, a FIFO or a folder are refused before anything is computed.
 // When stderr is a terminal, park-kim and tognon draw one progress line there while the restarts
 // run (progress_line.hpp); --no-progress turns it off.
+// The command line is parsed by CLI11, one subcommand per command of tool_help.cpp's table (which
+// also gives the help texts, printed instead of CLI11's): `--seed 3` and `--seed=3` alike; an
+// unknown command or option is refused naming the nearest known one (did_you_mean.hpp), an
+// option of another command naming the command.
+#include "aerowrench/cli/did_you_mean.hpp"
 #include "aerowrench/design/output_file.hpp"
 #include "aerowrench/optimise/analysis.hpp"
 #include "aerowrench/optimise/config.hpp"
@@ -23,8 +28,10 @@
 #include "tool_help.hpp"
 
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -43,9 +50,11 @@ namespace {
 constexpr const char* kSolver =
     "Ipopt 3.11.9 (MUMPS; limited-memory or exact Hessian as configured), Clp LP verification";
 
+constexpr const char* kMissingInput = "missing command or input file (aerowrench-design --help)";
+
 struct Args {
   std::string command, input;
-  std::map<std::string, std::string> options;
+  std::map<std::string, std::string> options;  // every option given: "--seed" -> "3"
 };
 
 [[noreturn]] void usage(const std::string& why) {
@@ -53,39 +62,145 @@ struct Args {
   std::exit(2);
 }
 
-bool is_help(const std::string& arg) { return arg == "--help" || arg == "-h"; }
+// "--seed" of the help entry "--seed N"; a flag's entry ("--no-progress") is its name alone.
+std::string option_name(const HelpEntry& entry) {
+  return entry.name.substr(0, entry.name.find(' '));
+}
 
-// --help, --version and COMMAND --help print to stdout and exit 0.
-Args parse_args(int argc, char** argv) {
-  if (argc == 2 && is_help(argv[1])) {
-    std::cout << tool_help(AEROWRENCH_VERSION);
-    std::exit(0);
+// An option with a value ("--out FILE"), not a flag.
+bool takes_value(const HelpEntry& entry) { return entry.name.find(' ') != std::string::npos; }
+
+// One subcommand per command of the help table: its input, then its options, a repeated one
+// keeping its last value. The values stay text so that integer_option() names the range.
+void add_commands(CLI::App& app) {
+  for (const CommandHelp& command : tool_commands()) {
+    CLI::App* sub = app.add_subcommand(command.name, command.summary);
+    sub->add_option("input", command.input);
+    for (const HelpEntry& entry : command.options) {
+      if (takes_value(entry))
+        sub->add_option(option_name(entry), entry.text)
+            ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+      else
+        sub->add_flag(option_name(entry), entry.text)->disable_flag_override();
+    }
   }
-  if (argc == 2 && std::string(argv[1]) == "--version") {
+  app.add_flag("--version", "print the version");
+  app.require_subcommand(0, 1);
+}
+
+// The commands, in the order of the help table.
+std::vector<std::string> command_names(const CLI::App& app) {
+  std::vector<std::string> names;
+  for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+  return names;
+}
+
+// "-h", "--seed", "--seed=3" as refuse_unknown_options() tells them: a '-', then neither a digit
+// nor '.' (a negative number is a value).
+bool is_option(const std::string& arg) {
+  return arg.size() > 1 && arg[0] == '-' && !std::isdigit(static_cast<unsigned char>(arg[1])) &&
+         arg[1] != '.';
+}
+
+// The command is the first argument: an unknown one is refused naming the nearest, before its
+// options (`optimise --help` is an unknown command, not a call for help).
+void check_command(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || is_option(argv[1])) return;
+  const std::vector<std::string> names = command_names(app);
+  if (std::find(names.begin(), names.end(), argv[1]) == names.end())
+    throw std::invalid_argument(cli::unknown("unknown command", argv[1], names));
+}
+
+// What CLI11 left over of `app` (not its subcommands), but a "--".
+std::vector<std::string> leftover(const CLI::App& app) {
+  std::vector<std::string> args = app.remaining();
+  args.erase(std::remove(args.begin(), args.end(), "--"), args.end());
+  return args;
+}
+
+// Why CLI11 left arguments over: an option before the command, an unknown command after "--",
+// an option of another command or a second input.
+std::string extras_message(const CLI::App& app) {
+  const std::vector<CLI::App*> commands = app.get_subcommands();
+  std::vector<std::string> extras = leftover(app);
+  if (!extras.empty() && is_option(extras[0]))
+    return extras[0].substr(0, extras[0].find('=')) +
+           " goes after the command (aerowrench-design --help)";
+  if (commands.empty())
+    return extras.empty() ? kMissingInput
+                          : cli::unknown("unknown command", extras[0], command_names(app));
+  if (extras.empty()) extras = leftover(*commands[0]);
+  if (extras.empty()) return kMissingInput;
+  const std::string command = commands[0]->get_name();
+  if (is_option(extras[0]))
+    return command + " takes no " + extras[0].substr(0, extras[0].find('='));
+  return "unexpected argument " + extras[0] + " (" + command + " takes one " +
+         find_command(command)->input + ")";
+}
+
+// The help entry of the option `name` of any command, or nullptr.
+const HelpEntry* find_option(const std::string& name) {
+  for (const CommandHelp& command : tool_commands())
+    for (const HelpEntry& entry : command.options)
+      if (option_name(entry) == name) return &entry;
+  return nullptr;
+}
+
+// CLI11 misses a value only at the end of the command line (`... --seed`), and refuses a value
+// joined to a flag (`--no-progress=yes`).
+std::string mismatch_message(const CLI::ArgumentMismatch& e, int argc, char** argv) {
+  const HelpEntry* last = find_option(argv[argc - 1]);
+  if (last && takes_value(*last)) return option_name(*last) + " needs a value";
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const std::size_t equals = arg.find('=');
+    const HelpEntry* flag = find_option(arg.substr(0, equals));
+    if (flag && !takes_value(*flag) && equals != std::string::npos)
+      return option_name(*flag) + " takes no value";
+  }
+  return e.what();
+}
+
+// The command, its input and the options given.
+Args command_args(const CLI::App& sub) {
+  Args args{sub.get_name(), "", {}};
+  for (const CLI::Option* option : sub.get_options()) {
+    if (option->count() == 0 || option == sub.get_help_ptr()) continue;
+    if (option->get_positional())
+      args.input = option->as<std::string>();
+    else
+      args.options[option->get_name()] = option->as<std::string>();
+  }
+  return args;
+}
+
+// --help, --version and COMMAND --help print to stdout and exit 0; bad usage exits 2.
+Args parse_args(CLI::App& app, int argc, char** argv) {
+  try {
+    check_command(app, argc, argv);
+    cli::refuse_unknown_options(app, argc, argv);
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    const std::vector<CLI::App*> commands = app.get_subcommands();
+    std::cout << (commands.empty() ? tool_help(AEROWRENCH_VERSION)
+                                   : command_help(*find_command(commands[0]->get_name())));
+    std::exit(0);
+  } catch (const CLI::ExtrasError&) {
+    usage(extras_message(app));
+  } catch (const CLI::ArgumentMismatch& e) {
+    usage(mismatch_message(e, argc, argv));
+  } catch (const CLI::ParseError& e) {
+    usage(e.what());
+  } catch (const std::invalid_argument& e) {
+    usage(e.what());
+  }
+  if (app.get_option("--version")->count() > 0) {
     std::cout << "aerowrench-design " << AEROWRENCH_VERSION << "\n";
     std::exit(0);
   }
-  if (argc >= 3 && std::any_of(argv + 2, argv + argc, is_help)) {
-    const CommandHelp* command = find_command(argv[1]);
-    if (!command) usage(std::string("unknown command ") + argv[1]);
-    std::cout << command_help(*command);
-    std::exit(0);
-  }
-  if (argc < 3) usage("missing command or input file (aerowrench-design --help)");
-  Args args{argv[1], argv[2], {}};
-  for (int i = 3; i < argc; ++i) {
-    const std::string key = argv[i];
-    if (key == "--no-progress") {  // the one option without a value
-      args.options[key] = "";
-      continue;
-    }
-    if (key != "--seed" && key != "--restarts" && key != "--workers" && key != "--out" &&
-        key != "--nonoptimised-out" && key != "--restart-log" && key != "--task")
-      usage("unknown option " + key);
-    if (i + 1 >= argc) usage(key + " needs a value");
-    args.options[key] = argv[++i];
-  }
-  return args;
+  const std::vector<CLI::App*> commands = app.get_subcommands();
+  if (commands.empty() || commands[0]->get_option("input")->count() == 0) usage(kMissingInput);
+  return command_args(*commands[0]);
 }
 
 int integer_option(const Args& args, const std::string& key, int fallback, int lo, int hi) {
@@ -118,12 +233,8 @@ std::string option(const Args& args, const std::string& key) {
   return it == args.options.end() ? std::string() : it->second;
 }
 
-// Only the options `allowed` for this command; every output path checked before any work.
-void check_options(const Args& args, const std::vector<std::string>& allowed,
-                   const std::vector<std::string>& outputs) {
-  for (const auto& [key, value] : args.options)
-    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-      usage(args.command + " takes no " + key);
+// Every output path checked before any work: not an input, a device, a FIFO or a folder.
+void check_outputs(const Args& args, const std::vector<std::string>& outputs) {
   std::vector<std::string> taken{args.input};
   for (const std::string& key : outputs) {
     const std::string path = option(args, key);
@@ -168,12 +279,7 @@ void finish(Design design, nlohmann::json provenance, const std::optional<Requir
 }
 
 int run_park_kim(const Args& args, bool isotropic) {
-  if (isotropic)
-    check_options(args, {"--out"}, {"--out"});
-  else
-    check_options(args,
-                  {"--seed", "--restarts", "--workers", "--out", "--restart-log", "--no-progress"},
-                  {"--out", "--restart-log"});
+  check_outputs(args, {"--out", "--restart-log"});
   ParkKimConfig config = parse_park_kim_config(read_config_file(args.input), args.input);
   config.settings.seed = static_cast<std::uint64_t>(integer_option(
       args, "--seed", static_cast<int>(config.settings.seed), 0, std::numeric_limits<int>::max()));
@@ -236,10 +342,7 @@ int run_park_kim(const Args& args, bool isotropic) {
 }
 
 int run_tognon(const Args& args) {
-  check_options(args,
-                {"--seed", "--restarts", "--workers", "--out", "--nonoptimised-out",
-                 "--restart-log", "--no-progress"},
-                {"--out", "--nonoptimised-out", "--restart-log"});
+  check_outputs(args, {"--out", "--nonoptimised-out", "--restart-log"});
   TognonConfig config = parse_tognon_config(read_config_file(args.input), args.input);
   config.settings.seed = static_cast<std::uint64_t>(integer_option(
       args, "--seed", static_cast<int>(config.settings.seed), 0, std::numeric_limits<int>::max()));
@@ -337,7 +440,6 @@ std::optional<RequiredWrenchSet> task_option(const Args& args, const Design& des
 }
 
 int run_analyze(const Args& args) {
-  check_options(args, {"--task"}, {});
   const Design design = read_design(args.input);
   const nlohmann::json analysis = analyse_design(design, task_option(args, design));
   std::cout << analysis.dump(2) << "\n";
@@ -348,13 +450,14 @@ int run_analyze(const Args& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Args args = parse_args(argc, argv);
+  CLI::App app("aerowrench-design: multirotor design and design analysis", "aerowrench-design");
+  add_commands(app);
+  const Args args = parse_args(app, argc, argv);
   try {
     if (args.command == "park-kim") return run_park_kim(args, false);
     if (args.command == "park-kim-isotropic") return run_park_kim(args, true);
     if (args.command == "tognon") return run_tognon(args);
-    if (args.command == "analyze") return run_analyze(args);
-    usage("unknown command " + args.command);
+    return run_analyze(args);
   } catch (const OutputError& e) {
     std::cerr << "aerowrench-design: " << e.what() << "\n";
     return 1;
