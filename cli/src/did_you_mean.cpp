@@ -59,14 +59,17 @@ std::vector<std::string> option_names(const CLI::App& app) {
   return names;
 }
 
+bool is_option(std::string_view arg) {
+  return arg.size() > 1 && arg[0] == '-' && !std::isdigit(static_cast<unsigned char>(arg[1])) &&
+         arg[1] != '.';
+}
+
 void refuse_unknown_options(const CLI::App& app, int argc, const char* const* argv) {
   const std::vector<std::string> known = option_names(app);
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--") return;
-    const bool option = arg.size() > 1 && arg[0] == '-' &&
-                        !std::isdigit(static_cast<unsigned char>(arg[1])) && arg[1] != '.';
-    if (!option) continue;
+    if (!is_option(arg)) continue;
     // "--name=value", or "-xVALUE" (a short option with its value attached).
     const std::string name = arg[1] == '-' ? arg.substr(0, arg.find('=')) : arg.substr(0, 2);
     if (std::find(known.begin(), known.end(), name) == known.end()) {

@@ -31,7 +31,6 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -95,17 +94,10 @@ std::vector<std::string> command_names(const CLI::App& app) {
   return names;
 }
 
-// "-h", "--seed", "--seed=3" as refuse_unknown_options() tells them: a '-', then neither a digit
-// nor '.' (a negative number is a value).
-bool is_option(const std::string& arg) {
-  return arg.size() > 1 && arg[0] == '-' && !std::isdigit(static_cast<unsigned char>(arg[1])) &&
-         arg[1] != '.';
-}
-
 // The command is the first argument: an unknown one is refused naming the nearest, before its
 // options (`optimise --help` is an unknown command, not a call for help).
 void check_command(const CLI::App& app, int argc, char** argv) {
-  if (argc < 2 || is_option(argv[1])) return;
+  if (argc < 2 || cli::is_option(argv[1])) return;
   const std::vector<std::string> names = command_names(app);
   if (std::find(names.begin(), names.end(), argv[1]) == names.end())
     throw std::invalid_argument(cli::unknown("unknown command", argv[1], names));
@@ -123,7 +115,7 @@ std::vector<std::string> leftover(const CLI::App& app) {
 std::string extras_message(const CLI::App& app) {
   const std::vector<CLI::App*> commands = app.get_subcommands();
   std::vector<std::string> extras = leftover(app);
-  if (!extras.empty() && is_option(extras[0]))
+  if (!extras.empty() && cli::is_option(extras[0]))
     return extras[0].substr(0, extras[0].find('=')) +
            " goes after the command (aerowrench-design --help)";
   if (commands.empty())
@@ -132,7 +124,7 @@ std::string extras_message(const CLI::App& app) {
   if (extras.empty()) extras = leftover(*commands[0]);
   if (extras.empty()) return kMissingInput;
   const std::string command = commands[0]->get_name();
-  if (is_option(extras[0]))
+  if (cli::is_option(extras[0]))
     return command + " takes no " + extras[0].substr(0, extras[0].find('='));
   return "unexpected argument " + extras[0] + " (" + command + " takes one " +
          find_command(command)->input + ")";

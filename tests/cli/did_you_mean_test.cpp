@@ -56,6 +56,16 @@ TEST(Unknown, NamesTheGivenTextAndTheSuggestion) {
             "unknown command qqqqqq");
 }
 
+TEST(IsOption, IsADashThenNeitherADigitNorAPoint) {
+  using aerowrench::cli::is_option;
+  for (const char* arg : {"-h", "-o", "--seed", "--seed=3", "-ox.csv", "--", "-x-1"}) {
+    EXPECT_TRUE(is_option(arg)) << arg;
+  }
+  for (const char* arg : {"", "-", "-1", "-1.5e3", "-.5", "x", "a.b=-1", "5"}) {
+    EXPECT_FALSE(is_option(arg)) << arg;
+  }
+}
+
 TEST(RefuseUnknownOptions, RefusesTheFirstUnknownOptionWithTheNearestKnownOne) {
   CLI::App app;
   std::vector<std::string> sets;

@@ -26,8 +26,12 @@ std::string unknown(const std::string& what, const std::string& given,
 // Every option name of `app` and of its subcommands, with its dashes ("--set", "-o").
 std::vector<std::string> option_names(const CLI::App& app);
 
+// Whether `arg` is an option ("-h", "--seed", "--seed=3"): a '-', then neither a digit nor '.'
+// (a negative number is a value).
+bool is_option(std::string_view arg);
+
 // Throws std::invalid_argument(unknown("unknown option", ...)) for the first argument before
-// "--" that is an option (a '-' then not a digit or '.') whose name ("--name" up to any '=', or
+// "--" that is_option() whose name ("--name" up to any '=', or
 // the first two characters of "-xVALUE") is not one of option_names(app). Run before app.parse(), so a mistyped option is not read as a value.
 void refuse_unknown_options(const CLI::App& app, int argc, const char* const* argv);
 
