@@ -1,6 +1,7 @@
 # The bundled co-simulation master (aerowrench-cosim), its LCM message type and the LCM log
 # reader (aerowrench-lcm2csv). Generic: telemetry plug-ins (telemetry_plugin.hpp) link
-# themselves into aerowrench-cosim from their own folders.
+# themselves into aerowrench-cosim from their own folders. Both tools' command lines are CLI11
+# parsers with did-you-mean suggestions (aerowrench_cli: cli/ at the repository root).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(AW_LIBZIP REQUIRED IMPORTED_TARGET libzip)
 pkg_check_modules(AW_PUGIXML REQUIRED IMPORTED_TARGET pugixml)
@@ -55,6 +56,7 @@ add_library(aerowrench_cosim STATIC
   src/interrupt_signals.cpp
   src/progress_bar.cpp
   src/lcm_telemetry.cpp
+  src/command_line.cpp
   src/master_options.cpp
   src/coupled_system.cpp
   src/stepping_scheme.cpp
@@ -73,7 +75,7 @@ add_library(aerowrench_cosim STATIC
 target_include_directories(aerowrench_cosim
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(aerowrench_cosim
-  PUBLIC aerowrench_fmi2_headers aerowrench_lcmtypes
+  PUBLIC aerowrench_fmi2_headers aerowrench_lcmtypes aerowrench_cli
   PRIVATE PkgConfig::AW_LIBZIP PkgConfig::AW_PUGIXML ${CMAKE_DL_LIBS})
 
 add_executable(aerowrench-cosim src/main.cpp)

@@ -6,50 +6,79 @@
 // an LCM log is refused. On a bad event the rows read before it (if any) are still written,
 // and the exit status is 2.
 #include "aerowrench_version.hpp"
+#include "command_line.hpp"
 #include "csv_metadata.hpp"
 #include "lcm_log_reader.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace {
+
+const char kUsage[] =
+    "usage: aerowrench-lcm2csv LOG [-o OUT.csv] [--prefix AEROWRENCH_]\n"
+    "  LOG            an LCM log (aerowrench-cosim --lcm file://LOG?mode=w, lcm-logger)\n"
+    "  -o OUT.csv     the CSV (default: standard output) and its CSVW metadata\n"
+    "                 OUT.csv-metadata.json (column titles, time in s)\n"
+    "  --prefix P     channel prefix of the aerowrench.signals_t messages\n"
+    "  --version      print the version and exit\n"
+    "  -h, --help     print this help and exit\n"
+    "Events of other types or on other channels are skipped, counted per channel.";
+
+struct Arguments {
+  std::string log_path, out_path = "-", prefix = "AEROWRENCH_";
+};
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "aerowrench-lcm2csv: %s\n", message.c_str());
   return 2;
 }
 
+// The arguments, or std::nullopt after printing the usage or the version; throws
+// std::invalid_argument for a bad command line.
+std::optional<Arguments> parse(int argc, char** argv) {
+  Arguments a;
+  bool help = false, version = false;
+  std::vector<std::string> logs;
+  CLI::App app("aerowrench-lcm2csv");
+  app.set_help_flag();  // kUsage is the help
+  app.add_flag("-h,--help", help);
+  app.add_flag("--version", version);
+  app.add_option("-o", a.out_path)->take_last();
+  app.add_option("--prefix", a.prefix)->take_last();
+  app.add_option("LOG", logs);
+  aerowrench::cosim::parse_arguments(app, {argv + 1, argv + argc});
+  if (help) {
+    std::puts(kUsage);
+  } else if (version) {
+    std::printf("aerowrench-lcm2csv %s\n", aerowrench::cosim::kAerowrenchVersion);
+  } else if (logs.empty()) {
+    throw std::invalid_argument("no log file given");
+  } else if (logs.size() > 1) {
+    throw std::invalid_argument("unexpected argument " + logs[1]);
+  } else {
+    a.log_path = logs.front();
+    return a;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string log_path, out_path = "-", prefix = "AEROWRENCH_";
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if ((arg == "-o" || arg == "--prefix") && i + 1 >= argc) return fail(arg + " needs a value");
-    if (arg == "-o")
-      out_path = argv[++i];
-    else if (arg == "--prefix")
-      prefix = argv[++i];
-    else if (arg == "-h" || arg == "--help") {
-      std::puts(
-          "usage: aerowrench-lcm2csv LOG [-o OUT.csv] [--prefix AEROWRENCH_]\n"
-          "  LOG            an LCM log (aerowrench-cosim --lcm file://LOG?mode=w, lcm-logger)\n"
-          "  -o OUT.csv     the CSV (default: standard output) and its CSVW metadata\n"
-          "                 OUT.csv-metadata.json (column titles, time in s)\n"
-          "  --prefix P     channel prefix of the aerowrench.signals_t messages\n"
-          "  --version      print the version and exit\n"
-          "Events of other types or on other channels are skipped, counted per channel.");
-      return 0;
-    } else if (arg == "--version") {
-      std::printf("aerowrench-lcm2csv %s\n", aerowrench::cosim::kAerowrenchVersion);
-      return 0;
-    } else if (log_path.empty())
-      log_path = arg;
-    else
-      return fail("unexpected argument " + arg);
+  std::optional<Arguments> arguments;
+  try {
+    arguments = parse(argc, argv);
+  } catch (const std::invalid_argument& e) {
+    return fail(e.what());
   }
-  if (log_path.empty()) return fail("no log file given");
+  if (!arguments) return 0;
+  const auto& [log_path, out_path, prefix] = *arguments;
 
   aerowrench::cosim::SignalTable table;
   std::string read_error;

@@ -2,23 +2,33 @@
 
 #include "aerowrench_version.hpp"
 #include "array_range.hpp"
+#include "command_line.hpp"
+
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
 namespace aerowrench::cosim {
 namespace {
 
-double number(const std::string& text, const std::string& option) {
+std::optional<double> to_number(const std::string& text) {
   try {
     size_t used = 0;
     const double value = std::stod(text, &used);
     if (used == text.size()) return value;
   } catch (const std::exception&) {
   }
+  return std::nullopt;
+}
+
+double number(const std::string& text, const std::string& option) {
+  if (const std::optional<double> value = to_number(text)) return *value;
   throw std::invalid_argument(option + ": '" + text + "' is not a number");
 }
 
@@ -38,17 +48,17 @@ std::vector<Assignment> assignments(const std::string& text, const std::string& 
   return out;
 }
 
-// The value of an option whose value may be left out: the next argument when it is a number.
-std::optional<double> optional_number(int argc, const char* const* argv, int& i,
-                                      const std::string& option) {
-  if (i + 1 >= argc) return std::nullopt;
-  try {
-    const double value = number(argv[i + 1], option);
-    ++i;
-    return value;
-  } catch (const std::invalid_argument&) {
-    return std::nullopt;
+// argv without argv[0], with a number after a bare --realtime joined to it ("--realtime=2"):
+// CLI11 would take any next argument, the system file too, as an optional value.
+std::vector<std::string> joined_realtime_factor(int argc, const char* const* argv) {
+  std::vector<std::string> args;
+  for (int i = 1; i < argc; ++i) {
+    args.emplace_back(argv[i]);
+    if (args.back() == "--realtime" && i + 1 < argc && to_number(argv[i + 1])) {
+      args.back() += std::string("=") + argv[++i];
+    }
   }
+  return args;
 }
 
 std::vector<std::string> split(const std::string& text, char separator) {
@@ -111,7 +121,8 @@ std::string usage(const std::vector<TelemetryPlugin>& plugins,
       "  -v, --verbose            print every FMU log message (warnings and errors always print)\n"
       "  --list                   print every variable of every component (name, causality,\n"
       "                           type, unit, start, description) and exit\n"
-      "  --version                print the version and exit\n";
+      "  --version                print the version and exit\n"
+      "  -h, --help               print this help and exit\n";
   for (const FileParameterPlugin& f : files) text += plugin_usage(f.option, f.value_name, f.help);
   for (const TelemetryPlugin& p : plugins) text += plugin_usage(p.option, p.value_name, p.help);
   return text;
@@ -125,122 +136,214 @@ Algorithm parse_algorithm(const std::string& text) {
   throw std::invalid_argument("algorithm '" + text + "' is neither jacobi nor gauss-seidel");
 }
 
+namespace {
+
+// The master's options and the plug-ins' on a CLI11 app, every value taken as text. The
+// arguments are applied one by one in the order given (App::parse_order), so repeated
+// options keep their order and the first bad argument is the one reported.
+class CommandLine {
+ public:
+  CommandLine(const std::vector<TelemetryPlugin>& plugins,
+              const std::vector<FileParameterPlugin>& files);
+  // std::nullopt after --help or --version.
+  std::optional<MasterOptions> parse(int argc, const char* const* argv);
+
+ private:
+  using Action = std::function<void(const std::string& value)>;
+  void option(const std::string& names, Action action);
+  void flag(const std::string& names, std::function<void()> action);
+  void add_run_options();
+  void add_output_options();
+  void add_lcm_options();
+  void add_plugin_options();
+  void add_other_options();
+  void set(const std::string& text);
+  void output(const std::string& text);
+  void realtime(const std::string& value);
+  void system_file(const std::string& path);
+  void telemetry(const TelemetryPlugin& plugin, const std::string& value);
+  void file_setting(const FileParameterPlugin& file, const std::string& path);
+  void apply();
+  void check() const;
+
+  const std::vector<TelemetryPlugin>& plugins_;
+  const std::vector<FileParameterPlugin>& files_;
+  CLI::App app_;
+  std::map<const CLI::Option*, Action> actions_;
+  MasterOptions o_;
+  bool have_system_ = false;
+  bool done_ = false;  // --help or --version printed
+};
+
+CommandLine::CommandLine(const std::vector<TelemetryPlugin>& plugins,
+                         const std::vector<FileParameterPlugin>& files)
+    : plugins_(plugins), files_(files), app_("aerowrench-cosim") {
+  app_.set_help_flag();  // -h/--help is applied in order like the others (usage() is the text)
+  add_run_options();
+  add_output_options();
+  add_lcm_options();
+  add_plugin_options();
+  add_other_options();
+  actions_[app_.add_option("system")->take_all()->allow_extra_args()] =
+      [this](const std::string& path) { system_file(path); };
+}
+
+// An option that takes one value each time it is given.
+void CommandLine::option(const std::string& names, Action action) {
+  actions_[app_.add_option(names)->take_all()] = std::move(action);
+}
+
+// A flag; given a value ("--list=x") it is an error.
+void CommandLine::flag(const std::string& names, std::function<void()> action) {
+  const CLI::Option* added = app_.add_flag(names)->take_all();
+  actions_[added] = [name = added->get_name(), action = std::move(action)](const std::string& v) {
+    if (v != "true") throw std::invalid_argument(name + " takes no value");
+    action();
+  };
+}
+
+void CommandLine::add_run_options() {
+  option("--start", [this](const std::string& v) { o_.start_time = number(v, "--start"); });
+  option("--stop", [this](const std::string& v) { o_.stop_time = number(v, "--stop"); });
+  option("--step", [this](const std::string& v) { o_.step_size = number(v, "--step"); });
+  option("--algorithm", [this](const std::string& v) { o_.algorithm = parse_algorithm(v); });
+  option("--order", [this](const std::string& v) { o_.order = split(v, ','); });
+  option("--set", [this](const std::string& v) { set(v); });
+  option("--delay", [this](const std::string& v) {
+    for (Assignment& a : assignments(v, "--delay")) o_.delays.push_back(std::move(a));
+  });
+  option("--input-file", [this](const std::string& v) {
+    if (o_.input_file) throw std::invalid_argument("--input-file is given twice");
+    o_.input_file = v;
+  });
+  option("--initial-inputs", [this](const std::string& v) {
+    if (v != "zero") {
+      throw std::invalid_argument("--initial-inputs '" + v + "': the one mode is 'zero'");
+    }
+    o_.zero_initial_inputs = true;
+  });
+  // A flag that takes an optional value: joined_realtime_factor() joins a given factor.
+  actions_[app_.add_flag("--realtime")->take_all()] = [this](const std::string& v) { realtime(v); };
+}
+
+void CommandLine::add_output_options() {
+  option("-o,--output-file", [this](const std::string& v) { o_.csv_file = v; });
+  option("--output", [this](const std::string& v) { output(v); });
+  flag("--no-progress", [this] { o_.progress = false; });
+  flag("-v,--verbose", [this] { o_.verbose = true; });
+}
+
+void CommandLine::add_lcm_options() {
+  option("--lcm", [this](const std::string& v) { o_.lcm_url = v; });
+  option("--lcm-rate", [this](const std::string& v) {
+    o_.lcm_rate_hz = number(v, "--lcm-rate");
+    if (!(o_.lcm_rate_hz > 0.0) || !std::isfinite(o_.lcm_rate_hz)) {
+      throw std::invalid_argument("--lcm-rate must be positive and finite");
+    }
+  });
+  option("--lcm-prefix", [this](const std::string& v) { o_.lcm_prefix = v; });
+}
+
+void CommandLine::add_plugin_options() {
+  for (const FileParameterPlugin& f : files_) {
+    option(f.option, [this, &f](const std::string& v) { file_setting(f, v); });
+  }
+  for (const TelemetryPlugin& p : plugins_) {
+    option(p.option, [this, &p](const std::string& v) { telemetry(p, v); });
+  }
+}
+
+void CommandLine::add_other_options() {
+  flag("--list", [this] { o_.list = true; });
+  flag("-h,--help", [this] {
+    std::fputs(usage(plugins_, files_).c_str(), stdout);
+    done_ = true;
+  });
+  flag("--version", [this] {
+    std::printf("aerowrench-cosim %s\n", kAerowrenchVersion);
+    done_ = true;
+  });
+}
+
+void CommandLine::set(const std::string& text) {
+  for (Assignment& a : assignments(text, "--set")) {
+    const bool names_file = std::any_of(files_.begin(), files_.end(),
+                                        [&](const auto& f) { return f.variable == a.variable; });
+    if (names_file) a.value = user_path(a.value);
+    o_.overrides.push_back(std::move(a));
+  }
+}
+
+void CommandLine::output(const std::string& text) {
+  for (const std::string& item : split(text, ',')) {
+    for (std::string& column : expand_array_range(item, "--output " + item)) {
+      o_.outputs.push_back(std::move(column));
+    }
+  }
+}
+
+// "true" for a bare --realtime (CLI11's value of a flag), else the joined factor.
+void CommandLine::realtime(const std::string& value) {
+  o_.realtime_factor = value == "true" ? 1.0 : number(value, "--realtime");
+  if (!(*o_.realtime_factor > 0.0) || !std::isfinite(*o_.realtime_factor)) {
+    throw std::invalid_argument("--realtime: FACTOR must be positive and finite");
+  }
+}
+
+void CommandLine::system_file(const std::string& path) {
+  if (have_system_) {
+    throw std::invalid_argument("more than one system file: " + o_.system_file.string() + ", " +
+                                path);
+  }
+  o_.system_file = path;
+  have_system_ = true;
+}
+
+void CommandLine::telemetry(const TelemetryPlugin& plugin, const std::string& value) {
+  for (const TelemetryOption& given : o_.telemetry) {
+    if (plugin.at_most_once && given.option == plugin.option) {
+      throw std::invalid_argument(plugin.option + " is given twice");
+    }
+  }
+  o_.telemetry.push_back({plugin.option, plugin.make(value)});
+}
+
+void CommandLine::file_setting(const FileParameterPlugin& file, const std::string& path) {
+  for (const FileSetting& given : o_.file_settings) {
+    if (given.option == file.option) throw std::invalid_argument(file.option + " is given twice");
+  }
+  o_.file_settings.push_back({file.option, file.variable, user_path(path)});
+}
+
+void CommandLine::apply() {
+  std::map<const CLI::Option*, size_t> used;  // the results of each option applied so far
+  for (const CLI::Option* given : app_.parse_order()) {
+    actions_.at(given)(given->results().at(used[given]++));
+    if (done_) return;
+  }
+}
+
+void CommandLine::check() const {
+  if (!have_system_) throw std::invalid_argument("no system file (.ssp, .ssd or .fmu) given");
+  if (!o_.telemetry.empty() && !o_.lcm_url) {
+    throw std::invalid_argument(o_.telemetry.front().option + " needs --lcm");
+  }
+}
+
+std::optional<MasterOptions> CommandLine::parse(int argc, const char* const* argv) {
+  parse_arguments(app_, joined_realtime_factor(argc, argv));
+  apply();
+  if (done_) return std::nullopt;
+  check();
+  return std::move(o_);
+}
+
+}  // namespace
+
 std::optional<MasterOptions> parse_command_line(int argc, const char* const* argv,
                                                 const std::vector<TelemetryPlugin>& plugins,
                                                 const std::vector<FileParameterPlugin>& files) {
-  MasterOptions o;
-  const auto file_option = [&](const std::string& arg) -> const FileParameterPlugin* {
-    for (const FileParameterPlugin& f : files) {
-      if (f.option == arg) return &f;
-    }
-    return nullptr;
-  };
-  const auto names_file = [&](const Assignment& a) {
-    for (const FileParameterPlugin& f : files) {
-      if (f.variable == a.variable) return true;
-    }
-    return false;
-  };
-  const auto plugin_of = [&](const std::string& arg) -> const TelemetryPlugin* {
-    for (const TelemetryPlugin& p : plugins) {
-      if (p.option == arg) return &p;
-    }
-    return nullptr;
-  };
-  bool have_system = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
-      return argv[++i];
-    };
-    if (arg == "-h" || arg == "--help") {
-      std::fputs(usage(plugins, files).c_str(), stdout);
-      return std::nullopt;
-    } else if (arg == "--version") {
-      std::printf("aerowrench-cosim %s\n", kAerowrenchVersion);
-      return std::nullopt;
-    } else if (arg == "--list") {
-      o.list = true;
-    } else if (arg == "--realtime") {
-      o.realtime_factor = optional_number(argc, argv, i, arg).value_or(1.0);
-      if (!(*o.realtime_factor > 0.0) || !std::isfinite(*o.realtime_factor)) {
-        throw std::invalid_argument("--realtime: FACTOR must be positive and finite");
-      }
-    } else if (arg == "-o" || arg == "--output-file") {
-      o.csv_file = value();
-    } else if (arg == "--start") {
-      o.start_time = number(value(), arg);
-    } else if (arg == "--stop") {
-      o.stop_time = number(value(), arg);
-    } else if (arg == "--step") {
-      o.step_size = number(value(), arg);
-    } else if (arg == "--algorithm") {
-      o.algorithm = parse_algorithm(value());
-    } else if (arg == "--order") {
-      o.order = split(value(), ',');
-    } else if (arg == "--set") {
-      for (Assignment& a : assignments(value(), arg)) {
-        if (names_file(a)) a.value = user_path(a.value);
-        o.overrides.push_back(std::move(a));
-      }
-    } else if (const FileParameterPlugin* file = file_option(arg)) {
-      for (const FileSetting& given : o.file_settings) {
-        if (given.option == arg) throw std::invalid_argument(arg + " is given twice");
-      }
-      o.file_settings.push_back({arg, file->variable, user_path(value())});
-    } else if (arg == "--delay") {
-      for (Assignment& a : assignments(value(), arg)) o.delays.push_back(std::move(a));
-    } else if (arg == "--output") {
-      for (const std::string& item : split(value(), ',')) {
-        for (std::string& column : expand_array_range(item, arg + " " + item)) {
-          o.outputs.push_back(std::move(column));
-        }
-      }
-    } else if (arg == "--input-file") {
-      if (o.input_file) throw std::invalid_argument("--input-file is given twice");
-      o.input_file = value();
-    } else if (arg == "--lcm") {
-      o.lcm_url = value();
-    } else if (arg == "--lcm-rate") {
-      o.lcm_rate_hz = number(value(), arg);
-      if (!(o.lcm_rate_hz > 0.0) || !std::isfinite(o.lcm_rate_hz)) {
-        throw std::invalid_argument("--lcm-rate must be positive and finite");
-      }
-    } else if (arg == "--lcm-prefix") {
-      o.lcm_prefix = value();
-    } else if (const TelemetryPlugin* plugin = plugin_of(arg)) {
-      for (const TelemetryOption& given : o.telemetry) {
-        if (plugin->at_most_once && given.option == arg) {
-          throw std::invalid_argument(arg + " is given twice");
-        }
-      }
-      o.telemetry.push_back({arg, plugin->make(value())});
-    } else if (arg == "--initial-inputs") {
-      const std::string mode = value();
-      if (mode != "zero") {
-        throw std::invalid_argument("--initial-inputs '" + mode + "': the one mode is 'zero'");
-      }
-      o.zero_initial_inputs = true;
-    } else if (arg == "--no-progress") {
-      o.progress = false;
-    } else if (arg == "-v" || arg == "--verbose") {
-      o.verbose = true;
-    } else if (!arg.empty() && arg[0] == '-') {
-      throw std::invalid_argument("unknown option " + arg);
-    } else if (have_system) {
-      throw std::invalid_argument("more than one system file: " + o.system_file.string() + ", " +
-                                  arg);
-    } else {
-      o.system_file = arg;
-      have_system = true;
-    }
-  }
-  if (!have_system) throw std::invalid_argument("no system file (.ssp, .ssd or .fmu) given");
-  if (!o.telemetry.empty() && !o.lcm_url) {
-    throw std::invalid_argument(o.telemetry.front().option + " needs --lcm");
-  }
-  return o;
+  return CommandLine(plugins, files).parse(argc, argv);
 }
 
 }  // namespace aerowrench::cosim

@@ -43,7 +43,8 @@ struct MasterOptions {
 };
 
 // Parses argv, with the options of `plugins` and `files` besides the master's own; throws
-// std::invalid_argument with a message naming the bad option. Returns std::nullopt after
+// std::invalid_argument with a message naming the bad option (an unknown one with the nearest
+// known one: "unknown option --sett (did you mean --set?)"). Returns std::nullopt after
 // printing the usage for --help or the version for --version. Array ranges `var[A..B]` in
 // --set, --delay and --output are expanded to one entry per element (array_range.hpp). The paths of `files` options and of `--set` on their
 // variables are made absolute by user_path() (file_parameter.hpp).

@@ -15,6 +15,21 @@ std::optional<MasterOptions> parse(std::vector<const char*> args) {
   args.insert(args.begin(), "aerowrench-cosim");
   return parse_command_line(static_cast<int>(args.size()), args.data());
 }
+
+// The message of the std::invalid_argument that `parse_it` throws.
+template <typename Parse>
+std::string error_of(Parse parse_it) {
+  try {
+    parse_it();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+std::string error(std::vector<const char*> args) {
+  return error_of([&] { parse(args); });
+}
 }  // namespace
 
 TEST(MasterOptions, ParsesEveryOption) {
@@ -210,14 +225,6 @@ TEST(MasterOptions, ArrayRangesExpandToOneEntryPerElement) {
   EXPECT_EQ(o->delays[0].variable, "w[2]");
   EXPECT_EQ(o->delays[1].variable, "w[3]");
   EXPECT_EQ(o->outputs, (std::vector<std::string>{"c.w[1]", "c.w[2]", "c.y"}));
-  const auto error = [](std::vector<const char*> args) {
-    try {
-      parse(std::move(args));
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   EXPECT_EQ(error({"s.ssp", "--set", "c.w[3..1]=1"}), "--set c.w[3..1]=1: reversed range (3 > 1)");
   EXPECT_EQ(error({"s.ssp", "--delay", "c.w[a..2]=1"}),
             "--delay c.w[a..2]=1: the range [a..2] is not two unsigned integers");
@@ -252,4 +259,144 @@ TEST(MasterOptions, ListAndVersion) {
   EXPECT_NE(usage().find("  --list "), std::string::npos);
   EXPECT_NE(usage().find("  --realtime [FACTOR] "), std::string::npos);
   EXPECT_NE(usage().find("  --version "), std::string::npos);
+  EXPECT_NE(usage().find("  -h, --help "), std::string::npos);
+  EXPECT_FALSE(parse({"sys.ssp", "--help"}));
+  EXPECT_FALSE(parse({"-h"}));
+}
+
+TEST(MasterOptions, AMistypedOptionIsRefusedWithTheNearestOne) {
+  EXPECT_EQ(error({"--sett", "a.b=1", "sys.ssp"}), "unknown option --sett (did you mean --set?)");
+  EXPECT_EQ(error({"sys.ssp", "--stpo", "2"}), "unknown option --stpo (did you mean --stop?)");
+  EXPECT_EQ(error({"sys.ssp", "--output-fil=r.csv"}),
+            "unknown option --output-fil (did you mean --output-file?)");
+  EXPECT_EQ(error({"sys.ssp", "--bogus"}), "unknown option --bogus");
+  EXPECT_EQ(error({"sys.ssp", "-p"}), "unknown option -p");
+  EXPECT_EQ(error({"sys.ssp", "-vx"}), "unknown option -x");  // after a known short flag
+  // Refused before anything is applied: also before --help.
+  EXPECT_EQ(error({"--help", "--sett", "a.b=1"}), "unknown option --sett (did you mean --set?)");
+}
+
+TEST(MasterOptions, AMistypedPluginOptionIsRefusedWithTheNearestOne) {
+  EXPECT_EQ(error_of([] {
+              parse_with_plugins({"sys.ssp", "--lcm", "memq://", "--lcm-extar", "a"});
+            }),
+            "unknown option --lcm-extar (did you mean --lcm-extra?)");
+  EXPECT_EQ(error_of([] {
+              parse_with_files({"sys.ssp", "--model-fiel", "m.json"});
+            }),
+            "unknown option --model-fiel (did you mean --model-file?)");
+  // Not offered without the plug-in: the master's nearest option, if any.
+  EXPECT_EQ(error({"sys.ssp", "--model-file", "m.json"}), "unknown option --model-file");
+}
+
+TEST(MasterOptions, ErrorsNameTheOption) {
+  EXPECT_EQ(error({"a.ssp", "--step"}), "--step needs a value");
+  EXPECT_EQ(error({"a.ssp", "-o"}), "-o needs a value");
+  EXPECT_EQ(error({"a.ssp", "--set"}), "--set needs a value");
+  EXPECT_EQ(error({"a.ssp", "--step", "fast"}), "--step: 'fast' is not a number");
+  EXPECT_EQ(error({"a.ssp", "--start", "1s"}), "--start: '1s' is not a number");
+  EXPECT_EQ(error({"a.ssp", "--stop=", "2"}), "--stop: '' is not a number");
+  EXPECT_EQ(error({"a.ssp", "--lcm-rate", "0"}), "--lcm-rate must be positive and finite");
+  EXPECT_EQ(error({"a.ssp", "--set", "novalue"}),
+            "--set: 'novalue' is not component.variable=value");
+  EXPECT_EQ(error({"a.ssp", "--list=yes"}), "--list takes no value");
+  EXPECT_EQ(error({"a.ssp", "--realtime=fast"}), "--realtime: 'fast' is not a number");
+  EXPECT_EQ(error({}), "no system file (.ssp, .ssd or .fmu) given");
+  EXPECT_EQ(error({"a.ssp", "b.ssp", "c.ssp"}), "more than one system file: a.ssp, b.ssp");
+  EXPECT_EQ(error({"--step", "x", "--stop", "y", "a.ssp"}), "--step: 'x' is not a number");
+  EXPECT_EQ(error({"a.ssp", "--input-file", "a.csv", "--input-file=b.csv"}),
+            "--input-file is given twice");
+  EXPECT_EQ(error_of([] {
+              parse_with_files({"s.ssp", "--model-file", "a", "--model-file=b"});
+            }),
+            "--model-file is given twice");
+}
+
+TEST(MasterOptions, ABareRealtimeLeavesTheNextArgumentToTheSystemFile) {
+  const auto bare = parse({"--realtime", "sys.ssp", "--stop", "3"});
+  ASSERT_TRUE(bare);
+  EXPECT_EQ(bare->system_file, "sys.ssp");
+  EXPECT_EQ(*bare->realtime_factor, 1.0);
+  EXPECT_EQ(*bare->stop_time, 3.0);
+  const auto factor = parse({"--realtime", "2", "sys.ssp"});
+  EXPECT_EQ(factor->system_file, "sys.ssp");
+  EXPECT_EQ(*factor->realtime_factor, 2.0);
+  EXPECT_EQ(*parse({"--realtime=0.5", "sys.ssp"})->realtime_factor, 0.5);
+  EXPECT_EQ(*parse({"--realtime", "-v", "sys.ssp"})->realtime_factor, 1.0);
+  EXPECT_EQ(*parse({"--realtime", "3", "--realtime", "sys.ssp"})->realtime_factor, 1.0);  // last
+  EXPECT_EQ(error({"--realtime", "sys.ssp", "2"}), "more than one system file: sys.ssp, 2");
+  EXPECT_EQ(error({"sys.ssp", "--realtime", "-1"}),
+            "--realtime: FACTOR must be positive and finite");
+}
+
+TEST(MasterOptions, OptionEqualsValueAndAttachedShortValuesAreAccepted) {
+  const auto o = parse({"--set=c.k=2", "--output-file=r.csv", "--start=-1", "--stop=2.5",
+                        "--step=1e-3", "--algorithm=jacobi", "--order=b,a", "--delay=c.x=0.01",
+                        "--output=c.y", "--input-file=in.csv", "--lcm=memq://", "--lcm-rate=10",
+                        "--lcm-prefix=P_", "--initial-inputs=zero", "sys.ssp"});
+  ASSERT_TRUE(o);
+  EXPECT_EQ(o->system_file, "sys.ssp");
+  ASSERT_EQ(o->overrides.size(), 1u);
+  EXPECT_EQ(o->overrides[0].variable, "k");
+  EXPECT_EQ(o->overrides[0].value, "2");
+  EXPECT_EQ(o->csv_file, "r.csv");
+  EXPECT_EQ(*o->start_time, -1.0);
+  EXPECT_EQ(*o->stop_time, 2.5);
+  EXPECT_EQ(*o->step_size, 1e-3);
+  EXPECT_EQ(*o->algorithm, Algorithm::Jacobi);
+  EXPECT_EQ(o->order, (std::vector<std::string>{"b", "a"}));
+  EXPECT_EQ(o->delays[0].value, "0.01");
+  EXPECT_EQ(o->outputs, (std::vector<std::string>{"c.y"}));
+  EXPECT_EQ(o->input_file, std::filesystem::path("in.csv"));
+  EXPECT_EQ(*o->lcm_url, "memq://");
+  EXPECT_EQ(o->lcm_rate_hz, 10.0);
+  EXPECT_EQ(o->lcm_prefix, "P_");
+  EXPECT_TRUE(o->zero_initial_inputs);
+  EXPECT_EQ(parse({"-or.csv", "sys.ssp"})->csv_file, "r.csv");
+  const auto plugin = parse_with_plugins({"sys.ssp", "--lcm=memq://", "--lcm-extra=a"});
+  EXPECT_EQ(dynamic_cast<RecordingExtension&>(*plugin->telemetry[0].extension).value, "a");
+  const std::string cwd = std::filesystem::current_path().string();
+  EXPECT_EQ(parse_with_files({"sys.ssp", "--model-file=m.json"})->file_settings[0].path,
+            cwd + "/m.json");
+}
+
+TEST(MasterOptions, ValuesMayStartWithADashAndArgumentsAfterTwoDashesAreFiles) {
+  const auto o = parse({"sys.ssp", "--lcm-prefix", "-P_", "-o", "-", "--start", "-.5"});
+  ASSERT_TRUE(o);
+  EXPECT_EQ(o->lcm_prefix, "-P_");
+  EXPECT_EQ(o->csv_file, "-");
+  EXPECT_EQ(*o->start_time, -0.5);
+  EXPECT_EQ(parse({"--stop", "1", "--", "-odd.ssp"})->system_file, "-odd.ssp");
+  EXPECT_EQ(parse({"--lcm-prefix=", "sys.ssp"})->lcm_prefix, "");  // the value left empty
+  EXPECT_EQ(parse({"--lcm-prefix", "", "sys.ssp"})->lcm_prefix, "");
+}
+
+TEST(MasterOptions, NumbersKeepFullPrecision) {
+  const auto o = parse({"sys.ssp", "--start", "0.1", "--stop", "1.2345678901234567", "--step",
+                        "3.0000000000000004e-5", "--realtime", "1.0000000000000002"});
+  ASSERT_TRUE(o);
+  EXPECT_EQ(*o->start_time, 0.1);
+  EXPECT_EQ(*o->stop_time, 1.2345678901234567);
+  EXPECT_EQ(*o->step_size, 3.0000000000000004e-5);
+  EXPECT_EQ(*o->realtime_factor, 1.0000000000000002);
+}
+
+TEST(MasterOptions, RepeatedOptionsKeepTheirOrderAcrossOptions) {
+  const auto o = parse_with_plugins({"sys.ssp", "--lcm-once", "x", "--set", "a.p=1", "--output",
+                                     "a.y", "--lcm", "memq://", "--set", "b.q=2", "--lcm-extra",
+                                     "y", "--output", "b.y,a.z", "--set=c.r=3", "--lcm-extra=z"});
+  ASSERT_TRUE(o);
+  ASSERT_EQ(o->overrides.size(), 3u);
+  EXPECT_EQ(o->overrides[0].component, "a");
+  EXPECT_EQ(o->overrides[1].component, "b");
+  EXPECT_EQ(o->overrides[2].component, "c");
+  EXPECT_EQ(o->outputs, (std::vector<std::string>{"a.y", "b.y", "a.z"}));
+  ASSERT_EQ(o->telemetry.size(), 3u);
+  EXPECT_EQ(o->telemetry[0].option, "--lcm-once");
+  EXPECT_EQ(dynamic_cast<RecordingExtension&>(*o->telemetry[1].extension).value, "y");
+  EXPECT_EQ(dynamic_cast<RecordingExtension&>(*o->telemetry[2].extension).value, "z");
+  EXPECT_EQ(error_of([] {
+              parse_with_plugins({"sys.ssp", "--lcm-once", "a", "--lcm-extra", "b"});
+            }),
+            "--lcm-once needs --lcm");
 }

@@ -966,6 +966,69 @@ def test_realtime_factor_must_be_positive_and_finite(tmp_path, factor):
     assert "--realtime: FACTOR must be positive and finite" in proc.stderr
 
 
+# --- Command line: did-you-mean, errors ---------------------------------------------------
+
+
+def test_a_mistyped_option_is_refused_with_the_nearest_one_and_the_usage(tmp_path):
+    _, proc = run(tmp_path, "--sett", "A.k=1", expect=2)
+    assert proc.stderr.startswith(
+        "aerowrench-cosim: unknown option --sett (did you mean --set?)\nusage: aerowrench-cosim "
+    ), proc.stderr
+    assert not (tmp_path / "out.csv").exists()
+
+
+def test_a_bare_realtime_before_the_system_and_option_equals_value(tmp_path):
+    csv = tmp_path / "paced.csv"
+    proc = subprocess.run(
+        [COSIM, "--realtime", SSP, f"--output-file={csv}", "--stop=0.05", "--output=A.y"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert proc.returncode == 0, proc.stderr
+    r, header = load(csv)
+    assert header == ["time", "A.y"] and r["time"][-1] == pytest.approx(0.05)
+
+
+def test_help_lists_every_option():
+    proc = subprocess.run([COSIM, "--help"], capture_output=True, text=True, timeout=20)
+    assert proc.returncode == 0 and proc.stderr == "", proc.stderr
+    for option in ["--output-file", "--start", "--stop", "--step", "--algorithm", "--order"]:
+        assert f"  {option} " in proc.stdout or f", {option} " in proc.stdout, option
+    for option in ["--set", "--delay", "--output", "--input-file", "--realtime", "--lcm"]:
+        assert f"  {option} " in proc.stdout, option
+    for option in ["--lcm-rate", "--lcm-prefix", "--initial-inputs", "--no-progress", "--list"]:
+        assert f"  {option} " in proc.stdout, option
+    for option in ["--verbose", "--version", "--help"]:
+        assert f", {option} " in proc.stdout or f"  {option} " in proc.stdout, option
+
+
+def test_lcm2csv_command_line_errors(tmp_path):
+    def lcm2csv(*args):
+        return subprocess.run([LCM2CSV, *args], capture_output=True, text=True, timeout=20)
+
+    for args, message in [
+        ([], "no log file given"),
+        (["a.lcmlog", "b.lcmlog"], "unexpected argument b.lcmlog"),
+        (["a.lcmlog", "-o"], "-o needs a value"),
+        (["a.lcmlog", "--prefx", "P_"], "unknown option --prefx (did you mean --prefix?)"),
+        (["a.lcmlog", "--bogus"], "unknown option --bogus"),
+    ]:
+        proc = lcm2csv(*args)
+        assert proc.returncode == 2 and proc.stderr == f"aerowrench-lcm2csv: {message}\n", args
+
+
+def test_lcm2csv_takes_option_equals_value(tmp_path):
+    log = tmp_path / "run.lcmlog"
+    run(tmp_path, "--lcm", f"file://{log}?mode=w", "--lcm-prefix", "P_")
+    back = tmp_path / "back.csv"
+    proc = subprocess.run(
+        [LCM2CSV, f"-o{back}", "--prefix=P_", str(log)], capture_output=True, text=True, timeout=60
+    )
+    assert proc.returncode == 0 and back.exists(), proc.stderr
+    assert "skipped" not in proc.stderr
+
+
 # --- aerowrench-lcm2csv: not a log, skipped events ----------------------------------------
 
 

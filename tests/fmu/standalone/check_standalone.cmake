@@ -4,7 +4,8 @@ set(tree ${WORK_DIR}/tree)
 set(build ${WORK_DIR}/build)
 file(REMOVE_RECURSE ${tree})
 file(REMOVE ${build}/CMakeCache.txt)  # configured afresh each time; the objects are reused
-foreach(folder fmu/fmi2 fmu/glue fmu/master tests/support tests/fmu/fmi2 tests/fmu/master)
+foreach(folder cli fmu/fmi2 fmu/glue fmu/master tests/support tests/cli tests/fmu/fmi2
+    tests/fmu/master)
   get_filename_component(parent ${tree}/${folder} DIRECTORY)
   file(MAKE_DIRECTORY ${parent})
   file(COPY ${SOURCE_DIR}/${folder} DESTINATION ${parent})

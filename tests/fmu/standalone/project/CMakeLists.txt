@@ -1,5 +1,5 @@
 # The generic FMI tooling alone (tests/fmu/standalone): no design, controller, plant or
-# fmu/drone in the tree.
+# fmu/drone in the tree; cli/ (the tools' command-line support) is, as the master needs it.
 cmake_minimum_required(VERSION 3.20)
 # The version of the project the tooling is part of (the top-level CMakeLists.txt).
 project(aerowrench_fmi_tooling VERSION 0.1.0 LANGUAGES C CXX)
@@ -13,6 +13,7 @@ find_package(GTest REQUIRED)
 enable_testing()
 include(GoogleTest)
 include(GNUInstallDirs)
-foreach(folder fmu/fmi2 fmu/glue fmu/master tests/support tests/fmu/fmi2 tests/fmu/master)
+foreach(folder cli fmu/fmi2 fmu/glue fmu/master tests/support tests/cli tests/fmu/fmi2
+    tests/fmu/master)
   add_subdirectory(${folder})
 endforeach()
