@@ -51,3 +51,4 @@ aw_add_fuzzer(fuzz_model_description fuzz_model_description.cpp LIBS aerowrench_
 aw_add_fuzzer(fuzz_ssd fuzz_ssd.cpp LIBS aerowrench_cosim)
 aw_add_fuzzer(fuzz_ssp_file fuzz_ssp_file.cpp LIBS aerowrench_cosim)
 aw_add_fuzzer(fuzz_lcm_log fuzz_lcm_log.cpp LIBS aerowrench_cosim)
+aw_add_fuzzer(fuzz_command_line fuzz_command_line.cpp LIBS aerowrench_cosim)
