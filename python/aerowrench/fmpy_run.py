@@ -148,12 +148,17 @@ def run_fmpy(system, design=None, set=None, delays=None, stop=None, step=None):
     """
     path = locations.system_file(system)
     with tempfile.TemporaryDirectory(prefix="aerowrench-fmpy-") as folder:
-        ssp = packed(path, folder)
-        ssd = read_ssd(str(ssp))
-        with zipfile.ZipFile(ssp) as archive:
-            default_stop, default_step = experiment(archive.read("SystemStructure.ssd"))
+        try:
+            ssp = packed(path, folder)
+            ssd = read_ssd(str(ssp))
+            with zipfile.ZipFile(ssp) as archive:
+                default_stop, default_step = experiment(archive.read("SystemStructure.ssd"))
+        except (zipfile.BadZipFile, KeyError, ET.ParseError, SyntaxError, AttributeError) as e:
+            raise ValueError(f"{path}: not an SSP system FMPy can read ({e})") from None
         stop = default_stop if stop is None else float(stop)
         step = default_step if step is None else float(step)
+        if not (math.isfinite(step) and step > 0.0 and math.isfinite(stop) and stop > 0.0):
+            raise ValueError(f"{system}: stop {stop} s and step {step} s must be finite and > 0")
         unzipped = Path(extract(str(ssp), str(Path(folder) / "system")))
         log = FmuLog()
         components = find_components(ssd.system)

@@ -156,6 +156,14 @@ def test_run_fmpy_names_what_is_wrong(built, tmp_path):
         aerowrench.run_fmpy("tf_tracking", set={"plant.design": other}, stop=0.01)
     with pytest.raises(aerowrench.SimulationError, match="outside its declared range"):
         aerowrench.run_fmpy("tf_tracking", set={"plant.motor_time_constant": -1}, stop=0.01)
+    for options in ({"step": 0}, {"stop": -1.0}, {"stop": float("nan")}):
+        with pytest.raises(ValueError, match="must be finite and > 0"):
+            aerowrench.run_fmpy("tf_tracking", **options)
+    for name in ("table.ssp", "table.ssd"):
+        other_kind = tmp_path / name
+        other_kind.write_text("time,plant.p_W[1]\n0,0\n")
+        with pytest.raises(ValueError, match=f"{name}: not an SSP system FMPy can read"):
+            aerowrench.run_fmpy(other_kind)
     broken = tmp_path / "broken.ssd"
     broken.write_text((SYSTEMS / "tf_tracking.ssd").read_text())
     with pytest.raises(FileNotFoundError, match="the source 'resources/DroneController.fmu'"):
